@@ -1,0 +1,800 @@
+//! The critical-speed calculator as people use it: inputs in the units they type
+//! (mm, km/h, Hz), validated all at once, and a report in the same units.
+//!
+//! The command-line tool and the web page both go through this module, so the
+//! field names here (`diameter_mm`, `speed_kmh`, …) are the interface: they are
+//! the JSON keys, the page's URL query keys and the CLI's output keys.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::critical::{self, OrderAnalysis};
+use crate::limits::{
+    check_frequencies, parse_frequencies, InputError, InputErrors, Limit, DIAMETER_MM,
+    FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ,
+};
+use crate::records::{self, RecordInput};
+use crate::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
+
+/// How many tolerances away from a critical line still counts as "near" it.
+/// Not from the paper: a product choice, documented in docs/defaults.md.
+pub const NEAR_FACTOR: f64 = 2.0;
+
+/// Everything the calculator page asks for. Defaults are the paper's wheelset
+/// (D = 920 mm new, 830 mm limit, f1 = 580 Hz) at 300 km/h; see docs/defaults.md.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CalculatorInput {
+    /// Current wheel rolling-circle diameter.
+    pub diameter_mm: f64,
+    /// Cruise speed.
+    pub speed_kmh: f64,
+    /// One or more constant frequencies f1.
+    pub frequencies_hz: Vec<f64>,
+    /// Diameter of a new wheel (start of life).
+    pub diameter_new_mm: f64,
+    /// Last diameter before the wheel is scrapped (end of life).
+    pub diameter_limit_mm: f64,
+    /// Speed range drawn on the danger map.
+    pub speed_min_kmh: f64,
+    pub speed_max_kmh: f64,
+    /// Orders listed in the critical-speed table and drawn on the map.
+    pub order_min: u32,
+    pub order_max: u32,
+    /// Half-width of the band around each f1 that counts as critical.
+    pub tolerance_hz: f64,
+}
+
+impl Default for CalculatorInput {
+    fn default() -> Self {
+        Self {
+            diameter_mm: 920.0,
+            speed_kmh: 300.0,
+            frequencies_hz: vec![580.0],
+            diameter_new_mm: 920.0,
+            diameter_limit_mm: 830.0,
+            speed_min_kmh: 200.0,
+            speed_max_kmh: 380.0,
+            order_min: 15,
+            order_max: 30,
+            tolerance_hz: 5.0,
+        }
+    }
+}
+
+/// The most orders one table may list.
+pub const MAX_ORDERS: u32 = 200;
+
+/// The keys of [`CalculatorInput`] as they appear in a form or URL query.
+pub const FORM_KEYS: [&str; 10] = [
+    "diameter_mm",
+    "speed_kmh",
+    "frequencies_hz",
+    "diameter_new_mm",
+    "diameter_limit_mm",
+    "speed_min_kmh",
+    "speed_max_kmh",
+    "order_min",
+    "order_max",
+    "tolerance_hz",
+];
+
+struct Collector(Vec<InputError>);
+
+impl Collector {
+    fn take<T>(&mut self, r: Result<T, InputError>, fallback: T) -> T {
+        r.unwrap_or_else(|e| {
+            self.0.push(e);
+            fallback
+        })
+    }
+    fn push(&mut self, field: &str, msg: String) {
+        self.0.push(InputError::new(field, msg));
+    }
+    fn finish<T>(self, v: T) -> Result<T, InputErrors> {
+        if self.0.is_empty() {
+            Ok(v)
+        } else {
+            Err(InputErrors(self.0))
+        }
+    }
+}
+
+impl CalculatorInput {
+    /// Reads the page's form (or URL query): text for each key, missing keys take
+    /// their defaults, other keys are ignored. Every bad field is reported.
+    pub fn from_form(form: &BTreeMap<String, String>) -> Result<Self, InputErrors> {
+        let d = Self::default();
+        let mut c = Collector(Vec::new());
+        let num = |c: &mut Collector, key: &str, lim: &Limit, dflt: f64| match form.get(key) {
+            Some(t) => c.take(lim.parse(key, t), dflt),
+            None => dflt,
+        };
+        let int = |c: &mut Collector, key: &str, dflt: u32| match form.get(key) {
+            Some(t) => c.take(ORDER.parse_integer(key, t), dflt),
+            None => dflt,
+        };
+        let input = Self {
+            diameter_mm: num(&mut c, "diameter_mm", &DIAMETER_MM, d.diameter_mm),
+            speed_kmh: num(&mut c, "speed_kmh", &SPEED_KMH, d.speed_kmh),
+            frequencies_hz: match form.get("frequencies_hz") {
+                Some(t) => c.take(
+                    parse_frequencies("frequencies_hz", t),
+                    d.frequencies_hz.clone(),
+                ),
+                None => d.frequencies_hz.clone(),
+            },
+            diameter_new_mm: num(&mut c, "diameter_new_mm", &DIAMETER_MM, d.diameter_new_mm),
+            diameter_limit_mm: num(
+                &mut c,
+                "diameter_limit_mm",
+                &DIAMETER_MM,
+                d.diameter_limit_mm,
+            ),
+            speed_min_kmh: num(&mut c, "speed_min_kmh", &SPEED_KMH, d.speed_min_kmh),
+            speed_max_kmh: num(&mut c, "speed_max_kmh", &SPEED_KMH, d.speed_max_kmh),
+            order_min: int(&mut c, "order_min", d.order_min),
+            order_max: int(&mut c, "order_max", d.order_max),
+            tolerance_hz: num(&mut c, "tolerance_hz", &TOLERANCE_HZ, d.tolerance_hz),
+        };
+        let input = c.finish(input)?;
+        input.validate()?;
+        Ok(input)
+    }
+
+    /// The form (URL query) that reproduces this input.
+    pub fn to_form(&self) -> BTreeMap<String, String> {
+        let freqs: Vec<String> = self.frequencies_hz.iter().map(|f| f.to_string()).collect();
+        let vals = [
+            self.diameter_mm.to_string(),
+            self.speed_kmh.to_string(),
+            freqs.join(","),
+            self.diameter_new_mm.to_string(),
+            self.diameter_limit_mm.to_string(),
+            self.speed_min_kmh.to_string(),
+            self.speed_max_kmh.to_string(),
+            self.order_min.to_string(),
+            self.order_max.to_string(),
+            self.tolerance_hz.to_string(),
+        ];
+        FORM_KEYS.iter().map(|k| k.to_string()).zip(vals).collect()
+    }
+
+    /// Checks every value and the relations between them.
+    pub fn validate(&self) -> Result<(), InputErrors> {
+        let mut c = Collector(Vec::new());
+        c.take(
+            DIAMETER_MM.check("diameter_mm", self.diameter_mm).map(drop),
+            (),
+        );
+        c.take(SPEED_KMH.check("speed_kmh", self.speed_kmh).map(drop), ());
+        let freqs = c.take(
+            check_frequencies("frequencies_hz", &self.frequencies_hz),
+            Vec::new(),
+        );
+        c.take(
+            DIAMETER_MM
+                .check("diameter_new_mm", self.diameter_new_mm)
+                .map(drop),
+            (),
+        );
+        c.take(
+            DIAMETER_MM
+                .check("diameter_limit_mm", self.diameter_limit_mm)
+                .map(drop),
+            (),
+        );
+        c.take(
+            SPEED_KMH
+                .check("speed_min_kmh", self.speed_min_kmh)
+                .map(drop),
+            (),
+        );
+        c.take(
+            SPEED_KMH
+                .check("speed_max_kmh", self.speed_max_kmh)
+                .map(drop),
+            (),
+        );
+        c.take(
+            ORDER
+                .check("order_min", f64::from(self.order_min))
+                .map(drop),
+            (),
+        );
+        c.take(
+            ORDER
+                .check("order_max", f64::from(self.order_max))
+                .map(drop),
+            (),
+        );
+        c.take(
+            TOLERANCE_HZ
+                .check("tolerance_hz", self.tolerance_hz)
+                .map(drop),
+            (),
+        );
+        if c.0.is_empty() {
+            if self.diameter_limit_mm >= self.diameter_new_mm {
+                c.push(
+                    "diameter_limit_mm",
+                    format!(
+                        "limit diameter must be smaller than the new-wheel diameter ({} mm), got {} mm",
+                        self.diameter_new_mm, self.diameter_limit_mm
+                    ),
+                );
+            }
+            if self.speed_min_kmh >= self.speed_max_kmh {
+                c.push(
+                    "speed_max_kmh",
+                    format!(
+                        "highest speed must be above the lowest speed ({} km/h), got {} km/h",
+                        self.speed_min_kmh, self.speed_max_kmh
+                    ),
+                );
+            }
+            if self.order_min > self.order_max {
+                c.push(
+                    "order_max",
+                    format!(
+                        "highest order must be at least the lowest order ({}), got {}",
+                        self.order_min, self.order_max
+                    ),
+                );
+            }
+            if let Some(&fmin) = freqs.iter().min_by(|a, b| a.total_cmp(b)) {
+                if self.tolerance_hz >= fmin {
+                    c.push(
+                        "tolerance_hz",
+                        format!(
+                            "frequency tolerance must be smaller than the constant frequency ({fmin} Hz), got {} Hz",
+                            self.tolerance_hz
+                        ),
+                    );
+                }
+            }
+        }
+        c.finish(())
+    }
+}
+
+/// The order at one operating point: the CLI's `order` answer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OrderReport {
+    pub diameter_mm: f64,
+    pub speed_kmh: f64,
+    pub frequency_hz: f64,
+    pub rotation_frequency_hz: f64,
+    pub angular_velocity_rad_s: f64,
+    pub order: f64,
+    pub nearest_order: u32,
+    pub detuning_orders: f64,
+    /// f1 − N f2.
+    pub detuning_hz: f64,
+    pub passing_frequency_hz: f64,
+}
+
+impl OrderReport {
+    fn from_analysis(diameter_mm: f64, speed_kmh: f64, a: &OrderAnalysis) -> Self {
+        Self {
+            diameter_mm,
+            speed_kmh,
+            frequency_hz: a.frequency_hz,
+            rotation_frequency_hz: a.rotation_frequency_hz,
+            angular_velocity_rad_s: a.angular_velocity_rad_s,
+            order: a.order,
+            nearest_order: a.nearest_order,
+            detuning_orders: a.detuning_orders,
+            detuning_hz: a.detuning_hz(),
+            passing_frequency_hz: a.passing_frequency_hz,
+        }
+    }
+}
+
+/// Order analysis with the inputs checked.
+pub fn order(
+    diameter_mm: f64,
+    speed_kmh: f64,
+    frequency_hz: f64,
+) -> Result<OrderReport, InputErrors> {
+    let mut c = Collector(Vec::new());
+    c.take(DIAMETER_MM.check("diameter_mm", diameter_mm).map(drop), ());
+    c.take(SPEED_KMH.check("speed_kmh", speed_kmh).map(drop), ());
+    c.take(
+        FREQUENCY_HZ.check("frequency_hz", frequency_hz).map(drop),
+        (),
+    );
+    c.finish(())?;
+    let a = critical::analyse_order(mm_to_m(diameter_mm), kmh_to_m_s(speed_kmh), frequency_hz);
+    Ok(OrderReport::from_analysis(diameter_mm, speed_kmh, &a))
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CriticalSpeedRow {
+    pub order: u32,
+    pub frequency_hz: f64,
+    pub speed_kmh: f64,
+    /// [low, high] speeds at which N f2 lies within f1 ± tolerance.
+    pub band_kmh: [f64; 2],
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CriticalDiameterRow {
+    pub order: u32,
+    pub frequency_hz: f64,
+    pub diameter_mm: f64,
+    /// [small, large] diameters at which N f2 lies within f1 ± tolerance.
+    pub band_mm: [f64; 2],
+}
+
+fn speed_rows(
+    diameter_mm: f64,
+    freqs: &[f64],
+    tol: f64,
+    orders: (u32, u32),
+) -> Vec<CriticalSpeedRow> {
+    let mut rows: Vec<CriticalSpeedRow> = freqs
+        .iter()
+        .flat_map(|&f| critical::critical_speeds(mm_to_m(diameter_mm), f, tol, orders.0..=orders.1))
+        .map(|c| CriticalSpeedRow {
+            order: c.order,
+            frequency_hz: c.frequency_hz,
+            speed_kmh: m_s_to_kmh(c.speed_m_s),
+            band_kmh: [m_s_to_kmh(c.band_m_s.0), m_s_to_kmh(c.band_m_s.1)],
+        })
+        .collect();
+    rows.sort_by(|a, b| {
+        a.frequency_hz
+            .total_cmp(&b.frequency_hz)
+            .reverse()
+            .then(a.order.cmp(&b.order))
+    });
+    rows
+}
+
+fn diameter_rows(
+    speed_kmh: f64,
+    freqs: &[f64],
+    tol: f64,
+    range_mm: (f64, f64),
+) -> Vec<CriticalDiameterRow> {
+    let mut rows: Vec<CriticalDiameterRow> = freqs
+        .iter()
+        .flat_map(|&f| {
+            critical::critical_diameters(
+                kmh_to_m_s(speed_kmh),
+                f,
+                tol,
+                mm_to_m(range_mm.0),
+                mm_to_m(range_mm.1),
+            )
+        })
+        .map(|c| CriticalDiameterRow {
+            order: c.order,
+            frequency_hz: c.frequency_hz,
+            diameter_mm: m_to_mm(c.diameter_m),
+            band_mm: [m_to_mm(c.band_m.0), m_to_mm(c.band_m.1)],
+        })
+        .collect();
+    rows.sort_by(|a, b| b.diameter_mm.total_cmp(&a.diameter_mm));
+    rows
+}
+
+fn check_orders(c: &mut Collector, orders: (u32, u32)) {
+    c.take(ORDER.check("orders", f64::from(orders.0)).map(drop), ());
+    c.take(ORDER.check("orders", f64::from(orders.1)).map(drop), ());
+    if orders.0 > orders.1 {
+        c.push(
+            "orders",
+            format!(
+                "order range must run from low to high, got {}-{}",
+                orders.0, orders.1
+            ),
+        );
+    }
+}
+
+/// Critical speeds at one diameter for the orders `orders.0 ..= orders.1`.
+pub fn critical_speeds(
+    diameter_mm: f64,
+    frequencies_hz: &[f64],
+    tolerance_hz: f64,
+    orders: (u32, u32),
+) -> Result<Vec<CriticalSpeedRow>, InputErrors> {
+    let mut c = Collector(Vec::new());
+    c.take(DIAMETER_MM.check("diameter_mm", diameter_mm).map(drop), ());
+    let freqs = c.take(
+        check_frequencies("frequency_hz", frequencies_hz),
+        Vec::new(),
+    );
+    c.take(
+        TOLERANCE_HZ.check("tolerance_hz", tolerance_hz).map(drop),
+        (),
+    );
+    check_orders(&mut c, orders);
+    c.finish(())?;
+    Ok(speed_rows(diameter_mm, &freqs, tolerance_hz, orders))
+}
+
+/// Critical diameters at one speed within `range_mm` (low, high), largest first.
+pub fn critical_diameters(
+    speed_kmh: f64,
+    frequencies_hz: &[f64],
+    tolerance_hz: f64,
+    range_mm: (f64, f64),
+) -> Result<Vec<CriticalDiameterRow>, InputErrors> {
+    let mut c = Collector(Vec::new());
+    c.take(SPEED_KMH.check("speed_kmh", speed_kmh).map(drop), ());
+    let freqs = c.take(
+        check_frequencies("frequency_hz", frequencies_hz),
+        Vec::new(),
+    );
+    c.take(
+        TOLERANCE_HZ.check("tolerance_hz", tolerance_hz).map(drop),
+        (),
+    );
+    c.take(
+        DIAMETER_MM.check("diameter_range_mm", range_mm.0).map(drop),
+        (),
+    );
+    c.take(
+        DIAMETER_MM.check("diameter_range_mm", range_mm.1).map(drop),
+        (),
+    );
+    c.finish(())?;
+    let (lo, hi) = if range_mm.0 <= range_mm.1 {
+        range_mm
+    } else {
+        (range_mm.1, range_mm.0)
+    };
+    Ok(diameter_rows(speed_kmh, &freqs, tolerance_hz, (lo, hi)))
+}
+
+/// How an operating point stands against one constant frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    /// N f2 within f1 ± tolerance: an N-lobed polygon grows fast.
+    Critical,
+    /// Within NEAR_FACTOR tolerances of a critical line.
+    Near,
+    /// Between critical lines: the wear peaks wander and even out.
+    Clear,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Verdict {
+    #[serde(flatten)]
+    pub order: OrderReport,
+    pub status: Status,
+    /// The plain-language verdict shown on the page.
+    pub text: String,
+    /// Critical speed of the nearest order at the current diameter.
+    pub nearest_critical_speed_kmh: f64,
+    /// The next critical diameter below the current one at the cruise speed, if
+    /// any lies above the limit diameter, with its order.
+    pub next_critical_diameter_mm: Option<f64>,
+    pub next_critical_order: Option<u32>,
+}
+
+fn verdict(input: &CalculatorInput, f1: f64) -> Verdict {
+    let d_m = mm_to_m(input.diameter_mm);
+    let v = kmh_to_m_s(input.speed_kmh);
+    let a = critical::analyse_order(d_m, v, f1);
+    let n = a.nearest_order;
+    let off_hz = a.detuning_hz().abs();
+    let tol = input.tolerance_hz;
+    let status = if off_hz <= tol {
+        Status::Critical
+    } else if off_hz <= NEAR_FACTOR * tol {
+        Status::Near
+    } else {
+        Status::Clear
+    };
+    let passing = format!("{n} × f2 = {:.1} Hz", a.passing_frequency_hz);
+    let text = match status {
+        Status::Critical => format!(
+            "order {:.1} — on the critical line for {n} lobes: {passing} is within ±{tol} Hz of {f1} Hz, so a {n}-lobed polygon can grow fast",
+            a.order
+        ),
+        Status::Near => format!(
+            "order {:.1} — near the critical line for {n} lobes: {passing} is {off_hz:.1} Hz from {f1} Hz (tolerance ±{tol} Hz)",
+            a.order
+        ),
+        Status::Clear => {
+            let (lo, hi) = (a.order.floor() as u32, a.order.ceil() as u32);
+            format!(
+                "order {:.1} — between the critical lines for {lo} and {hi} lobes: {passing} is {off_hz:.1} Hz from {f1} Hz, wear peaks wander and even out",
+                a.order
+            )
+        }
+    };
+    let next = critical::critical_diameters(v, f1, 0.0, mm_to_m(input.diameter_limit_mm), d_m)
+        .into_iter()
+        .find(|c| c.diameter_m < d_m - 1e-9);
+    Verdict {
+        order: OrderReport::from_analysis(input.diameter_mm, input.speed_kmh, &a),
+        status,
+        text,
+        nearest_critical_speed_kmh: m_s_to_kmh(critical::critical_speed_m_s(d_m, f1, n)),
+        next_critical_diameter_mm: next.map(|c| m_to_mm(c.diameter_m)),
+        next_critical_order: next.map(|c| c.order),
+    }
+}
+
+/// Everything the calculator page shows.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CalculatorReport {
+    pub input: CalculatorInput,
+    /// The URL query that reproduces this view.
+    pub query: String,
+    pub verdicts: Vec<Verdict>,
+    pub critical_speeds: Vec<CriticalSpeedRow>,
+    pub critical_diameters: Vec<CriticalDiameterRow>,
+}
+
+/// Runs the whole calculator on checked input.
+pub fn calculate(input: &CalculatorInput) -> Result<CalculatorReport, InputErrors> {
+    input.validate()?;
+    let freqs = &input.frequencies_hz;
+    Ok(CalculatorReport {
+        input: input.clone(),
+        query: to_query(&input.to_form()),
+        verdicts: freqs.iter().map(|&f| verdict(input, f)).collect(),
+        critical_speeds: speed_rows(
+            input.diameter_mm,
+            freqs,
+            input.tolerance_hz,
+            (input.order_min, input.order_max),
+        ),
+        critical_diameters: diameter_rows(
+            input.speed_kmh,
+            freqs,
+            input.tolerance_hz,
+            (input.diameter_limit_mm, input.diameter_new_mm),
+        ),
+    })
+}
+
+fn to_query(form: &BTreeMap<String, String>) -> String {
+    // Values are numbers, commas and dots only: nothing needs escaping but the comma.
+    FORM_KEYS
+        .iter()
+        .filter_map(|k| {
+            form.get(*k)
+                .map(|v| format!("{k}={}", v.replace(',', "%2C")))
+        })
+        .collect::<Vec<_>>()
+        .join("&")
+}
+
+impl CalculatorReport {
+    /// The critical-speed table as CSV (km/h, two decimals).
+    pub fn critical_speeds_csv(&self) -> String {
+        let mut s = format!(
+            "# critical speeds at D = {} mm, tolerance ±{} Hz\nfrequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh\n",
+            self.input.diameter_mm, self.input.tolerance_hz
+        );
+        for r in &self.critical_speeds {
+            s.push_str(&format!(
+                "{},{},{:.2},{:.2},{:.2}\n",
+                r.frequency_hz, r.order, r.speed_kmh, r.band_kmh[0], r.band_kmh[1]
+            ));
+        }
+        s
+    }
+
+    /// The critical-diameter table as CSV (mm, two decimals).
+    pub fn critical_diameters_csv(&self) -> String {
+        let mut s = format!(
+            "# critical diameters at v = {} km/h between {} and {} mm, tolerance ±{} Hz\nfrequency_hz,order,diameter_mm,band_low_mm,band_high_mm\n",
+            self.input.speed_kmh, self.input.diameter_limit_mm, self.input.diameter_new_mm, self.input.tolerance_hz
+        );
+        for r in &self.critical_diameters {
+            s.push_str(&format!(
+                "{},{},{:.2},{:.2},{:.2}\n",
+                r.frequency_hz, r.order, r.diameter_mm, r.band_mm[0], r.band_mm[1]
+            ));
+        }
+        s
+    }
+}
+
+/// One record with the constant frequency it implies.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RecordEstimate {
+    pub diameter_mm: f64,
+    pub speed_kmh: f64,
+    pub order: u32,
+    pub frequency_hz: f64,
+}
+
+/// f1 estimated from field records (the CLI's `estimate-frequency` answer).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EstimateReport {
+    /// Mean of the per-record frequencies.
+    pub frequency_hz: f64,
+    /// Sample standard deviation (n − 1), zero for one record.
+    pub std_hz: f64,
+    pub records: Vec<RecordEstimate>,
+}
+
+/// Estimates f1 from checked records.
+pub fn estimate(records: &[RecordInput]) -> Result<EstimateReport, InputErrors> {
+    if records.is_empty() {
+        return Err(InputError::new(
+            "records",
+            "give at least one field record (diameter_mm, speed_kmh, order)",
+        )
+        .into());
+    }
+    if records.len() > crate::table::MAX_ROWS {
+        return Err(InputError::new(
+            "records",
+            format!(
+                "at most {} field records at once, got {}",
+                crate::table::MAX_ROWS,
+                records.len()
+            ),
+        )
+        .into());
+    }
+    let mut c = Collector(Vec::new());
+    for (i, r) in records.iter().enumerate() {
+        c.take(r.validate("records", &format!("record {}: ", i + 1)), ());
+    }
+    c.finish(())?;
+    let si: Vec<_> = records.iter().map(|r| r.to_si()).collect();
+    let est = critical::estimate_frequency(&si).expect("records are not empty");
+    Ok(EstimateReport {
+        frequency_hz: est.frequency_hz,
+        std_hz: est.std_hz,
+        records: records
+            .iter()
+            .zip(&est.per_record_hz)
+            .map(|(r, &f)| RecordEstimate {
+                diameter_mm: r.diameter_mm,
+                speed_kmh: r.speed_kmh,
+                order: r.order,
+                frequency_hz: f,
+            })
+            .collect(),
+    })
+}
+
+/// Parses a records CSV and estimates f1 from it.
+pub fn estimate_csv(text: &str) -> Result<EstimateReport, InputErrors> {
+    let recs = records::parse_csv("records", text)?;
+    estimate(&recs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn form(pairs: &[(&str, &str)]) -> BTreeMap<String, String> {
+        pairs
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect()
+    }
+
+    #[test]
+    fn form_round_trip() {
+        let i = CalculatorInput {
+            frequencies_hz: vec![580.0, 300.0],
+            ..Default::default()
+        };
+        assert_eq!(CalculatorInput::from_form(&i.to_form()).unwrap(), i);
+        assert_eq!(
+            CalculatorInput::from_form(&BTreeMap::new()).unwrap(),
+            CalculatorInput::default()
+        );
+    }
+
+    #[test]
+    fn form_reports_every_bad_field() {
+        let e = CalculatorInput::from_form(&form(&[
+            ("diameter_mm", "9200"),
+            ("speed_kmh", "x"),
+            ("tolerance_hz", "-1"),
+        ]))
+        .unwrap_err();
+        let fields: Vec<&str> = e.0.iter().map(|e| e.field.as_str()).collect();
+        assert_eq!(fields, vec!["diameter_mm", "speed_kmh", "tolerance_hz"]);
+        assert_eq!(
+            e.0[0].message,
+            "wheel diameter must be between 300 and 1500 mm, got 9200"
+        );
+    }
+
+    #[test]
+    fn cross_field_checks() {
+        let bad = |pairs: &[(&str, &str)], field: &str| {
+            let e = CalculatorInput::from_form(&form(pairs)).unwrap_err();
+            assert_eq!(e.0[0].field, field, "{e}");
+        };
+        bad(&[("diameter_limit_mm", "930")], "diameter_limit_mm");
+        bad(
+            &[("speed_min_kmh", "400"), ("speed_max_kmh", "300")],
+            "speed_max_kmh",
+        );
+        bad(&[("order_min", "30"), ("order_max", "20")], "order_max");
+        bad(
+            &[("frequencies_hz", "50"), ("tolerance_hz", "60")],
+            "tolerance_hz",
+        );
+    }
+
+    #[test]
+    fn verdicts_follow_the_tolerance() {
+        // 915 mm at 300 km/h: m = 20.007, 20 f2 = 579.8 Hz, 0.2 Hz from 580 Hz.
+        let r = calculate(&CalculatorInput {
+            diameter_mm: 915.0,
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(r.verdicts[0].status, Status::Critical);
+        assert!(
+            r.verdicts[0]
+                .text
+                .starts_with("order 20.0 — on the critical line for 20 lobes"),
+            "{}",
+            r.verdicts[0].text
+        );
+        // 895 mm: m = 19.57, 20 f2 = 592.8 Hz, far from both lines.
+        let r = calculate(&CalculatorInput {
+            diameter_mm: 895.0,
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(r.verdicts[0].status, Status::Clear);
+        assert!(
+            r.verdicts[0]
+                .text
+                .contains("between the critical lines for 19 and 20 lobes"),
+            "{}",
+            r.verdicts[0].text
+        );
+        // 905 mm: 20 f2 = 586.2 Hz, 6.2 Hz off: near with ±5 Hz, critical with ±7 Hz.
+        let r = calculate(&CalculatorInput {
+            diameter_mm: 905.0,
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(r.verdicts[0].status, Status::Near);
+        let r = calculate(&CalculatorInput {
+            diameter_mm: 905.0,
+            tolerance_hz: 7.0,
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(r.verdicts[0].status, Status::Critical);
+    }
+
+    #[test]
+    fn next_critical_diameter_is_below_the_current_one() {
+        // At 300 km/h and 580 Hz, D_19 = 868.95 mm is the next line below 900 mm.
+        let r = calculate(&CalculatorInput {
+            diameter_mm: 900.0,
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(r.verdicts[0].next_critical_order, Some(19));
+        assert!((r.verdicts[0].next_critical_diameter_mm.unwrap() - 868.95).abs() < 0.01);
+    }
+
+    #[test]
+    fn csv_exports_have_headers_and_rows() {
+        let r = calculate(&CalculatorInput::default()).unwrap();
+        let s = r.critical_speeds_csv();
+        assert!(s.contains("\nfrequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh\n"));
+        assert_eq!(s.lines().filter(|l| l.starts_with("580,")).count(), 16);
+        assert!(
+            r.critical_diameters_csv().contains("580,20,914.68,"),
+            "{}",
+            r.critical_diameters_csv()
+        );
+    }
+}

@@ -1,0 +1,235 @@
+//! The "constant frequency and integer multiple" rule of polygonal wheel wear
+//! (paper, section 2; ../shared/reference/domain.md).
+//!
+//! A wheel of rolling-circle diameter D running at speed v turns at
+//! f2 = v / (π D). A vibration at a fixed frequency f1 leaves m = f1 / f2 wear
+//! peaks per revolution (equation 3); when m is a whole number N the peaks fall on
+//! the same places every turn and an N-lobed polygon grows. Everything here is SI:
+//! metres, metres per second, hertz.
+
+use std::f64::consts::PI;
+
+/// Wheel rotation frequency f2 = v / (π D), Hz.
+pub fn rotation_frequency_hz(speed_m_s: f64, diameter_m: f64) -> f64 {
+    speed_m_s / (PI * diameter_m)
+}
+
+/// Wheel angular velocity ω = 2 v / D, rad/s.
+pub fn angular_velocity_rad_s(speed_m_s: f64, diameter_m: f64) -> f64 {
+    2.0 * speed_m_s / diameter_m
+}
+
+/// Where an operating point sits relative to the integer orders.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrderAnalysis {
+    pub frequency_hz: f64,
+    pub rotation_frequency_hz: f64,
+    pub angular_velocity_rad_s: f64,
+    /// m = f1 / f2, wear peaks per revolution.
+    pub order: f64,
+    /// N, the whole number nearest to m (at least 1).
+    pub nearest_order: u32,
+    /// m − N, in orders.
+    pub detuning_orders: f64,
+    /// N · f2, the frequency at which an N-lobed polygon excites the wheel, Hz.
+    pub passing_frequency_hz: f64,
+}
+
+impl OrderAnalysis {
+    /// f1 − N f2: how far the constant frequency is from the nearest order's passing frequency.
+    pub fn detuning_hz(&self) -> f64 {
+        self.frequency_hz - self.passing_frequency_hz
+    }
+}
+
+/// The polygon order at one operating point (equation 3 with f2 = v / (π D)).
+pub fn analyse_order(diameter_m: f64, speed_m_s: f64, frequency_hz: f64) -> OrderAnalysis {
+    let f2 = rotation_frequency_hz(speed_m_s, diameter_m);
+    let order = frequency_hz / f2;
+    let nearest = order.round().max(1.0);
+    OrderAnalysis {
+        frequency_hz,
+        rotation_frequency_hz: f2,
+        angular_velocity_rad_s: angular_velocity_rad_s(speed_m_s, diameter_m),
+        order,
+        nearest_order: nearest as u32,
+        detuning_orders: order - nearest,
+        passing_frequency_hz: nearest * f2,
+    }
+}
+
+/// Critical speed for order N: v_N = π D f1 / N, m/s.
+pub fn critical_speed_m_s(diameter_m: f64, frequency_hz: f64, order: u32) -> f64 {
+    PI * diameter_m * frequency_hz / f64::from(order)
+}
+
+/// Critical diameter for order N at speed v: D_N = N v / (π f1), m.
+pub fn critical_diameter_m(speed_m_s: f64, frequency_hz: f64, order: u32) -> f64 {
+    f64::from(order) * speed_m_s / (PI * frequency_hz)
+}
+
+/// Constant frequency implied by an observed polygon: f1 = N v / (π D) (equation 4), Hz.
+pub fn implied_frequency_hz(diameter_m: f64, speed_m_s: f64, order: u32) -> f64 {
+    f64::from(order) * rotation_frequency_hz(speed_m_s, diameter_m)
+}
+
+/// A critical speed and the band of speeds whose N-th passing frequency lies
+/// within f1 ± tolerance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CriticalSpeed {
+    pub order: u32,
+    pub frequency_hz: f64,
+    pub speed_m_s: f64,
+    /// [v_lo, v_hi] = π D (f1 ∓ tol) / N.
+    pub band_m_s: (f64, f64),
+}
+
+/// Critical speeds at one diameter for each order in `orders` (ascending order,
+/// so descending speed).
+pub fn critical_speeds(
+    diameter_m: f64,
+    frequency_hz: f64,
+    tolerance_hz: f64,
+    orders: std::ops::RangeInclusive<u32>,
+) -> Vec<CriticalSpeed> {
+    orders
+        .filter(|&n| n >= 1)
+        .map(|n| CriticalSpeed {
+            order: n,
+            frequency_hz,
+            speed_m_s: critical_speed_m_s(diameter_m, frequency_hz, n),
+            band_m_s: (
+                critical_speed_m_s(diameter_m, (frequency_hz - tolerance_hz).max(0.0), n),
+                critical_speed_m_s(diameter_m, frequency_hz + tolerance_hz, n),
+            ),
+        })
+        .collect()
+}
+
+/// A critical diameter and the band of diameters whose N-th passing frequency
+/// lies within f1 ± tolerance at the given speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CriticalDiameter {
+    pub order: u32,
+    pub frequency_hz: f64,
+    pub diameter_m: f64,
+    /// [D_lo, D_hi] = N v / (π (f1 ± tol)).
+    pub band_m: (f64, f64),
+}
+
+/// Critical diameters at one speed for the orders whose D_N lies in
+/// [min_diameter_m, max_diameter_m], largest diameter first: the order in
+/// which a wearing wheel meets them, new to limit.
+pub fn critical_diameters(
+    speed_m_s: f64,
+    frequency_hz: f64,
+    tolerance_hz: f64,
+    min_diameter_m: f64,
+    max_diameter_m: f64,
+) -> Vec<CriticalDiameter> {
+    // D_N grows linearly with N: only orders between these bounds can qualify.
+    let step = critical_diameter_m(speed_m_s, frequency_hz, 1);
+    let n_lo = (min_diameter_m / step).ceil().max(1.0) as u32;
+    let n_hi = (max_diameter_m / step).floor().max(0.0) as u32;
+    let mut out: Vec<CriticalDiameter> = (n_lo..=n_hi)
+        .map(|n| {
+            let hi_f = frequency_hz + tolerance_hz;
+            let lo_f = (frequency_hz - tolerance_hz).max(f64::MIN_POSITIVE);
+            CriticalDiameter {
+                order: n,
+                frequency_hz,
+                diameter_m: critical_diameter_m(speed_m_s, frequency_hz, n),
+                band_m: (
+                    critical_diameter_m(speed_m_s, hi_f, n),
+                    critical_diameter_m(speed_m_s, lo_f, n),
+                ),
+            }
+        })
+        .filter(|c| c.diameter_m >= min_diameter_m && c.diameter_m <= max_diameter_m)
+        .collect();
+    out.sort_by(|a, b| b.diameter_m.total_cmp(&a.diameter_m));
+    out
+}
+
+/// One field observation: a polygon of `order` lobes found on a wheel of this
+/// diameter running at this speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FieldRecord {
+    pub diameter_m: f64,
+    pub speed_m_s: f64,
+    pub order: u32,
+}
+
+/// f1 estimated from field records: the implied frequency of each record, their
+/// mean and their sample standard deviation (n − 1; zero for a single record).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyEstimate {
+    pub frequency_hz: f64,
+    pub std_hz: f64,
+    pub per_record_hz: Vec<f64>,
+}
+
+/// Estimates the constant frequency from field records; `None` for no records.
+pub fn estimate_frequency(records: &[FieldRecord]) -> Option<FrequencyEstimate> {
+    if records.is_empty() {
+        return None;
+    }
+    let per: Vec<f64> = records
+        .iter()
+        .map(|r| implied_frequency_hz(r.diameter_m, r.speed_m_s, r.order))
+        .collect();
+    let n = per.len() as f64;
+    let mean = per.iter().sum::<f64>() / n;
+    let std = if per.len() > 1 {
+        (per.iter().map(|f| (f - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+    } else {
+        0.0
+    };
+    Some(FrequencyEstimate {
+        frequency_hz: mean,
+        std_hz: std,
+        per_record_hz: per,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::kmh_to_m_s;
+
+    #[test]
+    fn rotation_and_angular_velocity_are_consistent() {
+        // ω = 2π f2 must hold for any v, D.
+        let (v, d) = (kmh_to_m_s(300.0), 0.915);
+        let f2 = rotation_frequency_hz(v, d);
+        assert!((angular_velocity_rad_s(v, d) - 2.0 * PI * f2).abs() < 1e-9);
+    }
+
+    #[test]
+    fn critical_speed_and_diameter_invert_each_other() {
+        for n in 1..60 {
+            let v = critical_speed_m_s(0.92, 580.0, n);
+            assert!((critical_diameter_m(v, 580.0, n) - 0.92).abs() < 1e-12);
+            let a = analyse_order(0.92, v, 580.0);
+            assert_eq!(a.nearest_order, n);
+            assert!(a.detuning_orders.abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn bands_contain_the_line_and_widen_with_tolerance() {
+        let c = critical_speeds(0.92, 580.0, 5.0, 18..=18)[0];
+        assert!(c.band_m_s.0 < c.speed_m_s && c.speed_m_s < c.band_m_s.1);
+        // Width 2 π D tol / N.
+        assert!((c.band_m_s.1 - c.band_m_s.0 - 2.0 * PI * 0.92 * 5.0 / 18.0).abs() < 1e-9);
+        let d = critical_diameters(kmh_to_m_s(300.0), 580.0, 5.0, 0.83, 0.92);
+        for x in &d {
+            assert!(x.band_m.0 < x.diameter_m && x.diameter_m < x.band_m.1);
+        }
+    }
+
+    #[test]
+    fn empty_records_give_none() {
+        assert!(estimate_frequency(&[]).is_none());
+    }
+}

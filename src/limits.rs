@@ -1,0 +1,381 @@
+//! What a user may type, and the messages they get when it is out of bounds.
+//!
+//! Every quantity that crosses an interface (command line, web page, JSON) is
+//! checked here, in the user's units, before it reaches the physics. A message
+//! names the field in words, the allowed range with its unit, and what was given:
+//! "wheel diameter must be between 300 and 1500 mm, got 9200".
+
+use std::fmt;
+
+/// A rejected input: which field (its machine name, as in the URL query and the
+/// JSON interface) and a sentence a depot user understands.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct InputError {
+    pub field: String,
+    pub message: String,
+}
+
+impl InputError {
+    pub fn new(field: &str, message: impl Into<String>) -> Self {
+        Self {
+            field: field.to_string(),
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for InputError {}
+
+/// Several rejected inputs at once, so a form can mark every bad field.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct InputErrors(pub Vec<InputError>);
+
+impl fmt::Display for InputErrors {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let msgs: Vec<&str> = self.0.iter().map(|e| e.message.as_str()).collect();
+        f.write_str(&msgs.join("; "))
+    }
+}
+
+impl std::error::Error for InputErrors {}
+
+impl From<InputError> for InputErrors {
+    fn from(e: InputError) -> Self {
+        InputErrors(vec![e])
+    }
+}
+
+/// The allowed interval of one kind of quantity, in the unit people type.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limit {
+    /// Words for the quantity, e.g. "wheel diameter".
+    pub what: &'static str,
+    pub unit: &'static str,
+    pub min: f64,
+    pub max: f64,
+    /// Whether `min` itself is allowed (speeds and frequencies must be above zero).
+    pub min_inclusive: bool,
+}
+
+/// Wheel rolling-circle diameter. 300–1500 mm covers tram to locomotive wheels.
+pub const DIAMETER_MM: Limit = Limit {
+    what: "wheel diameter",
+    unit: "mm",
+    min: 300.0,
+    max: 1500.0,
+    min_inclusive: true,
+};
+/// Running speed. Above zero; 600 km/h is beyond any wheel-on-rail record (574.8 km/h).
+pub const SPEED_KMH: Limit = Limit {
+    what: "speed",
+    unit: "km/h",
+    min: 0.0,
+    max: 600.0,
+    min_inclusive: false,
+};
+/// The constant frequency f1. Published cases run from about 50 Hz (metro track
+/// resonance) to 616 Hz (bogie resonance); 5000 Hz leaves room for any bending mode.
+pub const FREQUENCY_HZ: Limit = Limit {
+    what: "constant frequency",
+    unit: "Hz",
+    min: 0.0,
+    max: 5000.0,
+    min_inclusive: false,
+};
+/// Half-width of the band around f1 that counts as "on the critical line".
+pub const TOLERANCE_HZ: Limit = Limit {
+    what: "frequency tolerance",
+    unit: "Hz",
+    min: 0.0,
+    max: 200.0,
+    min_inclusive: true,
+};
+/// Polygon orders (lobes per revolution). Field surveys report 1–30; 200 is a hard cap.
+pub const ORDER: Limit = Limit {
+    what: "polygon order",
+    unit: "",
+    min: 1.0,
+    max: 200.0,
+    min_inclusive: true,
+};
+
+/// How many constant frequencies one request may carry.
+pub const MAX_FREQUENCIES: usize = 8;
+
+fn fmt_num(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".to_string()
+    } else if x.is_infinite() {
+        if x > 0.0 {
+            "infinity".to_string()
+        } else {
+            "-infinity".to_string()
+        }
+    } else {
+        // Shortest representation that round-trips, without a trailing ".0".
+        let s = format!("{x}");
+        s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
+    }
+}
+
+impl Limit {
+    /// "between 300 and 1500 mm", "above 0 and at most 600 km/h".
+    pub fn range_text(&self) -> String {
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        if self.min_inclusive {
+            format!(
+                "between {} and {}{unit}",
+                fmt_num(self.min),
+                fmt_num(self.max)
+            )
+        } else {
+            format!(
+                "above {} and at most {}{unit}",
+                fmt_num(self.min),
+                fmt_num(self.max)
+            )
+        }
+    }
+
+    /// Checks a number against this limit; `field` is the machine name reported back.
+    pub fn check(&self, field: &str, value: f64) -> Result<f64, InputError> {
+        let low_ok = if self.min_inclusive {
+            value >= self.min
+        } else {
+            value > self.min
+        };
+        if value.is_finite() && low_ok && value <= self.max {
+            Ok(value)
+        } else {
+            Err(InputError::new(
+                field,
+                format!(
+                    "{} must be {}, got {}",
+                    self.what,
+                    self.range_text(),
+                    fmt_num(value)
+                ),
+            ))
+        }
+    }
+
+    /// Parses text typed by a user, then checks it.
+    pub fn parse(&self, field: &str, text: &str) -> Result<f64, InputError> {
+        let t = text.trim();
+        if t.is_empty() {
+            return Err(InputError::new(
+                field,
+                format!(
+                    "{} is missing: enter a number {}",
+                    self.what,
+                    self.range_text()
+                ),
+            ));
+        }
+        let value: f64 = t.parse().map_err(|_| {
+            InputError::new(
+                field,
+                format!(
+                    "{} must be a number {}, got '{}'",
+                    self.what,
+                    self.range_text(),
+                    clip(t)
+                ),
+            )
+        })?;
+        self.check(field, value)
+    }
+
+    /// Parses a whole number (orders) and checks it.
+    pub fn parse_integer(&self, field: &str, text: &str) -> Result<u32, InputError> {
+        let v = self.parse(field, text)?;
+        if v.fract() != 0.0 {
+            return Err(InputError::new(
+                field,
+                format!(
+                    "{} must be a whole number {}, got {}",
+                    self.what,
+                    self.range_text(),
+                    fmt_num(v)
+                ),
+            ));
+        }
+        Ok(v as u32)
+    }
+}
+
+/// Shortens echoed user text so that a pasted megabyte does not become the message.
+pub fn clip(text: &str) -> String {
+    const MAX: usize = 40;
+    if text.chars().count() <= MAX {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(MAX).collect();
+        format!("{head}…")
+    }
+}
+
+/// Parses "A-B" or "A:B" (either order allowed; returned low, high) for a range of a
+/// quantity, e.g. "830-920" mm. `what` names the range in messages.
+pub fn parse_range(
+    limit: &Limit,
+    field: &str,
+    what: &str,
+    text: &str,
+) -> Result<(f64, f64), InputError> {
+    let t = text.trim();
+    // Split on the first '-' or ':' that is not a leading sign.
+    let split = t
+        .char_indices()
+        .skip(1)
+        .find(|&(_, c)| c == '-' || c == ':' || c == '–')
+        .map(|(i, c)| (i, c.len_utf8()));
+    let Some((i, w)) = split else {
+        return Err(InputError::new(
+            field,
+            format!(
+                "{what} must be two values like 830-920 ({}), got '{}'",
+                limit.unit,
+                clip(t)
+            ),
+        ));
+    };
+    let a = limit.parse(field, &t[..i])?;
+    let b = limit.parse(field, &t[i + w..])?;
+    let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+    if lo == hi {
+        return Err(InputError::new(
+            field,
+            format!("{what} must span more than one value, got {}", clip(t)),
+        ));
+    }
+    Ok((lo, hi))
+}
+
+/// Parses a list of constant frequencies such as "580, 300" (commas, semicolons or spaces).
+pub fn parse_frequencies(field: &str, text: &str) -> Result<Vec<f64>, InputError> {
+    let parts: Vec<&str> = text
+        .split([',', ';', ' ', '\t', '\n'])
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .collect();
+    if parts.is_empty() {
+        return Err(InputError::new(
+            field,
+            format!(
+                "constant frequency is missing: enter one or more values {}",
+                FREQUENCY_HZ.range_text()
+            ),
+        ));
+    }
+    if parts.len() > MAX_FREQUENCIES {
+        return Err(InputError::new(
+            field,
+            format!(
+                "at most {MAX_FREQUENCIES} constant frequencies at once, got {}",
+                parts.len()
+            ),
+        ));
+    }
+    parts.iter().map(|p| FREQUENCY_HZ.parse(field, p)).collect()
+}
+
+/// Checks a list of frequencies given as numbers (the JSON interface).
+pub fn check_frequencies(field: &str, values: &[f64]) -> Result<Vec<f64>, InputError> {
+    if values.is_empty() || values.len() > MAX_FREQUENCIES {
+        return Err(InputError::new(
+            field,
+            format!(
+                "give between 1 and {MAX_FREQUENCIES} constant frequencies, got {}",
+                values.len()
+            ),
+        ));
+    }
+    values
+        .iter()
+        .map(|&v| FREQUENCY_HZ.check(field, v))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn message_names_field_range_and_value() {
+        let e = DIAMETER_MM.check("diameter_mm", 9200.0).unwrap_err();
+        assert_eq!(
+            e.message,
+            "wheel diameter must be between 300 and 1500 mm, got 9200"
+        );
+        assert_eq!(e.field, "diameter_mm");
+    }
+
+    #[test]
+    fn rejects_nan_infinity_zero_negative() {
+        for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0, -5.0] {
+            assert!(SPEED_KMH.check("speed_kmh", v).is_err(), "{v}");
+        }
+        assert!(SPEED_KMH.check("speed_kmh", 300.0).is_ok());
+        assert!(SPEED_KMH.parse("speed_kmh", "NaN").is_err());
+        assert!(SPEED_KMH.parse("speed_kmh", "inf").is_err());
+        let e = SPEED_KMH.parse("speed_kmh", "abc").unwrap_err();
+        assert_eq!(
+            e.message,
+            "speed must be a number above 0 and at most 600 km/h, got 'abc'"
+        );
+        let e = SPEED_KMH.parse("speed_kmh", "  ").unwrap_err();
+        assert!(e.message.contains("missing"), "{}", e.message);
+    }
+
+    #[test]
+    fn ranges_accept_either_order() {
+        assert_eq!(
+            parse_range(&DIAMETER_MM, "d", "diameter range", "920-830").unwrap(),
+            (830.0, 920.0)
+        );
+        assert_eq!(
+            parse_range(&DIAMETER_MM, "d", "diameter range", "830:920").unwrap(),
+            (830.0, 920.0)
+        );
+        assert!(parse_range(&DIAMETER_MM, "d", "diameter range", "830").is_err());
+        assert!(parse_range(&DIAMETER_MM, "d", "diameter range", "830-830").is_err());
+        assert!(parse_range(&DIAMETER_MM, "d", "diameter range", "100-920").is_err());
+    }
+
+    #[test]
+    fn frequency_lists() {
+        assert_eq!(
+            parse_frequencies("f", "580, 300").unwrap(),
+            vec![580.0, 300.0]
+        );
+        assert!(parse_frequencies("f", "").is_err());
+        assert!(parse_frequencies("f", "580, x").is_err());
+        assert!(parse_frequencies("f", &"1 ".repeat(9)).is_err());
+    }
+
+    #[test]
+    fn integers() {
+        assert_eq!(ORDER.parse_integer("n", "20").unwrap(), 20);
+        assert!(ORDER.parse_integer("n", "20.5").is_err());
+        assert!(ORDER.parse_integer("n", "0").is_err());
+    }
+
+    #[test]
+    fn long_text_is_clipped() {
+        let e = SPEED_KMH
+            .parse("speed_kmh", &"x".repeat(10_000))
+            .unwrap_err();
+        assert!(e.message.len() < 200);
+    }
+}

@@ -1,0 +1,215 @@
+//! The danger map: wheel diameter (new → limit) along x, speed along y, one
+//! shaded band per integer order N where N · f2 lies within f1 ± tolerance,
+//! labelled "N=…", and the operating point marked.
+//!
+//! In (D, v) the critical line v_N = π D f1 / N is a straight line through the
+//! origin, so each band is a wedge between two such lines, clipped to the window.
+
+use std::f64::consts::PI;
+
+use plotters::prelude::*;
+
+use super::{check_size, clip_polygon, SERIES_COLOURS};
+use crate::calculator::CalculatorInput;
+use crate::limits::{InputError, InputErrors};
+
+/// Speed in km/h on order N's line at diameter `d_mm` for frequency `f_hz`.
+fn line_kmh(d_mm: f64, f_hz: f64, n: u32) -> f64 {
+    3.6 * PI * (d_mm * 1e-3) * f_hz / f64::from(n)
+}
+
+/// One band as drawn: its order, frequency and clipped outline in (D mm, v km/h).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Band {
+    pub order: u32,
+    pub frequency_hz: f64,
+    pub outline: Vec<(f64, f64)>,
+    /// Where the label sits: the middle of the visible part of the centre line.
+    pub label_at: Option<(f64, f64)>,
+}
+
+/// The bands visible in the window of `input` (diameter range × speed range),
+/// for the orders in its order range.
+pub fn bands(input: &CalculatorInput) -> Vec<Band> {
+    let (dl, dn) = (input.diameter_limit_mm, input.diameter_new_mm);
+    let (vmin, vmax) = (input.speed_min_kmh, input.speed_max_kmh);
+    let tol = input.tolerance_hz;
+    let mut out = Vec::new();
+    for &f in &input.frequencies_hz {
+        for n in input.order_min..=input.order_max {
+            let lo = |d| line_kmh(d, (f - tol).max(0.0), n);
+            let hi = |d| line_kmh(d, f + tol, n);
+            let wedge = [(dn, lo(dn)), (dl, lo(dl)), (dl, hi(dl)), (dn, hi(dn))];
+            let outline = clip_polygon(&wedge, dl, dn, vmin, vmax);
+            // Visible part of the centre line v = k D.
+            let k = line_kmh(1.0, f, n);
+            let (a, b) = ((vmin / k).max(dl), (vmax / k).min(dn));
+            let label_at = (a < b).then(|| {
+                let d = 0.5 * (a + b);
+                (d, k * d)
+            });
+            if outline.len() >= 3 || label_at.is_some() {
+                out.push(Band {
+                    order: n,
+                    frequency_hz: f,
+                    outline,
+                    label_at,
+                });
+            }
+        }
+    }
+    out
+}
+
+fn draw_err<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> InputErrors {
+    InputError::new("chart", format!("the danger map could not be drawn: {e}")).into()
+}
+
+/// Draws the danger map for checked input as an SVG document.
+pub fn danger_map_svg(
+    input: &CalculatorInput,
+    width_px: u32,
+    height_px: u32,
+) -> Result<String, InputErrors> {
+    input.validate()?;
+    let (w, h) = check_size(width_px, height_px)?;
+    let bands = bands(input);
+    let (dl, dn) = (input.diameter_limit_mm, input.diameter_new_mm);
+    let (vmin, vmax) = (input.speed_min_kmh, input.speed_max_kmh);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_err)?;
+        // x is −D so that the axis runs from the new wheel (left) to the limit (right).
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                "Danger map: critical speed bands by wheel diameter",
+                ("sans-serif", 20),
+            )
+            .margin(12)
+            .x_label_area_size(52)
+            .y_label_area_size(64)
+            .build_cartesian_2d(-dn..-dl, vmin..vmax)
+            .map_err(draw_err)?;
+        chart
+            .configure_mesh()
+            .x_desc("Wheel diameter (mm), new → limit")
+            .y_desc("Speed (km/h)")
+            .x_label_formatter(&|x| format!("{:.0}", -x))
+            .y_label_formatter(&|y| format!("{y:.0}"))
+            .max_light_lines(1)
+            .light_line_style(RGBColor(240, 240, 240))
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 15))
+            .draw()
+            .map_err(draw_err)?;
+
+        for (fi, &f) in input.frequencies_hz.iter().enumerate() {
+            let (r, g, b) = SERIES_COLOURS[fi % SERIES_COLOURS.len()];
+            let colour = RGBColor(r, g, b);
+            let mine: Vec<&Band> = bands.iter().filter(|b| b.frequency_hz == f).collect();
+            chart
+                .draw_series(mine.iter().filter(|b| b.outline.len() >= 3).map(|b| {
+                    let pts: Vec<(f64, f64)> = b.outline.iter().map(|&(d, v)| (-d, v)).collect();
+                    let shade = if b.order % 2 == 0 { 0.30 } else { 0.20 };
+                    Polygon::new(pts, colour.mix(shade).filled())
+                }))
+                .map_err(draw_err)?
+                .label(format!("f1 = {f} Hz ± {} Hz", input.tolerance_hz))
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 14, y + 5)], colour.mix(0.5).filled())
+                });
+            for b in &mine {
+                let k = line_kmh(1.0, f, b.order);
+                let seg = [(dn, k * dn), (dl, k * dl)];
+                let clipped = clip_polygon(&[seg[0], seg[1], seg[1]], dl, dn, vmin, vmax);
+                if clipped.len() >= 2 {
+                    chart
+                        .draw_series(LineSeries::new(
+                            clipped.iter().map(|&(d, v)| (-d, v)),
+                            colour.stroke_width(1),
+                        ))
+                        .map_err(draw_err)?;
+                }
+                if let Some((d, v)) = b.label_at {
+                    chart
+                        .draw_series(std::iter::once(Text::new(
+                            format!("N={}", b.order),
+                            (-d, v),
+                            ("sans-serif", 14).into_font().color(&colour.mix(0.95)),
+                        )))
+                        .map_err(draw_err)?;
+                }
+            }
+        }
+
+        // Cruise speed across the wheel's life, and the operating point.
+        let (d, v) = (input.diameter_mm, input.speed_kmh);
+        if (vmin..=vmax).contains(&v) {
+            chart
+                .draw_series(LineSeries::new(
+                    [(-dn, v), (-dl, v)],
+                    RGBColor(90, 90, 90).stroke_width(1),
+                ))
+                .map_err(draw_err)?;
+        }
+        if (dl..=dn).contains(&d) && (vmin..=vmax).contains(&v) {
+            chart
+                .draw_series([EmptyElement::at((-d, v))
+                    + Circle::new((0, 0), 6, BLACK.stroke_width(2))
+                    + Text::new(format!("{d} mm, {v} km/h"), (10, -20), ("sans-serif", 14))])
+                .map_err(draw_err)?;
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(180, 180, 180))
+            .label_font(("sans-serif", 14))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(draw_err)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_window_has_the_expected_orders() {
+        // 920 → 830 mm, 200–380 km/h, 580 ± 5 Hz: v_N spans 5438/N … 6035/N km/h,
+        // so orders 15 (362–402 km/h) to 30 (181–201 km/h) all reach the window.
+        let input = CalculatorInput::default();
+        let orders: Vec<u32> = bands(&input).iter().map(|b| b.order).collect();
+        assert_eq!(orders, (15..=30).collect::<Vec<_>>());
+        // Order 20's centre line passes 300 km/h at D_20 = 914.68 mm: the label lies on it.
+        let b20 = bands(&input).into_iter().find(|b| b.order == 20).unwrap();
+        let (d, v) = b20.label_at.unwrap();
+        assert!((v - line_kmh(d, 580.0, 20)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn svg_carries_labels_axes_and_point() {
+        let svg = danger_map_svg(&CalculatorInput::default(), 800, 500).unwrap();
+        assert!(svg.starts_with("<svg"), "{}", &svg[..60]);
+        for n in 15..=30 {
+            assert!(svg.contains(&format!("\nN={n}\n")), "N={n} missing");
+        }
+        assert!(svg.contains("Speed (km/h)"));
+        assert!(svg.contains("Wheel diameter (mm), new → limit"));
+        assert!(svg.contains("920 mm, 300 km/h"));
+        assert!(svg.contains("f1 = 580 Hz ± 5 Hz"));
+    }
+
+    #[test]
+    fn bad_input_is_an_error_not_a_panic() {
+        let bad = CalculatorInput {
+            speed_min_kmh: f64::NAN,
+            ..Default::default()
+        };
+        assert!(danger_map_svg(&bad, 800, 500).is_err());
+        assert!(danger_map_svg(&CalculatorInput::default(), 10, 500).is_err());
+    }
+}

@@ -1,0 +1,118 @@
+//! Field records of observed polygons (diameter, speed, order), as typed on the
+//! page or read from a CSV file with the header `diameter_mm,speed_kmh,order`.
+
+use crate::critical::FieldRecord;
+use crate::limits::{InputError, DIAMETER_MM, ORDER, SPEED_KMH};
+use crate::table;
+use crate::units::{kmh_to_m_s, mm_to_m};
+
+/// The header a records file must have (columns in any order, extra columns ignored).
+pub const HEADER: &str = "diameter_mm,speed_kmh,order";
+
+/// One record as the user gave it, with the line it came from.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RecordInput {
+    pub diameter_mm: f64,
+    pub speed_kmh: f64,
+    pub order: u32,
+}
+
+impl RecordInput {
+    pub fn to_si(self) -> FieldRecord {
+        FieldRecord {
+            diameter_m: mm_to_m(self.diameter_mm),
+            speed_m_s: kmh_to_m_s(self.speed_kmh),
+            order: self.order,
+        }
+    }
+
+    /// Checks one record's values; `place` prefixes the message ("line 3: ").
+    pub fn validate(&self, field: &str, place: &str) -> Result<(), InputError> {
+        let at = |e: InputError| InputError::new(field, format!("{place}{}", e.message));
+        DIAMETER_MM.check(field, self.diameter_mm).map_err(at)?;
+        SPEED_KMH.check(field, self.speed_kmh).map_err(at)?;
+        ORDER.check(field, f64::from(self.order)).map_err(at)?;
+        Ok(())
+    }
+}
+
+/// Parses a records CSV. Errors name the line and the column.
+pub fn parse_csv(field: &str, text: &str) -> Result<Vec<RecordInput>, InputError> {
+    let t = table::parse(field, "field records", text)?;
+    let col = |name: &str| {
+        t.column(field, name).map_err(|e| {
+            InputError::new(
+                field,
+                format!("{}; expected the header {HEADER}", e.message),
+            )
+        })
+    };
+    let (id, iv, io) = (col("diameter_mm")?, col("speed_kmh")?, col("order")?);
+    if t.rows.is_empty() {
+        return Err(InputError::new(
+            field,
+            "field records have a header but no records",
+        ));
+    }
+    t.rows
+        .iter()
+        .map(|row| {
+            let place = format!("line {}: ", row.line);
+            let at = |e: InputError| InputError::new(field, format!("{place}{}", e.message));
+            Ok(RecordInput {
+                diameter_mm: DIAMETER_MM.parse(field, &row.cells[id]).map_err(at)?,
+                speed_kmh: SPEED_KMH.parse(field, &row.cells[iv]).map_err(at)?,
+                order: ORDER.parse_integer(field, &row.cells[io]).map_err(at)?,
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_with_any_column_order() {
+        let r = parse_csv("r", "order,speed_kmh,diameter_mm\n20,300,915\n").unwrap();
+        assert_eq!(
+            r,
+            vec![RecordInput {
+                diameter_mm: 915.0,
+                speed_kmh: 300.0,
+                order: 20
+            }]
+        );
+    }
+
+    #[test]
+    fn errors_carry_line_numbers() {
+        let e =
+            parse_csv("r", "diameter_mm,speed_kmh,order\n915,300,20\n875,abc,19\n").unwrap_err();
+        assert!(
+            e.message.starts_with("line 3: speed must be a number"),
+            "{}",
+            e.message
+        );
+        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n9200,300,20\n").unwrap_err();
+        assert_eq!(
+            e.message,
+            "line 2: wheel diameter must be between 300 and 1500 mm, got 9200"
+        );
+        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n915,300,20.5\n").unwrap_err();
+        assert!(
+            e.message
+                .starts_with("line 2: polygon order must be a whole number"),
+            "{}",
+            e.message
+        );
+        let e = parse_csv("r", "diameter,speed_kmh,order\n915,300,20\n").unwrap_err();
+        assert!(
+            e.message.contains("no column 'diameter_mm'"),
+            "{}",
+            e.message
+        );
+        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n").unwrap_err();
+        assert!(e.message.contains("no records"), "{}", e.message);
+    }
+}

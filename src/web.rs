@@ -1,0 +1,219 @@
+//! The wasm-bindgen edge: converts JavaScript values to the core's types and
+//! back with serde-wasm-bindgen, and turns every rejected input into a JS
+//! `Error` whose message a depot user understands. Nothing here panics on user
+//! input: a panic would trap the module and leave the page dead.
+//!
+//! Errors thrown to JavaScript are `Error` objects with an extra `errors`
+//! property: an array of `{field, message}`, one per bad field, so a form can
+//! mark each of them.
+
+use std::collections::BTreeMap;
+
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::calculator::{self, CalculatorInput};
+use crate::limits::{InputError, InputErrors};
+use crate::plot::danger_map;
+use crate::records::RecordInput;
+
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+fn js_error(e: &InputErrors) -> JsValue {
+    let err = js_sys::Error::new(&e.to_string());
+    if let Ok(list) = to_js(&e.0) {
+        let _ = js_sys::Reflect::set(&err, &JsValue::from_str("errors"), &list);
+    }
+    err.into()
+}
+
+fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| {
+            js_sys::Error::new(&format!(
+                "internal error: result could not be converted: {e}"
+            ))
+            .into()
+        })
+}
+
+fn from_js<T: DeserializeOwned>(field: &str, what: &str, value: JsValue) -> Result<T, JsValue> {
+    serde_wasm_bindgen::from_value(value)
+        .map_err(|e| js_error(&InputError::new(field, format!("{what} is not valid: {e}")).into()))
+}
+
+/// serde-wasm-bindgen reads only the fields a struct names, so `deny_unknown_fields`
+/// does not reach JS objects: check the keys here so a misspelt field is reported,
+/// not silently replaced by its default.
+fn reject_unknown_keys(value: &JsValue, allowed: &[&str], what: &str) -> Result<(), JsValue> {
+    if !value.is_object() || js_sys::Array::is_array(value) {
+        return Ok(()); // the deserializer reports the wrong type
+    }
+    let keys = js_sys::Object::keys(&js_sys::Object::from(value.clone()));
+    for k in keys.iter() {
+        let k = k.as_string().unwrap_or_default();
+        if !allowed.contains(&k.as_str()) {
+            return Err(js_error(
+                &InputError::new(
+                    &k,
+                    format!(
+                        "{what} has an unknown field '{}' (known: {})",
+                        crate::limits::clip(&k),
+                        allowed.join(", ")
+                    ),
+                )
+                .into(),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Reads a page form: an object of strings (numbers are accepted and turned to text).
+fn form_from_js(value: JsValue) -> Result<BTreeMap<String, String>, JsValue> {
+    if !value.is_object() || value.is_null() || js_sys::Array::is_array(&value) {
+        return Err(js_error(
+            &InputError::new("form", "the form must be an object of field names to text").into(),
+        ));
+    }
+    let mut form = BTreeMap::new();
+    for key in calculator::FORM_KEYS {
+        let v = js_sys::Reflect::get(&value, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+        if v.is_undefined() || v.is_null() {
+            continue;
+        }
+        let text = if let Some(s) = v.as_string() {
+            s
+        } else if let Some(n) = v.as_f64() {
+            // NaN and infinities become text the parser rejects with a message.
+            format!("{n}")
+        } else {
+            return Err(js_error(
+                &InputError::new(key, format!("{key} must be text or a number")).into(),
+            ));
+        };
+        if text.len() > 10_000 {
+            return Err(js_error(
+                &InputError::new(
+                    key,
+                    format!("{key} is too long ({} characters)", text.len()),
+                )
+                .into(),
+            ));
+        }
+        form.insert(key.to_string(), text);
+    }
+    Ok(form)
+}
+
+/// The library version, for the page footer and bug reports.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
+/// The default calculator input (the paper's wheelset at 300 km/h).
+#[wasm_bindgen(js_name = defaultInput)]
+pub fn default_input() -> Result<JsValue, JsValue> {
+    to_js(&CalculatorInput::default())
+}
+
+/// Runs the calculator on a typed input object
+/// (`{diameter_mm, speed_kmh, frequencies_hz: [...], …}`; missing fields take defaults).
+#[wasm_bindgen]
+pub fn calculate(input: JsValue) -> Result<JsValue, JsValue> {
+    reject_unknown_keys(&input, &calculator::FORM_KEYS, "calculator input")?;
+    let input: CalculatorInput = from_js("input", "calculator input", input)?;
+    to_js(&calculator::calculate(&input).map_err(|e| js_error(&e))?)
+}
+
+/// Runs the calculator on the page's form (an object of strings keyed like the URL query).
+#[wasm_bindgen(js_name = calculateForm)]
+pub fn calculate_form(form: JsValue) -> Result<JsValue, JsValue> {
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(|e| js_error(&e))?;
+    to_js(&calculator::calculate(&input).map_err(|e| js_error(&e))?)
+}
+
+/// The danger map for the page's form, as an SVG document. Main thread only.
+#[wasm_bindgen(js_name = dangerMapSvg)]
+pub fn danger_map_svg(form: JsValue, width_px: f64, height_px: f64) -> Result<String, JsValue> {
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(|e| js_error(&e))?;
+    let px = |field: &str, v: f64| -> Result<u32, JsValue> {
+        if v.is_finite() && v >= 0.0 && v <= f64::from(u32::MAX) && v.fract() == 0.0 {
+            Ok(v as u32)
+        } else {
+            Err(js_error(
+                &InputError::new(
+                    field,
+                    format!("chart size must be a whole number of pixels, got {v}"),
+                )
+                .into(),
+            ))
+        }
+    };
+    danger_map::danger_map_svg(
+        &input,
+        px("width_px", width_px)?,
+        px("height_px", height_px)?,
+    )
+    .map_err(|e| js_error(&e))
+}
+
+/// The two tables as CSV text: `{critical_speeds_csv, critical_diameters_csv}`.
+#[wasm_bindgen(js_name = tablesCsv)]
+pub fn tables_csv(form: JsValue) -> Result<JsValue, JsValue> {
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(|e| js_error(&e))?;
+    let r = calculator::calculate(&input).map_err(|e| js_error(&e))?;
+    #[derive(Serialize)]
+    struct Csv {
+        critical_speeds_csv: String,
+        critical_diameters_csv: String,
+    }
+    to_js(&Csv {
+        critical_speeds_csv: r.critical_speeds_csv(),
+        critical_diameters_csv: r.critical_diameters_csv(),
+    })
+}
+
+/// The order at one operating point.
+#[wasm_bindgen]
+pub fn order(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64) -> Result<JsValue, JsValue> {
+    to_js(&calculator::order(diameter_mm, speed_kmh, frequency_hz).map_err(|e| js_error(&e))?)
+}
+
+/// f1 estimated from field records given as CSV text (header `diameter_mm,speed_kmh,order`).
+#[wasm_bindgen(js_name = estimateFrequencyCsv)]
+pub fn estimate_frequency_csv(text: &str) -> Result<JsValue, JsValue> {
+    to_js(&calculator::estimate_csv(text).map_err(|e| js_error(&e))?)
+}
+
+/// f1 estimated from an array of records `[{diameter_mm, speed_kmh, order}, …]`.
+#[wasm_bindgen(js_name = estimateFrequency)]
+pub fn estimate_frequency(records: JsValue) -> Result<JsValue, JsValue> {
+    if js_sys::Array::is_array(&records) {
+        let arr = js_sys::Array::from(&records);
+        if arr.length() as usize > crate::table::MAX_ROWS {
+            return Err(js_error(
+                &InputError::new(
+                    "records",
+                    format!(
+                        "at most {} field records at once, got {}",
+                        crate::table::MAX_ROWS,
+                        arr.length()
+                    ),
+                )
+                .into(),
+            ));
+        }
+        for r in arr.iter() {
+            reject_unknown_keys(&r, &["diameter_mm", "speed_kmh", "order"], "a field record")?;
+        }
+    }
+    let records: Vec<RecordInput> = from_js("records", "field records", records)?;
+    to_js(&calculator::estimate(&records).map_err(|e| js_error(&e))?)
+}

@@ -1,0 +1,165 @@
+//! Browser tests of the exported API (wasm-bindgen-test in headless Chromium):
+//! `wasm-pack test --headless --chrome --mode no-install`.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Array, Object, Reflect};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen_test::*;
+use wheel_polygon::web;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    Reflect::get(v, &JsValue::from_str(key)).unwrap()
+}
+
+fn num(v: &JsValue, key: &str) -> f64 {
+    get(v, key)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number"))
+}
+
+fn form(pairs: &[(&str, &str)]) -> JsValue {
+    let o = Object::new();
+    for (k, v) in pairs {
+        Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_str(v)).unwrap();
+    }
+    o.into()
+}
+
+fn error_message(e: &JsValue) -> String {
+    assert!(e.is_instance_of::<js_sys::Error>(), "not an Error: {e:?}");
+    get(e, "message").as_string().unwrap()
+}
+
+#[wasm_bindgen_test]
+fn order_matches_table_1() {
+    let r = web::order(915.0, 300.0, 580.0).unwrap();
+    assert!((num(&r, "order") - 20.0069).abs() < 1e-4);
+    assert_eq!(num(&r, "nearest_order"), 20.0);
+    assert!((num(&r, "rotation_frequency_hz") - 28.990).abs() < 1e-3);
+}
+
+#[wasm_bindgen_test]
+fn calculate_form_gives_tables_and_query() {
+    let r = web::calculate_form(form(&[
+        ("diameter_mm", "920"),
+        ("speed_kmh", "262"),
+        ("frequencies_hz", "580"),
+    ]))
+    .unwrap();
+    let speeds = Array::from(&get(&r, "critical_speeds"));
+    assert_eq!(speeds.length(), 16);
+    let n23 = speeds.iter().find(|row| num(row, "order") == 23.0).unwrap();
+    assert!((num(&n23, "speed_kmh") - 262.386).abs() < 1e-3);
+    let verdicts = Array::from(&get(&r, "verdicts"));
+    let v = verdicts.get(0);
+    assert_eq!(get(&v, "status").as_string().unwrap(), "critical");
+    assert!(get(&v, "text")
+        .as_string()
+        .unwrap()
+        .starts_with("order 23.0 — on the critical line for 23 lobes"));
+    assert!(get(&r, "query")
+        .as_string()
+        .unwrap()
+        .contains("speed_kmh=262"));
+}
+
+#[wasm_bindgen_test]
+fn typed_calculate_and_defaults() {
+    let d = web::default_input().unwrap();
+    assert_eq!(num(&d, "diameter_mm"), 920.0);
+    let r = web::calculate(d).unwrap();
+    let diam = Array::from(&get(&r, "critical_diameters"));
+    assert_eq!(diam.length(), 2);
+    assert!((num(&diam.get(0), "diameter_mm") - 914.684).abs() < 1e-3);
+}
+
+#[wasm_bindgen_test]
+fn bad_input_is_a_js_error_with_fields_and_the_module_lives_on() {
+    let e =
+        web::calculate_form(form(&[("diameter_mm", "9200"), ("speed_kmh", "abc")])).unwrap_err();
+    assert!(error_message(&e).contains("wheel diameter must be between 300 and 1500 mm, got 9200"));
+    let errors = Array::from(&get(&e, "errors"));
+    assert_eq!(errors.length(), 2);
+    assert_eq!(
+        get(&errors.get(0), "field").as_string().unwrap(),
+        "diameter_mm"
+    );
+    assert_eq!(
+        get(&errors.get(1), "field").as_string().unwrap(),
+        "speed_kmh"
+    );
+    for bad in [f64::NAN, f64::INFINITY, -1.0, 0.0] {
+        assert!(web::order(bad, 300.0, 580.0).is_err());
+        assert!(web::order(915.0, bad, 580.0).is_err());
+        assert!(web::order(915.0, 300.0, bad).is_err());
+    }
+    assert!(web::calculate_form(JsValue::NULL).is_err());
+    assert!(web::calculate_form(JsValue::from_str("x")).is_err());
+    assert!(web::calculate(JsValue::from_str("x")).is_err());
+    let unknown = Object::new();
+    Reflect::set(&unknown, &"bogus".into(), &1.into()).unwrap();
+    assert!(error_message(&web::calculate(unknown.into()).unwrap_err()).contains("bogus"));
+    assert!(web::estimate_frequency_csv("").is_err());
+    assert!(error_message(
+        &web::estimate_frequency_csv("diameter_mm,speed_kmh,order\n915,x,20\n").unwrap_err()
+    )
+    .contains("line 2"));
+    assert!(web::danger_map_svg(form(&[]), f64::NAN, 400.0).is_err());
+    assert!(web::danger_map_svg(form(&[]), 100_000.0, 400.0).is_err());
+    // Still answering correctly afterwards: no trap.
+    assert!((num(&web::order(915.0, 300.0, 580.0).unwrap(), "order") - 20.0069).abs() < 1e-4);
+}
+
+#[wasm_bindgen_test]
+fn estimate_from_records() {
+    let r = web::estimate_frequency_csv(
+        "diameter_mm,speed_kmh,order\n915,300,20\n875,300,19\n830,300,18\n",
+    )
+    .unwrap();
+    assert!((num(&r, "frequency_hz") - 577.016).abs() < 1e-3);
+    assert!((num(&r, "std_hz") - 2.438).abs() < 1e-3);
+}
+
+#[wasm_bindgen_test]
+fn danger_map_renders_into_the_dom_with_order_labels() {
+    let svg = web::danger_map_svg(form(&[]), 800.0, 480.0).unwrap();
+    let document = web_sys::window().unwrap().document().unwrap();
+    let holder = document.create_element("div").unwrap();
+    holder.set_inner_html(&svg);
+    document.body().unwrap().append_child(&holder).unwrap();
+    let texts = holder.query_selector_all("svg text").unwrap();
+    let mut labels = Vec::new();
+    for i in 0..texts.length() {
+        labels.push(
+            texts
+                .get(i)
+                .unwrap()
+                .text_content()
+                .unwrap_or_default()
+                .trim()
+                .to_string(),
+        );
+    }
+    for n in 15..=30 {
+        assert!(
+            labels.contains(&format!("N={n}")),
+            "N={n} missing from {labels:?}"
+        );
+    }
+    assert!(labels.iter().any(|l| l == "Speed (km/h)"));
+    assert!(labels.iter().any(|l| l == "920 mm, 300 km/h"));
+    let svg_el = holder.query_selector("svg").unwrap().unwrap();
+    assert_eq!(svg_el.get_attribute("width").as_deref(), Some("800"));
+    assert!(holder.query_selector_all("svg polygon").unwrap().length() >= 16);
+    holder.remove();
+}
+
+#[wasm_bindgen_test]
+fn tables_csv_export() {
+    let t = web::tables_csv(form(&[])).unwrap();
+    let s = get(&t, "critical_speeds_csv").as_string().unwrap();
+    assert!(s.contains("frequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh"));
+    assert!(s.contains("\n580,23,262.39,"));
+}

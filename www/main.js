@@ -1,0 +1,271 @@
+// Wires the page to the wasm module: inputs -> calls -> DOM. No physics here.
+import init, * as wp from './pkg/wheel_polygon.js';
+
+const FIELDS = [
+  'diameter_mm', 'speed_kmh', 'frequencies_hz', 'tolerance_hz', 'diameter_new_mm',
+  'diameter_limit_mm', 'speed_min_kmh', 'speed_max_kmh', 'order_min', 'order_max',
+];
+const SAMPLE_RECORDS = 'diameter_mm,speed_kmh,order\n915,300,20\n875,300,19\n830,300,18\n';
+
+const $ = (id) => document.getElementById(id);
+const params = new URLSearchParams(location.search);
+const embed = params.get('embed') === '1';
+
+// Exposed for the page test and the benchmark script.
+const state = { ready: false, lastUpdateMs: NaN, updates: 0, report: null, estimate: null, wasm: wp };
+window.wheelPolygon = state;
+
+function readForm() {
+  const form = {};
+  for (const k of FIELDS) form[k] = $(k).value;
+  return form;
+}
+
+function fieldErrors(err) {
+  return Array.isArray(err?.errors) ? err.errors : [{ field: null, message: String(err?.message ?? err) }];
+}
+
+function clearErrors(ids) {
+  for (const k of ids) {
+    $(`${k}-err`).textContent = '';
+    $(k).removeAttribute('aria-invalid');
+  }
+}
+
+function showErrors(err, fallbackId) {
+  for (const { field, message } of fieldErrors(err)) {
+    const id = field && $(`${field}-err`) ? field : fallbackId;
+    const box = $(`${id}-err`);
+    box.textContent = box.textContent ? `${box.textContent} ${message}` : message;
+    $(id).setAttribute('aria-invalid', 'true');
+  }
+}
+
+const fmt = (x, digits = 1) => Number(x).toFixed(digits);
+
+function cell(row, text, cls) {
+  const td = row.insertCell();
+  td.textContent = text;
+  if (cls) td.className = cls;
+}
+
+function renderVerdicts(report) {
+  const box = $('verdicts');
+  box.replaceChildren();
+  for (const v of report.verdicts) {
+    const card = document.createElement('article');
+    card.className = `verdict ${v.status}`;
+    const head = document.createElement('p');
+    head.className = 'verdict-text';
+    head.textContent = v.text;
+    const dl = document.createElement('dl');
+    const items = [
+      ['f1', `${v.frequency_hz} Hz`],
+      ['Rotation f2', `${fmt(v.rotation_frequency_hz, 2)} Hz (ω ${fmt(v.angular_velocity_rad_s, 1)} rad/s)`],
+      ['Order m = f1/f2', `${fmt(v.order, 2)} (N = ${v.nearest_order}, detuning ${fmt(v.detuning_orders, 2)})`],
+      [`${v.nearest_order} × f2`, `${fmt(v.passing_frequency_hz, 1)} Hz`],
+      [`Critical speed for N = ${v.nearest_order}`, `${fmt(v.nearest_critical_speed_kmh, 1)} km/h`],
+      ['Next critical diameter', v.next_critical_diameter_mm == null
+        ? 'none before the limit diameter'
+        : `${fmt(v.next_critical_diameter_mm, 1)} mm (order ${v.next_critical_order})`],
+    ];
+    for (const [k, val] of items) {
+      const pair = document.createElement('div');
+      const dt = document.createElement('dt'); dt.textContent = k;
+      const dd = document.createElement('dd'); dd.textContent = val;
+      pair.append(dt, dd);
+      dl.append(pair);
+    }
+    card.append(head, dl);
+    box.append(card);
+  }
+}
+
+function renderTables(report) {
+  const { diameter_mm, speed_kmh } = report.input;
+  $('cs-diameter').textContent = fmt(diameter_mm, 1);
+  $('cd-speed').textContent = fmt(speed_kmh, 1);
+  const sb = $('speeds-table').tBodies[0];
+  sb.replaceChildren();
+  for (const r of report.critical_speeds) {
+    const row = sb.insertRow();
+    if (speed_kmh >= r.band_kmh[0] && speed_kmh <= r.band_kmh[1]) row.className = 'hit';
+    cell(row, r.frequency_hz); cell(row, r.order, 'num'); cell(row, fmt(r.speed_kmh, 1), 'num');
+    cell(row, `${fmt(r.band_kmh[0], 1)} – ${fmt(r.band_kmh[1], 1)}`, 'num');
+  }
+  const db = $('diameters-table').tBodies[0];
+  db.replaceChildren();
+  for (const r of report.critical_diameters) {
+    const row = db.insertRow();
+    if (diameter_mm >= r.band_mm[0] && diameter_mm <= r.band_mm[1]) row.className = 'hit';
+    cell(row, r.frequency_hz); cell(row, r.order, 'num'); cell(row, fmt(r.diameter_mm, 1), 'num');
+    cell(row, `${fmt(r.band_mm[0], 1)} – ${fmt(r.band_mm[1], 1)}`, 'num');
+  }
+  $('diameters-empty').hidden = report.critical_diameters.length > 0;
+}
+
+function renderChart(svgText) {
+  // The SVG is the module's own output (numbers and fixed labels), never user text.
+  const frag = document.createRange().createContextualFragment(svgText);
+  const svg = frag.firstElementChild;
+  svg.removeAttribute('height');
+  svg.setAttribute('width', '100%');
+  $('chart').replaceChildren(svg);
+}
+
+function chartSize() {
+  const w = Math.round(Math.min(1200, Math.max(320, $('chart').clientWidth || 800)));
+  return [w, Math.round(w * 0.6)];
+}
+
+function writeUrl(report) {
+  let q = report.query;
+  const rec = $('records').value;
+  if (rec.trim() && rec !== SAMPLE_RECORDS) q += `&records=${encodeURIComponent(rec)}`;
+  if (embed) q += '&embed=1';
+  history.replaceState(null, '', `${location.pathname}?${q}`);
+}
+
+// The URL follows the view a moment after the last change: browsers throttle
+// history updates, and the update itself stays fast while typing.
+let urlTimer;
+function scheduleUrl(report) {
+  clearTimeout(urlTimer);
+  urlTimer = setTimeout(() => writeUrl(report), 150);
+}
+
+function update() {
+  const t0 = performance.now();
+  const form = readForm();
+  clearErrors(FIELDS);
+  let report, svg;
+  try {
+    report = wp.calculateForm(form);
+    const [w, h] = chartSize();
+    svg = wp.dangerMapSvg(form, w, h);
+  } catch (err) {
+    showErrors(err, 'diameter_mm');
+    $('stale').hidden = state.report == null;
+    state.lastUpdateMs = performance.now() - t0;
+    return;
+  }
+  renderVerdicts(report);
+  renderTables(report);
+  renderChart(svg);
+  scheduleUrl(report);
+  $('stale').hidden = true;
+  state.report = report;
+  state.updates += 1;
+  state.lastUpdateMs = performance.now() - t0;
+}
+
+function estimate() {
+  clearErrors(['records']);
+  const out = $('estimate-result');
+  let e;
+  try {
+    e = wp.estimateFrequencyCsv($('records').value);
+  } catch (err) {
+    showErrors(err, 'records');
+    return;
+  }
+  state.estimate = e;
+  const table = document.createElement('table');
+  table.createTHead().insertRow().append(...['Diameter (mm)', 'Speed (km/h)', 'Order N', 'f1 = N v/(πD) (Hz)']
+    .map((t) => { const th = document.createElement('th'); th.scope = 'col'; th.textContent = t; return th; }));
+  const body = table.createTBody();
+  for (const r of e.records) {
+    const row = body.insertRow();
+    cell(row, r.diameter_mm, 'num'); cell(row, r.speed_kmh, 'num'); cell(row, r.order, 'num');
+    cell(row, fmt(r.frequency_hz, 1), 'num');
+  }
+  const summary = document.createElement('p');
+  summary.className = 'estimate';
+  summary.textContent = `Estimated f1 = ${fmt(e.frequency_hz, 1)} Hz, standard deviation ${fmt(e.std_hz, 1)} Hz `
+    + `(${e.records.length} record${e.records.length === 1 ? '' : 's'}; sample standard deviation, n − 1).`;
+  out.replaceChildren(summary, table);
+  $('use-estimate').disabled = false;
+  $('use-estimate').textContent = `Use ${fmt(e.frequency_hz, 1)} Hz as f1`;
+  if (state.report) writeUrl(state.report);
+}
+
+function download(name, text, type) {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = document.createElement('a');
+  a.href = url; a.download = name;
+  document.body.append(a); a.click(); a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+function exportCsv(which) {
+  try {
+    const t = wp.tablesCsv(readForm());
+    if (which === 'speeds') download('critical-speeds.csv', t.critical_speeds_csv, 'text/csv');
+    else download('critical-diameters.csv', t.critical_diameters_csv, 'text/csv');
+  } catch (err) {
+    showErrors(err, 'diameter_mm');
+  }
+}
+
+function exportSvg() {
+  try {
+    download('danger-map.svg', wp.dangerMapSvg(readForm(), 1000, 600), 'image/svg+xml');
+  } catch (err) {
+    showErrors(err, 'diameter_mm');
+  }
+}
+
+function fillForm(defaults) {
+  for (const k of FIELDS) {
+    const v = params.get(k);
+    $(k).value = v ?? (Array.isArray(defaults[k]) ? defaults[k].join(', ') : String(defaults[k]));
+  }
+  $('records').value = params.get('records') ?? SAMPLE_RECORDS;
+}
+
+async function main() {
+  if (embed) document.body.classList.add('embed');
+  try {
+    await init();
+  } catch (err) {
+    const box = $('load-error');
+    box.hidden = false;
+    box.textContent = `The calculator could not start (${err?.message ?? err}). Serve this folder over http(s); `
+      + 'opening index.html from disk does not load WebAssembly.';
+    return;
+  }
+  const defaults = wp.defaultInput();
+  $('version').textContent = wp.version();
+  fillForm(defaults);
+  $('inputs').addEventListener('input', update);
+  $('inputs').addEventListener('submit', (ev) => ev.preventDefault());
+  $('reset').addEventListener('click', () => {
+    for (const k of FIELDS) $(k).value = Array.isArray(defaults[k]) ? defaults[k].join(', ') : String(defaults[k]);
+    update();
+  });
+  $('copy-link').addEventListener('click', async () => {
+    if (state.report) writeUrl(state.report);
+    try {
+      await navigator.clipboard.writeText(location.href);
+      $('link-status').textContent = 'Link copied.';
+    } catch {
+      $('link-status').textContent = `Copy this link: ${location.href}`;
+    }
+  });
+  $('estimate').addEventListener('click', estimate);
+  $('use-estimate').addEventListener('click', () => {
+    if (!state.estimate) return;
+    $('frequencies_hz').value = fmt(state.estimate.frequency_hz, 1);
+    update();
+  });
+  $('export-speeds').addEventListener('click', () => exportCsv('speeds'));
+  $('export-diameters').addEventListener('click', () => exportCsv('diameters'));
+  $('export-svg').addEventListener('click', exportSvg);
+  let resizeTimer;
+  window.addEventListener('resize', () => { clearTimeout(resizeTimer); resizeTimer = setTimeout(update, 150); });
+  update();
+  if (params.has('records')) estimate();
+  state.ready = true;
+}
+
+main();
