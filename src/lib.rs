@@ -16,10 +16,13 @@
 //! ```
 
 pub mod calculator;
+pub mod calibration;
 pub mod critical;
 pub mod limits;
+pub mod modal;
 pub mod plot;
 pub mod records;
+pub mod rotor;
 pub mod table;
 pub mod units;
 

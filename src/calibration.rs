@@ -1,0 +1,153 @@
+//! Calibration: tune one parameter of a rotor model so that a chosen mode hits a
+//! target frequency (for instance the measured constant frequency of a fleet).
+//!
+//! The parameter is named by one or more JSON pointers into the model file
+//! (e.g. "/disks/0/mass_kg", or the four wheel-seat elements' outer diameters),
+//! all set to the same value; the mode by its label ("vertical bending 3").
+//! The search is a bisection inside a bracket, so it always ends.
+
+use serde::Serialize;
+
+use crate::limits::{InputError, InputErrors};
+use crate::modal::{ModalSolver, Solver};
+use crate::rotor::wheelset::WheelsetParameters;
+use crate::rotor::{assemble, RotorModel};
+
+/// Bisection steps at most; each halves the bracket.
+pub const MAX_STEPS: usize = 60;
+/// How many modes are searched for the label.
+pub const MODES_SEARCHED: usize = 24;
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Calibration {
+    pub value: f64,
+    pub frequency_hz: f64,
+    pub steps: usize,
+    pub model: RotorModel,
+}
+
+fn fail(msg: String) -> InputErrors {
+    InputError::new("calibration", msg).into()
+}
+
+/// Sets every pointer in the model to `value`.
+pub fn with_value(model: &RotorModel, pointers: &[String], value: f64) -> Result<RotorModel, InputErrors> {
+    let mut json = serde_json::to_value(model).map_err(|e| fail(format!("model cannot be edited: {e}")))?;
+    for p in pointers {
+        let slot = json.pointer_mut(p).ok_or_else(|| fail(format!("the model has no parameter '{p}'")))?;
+        if !slot.is_number() {
+            return Err(fail(format!("'{p}' is not a number in the model")));
+        }
+        *slot = serde_json::json!(value);
+    }
+    let m: RotorModel = serde_json::from_value(json).map_err(|e| fail(format!("model cannot be edited: {e}")))?;
+    m.validate()?;
+    Ok(m)
+}
+
+/// Frequency (Hz, at standstill) of the lowest mode whose label is `label`.
+pub fn mode_frequency(model: &RotorModel, label: &str) -> Result<f64, InputErrors> {
+    let asm = assemble(model)?;
+    let modes = ModalSolver::new(&asm)?.modes(0.0, MODES_SEARCHED, Solver::Reduced(usize::MAX))?;
+    modes.iter().find(|m| m.label == label).map(|m| m.frequency_hz).ok_or_else(|| {
+        let labels: Vec<String> = modes.iter().map(|m| format!("{} ({:.1} Hz)", m.label, m.frequency_hz)).collect();
+        fail(format!("no mode labelled '{label}' among the lowest {MODES_SEARCHED}: {}", labels.join(", ")))
+    })
+}
+
+/// Finds the value in [low, high] for which mode `label` of the model built by
+/// `build(value)` sits at `target_hz`. `name` names the parameter in messages.
+pub fn calibrate_with(
+    build: impl Fn(f64) -> Result<RotorModel, InputErrors>,
+    name: &str,
+    label: &str,
+    target_hz: f64,
+    low: f64,
+    high: f64,
+) -> Result<Calibration, InputErrors> {
+    if !(target_hz.is_finite() && target_hz > 0.0) {
+        return Err(fail(format!("target frequency must be above 0 Hz, got {target_hz}")));
+    }
+    if !(low.is_finite() && high.is_finite() && low < high) {
+        return Err(fail(format!("the search range must be two finite values, low < high, got {low} … {high}")));
+    }
+    let f = |x: f64| -> Result<f64, InputErrors> { mode_frequency(&build(x)?, label) };
+    let (mut a, mut b) = (low, high);
+    let (mut fa, fb) = (f(a)? - target_hz, f(b)? - target_hz);
+    if fa.signum() == fb.signum() {
+        return Err(fail(format!(
+            "'{label}' cannot reach {target_hz} Hz with {name} between {low} and {high}: it runs from {:.2} to {:.2} Hz",
+            fa + target_hz,
+            fb + target_hz
+        )));
+    }
+    let mut steps = 0;
+    while steps < MAX_STEPS && (b - a).abs() > 1e-12 * b.abs().max(1e-300) {
+        steps += 1;
+        let mid = 0.5 * (a + b);
+        let fm = f(mid)? - target_hz;
+        if fm.abs() < 1e-7 * target_hz {
+            a = mid;
+            b = mid;
+            break;
+        }
+        if fm.signum() == fa.signum() {
+            a = mid;
+            fa = fm;
+        } else {
+            b = mid;
+        }
+    }
+    let value = 0.5 * (a + b);
+    let model = build(value)?;
+    let frequency_hz = mode_frequency(&model, label)?;
+    // A label can pass from one mode to another as the parameter moves; then the
+    // frequency jumps and bisection ends beside the target instead of on it.
+    if (frequency_hz - target_hz).abs() > 1e-3 * target_hz {
+        return Err(fail(format!(
+            "'{label}' changes shape as {name} varies between {low} and {high}: the closest reached is {frequency_hz:.2} Hz; narrow the range"
+        )));
+    }
+    Ok(Calibration { value, frequency_hz, steps, model })
+}
+
+/// Tunes the model-file values at `pointers` (all set to one value).
+pub fn calibrate(
+    model: &RotorModel,
+    pointers: &[String],
+    label: &str,
+    target_hz: f64,
+    low: f64,
+    high: f64,
+) -> Result<Calibration, InputErrors> {
+    if pointers.is_empty() {
+        return Err(fail("name at least one parameter to tune".into()));
+    }
+    calibrate_with(|x| with_value(model, pointers, x), &pointers.join(", "), label, target_hz, low, high)
+}
+
+/// Tunes one field of the default wheelset's parameters (e.g. "hub_outer_diameter_m").
+pub fn calibrate_wheelset(
+    params: &WheelsetParameters,
+    field: &str,
+    label: &str,
+    target_hz: f64,
+    low: f64,
+    high: f64,
+) -> Result<(WheelsetParameters, Calibration), InputErrors> {
+    let base = serde_json::to_value(params).map_err(|e| fail(format!("parameters cannot be edited: {e}")))?;
+    if !base.get(field).is_some_and(|v| v.is_f64()) {
+        let names: Vec<&str> = base
+            .as_object()
+            .map(|o| o.iter().filter(|(_, v)| v.is_f64()).map(|(k, _)| k.as_str()).collect())
+            .unwrap_or_default();
+        return Err(fail(format!("'{field}' is not a tunable wheelset parameter (tunable: {})", names.join(", "))));
+    }
+    let with = |x: f64| -> Result<WheelsetParameters, InputErrors> {
+        let mut v = base.clone();
+        v[field] = serde_json::json!(x);
+        serde_json::from_value(v).map_err(|e| fail(format!("parameters cannot be edited: {e}")))
+    };
+    let cal = calibrate_with(|x| Ok(with(x)?.model()), field, label, target_hz, low, high)?;
+    Ok((with(cal.value)?, cal))
+}

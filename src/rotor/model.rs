@@ -1,0 +1,226 @@
+//! The rotor model file (JSON, SI units) and its validation. The page saves and
+//! loads the same file; `wheel-polygon default-model` prints the default one.
+//!
+//! Node i is the left end of shaft element i; nodes run 0 … number of elements.
+
+use serde::{Deserialize, Serialize};
+
+use super::shaft::Effects;
+use super::{Disk, ShaftElement, Support};
+use crate::limits::{InputError, InputErrors};
+
+/// Most shaft elements a model may have (keeps every solve fast and bounded).
+pub const MAX_ELEMENTS: usize = 400;
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Material {
+    pub density_kg_m3: f64,
+    pub youngs_modulus_pa: f64,
+    pub poisson_ratio: f64,
+}
+
+impl Material {
+    /// G = E / (2 (1 + ν)), Pa.
+    pub fn shear_modulus_pa(&self) -> f64 {
+        self.youngs_modulus_pa / (2.0 * (1.0 + self.poisson_ratio))
+    }
+}
+
+/// Rayleigh damping of the shaft elements: C_e = α M_e + β K_e.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProportionalDamping {
+    /// α, 1/s.
+    pub mass_coefficient_per_s: f64,
+    /// β, s.
+    pub stiffness_coefficient_s: f64,
+}
+
+fn yes() -> bool {
+    true
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RotorModel {
+    pub name: String,
+    pub material: Material,
+    #[serde(default = "yes")]
+    pub shear_deformation: bool,
+    #[serde(default = "yes")]
+    pub rotary_inertia: bool,
+    #[serde(default = "yes")]
+    pub gyroscopic: bool,
+    pub shaft: Vec<ShaftElement>,
+    #[serde(default)]
+    pub disks: Vec<Disk>,
+    #[serde(default)]
+    pub supports: Vec<Support>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub proportional_damping: Option<ProportionalDamping>,
+    /// Free text: where the numbers come from.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub notes: String,
+}
+
+fn check(errors: &mut Vec<InputError>, field: String, value: f64, min: f64, max: f64, what: &str, unit: &str, min_ok: bool) {
+    let low = if min_ok { value >= min } else { value > min };
+    if !(value.is_finite() && low && value <= max) {
+        let range = if min_ok {
+            format!("between {min} and {max} {unit}")
+        } else {
+            format!("above {min} and at most {max} {unit}")
+        };
+        errors.push(InputError::new(&field, format!("{field}: {what} must be {range}, got {value}")));
+    }
+}
+
+impl RotorModel {
+    /// Parses a model file, reporting the first JSON problem with its line and column.
+    pub fn from_json(text: &str) -> Result<Self, InputErrors> {
+        if text.len() > 2_000_000 {
+            return Err(InputError::new("model", format!("model file is {} bytes; the limit is 2000000", text.len())).into());
+        }
+        let m: RotorModel = serde_json::from_str(text)
+            .map_err(|e| InputErrors::from(InputError::new("model", format!("model file is not valid: {e}"))))?;
+        m.validate()?;
+        Ok(m)
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    pub fn effects(&self) -> Effects {
+        Effects {
+            shear_deformation: self.shear_deformation,
+            rotary_inertia: self.rotary_inertia,
+            gyroscopic: self.gyroscopic,
+        }
+    }
+
+    pub fn node_count(&self) -> usize {
+        self.shaft.len() + 1
+    }
+
+    /// Axial position of each node from node 0, m.
+    pub fn node_positions_m(&self) -> Vec<f64> {
+        let mut z = vec![0.0];
+        for e in &self.shaft {
+            z.push(z.last().copied().unwrap_or(0.0) + e.length_m);
+        }
+        z
+    }
+
+    /// Checks every number and every node reference; all problems are reported.
+    pub fn validate(&self) -> Result<(), InputErrors> {
+        let mut e = Vec::new();
+        let m = &self.material;
+        check(&mut e, "material.density_kg_m3".into(), m.density_kg_m3, 0.0, 1e5, "density", "kg/m³", false);
+        check(&mut e, "material.youngs_modulus_pa".into(), m.youngs_modulus_pa, 0.0, 1e13, "Young's modulus", "Pa", false);
+        check(&mut e, "material.poisson_ratio".into(), m.poisson_ratio, 0.0, 0.499, "Poisson's ratio", "", true);
+        if self.shaft.is_empty() {
+            e.push(InputError::new("shaft", "shaft: the model needs at least one shaft element"));
+        }
+        if self.shaft.len() > MAX_ELEMENTS {
+            e.push(InputError::new(
+                "shaft",
+                format!("shaft: at most {MAX_ELEMENTS} shaft elements, got {}", self.shaft.len()),
+            ));
+        }
+        for (i, s) in self.shaft.iter().enumerate().take(MAX_ELEMENTS + 1) {
+            check(&mut e, format!("shaft[{i}].length_m"), s.length_m, 0.0, 100.0, "length", "m", false);
+            check(&mut e, format!("shaft[{i}].outer_diameter_m"), s.outer_diameter_m, 0.0, 10.0, "outer diameter", "m", false);
+            check(&mut e, format!("shaft[{i}].inner_diameter_m"), s.inner_diameter_m, 0.0, 10.0, "inner diameter", "m", true);
+            if s.inner_diameter_m.is_finite() && s.outer_diameter_m.is_finite() && s.inner_diameter_m >= s.outer_diameter_m {
+                e.push(InputError::new(
+                    &format!("shaft[{i}].inner_diameter_m"),
+                    format!(
+                        "shaft[{i}].inner_diameter_m: inner diameter ({} m) must be smaller than the outer diameter ({} m)",
+                        s.inner_diameter_m, s.outer_diameter_m
+                    ),
+                ));
+            }
+        }
+        let nodes = self.node_count();
+        let node_ok = |e: &mut Vec<InputError>, field: String, node: usize| {
+            if node >= nodes {
+                e.push(InputError::new(
+                    &field,
+                    format!("{field}: node must be between 0 and {} (the model has {nodes} nodes), got {node}", nodes - 1),
+                ));
+            }
+        };
+        for (i, d) in self.disks.iter().enumerate() {
+            node_ok(&mut e, format!("disks[{i}].node"), d.node);
+            check(&mut e, format!("disks[{i}].mass_kg"), d.mass_kg, 0.0, 1e6, "mass", "kg", true);
+            check(&mut e, format!("disks[{i}].polar_inertia_kg_m2"), d.polar_inertia_kg_m2, 0.0, 1e6, "polar inertia", "kg·m²", true);
+            check(&mut e, format!("disks[{i}].diametral_inertia_kg_m2"), d.diametral_inertia_kg_m2, 0.0, 1e6, "diametral inertia", "kg·m²", true);
+            check(&mut e, format!("disks[{i}].eccentricity_m"), d.eccentricity_m, 0.0, 0.1, "eccentricity", "m", true);
+        }
+        for (i, s) in self.supports.iter().enumerate() {
+            node_ok(&mut e, format!("supports[{i}].node"), s.node);
+            for (name, v, min) in [
+                ("stiffness_longitudinal_n_m", s.stiffness_longitudinal_n_m, 0.0),
+                ("stiffness_vertical_n_m", s.stiffness_vertical_n_m, 0.0),
+                ("damping_longitudinal_n_s_m", s.damping_longitudinal_n_s_m, 0.0),
+                ("damping_vertical_n_s_m", s.damping_vertical_n_s_m, 0.0),
+                ("stiffness_longitudinal_vertical_n_m", s.stiffness_longitudinal_vertical_n_m, -1e16),
+                ("stiffness_vertical_longitudinal_n_m", s.stiffness_vertical_longitudinal_n_m, -1e16),
+            ] {
+                check(&mut e, format!("supports[{i}].{name}"), v, min, 1e16, "value", "", true);
+            }
+        }
+        if let Some(p) = self.proportional_damping {
+            check(&mut e, "proportional_damping.mass_coefficient_per_s".into(), p.mass_coefficient_per_s, 0.0, 1e4, "α", "1/s", true);
+            check(&mut e, "proportional_damping.stiffness_coefficient_s".into(), p.stiffness_coefficient_s, 0.0, 1.0, "β", "s", true);
+        }
+        if e.is_empty() {
+            Ok(())
+        } else {
+            Err(InputErrors(e))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tiny() -> RotorModel {
+        RotorModel {
+            name: "t".into(),
+            material: Material { density_kg_m3: 7810.0, youngs_modulus_pa: 2.11e11, poisson_ratio: 0.3 },
+            shear_deformation: true,
+            rotary_inertia: true,
+            gyroscopic: true,
+            shaft: vec![ShaftElement { length_m: 0.5, outer_diameter_m: 0.05, inner_diameter_m: 0.0 }; 2],
+            disks: vec![],
+            supports: vec![],
+            proportional_damping: None,
+            notes: String::new(),
+        }
+    }
+
+    #[test]
+    fn json_round_trip_and_unknown_fields() {
+        let m = tiny();
+        assert_eq!(RotorModel::from_json(&m.to_json()).unwrap(), m);
+        let bad = m.to_json().replacen("\"name\"", "\"colour\": 1, \"name\"", 1);
+        let e = RotorModel::from_json(&bad).unwrap_err();
+        assert!(e.to_string().contains("unknown field `colour`"), "{e}");
+    }
+
+    #[test]
+    fn bad_values_name_their_field() {
+        let mut m = tiny();
+        m.shaft[1].inner_diameter_m = 0.06;
+        m.shaft[0].length_m = -1.0;
+        m.disks.push(Disk { node: 7, mass_kg: 1.0, polar_inertia_kg_m2: 0.0, diametral_inertia_kg_m2: 0.0, eccentricity_m: 0.0 });
+        let e = m.validate().unwrap_err();
+        let fields: Vec<&str> = e.0.iter().map(|x| x.field.as_str()).collect();
+        assert_eq!(fields, vec!["shaft[0].length_m", "shaft[1].inner_diameter_m", "disks[0].node"]);
+        assert!(e.0[2].message.contains("between 0 and 2"), "{}", e.0[2].message);
+    }
+}

@@ -1,0 +1,71 @@
+//! The default wheelset (paper, Table 2, plus the choices in docs/wheelset.md)
+//! and its third vertical bending mode near the paper's 581.6 Hz (section 5).
+#![cfg(not(target_arch = "wasm32"))]
+
+use wheel_polygon::calibration::{calibrate, calibrate_wheelset, mode_frequency};
+use wheel_polygon::modal::{ModalSolver, Plane, Solver};
+use wheel_polygon::rotor::wheelset::{WheelsetParameters, HUB_OUTER_DIAMETER_M};
+use wheel_polygon::rotor::{assemble, V};
+
+#[test]
+fn third_vertical_bending_lands_near_581_6_hz_identified_by_shape() {
+    let model = WheelsetParameters::default().model();
+    let asm = assemble(&model).unwrap();
+    let modes = ModalSolver::new(&asm).unwrap().modes(0.0, 16, Solver::Full).unwrap();
+    // By shape: the third vertical mode whose deflection bends the axle (not a
+    // disk-rocking mode), with two nodal points between the journals.
+    let bending: Vec<_> =
+        modes.iter().filter(|m| m.plane == Plane::Vertical && m.label.contains("bending")).collect();
+    let third = bending[2];
+    assert_eq!(third.label, "vertical bending 3");
+    assert_eq!(wheel_polygon::modal::nodal_points(&third.deflection(V)), 2);
+    // The window 575–590 Hz; the calibrated default is within 0.1 Hz of 581.6 Hz.
+    assert!((575.0..=590.0).contains(&third.frequency_hz), "{}", third.frequency_hz);
+    assert!((third.frequency_hz - 581.6).abs() < 0.1, "{}", third.frequency_hz);
+    // Symmetric about the middle of the axle: both wheels move alike.
+    let d = third.deflection(V);
+    let n = d.len();
+    for i in 0..n / 2 {
+        assert!((d[i] - d[n - 1 - i]).abs() < 1e-6, "not symmetric at node {i}");
+    }
+}
+
+#[test]
+fn paper_equal_diameter_axle_gives_469_hz() {
+    // Without the hub (the paper's equal-diameter axle) and a 350 kg wheel with
+    // Id 23, Ip 45 kg·m², the mode sits near 469 Hz (domain.md: "468, 469").
+    let p = WheelsetParameters { hub_outer_diameter_m: 0.19, ..Default::default() };
+    let f = mode_frequency(&p.model(), "vertical bending 3").unwrap();
+    assert!((f - 469.0).abs() < 1.5, "{f}");
+}
+
+#[test]
+fn hub_mass_is_moved_not_counted_twice() {
+    // Axle 392.43 kg (case G: 200.63 kg/m × 1.956 m) plus two 350 kg wheels: the
+    // hub ring in the seat sections is taken out of the wheel disks. (Published
+    // wheelsets weigh 1.65–2.4 t with axle boxes, discs and gears, which this
+    // model leaves out; domain.md.)
+    let m = WheelsetParameters::default().model();
+    let total: f64 = m.shaft.iter().map(|e| e.mass_kg(&m.material)).sum::<f64>()
+        + m.disks.iter().map(|d| d.mass_kg).sum::<f64>();
+    assert!((total - (392.4322 + 700.0)).abs() < 0.01, "{total}");
+}
+
+#[test]
+fn calibration_reproduces_the_default_and_hits_a_measured_577_hz() {
+    let p = WheelsetParameters::default();
+    let (_, cal) = calibrate_wheelset(&p, "hub_outer_diameter_m", "vertical bending 3", 581.6, 0.25, 0.32).unwrap();
+    assert!((cal.value - HUB_OUTER_DIAMETER_M).abs() < 2e-4, "{}", cal.value);
+    let (tuned, cal) = calibrate_wheelset(&p, "hub_outer_diameter_m", "vertical bending 3", 577.0, 0.25, 0.32).unwrap();
+    assert!((cal.frequency_hz - 577.0).abs() < 0.01, "{}", cal.frequency_hz);
+    assert!(tuned.hub_outer_diameter_m < HUB_OUTER_DIAMETER_M);
+    // On the model file: the wheel disk masses, both at once.
+    let ptrs = vec!["/disks/0/mass_kg".to_string(), "/disks/1/mass_kg".to_string()];
+    let cal = calibrate(&p.model(), &ptrs, "vertical bending 3", 577.0, 250.0, 320.0).unwrap();
+    assert!((cal.frequency_hz - 577.0).abs() < 0.01);
+    // Out of reach: a clear message, not a wrong answer.
+    let e = calibrate_wheelset(&p, "hub_outer_diameter_m", "vertical bending 3", 900.0, 0.25, 0.32).unwrap_err();
+    assert!(e.to_string().contains("cannot reach 900 Hz"), "{e}");
+    let e = calibrate_wheelset(&p, "colour", "vertical bending 3", 577.0, 0.0, 1.0).unwrap_err();
+    assert!(e.to_string().contains("not a tunable"), "{e}");
+}
