@@ -105,8 +105,12 @@ impl Mode {
 pub enum Solver {
     /// The whole 2n state space.
     Full,
-    /// A basis of this many lowest undamped standstill modes (at most n).
+    /// A basis of the lowest undamped standstill modes, grown until the wanted
+    /// eigenvalues settle (at most this many modes; `usize::MAX` for no limit).
     Reduced(usize),
+    /// A basis of exactly this many modes (capped), no convergence check: for
+    /// many speeds with a size found once by `converged_basis_size`.
+    Fixed(usize),
 }
 
 fn err(msg: impl Into<String>) -> InputErrors {
@@ -154,11 +158,9 @@ fn normalise(shape: &mut [C64]) {
     }
 }
 
-/// Eigenvalues and (displacement) eigenvectors of the state matrix `a` whose
-/// upper half of the state is the displacement; conjugates and rigid-body
-/// modes dropped, ascending damped frequency, at most `count + extra`.
-fn state_space_modes(a: &DMatrix<f64>, want: usize) -> Result<Vec<(C64, DVector<C64>)>, InputErrors> {
-    let n2 = a.nrows();
+/// Eigenvalues of the state matrix with positive imaginary part (one of each
+/// conjugate pair), rigid-body modes dropped, ascending damped frequency, at most `want`.
+fn state_eigenvalues(a: &DMatrix<f64>, want: usize) -> Result<Vec<C64>, InputErrors> {
     let schur = nalgebra::Schur::try_new(a.clone(), 1e-14, MAX_ITERATIONS)
         .ok_or_else(|| err("the eigenvalue solver did not converge for this model and speed"))?;
     let mut lambdas: Vec<C64> = schur
@@ -169,28 +171,63 @@ fn state_space_modes(a: &DMatrix<f64>, want: usize) -> Result<Vec<(C64, DVector<
         .collect();
     lambdas.sort_by(|x, y| x.im.total_cmp(&y.im));
     lambdas.truncate(want);
-    let ac: DMatrix<C64> = a.map(|x| C64::new(x, 0.0));
-    let mut out = Vec::with_capacity(lambdas.len());
-    for lam in lambdas {
-        // Inverse iteration with the eigenvalue as shift, nudged off exact singularity.
-        let shift = lam + C64::new(0.0, 1e-10 * lam.norm().max(1.0));
-        let mut m = ac.clone();
-        for i in 0..n2 {
-            m[(i, i)] -= shift;
+    Ok(lambdas)
+}
+
+/// Eigenvalues iω of an undamped gyroscopic system in a modal basis,
+/// z'' + G_r z' + Λ z = 0 with Λ = diag(ω_i²) > 0 and G_r skew. In the state
+/// (Λ^½ z, z') the system matrix S = [[0, Λ^½], [−Λ^½, −G_r]] is real and
+/// skew-symmetric, so its eigenvalues are ±iω and the ω² are the eigenvalues of
+/// the symmetric SᵀS, each twice. A symmetric solve is several times faster
+/// than the general Schur form and cannot produce spurious damping.
+fn skew_eigenvalues(omega_sq: &[f64], gr: &DMatrix<f64>, want: usize) -> Result<Vec<C64>, InputErrors> {
+    // SᵀS = [[W², W G], [−G W, W² − G²]] with W = Λ^½: one r × r product, not (2r)³.
+    let r = omega_sq.len();
+    let w: Vec<f64> = omega_sq.iter().map(|x| x.sqrt()).collect();
+    let g2 = gr * gr;
+    let mut sts = DMatrix::zeros(2 * r, 2 * r);
+    for i in 0..r {
+        for j in 0..r {
+            sts[(i, r + j)] = w[i] * gr[(i, j)];
+            sts[(r + i, j)] = -gr[(i, j)] * w[j];
+            sts[(r + i, r + j)] = -g2[(i, j)];
         }
-        let lu = m.lu();
-        let mut x = DVector::from_fn(n2, |i, _| C64::new(1.0 + (i as f64) * 1e-3, 0.0));
-        for _ in 0..3 {
-            let Some(y) = lu.solve(&x) else { break };
-            let norm = y.norm();
-            if !norm.is_finite() || norm == 0.0 {
-                break;
-            }
-            x = y / C64::new(norm, 0.0);
-        }
-        out.push((lam, x));
+        sts[(i, i)] = omega_sq[i];
+        sts[(r + i, r + i)] += omega_sq[i];
     }
-    Ok(out)
+    let eig = nalgebra::SymmetricEigen::try_new(sts, 1e-14, MAX_ITERATIONS)
+        .ok_or_else(|| err("the eigenvalue solver did not converge for this model and speed"))?;
+    let mut w2: Vec<f64> = eig.eigenvalues.iter().copied().collect();
+    w2.sort_by(f64::total_cmp);
+    Ok(w2
+        .chunks(2)
+        .map(|p| p.iter().sum::<f64>() / p.len() as f64)
+        .map(|x| C64::new(0.0, x.max(0.0).sqrt()))
+        .filter(|l| l.norm() >= RIGID_BODY_RAD_S)
+        .take(want)
+        .collect())
+}
+
+/// The displacement eigenvector for eigenvalue λ of the quadratic pencil
+/// (λ² M + λ D + K) x = 0, by inverse iteration with λ as the shift. Working on
+/// the n × n pencil rather than the 2n state space costs an eighth as much.
+fn pencil_vector(m: &DMatrix<f64>, d: &DMatrix<f64>, k: &DMatrix<f64>, lam: C64) -> DVector<C64> {
+    let n = m.nrows();
+    // Nudged off exact singularity so the factorisation exists.
+    let l = lam + C64::new(0.0, 1e-10 * lam.norm().max(1.0));
+    let l2 = l * l;
+    let q = DMatrix::from_fn(n, n, |i, j| l2 * m[(i, j)] + l * d[(i, j)] + C64::new(k[(i, j)], 0.0));
+    let lu = q.lu();
+    let mut x = DVector::from_fn(n, |i, _| C64::new(1.0 + (i as f64) * 1e-3, 0.0));
+    for _ in 0..2 {
+        let Some(y) = lu.solve(&x) else { break };
+        let norm = y.norm();
+        if !norm.is_finite() || norm == 0.0 {
+            break;
+        }
+        x = y / C64::new(norm, 0.0);
+    }
+    x
 }
 
 fn describe(asm: &Assembled, lambda: C64, mut shape: Vec<C64>) -> Mode {
@@ -324,24 +361,43 @@ fn state_matrix(p: &DMatrix<f64>, q: &DMatrix<f64>) -> DMatrix<f64> {
     a
 }
 
-/// Basis modes above this multiple of the highest wanted frequency are left out of
-/// a reduced basis: they barely change the wanted modes, and very stiff supports
-/// would otherwise put ω² of 1e16 beside ω² of 1e5 in one matrix.
-pub const BASIS_CUTOFF_FACTOR: f64 = 20.0;
+/// The first reduced basis holds the modes up to this multiple of the highest
+/// wanted frequency; it is doubled until the wanted eigenvalues settle.
+pub const BASIS_CUTOFF_FACTOR: f64 = 4.0;
+
+/// A reduced basis is accepted when doubling it moves no wanted eigenvalue by
+/// more than this fraction (the issue asks for 1e-4 against the full solve).
+pub const BASIS_TOLERANCE: f64 = 1e-5;
+/// Modes above this multiple of the highest wanted one never enter the basis:
+/// very stiff supports put their own modes there, and with them ω² of 1e16
+/// beside ω² of 1e5 in one matrix.
+pub const BASIS_CAP_FACTOR: f64 = 100.0;
 
 /// A model's modal solver: the standstill basis is computed once, and reused
 /// at every speed.
 pub struct ModalSolver<'a> {
     asm: &'a Assembled,
     basis: StandstillBasis,
+    /// Φᵀ G Φ and Φᵀ C Φ on the whole basis, projected once.
+    gyroscopic_modal: DMatrix<f64>,
+    damping_modal: DMatrix<f64>,
 }
 
 impl<'a> ModalSolver<'a> {
     pub fn new(asm: &'a Assembled) -> Result<Self, InputErrors> {
-        Ok(Self { asm, basis: standstill_basis(asm)? })
+        let basis = standstill_basis(asm)?;
+        let phi = &basis.vectors;
+        let gyroscopic_modal = phi.transpose() * &asm.gyroscopic * phi;
+        let damping_modal = phi.transpose() * &asm.damping * phi;
+        Ok(Self { asm, basis, gyroscopic_modal, damping_modal })
     }
 
-    /// Size of a reduced basis: at most `max_modes`, at least `count` + 4 (or all),
+    /// Φᵣᵀ (C + Ω G) Φᵣ for the lowest r basis modes.
+    fn projected(&self, speed_rad_s: f64, r: usize) -> DMatrix<f64> {
+        self.damping_modal.view((0, 0), (r, r)) + self.gyroscopic_modal.view((0, 0), (r, r)) * speed_rad_s
+    }
+
+    /// Size of a reduced basis: at most `max_modes`, at least `count` + 8 (or all),
     /// and no mode above BASIS_CUTOFF_FACTOR times the count-th elastic mode.
     pub fn basis_size(&self, count: usize, max_modes: usize) -> usize {
         let n = self.basis.omega_sq.len();
@@ -350,7 +406,67 @@ impl<'a> ModalSolver<'a> {
         let top = elastic.get(count.saturating_sub(1)).or(elastic.last()).copied().unwrap_or(n - 1);
         let cutoff = BASIS_CUTOFF_FACTOR * self.basis.omega_sq[top].max(0.0).sqrt();
         let below = (0..n).filter(|&i| self.basis.omega_sq[i].max(0.0).sqrt() <= cutoff).count();
-        below.min(max_modes).max((top + 5).min(n)).min(n)
+        below.min(max_modes).max((top + 9).min(n)).min(n)
+    }
+
+    /// Eigenvalues in a basis of the lowest `r` standstill modes.
+    fn reduced_eigenvalues(&self, speed_rad_s: f64, r: usize, count: usize) -> Result<(Vec<C64>, DMatrix<f64>), InputErrors> {
+        let cr = self.projected(speed_rad_s, r);
+        let undamped = is_zero(&self.asm.damping) && self.basis.omega_sq[..r].iter().all(|&w2| w2 > 0.0);
+        let ev = if undamped {
+            skew_eigenvalues(&self.basis.omega_sq[..r], &cr, count)?
+        } else {
+            let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
+            state_eigenvalues(&state_matrix(&(-&kr), &(-&cr)), count)?
+        };
+        Ok((ev, cr))
+    }
+
+    /// Eigenpairs in a basis of the lowest `r` standstill modes, vectors on the model's DOFs.
+    fn reduced_pairs(&self, r: usize, ev: Vec<C64>, cr: &DMatrix<f64>) -> Vec<(C64, DVector<C64>)> {
+        let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
+        let mr = DMatrix::identity(r, r);
+        let phic: DMatrix<C64> = self.basis.vectors.columns(0, r).map(|x| C64::new(x, 0.0));
+        ev.into_iter().map(|l| (l, &phic * pencil_vector(&mr, cr, &kr, l))).collect()
+    }
+
+    /// Grows the basis from `basis_size` (by half each time) until no wanted
+    /// eigenvalue moves by more than BASIS_TOLERANCE; returns the basis size, the
+    /// eigenvalues in it and the projected damping-plus-gyroscopic matrix.
+    fn converge(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<(usize, Vec<C64>, DMatrix<f64>), InputErrors> {
+        let cap = self.basis_cap(count).min(max_modes.max(1));
+        let mut r = self.basis_size(count, max_modes).min(cap);
+        let (mut ev, mut cr) = self.reduced_eigenvalues(speed_rad_s, r, count)?;
+        loop {
+            let r2 = (r + (r / 2).max(8)).min(cap);
+            if r2 <= r {
+                return Ok((r, ev, cr));
+            }
+            let (ev2, cr2) = self.reduced_eigenvalues(speed_rad_s, r2, count)?;
+            let change = ev
+                .iter()
+                .zip(&ev2)
+                .map(|(a, b)| (a - b).norm() / b.norm())
+                .fold(if ev.len() == ev2.len() { 0.0 } else { f64::INFINITY }, f64::max);
+            (r, ev, cr) = (r2, ev2, cr2);
+            if change < BASIS_TOLERANCE {
+                return Ok((r, ev, cr));
+            }
+        }
+    }
+
+    /// The basis size `modes` would settle on at this speed (for reports and tests).
+    pub fn converged_basis_size(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<usize, InputErrors> {
+        Ok(self.converge(speed_rad_s, count, max_modes)?.0)
+    }
+
+    /// Largest basis used: modes up to BASIS_CAP_FACTOR times the count-th elastic mode.
+    fn basis_cap(&self, count: usize) -> usize {
+        let n = self.basis.omega_sq.len();
+        let w: Vec<f64> = self.basis.omega_sq.iter().map(|x| x.max(0.0).sqrt()).collect();
+        let elastic: Vec<usize> = (0..n).filter(|&i| w[i] >= RIGID_BODY_RAD_S).collect();
+        let top = elastic.get(count.saturating_sub(1)).or(elastic.last()).copied().unwrap_or(n - 1);
+        (0..n).filter(|&i| w[i] <= BASIS_CAP_FACTOR * w[top]).count().max((top + 1).min(n))
     }
 
     /// The lowest `count` modes at spin speed `speed_rad_s`.
@@ -377,27 +493,24 @@ impl<'a> ModalSolver<'a> {
                 .collect();
             return Ok(out);
         }
-        let cg = &asm.damping + &asm.gyroscopic * speed_rad_s;
         let pairs = match solver {
             Solver::Full => {
+                let cg = &asm.damping + &asm.gyroscopic * speed_rad_s;
                 let minv = asm.mass.clone().try_inverse().ok_or_else(|| err("the mass matrix is singular"))?;
                 let a = state_matrix(&(-&minv * &asm.stiffness), &(-&minv * &cg));
-                state_space_modes(&a, count)?
+                state_eigenvalues(&a, count)?
                     .into_iter()
-                    .map(|(l, x)| (l, x.rows(0, n).into_owned()))
+                    .map(|l| (l, pencil_vector(&asm.mass, &cg, &asm.stiffness, l)))
                     .collect::<Vec<_>>()
             }
-            Solver::Reduced(r) => {
-                let r = self.basis_size(count, r);
-                let phi = self.basis.vectors.columns(0, r);
-                let cr = phi.transpose() * &cg * phi;
-                let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| -self.basis.omega_sq[i]));
-                let a = state_matrix(&kr, &(-cr));
-                let phic: DMatrix<C64> = phi.map(|x| C64::new(x, 0.0));
-                state_space_modes(&a, count)?
-                    .into_iter()
-                    .map(|(l, z)| (l, &phic * z.rows(0, r)))
-                    .collect::<Vec<_>>()
+            Solver::Reduced(max) => {
+                let (r, ev, cr) = self.converge(speed_rad_s, count, max)?;
+                self.reduced_pairs(r, ev, &cr)
+            }
+            Solver::Fixed(r) => {
+                let r = r.clamp(count.min(n), self.basis_cap(count).max(count.min(n)));
+                let (ev, cr) = self.reduced_eigenvalues(speed_rad_s, r, count)?;
+                self.reduced_pairs(r, ev, &cr)
             }
         };
         Ok(pairs.into_iter().map(|(l, x)| describe(asm, l, x.iter().copied().collect())).collect())
@@ -446,6 +559,16 @@ pub fn campbell(
         )
         .into());
     }
+    // A spare few candidates let a mode that crosses the top of the list be found.
+    let spare = count + 4;
+    // Plan once: the basis that converges at the fastest speed serves them all.
+    let method = match method {
+        Solver::Reduced(max) => {
+            let fastest = speeds_rad_s.iter().fold(0.0f64, |a, w| a.max(w.abs()));
+            Solver::Fixed(solver.converged_basis_size(fastest, count, max)?)
+        }
+        other => other,
+    };
     let first = solver.modes(speeds_rad_s[0], count, method)?;
     let mut tracks: Vec<CampbellTrack> = first
         .iter()
@@ -458,8 +581,6 @@ pub fn campbell(
         })
         .collect();
     let mut last: Vec<Vec<C64>> = first.into_iter().map(|m| m.shape).collect();
-    // A few spare candidates let a mode that crosses the top of the list be found.
-    let spare = count + 4;
     for &w in &speeds_rad_s[1..] {
         let cands = solver.modes(w, spare, method)?;
         let mut taken = vec![false; cands.len()];

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::shaft::Effects;
 use super::{Disk, ShaftElement, Support};
-use crate::limits::{InputError, InputErrors};
+use crate::limits::{InputError, InputErrors, Limit};
 
 /// Most shaft elements a model may have (keeps every solve fast and bounded).
 pub const MAX_ELEMENTS: usize = 400;
@@ -64,15 +64,25 @@ pub struct RotorModel {
     pub notes: String,
 }
 
-fn check(errors: &mut Vec<InputError>, field: String, value: f64, min: f64, max: f64, what: &str, unit: &str, min_ok: bool) {
-    let low = if min_ok { value >= min } else { value > min };
-    if !(value.is_finite() && low && value <= max) {
-        let range = if min_ok {
-            format!("between {min} and {max} {unit}")
-        } else {
-            format!("above {min} and at most {max} {unit}")
-        };
-        errors.push(InputError::new(&field, format!("{field}: {what} must be {range}, got {value}")));
+const DENSITY: Limit = Limit { what: "density", unit: "kg/m³", min: 0.0, max: 1e5, min_inclusive: false };
+const YOUNGS: Limit = Limit { what: "Young's modulus", unit: "Pa", min: 0.0, max: 1e13, min_inclusive: false };
+const POISSON: Limit = Limit { what: "Poisson's ratio", unit: "", min: 0.0, max: 0.499, min_inclusive: true };
+const LENGTH: Limit = Limit { what: "length", unit: "m", min: 0.0, max: 100.0, min_inclusive: false };
+const OUTER: Limit = Limit { what: "outer diameter", unit: "m", min: 0.0, max: 10.0, min_inclusive: false };
+const INNER: Limit = Limit { what: "inner diameter", unit: "m", min: 0.0, max: 10.0, min_inclusive: true };
+const MASS: Limit = Limit { what: "mass", unit: "kg", min: 0.0, max: 1e6, min_inclusive: true };
+const INERTIA: Limit = Limit { what: "inertia", unit: "kg·m²", min: 0.0, max: 1e6, min_inclusive: true };
+const ECCENTRICITY: Limit = Limit { what: "eccentricity", unit: "m", min: 0.0, max: 0.1, min_inclusive: true };
+const STIFFNESS: Limit = Limit { what: "stiffness", unit: "N/m", min: 0.0, max: 1e16, min_inclusive: true };
+const CROSS_STIFFNESS: Limit = Limit { what: "cross-coupled stiffness", unit: "N/m", min: -1e16, max: 1e16, min_inclusive: true };
+const DAMPING: Limit = Limit { what: "damping", unit: "N·s/m", min: 0.0, max: 1e12, min_inclusive: true };
+const ALPHA: Limit = Limit { what: "mass-proportional damping α", unit: "1/s", min: 0.0, max: 1e4, min_inclusive: true };
+const BETA: Limit = Limit { what: "stiffness-proportional damping β", unit: "s", min: 0.0, max: 1.0, min_inclusive: true };
+
+/// Checks one value; the message starts with the field's path in the file.
+fn check(errors: &mut Vec<InputError>, field: String, limit: &Limit, value: f64) {
+    if let Err(e) = limit.check(&field, value) {
+        errors.push(InputError::new(&field, format!("{field}: {}", e.message)));
     }
 }
 
@@ -117,9 +127,9 @@ impl RotorModel {
     pub fn validate(&self) -> Result<(), InputErrors> {
         let mut e = Vec::new();
         let m = &self.material;
-        check(&mut e, "material.density_kg_m3".into(), m.density_kg_m3, 0.0, 1e5, "density", "kg/m³", false);
-        check(&mut e, "material.youngs_modulus_pa".into(), m.youngs_modulus_pa, 0.0, 1e13, "Young's modulus", "Pa", false);
-        check(&mut e, "material.poisson_ratio".into(), m.poisson_ratio, 0.0, 0.499, "Poisson's ratio", "", true);
+        check(&mut e, "material.density_kg_m3".into(), &DENSITY, m.density_kg_m3);
+        check(&mut e, "material.youngs_modulus_pa".into(), &YOUNGS, m.youngs_modulus_pa);
+        check(&mut e, "material.poisson_ratio".into(), &POISSON, m.poisson_ratio);
         if self.shaft.is_empty() {
             e.push(InputError::new("shaft", "shaft: the model needs at least one shaft element"));
         }
@@ -130,9 +140,9 @@ impl RotorModel {
             ));
         }
         for (i, s) in self.shaft.iter().enumerate().take(MAX_ELEMENTS + 1) {
-            check(&mut e, format!("shaft[{i}].length_m"), s.length_m, 0.0, 100.0, "length", "m", false);
-            check(&mut e, format!("shaft[{i}].outer_diameter_m"), s.outer_diameter_m, 0.0, 10.0, "outer diameter", "m", false);
-            check(&mut e, format!("shaft[{i}].inner_diameter_m"), s.inner_diameter_m, 0.0, 10.0, "inner diameter", "m", true);
+            check(&mut e, format!("shaft[{i}].length_m"), &LENGTH, s.length_m);
+            check(&mut e, format!("shaft[{i}].outer_diameter_m"), &OUTER, s.outer_diameter_m);
+            check(&mut e, format!("shaft[{i}].inner_diameter_m"), &INNER, s.inner_diameter_m);
             if s.inner_diameter_m.is_finite() && s.outer_diameter_m.is_finite() && s.inner_diameter_m >= s.outer_diameter_m {
                 e.push(InputError::new(
                     &format!("shaft[{i}].inner_diameter_m"),
@@ -154,27 +164,27 @@ impl RotorModel {
         };
         for (i, d) in self.disks.iter().enumerate() {
             node_ok(&mut e, format!("disks[{i}].node"), d.node);
-            check(&mut e, format!("disks[{i}].mass_kg"), d.mass_kg, 0.0, 1e6, "mass", "kg", true);
-            check(&mut e, format!("disks[{i}].polar_inertia_kg_m2"), d.polar_inertia_kg_m2, 0.0, 1e6, "polar inertia", "kg·m²", true);
-            check(&mut e, format!("disks[{i}].diametral_inertia_kg_m2"), d.diametral_inertia_kg_m2, 0.0, 1e6, "diametral inertia", "kg·m²", true);
-            check(&mut e, format!("disks[{i}].eccentricity_m"), d.eccentricity_m, 0.0, 0.1, "eccentricity", "m", true);
+            check(&mut e, format!("disks[{i}].mass_kg"), &MASS, d.mass_kg);
+            check(&mut e, format!("disks[{i}].polar_inertia_kg_m2"), &INERTIA, d.polar_inertia_kg_m2);
+            check(&mut e, format!("disks[{i}].diametral_inertia_kg_m2"), &INERTIA, d.diametral_inertia_kg_m2);
+            check(&mut e, format!("disks[{i}].eccentricity_m"), &ECCENTRICITY, d.eccentricity_m);
         }
         for (i, s) in self.supports.iter().enumerate() {
             node_ok(&mut e, format!("supports[{i}].node"), s.node);
-            for (name, v, min) in [
-                ("stiffness_longitudinal_n_m", s.stiffness_longitudinal_n_m, 0.0),
-                ("stiffness_vertical_n_m", s.stiffness_vertical_n_m, 0.0),
-                ("damping_longitudinal_n_s_m", s.damping_longitudinal_n_s_m, 0.0),
-                ("damping_vertical_n_s_m", s.damping_vertical_n_s_m, 0.0),
-                ("stiffness_longitudinal_vertical_n_m", s.stiffness_longitudinal_vertical_n_m, -1e16),
-                ("stiffness_vertical_longitudinal_n_m", s.stiffness_vertical_longitudinal_n_m, -1e16),
+            for (name, limit, v) in [
+                ("stiffness_longitudinal_n_m", &STIFFNESS, s.stiffness_longitudinal_n_m),
+                ("stiffness_vertical_n_m", &STIFFNESS, s.stiffness_vertical_n_m),
+                ("damping_longitudinal_n_s_m", &DAMPING, s.damping_longitudinal_n_s_m),
+                ("damping_vertical_n_s_m", &DAMPING, s.damping_vertical_n_s_m),
+                ("stiffness_longitudinal_vertical_n_m", &CROSS_STIFFNESS, s.stiffness_longitudinal_vertical_n_m),
+                ("stiffness_vertical_longitudinal_n_m", &CROSS_STIFFNESS, s.stiffness_vertical_longitudinal_n_m),
             ] {
-                check(&mut e, format!("supports[{i}].{name}"), v, min, 1e16, "value", "", true);
+                check(&mut e, format!("supports[{i}].{name}"), limit, v);
             }
         }
         if let Some(p) = self.proportional_damping {
-            check(&mut e, "proportional_damping.mass_coefficient_per_s".into(), p.mass_coefficient_per_s, 0.0, 1e4, "α", "1/s", true);
-            check(&mut e, "proportional_damping.stiffness_coefficient_s".into(), p.stiffness_coefficient_s, 0.0, 1.0, "β", "s", true);
+            check(&mut e, "proportional_damping.mass_coefficient_per_s".into(), &ALPHA, p.mass_coefficient_per_s);
+            check(&mut e, "proportional_damping.stiffness_coefficient_s".into(), &BETA, p.stiffness_coefficient_s);
         }
         if e.is_empty() {
             Ok(())
