@@ -8,6 +8,9 @@ use std::process::ExitCode;
 
 use serde::Serialize;
 use wheel_polygon::calculator;
+use wheel_polygon::modes_report::{self, MAX_MODES, SPEED_RPM};
+use wheel_polygon::rotor::wheelset::WheelsetParameters;
+use wheel_polygon::rotor::RotorModel;
 use wheel_polygon::limits::{
     parse_frequencies, parse_range, InputError, InputErrors, Limit, DIAMETER_MM, FREQUENCY_HZ,
     ORDER, SPEED_KMH, TOLERANCE_HZ,
@@ -21,6 +24,12 @@ USAGE:
   wheel-polygon critical-speeds --diameter-mm D [--frequency-hz F[,F…]] [--orders 15-30] [--tolerance-hz 5]
   wheel-polygon critical-diameters --speed-kmh V [--frequency-hz F[,F…]] [--diameter-range-mm 830-920] [--tolerance-hz 5]
   wheel-polygon estimate-frequency --records FILE.csv      (header diameter_mm,speed_kmh,order)
+  wheel-polygon default-model                               (the paper's wheelset as a model file)
+  wheel-polygon modes MODEL.json [--speed-rpm R | --speed-kmh V --diameter-mm D] [--count 10] [--shapes]
+  wheel-polygon campbell MODEL.json --speeds-rpm START:STOP:COUNT [--count 10]
+  wheel-polygon campbell MODEL.json --speeds-kmh START:STOP:COUNT --diameter-mm D [--count 10]
+  wheel-polygon calibrate MODEL.json --parameter /disks/0/mass_kg[,/disks/1/mass_kg] --range LOW:HIGH
+                          --mode 'vertical bending 3' --target-hz 577       (prints the tuned model)
 
 Defaults: --frequency-hz 580 (the paper's constant frequency), --tolerance-hz 5,
 --orders 15-30, --diameter-range-mm 830-920 (the paper's wheel life).
@@ -47,18 +56,39 @@ fn option_message(e: &InputError) -> String {
     format!("--{}: {}", e.field.replace('_', "-"), e.message)
 }
 
-/// Options given as `--name value`, each allowed once.
+/// Options given as `--name value`, each allowed once; flags (no value) and at
+/// most one positional argument (a file) where the command takes them.
 struct Options {
     command: &'static str,
     values: BTreeMap<String, String>,
+    positional: Option<String>,
 }
 
 impl Options {
     fn parse(command: &'static str, allowed: &[&str], args: &[String]) -> Result<Self, Failure> {
+        Self::parse_with(command, allowed, &[], false, args)
+    }
+
+    fn parse_with(
+        command: &'static str,
+        allowed: &[&str],
+        flags: &[&str],
+        takes_file: bool,
+        args: &[String],
+    ) -> Result<Self, Failure> {
         let mut values = BTreeMap::new();
+        let mut positional = None;
         let mut it = args.iter();
         while let Some(a) = it.next() {
+            if let Some(flag) = a.strip_prefix("--").filter(|f| flags.contains(f)) {
+                values.insert(flag.to_string(), "true".to_string());
+                continue;
+            }
             let Some(name) = a.strip_prefix("--") else {
+                if takes_file && positional.is_none() {
+                    positional = Some(a.clone());
+                    continue;
+                }
                 return Err(Failure(format!(
                     "unexpected argument '{a}' for '{command}' (see wheel-polygon --help)"
                 )));
@@ -68,7 +98,7 @@ impl Options {
                 None => (name, None),
             };
             if !allowed.contains(&name) {
-                let list: Vec<String> = allowed.iter().map(|o| format!("--{o}")).collect();
+                let list: Vec<String> = allowed.iter().chain(flags).map(|o| format!("--{o}")).collect();
                 return Err(Failure(format!(
                     "unknown option --{name} for '{command}' (options: {})",
                     list.join(", ")
@@ -85,7 +115,29 @@ impl Options {
                 return Err(Failure(format!("--{name} is given twice")));
             }
         }
-        Ok(Self { command, values })
+        Ok(Self { command, values, positional })
+    }
+
+    /// The model file named on the command line, read and checked.
+    fn model(&self) -> Result<RotorModel, Failure> {
+        let path = self.positional.as_deref().ok_or_else(|| {
+            Failure(format!("'{}' needs a model file (wheel-polygon default-model > wheelset.json makes one)", self.command))
+        })?;
+        let bytes = std::fs::read(path).map_err(|e| Failure(format!("cannot read model file '{path}': {e}")))?;
+        let text = String::from_utf8(bytes).map_err(|_| Failure(format!("model file '{path}' is not UTF-8 text")))?;
+        RotorModel::from_json(&text).map_err(|e| {
+            let parts: Vec<String> = e.0.iter().map(|x| x.message.clone()).collect();
+            Failure(format!("{path}: {}", parts.join("; ")))
+        })
+    }
+
+    fn count(&self) -> Result<usize, Failure> {
+        match self.text("count") {
+            Some(t) => t.trim().parse::<usize>().map_err(|_| {
+                Failure(format!("--count: number of modes must be a whole number between 1 and {MAX_MODES}, got '{t}'"))
+            }),
+            None => Ok(10),
+        }
     }
 
     fn text(&self, name: &str) -> Option<&str> {
@@ -222,9 +274,74 @@ fn cmd_estimate(args: &[String]) -> Result<(), Failure> {
     emit(&report)
 }
 
+fn cmd_default_model(args: &[String]) -> Result<(), Failure> {
+    Options::parse("default-model", &[], args)?;
+    let _ = writeln!(std::io::stdout().lock(), "{}", WheelsetParameters::default().model().to_json());
+    Ok(())
+}
+
+/// Spin speed from --speed-rpm, or --speed-kmh with --diameter-mm; standstill if neither.
+fn spin(o: &Options) -> Result<f64, Failure> {
+    match (o.text("speed-rpm"), o.text("speed-kmh")) {
+        (Some(_), Some(_)) => Err(Failure("give --speed-rpm or --speed-kmh with --diameter-mm, not both".into())),
+        (Some(t), None) => Ok(SPEED_RPM.parse("speed-rpm", t)? * std::f64::consts::PI / 30.0),
+        (None, Some(t)) => {
+            let v = SPEED_KMH.parse("speed-kmh", t)?;
+            let d = o.required("diameter-mm", &DIAMETER_MM)?;
+            Ok(modes_report::spin_from_train(v, d)?)
+        }
+        (None, None) => Ok(0.0),
+    }
+}
+
+fn cmd_modes(args: &[String]) -> Result<(), Failure> {
+    let o = Options::parse_with("modes", &["speed-rpm", "speed-kmh", "diameter-mm", "count"], &["shapes"], true, args)?;
+    let model = o.model()?;
+    let w = spin(&o)?;
+    emit(&modes_report::modes(&model, w, o.count()?, o.text("shapes").is_some())?)
+}
+
+fn cmd_campbell(args: &[String]) -> Result<(), Failure> {
+    let o = Options::parse_with("campbell", &["speeds-rpm", "speeds-kmh", "diameter-mm", "count"], &[], true, args)?;
+    let model = o.model()?;
+    let max = wheel_polygon::modal::MAX_CAMPBELL_SPEEDS;
+    let speeds_rpm = match (o.text("speeds-rpm"), o.text("speeds-kmh")) {
+        (Some(t), None) => modes_report::parse_sweep("speeds-rpm", t, &SPEED_RPM, max)?,
+        (None, Some(t)) => {
+            let d = o.required("diameter-mm", &DIAMETER_MM)?;
+            let kmh = modes_report::parse_sweep("speeds-kmh", t, &SPEED_KMH, max)?;
+            kmh.iter()
+                .map(|&v| Ok(modes_report::spin_from_train(v, d)? * 30.0 / std::f64::consts::PI))
+                .collect::<Result<Vec<f64>, InputErrors>>()?
+        }
+        _ => return Err(Failure("give --speeds-rpm START:STOP:COUNT, or --speeds-kmh START:STOP:COUNT with --diameter-mm".into())),
+    };
+    emit(&modes_report::campbell(&model, &speeds_rpm, o.count()?)?)
+}
+
+fn cmd_calibrate(args: &[String]) -> Result<(), Failure> {
+    let o = Options::parse_with("calibrate", &["parameter", "range", "mode", "target-hz"], &[], true, args)?;
+    let model = o.model()?;
+    let pointers: Vec<String> = o
+        .text("parameter")
+        .ok_or_else(|| Failure("--parameter is missing: name the value to tune as a JSON pointer, e.g. /disks/0/mass_kg".into()))?
+        .split(',')
+        .map(|p| p.trim().to_string())
+        .collect();
+    let range = o.text("range").ok_or_else(|| Failure("--range is missing: give LOW:HIGH for the tuned value".into()))?;
+    let (lo, hi) = range
+        .split_once(':')
+        .and_then(|(a, b)| Some((a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?)))
+        .ok_or_else(|| Failure(format!("--range must be LOW:HIGH, got '{range}'")))?;
+    let label = o.text("mode").unwrap_or("vertical bending 3");
+    let target = o.required("target-hz", &FREQUENCY_HZ)?;
+    let cal = wheel_polygon::calibration::calibrate(&model, &pointers, label, target, lo, hi)?;
+    emit(&cal)
+}
+
 fn run(args: &[String]) -> Result<(), Failure> {
     let Some(cmd) = args.first() else {
-        return Err(Failure("no command given (order, critical-speeds, critical-diameters, estimate-frequency; see --help)".into()));
+        return Err(Failure("no command given (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate; see --help)".into()));
     };
     let rest = &args[1..];
     match cmd.as_str() {
@@ -232,6 +349,10 @@ fn run(args: &[String]) -> Result<(), Failure> {
         "critical-speeds" => cmd_critical_speeds(rest),
         "critical-diameters" => cmd_critical_diameters(rest),
         "estimate-frequency" => cmd_estimate(rest),
+        "default-model" => cmd_default_model(rest),
+        "modes" => cmd_modes(rest),
+        "campbell" => cmd_campbell(rest),
+        "calibrate" => cmd_calibrate(rest),
         "help" | "--help" | "-h" => {
             let _ = writeln!(std::io::stdout(), "{USAGE}");
             Ok(())
@@ -241,7 +362,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
             Ok(())
         }
         other => Err(Failure(format!(
-            "unknown command '{other}' (order, critical-speeds, critical-diameters, estimate-frequency; see --help)"
+            "unknown command '{other}' (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate; see --help)"
         ))),
     }
 }

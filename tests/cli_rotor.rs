@@ -1,0 +1,131 @@
+//! The rotor commands of the command-line contract (rotor-model issue).
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::process::Command;
+
+use serde_json::Value;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_wheel-polygon")).args(args).output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
+}
+
+fn json(args: &[&str]) -> Value {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap()
+}
+
+fn model_file(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("wp-cli-rotor-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("wheelset.json");
+    let (code, out, _) = run(&["default-model"]);
+    assert_eq!(code, 0);
+    std::fs::write(&path, out).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn default_model_is_the_papers_wheelset() {
+    let m = json(&["default-model"]);
+    // Paper, Table 2: steel 2.059e11 Pa, 7860 kg/m³, ν 0.3; axle OD 190 / ID 60 mm.
+    assert_eq!(m["material"]["youngs_modulus_pa"], 2.059e11);
+    assert_eq!(m["material"]["density_kg_m3"], 7860.0);
+    assert_eq!(m["shaft"][0]["outer_diameter_m"], 0.19);
+    assert_eq!(m["shaft"][0]["inner_diameter_m"], 0.06);
+    let total: f64 = m["shaft"].as_array().unwrap().iter().map(|e| e["length_m"].as_f64().unwrap()).sum();
+    assert!((total - 1.956).abs() < 1e-12, "journal distance {total}");
+    // Track 20 MN/m under each wheel.
+    let track: Vec<f64> = m["supports"].as_array().unwrap().iter().map(|s| s["stiffness_vertical_n_m"].as_f64().unwrap()).collect();
+    assert_eq!(track.iter().filter(|&&k| k == 20e6).count(), 2);
+}
+
+#[test]
+fn modes_at_standstill_and_at_speed() {
+    let path = model_file("modes");
+    let v = json(&["modes", &path, "--count", "8"]);
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 8);
+    let f: Vec<f64> = modes.iter().map(|m| m["damped_frequency_hz"].as_f64().unwrap()).collect();
+    assert!(f.windows(2).all(|w| w[0] <= w[1]), "ascending: {f:?}");
+    let v3 = modes.iter().find(|m| m["label"] == "vertical bending 3").unwrap();
+    assert!((v3["frequency_hz"].as_f64().unwrap() - 581.6).abs() < 0.1);
+    assert_eq!(v3["plane"], "vertical");
+    for key in ["frequency_hz", "damped_frequency_hz", "log_dec", "whirl", "plane", "label"] {
+        assert!(!v3[key].is_null(), "{key}");
+    }
+    // 300 km/h on a 920 mm wheel: Ω = 181.16 rad/s = 1729.95 rpm, and the pair
+    // splits by gyroscopic coupling into backward and forward whirl about 581.6 Hz.
+    let v = json(&["modes", &path, "--speed-kmh", "300", "--diameter-mm", "920", "--count", "6"]);
+    assert!((v["speed_rpm"].as_f64().unwrap() - 1729.945).abs() < 1e-2);
+    let m = v["modes"].as_array().unwrap();
+    assert_eq!(m[4]["whirl"], "backward");
+    assert_eq!(m[5]["whirl"], "forward");
+    let (b, fw) = (m[4]["damped_frequency_hz"].as_f64().unwrap(), m[5]["damped_frequency_hz"].as_f64().unwrap());
+    assert!(b < 581.6 && fw > 581.6 && (575.0..590.0).contains(&b) && (575.0..590.0).contains(&fw), "{b} {fw}");
+    let same = json(&["modes", &path, "--speed-rpm", "1729.945", "--count", "6"]);
+    assert!((same["modes"][5]["damped_frequency_hz"].as_f64().unwrap() - fw).abs() < 1e-3);
+    let shapes = json(&["modes", &path, "--count", "2", "--shapes"]);
+    assert_eq!(shapes["modes"][0]["shape"]["vertical"].as_array().unwrap().len(), 15);
+}
+
+#[test]
+fn campbell_follows_modes() {
+    let path = model_file("campbell");
+    let v = json(&["campbell", &path, "--speeds-rpm", "0:3000:7", "--count", "6"]);
+    assert_eq!(v["speeds_rpm"].as_array().unwrap().len(), 7);
+    let tracks = v["modes"].as_array().unwrap();
+    assert_eq!(tracks.len(), 6);
+    let v3 = tracks.iter().find(|t| t["label"] == "vertical bending 3").unwrap();
+    let f: Vec<f64> = v3["frequencies_hz"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!((f[0] - 581.6).abs() < 0.1);
+    // Followed by shape: the forward branch rises with speed.
+    assert!(f.windows(2).all(|w| w[1] > w[0]), "{f:?}");
+    assert_eq!(v3["whirl"][6], "forward");
+    let kmh = json(&["campbell", &path, "--speeds-kmh", "100:350:3", "--diameter-mm", "920", "--count", "2"]);
+    assert!((kmh["speeds_rpm"][2].as_f64().unwrap() - 2018.27).abs() < 0.01);
+}
+
+#[test]
+fn calibrate_to_a_measured_frequency() {
+    let path = model_file("calibrate");
+    let v = json(&[
+        "calibrate", &path, "--parameter", "/disks/0/mass_kg,/disks/1/mass_kg", "--range", "250:320",
+        "--mode", "vertical bending 3", "--target-hz", "577",
+    ]);
+    assert!((v["frequency_hz"].as_f64().unwrap() - 577.0).abs() < 0.01);
+    assert_eq!(v["model"]["disks"][0]["mass_kg"], v["value"]);
+}
+
+#[test]
+fn rotor_errors_are_one_line_exit_2() {
+    let path = model_file("errors");
+    let dir = std::path::Path::new(&path).parent().unwrap();
+    let bad = dir.join("bad.json");
+    let write = |text: &str| std::fs::write(&bad, text).unwrap();
+    let bad_s = bad.to_str().unwrap();
+    let base = std::fs::read_to_string(&path).unwrap();
+    let cases: Vec<(String, Vec<&str>, &str)> = vec![
+        (base.replacen("\"name\"", "\"colour\": \"red\", \"name\"", 1), vec!["modes", bad_s], "unknown field `colour`"),
+        (base.replacen("\"node\": 2,", "\"node\": 99,", 1), vec!["modes", bad_s], "node must be between 0 and 14"),
+        (base.replacen("\"inner_diameter_m\": 0.06", "\"inner_diameter_m\": 0.5", 1), vec!["modes", bad_s], "must be smaller than the outer diameter"),
+        (base.replacen("\"length_m\": ", "\"length_m\": -", 1), vec!["modes", bad_s], "shaft[0].length_m"),
+        ("{".into(), vec!["modes", bad_s], "model file is not valid"),
+        (base.clone(), vec!["modes", bad_s, "--count", "500"], "between 1 and 60"),
+        (base.clone(), vec!["modes", bad_s, "--speed-kmh", "300"], "--diameter-mm is missing"),
+        (base.clone(), vec!["campbell", bad_s, "--speeds-rpm", "0:100"], "START:STOP:COUNT"),
+        (base.clone(), vec!["campbell", bad_s, "--speeds-rpm", "0:100:5000"], "between 2 and 1000"),
+        (base.clone(), vec!["calibrate", bad_s, "--parameter", "/nope", "--range", "1:2", "--target-hz", "577"], "no parameter '/nope'"),
+        (base.clone(), vec!["modes", "/nonexistent.json"], "cannot read model file"),
+    ];
+    for (text, args, want) in cases {
+        write(&text);
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(want), "{args:?}: {err}");
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
