@@ -1,0 +1,102 @@
+//! The modal solver's own guarantees: the reduced basis against the full
+//! state-space solve (the rotor issue's 0.01 % bound), matrix structure, and
+//! mode tracking by shape in the Campbell diagram.
+#![cfg(not(target_arch = "wasm32"))]
+
+use wheel_polygon::modal::{campbell, mac, ModalSolver, Solver, Whirl};
+use wheel_polygon::rotor::wheelset::WheelsetParameters;
+use wheel_polygon::rotor::{assemble, Support};
+
+#[test]
+fn reduced_basis_matches_full_state_space_within_0_01_percent() {
+    let asm = assemble(&WheelsetParameters::default().model()).unwrap();
+    let s = ModalSolver::new(&asm).unwrap();
+    let mut worst: f64 = 0.0;
+    for w in [0.0, 50.0, 181.16, 300.0, 400.0] {
+        let full = s.modes(w, 12, Solver::Full).unwrap();
+        let red = s.modes(w, 12, Solver::Reduced(usize::MAX)).unwrap();
+        assert_eq!(full.len(), 12);
+        for (a, b) in full.iter().zip(&red) {
+            worst = worst.max((a.damped_frequency_hz - b.damped_frequency_hz).abs() / a.damped_frequency_hz);
+            assert_eq!(a.whirl, b.whirl, "whirl at {w} rad/s, {} Hz", a.damped_frequency_hz);
+        }
+    }
+    assert!(worst < 1e-4, "worst relative difference {worst:e}");
+    // In practice far below the bound.
+    assert!(worst < 1e-5, "worst relative difference {worst:e}");
+}
+
+#[test]
+fn damped_model_uses_the_general_path_and_agrees_with_full() {
+    // Damping at the track springs makes the problem non-gyroscopic-only: the
+    // reduced basis goes through the Schur form and must still match.
+    let mut m = WheelsetParameters::default().model();
+    for s in m.supports.iter_mut().filter(|s| s.stiffness_vertical_n_m == 20e6) {
+        s.damping_vertical_n_s_m = 5e4;
+    }
+    let asm = assemble(&m).unwrap();
+    let s = ModalSolver::new(&asm).unwrap();
+    let full = s.modes(181.16, 8, Solver::Full).unwrap();
+    let red = s.modes(181.16, 8, Solver::Reduced(usize::MAX)).unwrap();
+    for (a, b) in full.iter().zip(&red) {
+        assert!((a.damped_frequency_hz - b.damped_frequency_hz).abs() / a.damped_frequency_hz < 1e-4);
+        assert!((a.log_dec - b.log_dec).abs() < 1e-3 + 1e-2 * a.log_dec.abs(), "{} vs {}", a.log_dec, b.log_dec);
+    }
+    // The track damper damps the modes that move the wheels vertically.
+    assert!(red.iter().any(|m| m.log_dec > 0.01));
+    assert!(red.iter().all(|m| m.log_dec >= -1e-9));
+}
+
+#[test]
+fn assembled_matrices_have_their_structure() {
+    let mut model = WheelsetParameters::default().model();
+    model.supports.push(Support {
+        node: 7,
+        stiffness_longitudinal_n_m: 1e6,
+        stiffness_vertical_n_m: 2e6,
+        damping_longitudinal_n_s_m: 10.0,
+        damping_vertical_n_s_m: 20.0,
+        stiffness_longitudinal_vertical_n_m: 0.0,
+        stiffness_vertical_longitudinal_n_m: 0.0,
+    });
+    let a = assemble(&model).unwrap();
+    let n = a.dof();
+    let scale = |m: &nalgebra::DMatrix<f64>| m.amax();
+    assert!((&a.mass - a.mass.transpose()).amax() <= 1e-12 * scale(&a.mass));
+    assert!((&a.stiffness - a.stiffness.transpose()).amax() <= 1e-12 * scale(&a.stiffness));
+    assert!((&a.gyroscopic + a.gyroscopic.transpose()).amax() <= 1e-12 * scale(&a.gyroscopic));
+    assert!(a.mass.clone().cholesky().is_some(), "M positive definite");
+    let k_eig = a.stiffness.clone().symmetric_eigenvalues();
+    assert!(k_eig.iter().all(|&x| x > -1e-6 * k_eig.amax()), "K positive semidefinite");
+    assert_eq!(n, 4 * model.node_count());
+}
+
+#[test]
+fn campbell_tracks_by_shape_not_by_order() {
+    // Each track's shape must change little from one speed to the next (MAC), and
+    // the tracked frequency must be one the full solve finds at that speed.
+    let asm = assemble(&WheelsetParameters::default().model()).unwrap();
+    let s = ModalSolver::new(&asm).unwrap();
+    let speeds: Vec<f64> = (0..40).map(|i| i as f64 * 10.0).collect();
+    let tracks = campbell(&s, &speeds, 10, Solver::Reduced(usize::MAX)).unwrap();
+    for t in &tracks {
+        assert_eq!(t.frequencies_hz.len(), speeds.len());
+        assert!(t.mac[1..].iter().all(|&m| m > 0.5), "{}: MAC {:?}", t.label, t.mac);
+    }
+    let v3 = tracks.iter().find(|t| t.label == "vertical bending 3").unwrap();
+    assert_eq!(*v3.whirl.last().unwrap(), Whirl::Forward);
+    // And tracking agrees with the full solve at the last speed.
+    let full = s.modes(390.0, 10, Solver::Full).unwrap();
+    let last = *v3.frequencies_hz.last().unwrap();
+    assert!(full.iter().any(|m| (m.damped_frequency_hz - last).abs() / last < 1e-5));
+}
+
+#[test]
+fn mac_of_a_shape_with_itself_is_one_and_with_an_orthogonal_one_zero() {
+    use nalgebra::Complex;
+    let a = vec![Complex::new(1.0, 0.0), Complex::new(0.0, 1.0)];
+    let b = vec![Complex::new(0.0, 2.0), Complex::new(-2.0, 0.0)];
+    let c = vec![Complex::new(1.0, 0.0), Complex::new(0.0, -1.0)];
+    assert!((mac(&a, &b) - 1.0).abs() < 1e-12); // same shape, other scale and phase
+    assert!(mac(&a, &c).abs() < 1e-12);
+}
