@@ -20,6 +20,7 @@ pub mod calibration;
 pub mod critical;
 pub mod limits;
 pub mod modal;
+pub mod model_table;
 pub mod modes_report;
 pub mod plot;
 pub mod records;

@@ -180,7 +180,7 @@ fn state_eigenvalues(a: &DMatrix<f64>, want: usize) -> Result<Vec<C64>, InputErr
 /// skew-symmetric, so its eigenvalues are ±iω and the ω² are the eigenvalues of
 /// the symmetric SᵀS, each twice. A symmetric solve is several times faster
 /// than the general Schur form and cannot produce spurious damping.
-fn skew_eigenvalues(omega_sq: &[f64], gr: &DMatrix<f64>, want: usize) -> Result<Vec<C64>, InputErrors> {
+fn skew_eigenvalues(omega_sq: &[f64], gr: &DMatrix<f64>, want: usize) -> Result<(Vec<C64>, Vec<DVector<C64>>), InputErrors> {
     // SᵀS = [[W², W G], [−G W, W² − G²]] with W = Λ^½: one r × r product, not (2r)³.
     let r = omega_sq.len();
     let w: Vec<f64> = omega_sq.iter().map(|x| x.sqrt()).collect();
@@ -197,15 +197,30 @@ fn skew_eigenvalues(omega_sq: &[f64], gr: &DMatrix<f64>, want: usize) -> Result<
     }
     let eig = nalgebra::SymmetricEigen::try_new(sts, 1e-14, MAX_ITERATIONS)
         .ok_or_else(|| err("the eigenvalue solver did not converge for this model and speed"))?;
-    let mut w2: Vec<f64> = eig.eigenvalues.iter().copied().collect();
-    w2.sort_by(f64::total_cmp);
-    Ok(w2
-        .chunks(2)
-        .map(|p| p.iter().sum::<f64>() / p.len() as f64)
-        .map(|x| C64::new(0.0, x.max(0.0).sqrt()))
-        .filter(|l| l.norm() >= RIGID_BODY_RAD_S)
-        .take(want)
-        .collect())
+    let mut order: Vec<usize> = (0..2 * r).collect();
+    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    let mut lambdas = Vec::new();
+    let mut vectors = Vec::new();
+    for pair in order.chunks(2) {
+        let w2 = pair.iter().map(|&k| eig.eigenvalues[k]).sum::<f64>() / pair.len() as f64;
+        let om = w2.max(0.0).sqrt();
+        if om < RIGID_BODY_RAD_S {
+            continue;
+        }
+        if lambdas.len() == want {
+            break;
+        }
+        // Any y in the eigenspace of SᵀS (= −S²) for ω² gives S's eigenvector for
+        // +iω as x = (S + iω) y; the displacement is z = W⁻¹ x_top.
+        let y = eig.eigenvectors.column(pair[0]);
+        let z = DVector::from_fn(r, |i, _| {
+            let sy_top = w[i] * y[r + i];
+            C64::new(sy_top, om * y[i]) / w[i]
+        });
+        lambdas.push(C64::new(0.0, om));
+        vectors.push(z);
+    }
+    Ok((lambdas, vectors))
 }
 
 /// The displacement eigenvector for eigenvalue λ of the quadratic pencil
@@ -373,6 +388,14 @@ pub const BASIS_TOLERANCE: f64 = 1e-5;
 /// beside ω² of 1e5 in one matrix.
 pub const BASIS_CAP_FACTOR: f64 = 100.0;
 
+/// Eigenvalues in a reduced basis, with their basis-coordinate vectors when the
+/// solve gave them, and the projected damping-plus-gyroscopic matrix.
+struct Reduced {
+    ev: Vec<C64>,
+    vectors: Option<Vec<DVector<C64>>>,
+    cr: DMatrix<f64>,
+}
+
 /// A model's modal solver: the standstill basis is computed once, and reused
 /// at every speed.
 pub struct ModalSolver<'a> {
@@ -410,47 +433,55 @@ impl<'a> ModalSolver<'a> {
     }
 
     /// Eigenvalues in a basis of the lowest `r` standstill modes.
-    fn reduced_eigenvalues(&self, speed_rad_s: f64, r: usize, count: usize) -> Result<(Vec<C64>, DMatrix<f64>), InputErrors> {
+    fn reduced_eigenvalues(&self, speed_rad_s: f64, r: usize, count: usize) -> Result<Reduced, InputErrors> {
         let cr = self.projected(speed_rad_s, r);
         let undamped = is_zero(&self.asm.damping) && self.basis.omega_sq[..r].iter().all(|&w2| w2 > 0.0);
-        let ev = if undamped {
-            skew_eigenvalues(&self.basis.omega_sq[..r], &cr, count)?
+        if undamped {
+            let (ev, z) = skew_eigenvalues(&self.basis.omega_sq[..r], &cr, count)?;
+            Ok(Reduced { ev, vectors: Some(z), cr })
         } else {
             let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
-            state_eigenvalues(&state_matrix(&(-&kr), &(-&cr)), count)?
-        };
-        Ok((ev, cr))
+            let ev = state_eigenvalues(&state_matrix(&(-&kr), &(-&cr)), count)?;
+            Ok(Reduced { ev, vectors: None, cr })
+        }
     }
 
-    /// Eigenpairs in a basis of the lowest `r` standstill modes, vectors on the model's DOFs.
-    fn reduced_pairs(&self, r: usize, ev: Vec<C64>, cr: &DMatrix<f64>) -> Vec<(C64, DVector<C64>)> {
-        let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
-        let mr = DMatrix::identity(r, r);
+    /// Eigenpairs in a basis of the lowest `r` standstill modes, vectors on the
+    /// model's DOFs (from the skew solve, or by inverse iteration on the pencil).
+    fn reduced_pairs(&self, r: usize, red: Reduced) -> Vec<(C64, DVector<C64>)> {
         let phic: DMatrix<C64> = self.basis.vectors.columns(0, r).map(|x| C64::new(x, 0.0));
-        ev.into_iter().map(|l| (l, &phic * pencil_vector(&mr, cr, &kr, l))).collect()
+        match red.vectors {
+            Some(z) => red.ev.into_iter().zip(z).map(|(l, z)| (l, &phic * z)).collect(),
+            None => {
+                let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
+                let mr = DMatrix::identity(r, r);
+                red.ev.into_iter().map(|l| (l, &phic * pencil_vector(&mr, &red.cr, &kr, l))).collect()
+            }
+        }
     }
 
     /// Grows the basis from `basis_size` (by half each time) until no wanted
     /// eigenvalue moves by more than BASIS_TOLERANCE; returns the basis size, the
     /// eigenvalues in it and the projected damping-plus-gyroscopic matrix.
-    fn converge(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<(usize, Vec<C64>, DMatrix<f64>), InputErrors> {
+    fn converge(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<(usize, Reduced), InputErrors> {
         let cap = self.basis_cap(count).min(max_modes.max(1));
         let mut r = self.basis_size(count, max_modes).min(cap);
-        let (mut ev, mut cr) = self.reduced_eigenvalues(speed_rad_s, r, count)?;
+        let mut red = self.reduced_eigenvalues(speed_rad_s, r, count)?;
         loop {
             let r2 = (r + (r / 2).max(8)).min(cap);
             if r2 <= r {
-                return Ok((r, ev, cr));
+                return Ok((r, red));
             }
-            let (ev2, cr2) = self.reduced_eigenvalues(speed_rad_s, r2, count)?;
-            let change = ev
+            let red2 = self.reduced_eigenvalues(speed_rad_s, r2, count)?;
+            let change = red
+                .ev
                 .iter()
-                .zip(&ev2)
+                .zip(&red2.ev)
                 .map(|(a, b)| (a - b).norm() / b.norm())
-                .fold(if ev.len() == ev2.len() { 0.0 } else { f64::INFINITY }, f64::max);
-            (r, ev, cr) = (r2, ev2, cr2);
+                .fold(if red.ev.len() == red2.ev.len() { 0.0 } else { f64::INFINITY }, f64::max);
+            (r, red) = (r2, red2);
             if change < BASIS_TOLERANCE {
-                return Ok((r, ev, cr));
+                return Ok((r, red));
             }
         }
     }
@@ -504,13 +535,13 @@ impl<'a> ModalSolver<'a> {
                     .collect::<Vec<_>>()
             }
             Solver::Reduced(max) => {
-                let (r, ev, cr) = self.converge(speed_rad_s, count, max)?;
-                self.reduced_pairs(r, ev, &cr)
+                let (r, red) = self.converge(speed_rad_s, count, max)?;
+                self.reduced_pairs(r, red)
             }
             Solver::Fixed(r) => {
                 let r = r.clamp(count.min(n), self.basis_cap(count).max(count.min(n)));
-                let (ev, cr) = self.reduced_eigenvalues(speed_rad_s, r, count)?;
-                self.reduced_pairs(r, ev, &cr)
+                let red = self.reduced_eigenvalues(speed_rad_s, r, count)?;
+                self.reduced_pairs(r, red)
             }
         };
         Ok(pairs.into_iter().map(|(l, x)| describe(asm, l, x.iter().copied().collect())).collect())

@@ -66,14 +66,36 @@ fn check_count(count: usize) -> Result<usize, InputErrors> {
     }
 }
 
-/// The lowest `count` modes of `model` at spin speed `speed_rad_s`.
-pub fn modes(model: &RotorModel, speed_rad_s: f64, count: usize, with_shapes: bool) -> Result<ModesReport, InputErrors> {
+/// The lowest `count` modes of `model` at spin speed `speed_rad_s`. At speed
+/// each mode is named after the standstill mode it grows out of (followed by
+/// MAC in LEAD_IN steps), as the Campbell diagram names them.
+pub fn modes(
+    model: &RotorModel,
+    speed_rad_s: f64,
+    count: usize,
+    with_shapes: bool,
+    standstill_names: bool,
+) -> Result<ModesReport, InputErrors> {
     let count = check_count(count)?;
     SPEED_RPM.check("speed_rpm", speed_rad_s * RPM_PER_RAD_S)?;
     let asm = assemble(model)?;
     let solver = ModalSolver::new(&asm)?;
     let basis_modes = solver.converged_basis_size(speed_rad_s, count, usize::MAX)?;
-    let modes = solver.modes(speed_rad_s, count, Solver::Reduced(usize::MAX))?;
+    let mut modes = solver.modes(speed_rad_s, count, Solver::Reduced(usize::MAX))?;
+    if standstill_names && speed_rad_s != 0.0 {
+        let steps: Vec<f64> = (0..=LEAD_IN).map(|i| speed_rad_s * i as f64 / LEAD_IN as f64).collect();
+        let tracks = modal::campbell(&solver, &steps, count, Solver::Reduced(usize::MAX))?;
+        for m in modes.iter_mut() {
+            let nearest = tracks.iter().min_by(|a, b| {
+                let da = (a.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs();
+                let db = (b.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs();
+                da.total_cmp(&db)
+            });
+            if let Some(t) = nearest.filter(|t| (t.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs() < 1e-4 * m.damped_frequency_hz) {
+                m.label = t.label.clone();
+            }
+        }
+    }
     Ok(ModesReport {
         model_name: model.name.clone(),
         speed_rpm: speed_rad_s * RPM_PER_RAD_S,
@@ -140,7 +162,11 @@ pub fn sweep(field: &str, start: f64, stop: f64, n: usize, max: usize) -> Result
     Ok((0..n).map(|i| start + (stop - start) * i as f64 / (n - 1) as f64).collect())
 }
 
-/// Campbell diagram over `speeds_rpm`, modes followed by MAC.
+/// Steps from standstill to the first speed of a diagram that does not start at zero.
+pub const LEAD_IN: usize = 8;
+
+/// Campbell diagram over `speeds_rpm`, modes followed by MAC and named by their
+/// standstill shape.
 pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<CampbellReport, InputErrors> {
     let count = check_count(count)?;
     for &s in speeds_rpm {
@@ -148,14 +174,98 @@ pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<
     }
     let asm = assemble(model)?;
     let solver = ModalSolver::new(&asm)?;
-    let rad: Vec<f64> = speeds_rpm.iter().map(|r| r / RPM_PER_RAD_S).collect();
+    // Modes keep their standstill names: when the diagram starts above zero, the
+    // modes are followed up from standstill in LEAD_IN steps that are then dropped.
+    let mut rad: Vec<f64> = Vec::new();
+    let first = speeds_rpm.first().copied().unwrap_or(0.0);
+    let lead = if first != 0.0 { LEAD_IN } else { 0 };
+    rad.extend((0..lead).map(|i| first * i as f64 / lead as f64 / RPM_PER_RAD_S));
+    rad.extend(speeds_rpm.iter().map(|r| r / RPM_PER_RAD_S));
     let tracks = modal::campbell(&solver, &rad, count, Solver::Reduced(usize::MAX))?;
     Ok(CampbellReport {
         speeds_rpm: speeds_rpm.to_vec(),
         modes: tracks
             .into_iter()
-            .map(|t| CampbellRow { label: t.label, frequencies_hz: t.frequencies_hz, whirl: t.whirl, log_dec: t.log_dec })
+            .map(|t| CampbellRow {
+                label: t.label,
+                frequencies_hz: t.frequencies_hz[lead..].to_vec(),
+                whirl: t.whirl[lead..].to_vec(),
+                log_dec: t.log_dec[lead..].to_vec(),
+            })
             .collect(),
+    })
+}
+
+/// Where the chosen mode's line meets an excitation line N · f2 on the Campbell
+/// diagram: a critical speed in which the mode's own speed dependence is included.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Crossing {
+    pub order: u32,
+    pub speed_kmh: f64,
+    pub frequency_hz: f64,
+}
+
+/// A Campbell diagram over train speeds at one wheel diameter, with the crossings
+/// of one mode (the constant-frequency mode) with the orders' excitation lines.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainCampbell {
+    pub diameter_mm: f64,
+    pub speeds_kmh: Vec<f64>,
+    pub speeds_rpm: Vec<f64>,
+    pub modes: Vec<CampbellRow>,
+    /// Index into `modes` of the mode whose crossings are listed.
+    pub tracked_mode: Option<usize>,
+    pub orders: [u32; 2],
+    pub crossings: Vec<Crossing>,
+}
+
+/// Campbell diagram at train speeds; crossings of the mode labelled `track_label`
+/// (at standstill) with N · v / (π D) for N in `orders`.
+pub fn train_campbell(
+    model: &RotorModel,
+    diameter_mm: f64,
+    speeds_kmh: &[f64],
+    count: usize,
+    orders: (u32, u32),
+    track_label: &str,
+) -> Result<TrainCampbell, InputErrors> {
+    DIAMETER_MM.check("diameter_mm", diameter_mm)?;
+    crate::limits::ORDER.check("order_min", f64::from(orders.0))?;
+    crate::limits::ORDER.check("order_max", f64::from(orders.1))?;
+    if speeds_kmh.len() < 2 || speeds_kmh.len() > modal::MAX_CAMPBELL_SPEEDS {
+        return Err(InputError::new("speeds_kmh", format!("give 2 to {} speeds, got {}", modal::MAX_CAMPBELL_SPEEDS, speeds_kmh.len())).into());
+    }
+    let rpm: Vec<f64> = speeds_kmh
+        .iter()
+        .map(|&v| Ok(spin_from_train(v, diameter_mm)? * RPM_PER_RAD_S))
+        .collect::<Result<_, InputErrors>>()?;
+    let report = campbell(model, &rpm, count)?;
+    let tracked = report.modes.iter().position(|m| m.label == track_label);
+    let mut crossings = Vec::new();
+    if let Some(t) = tracked {
+        let f = &report.modes[t].frequencies_hz;
+        let d_m = mm_to_m(diameter_mm);
+        for n in orders.0..=orders.1 {
+            let excite = |v_kmh: f64| f64::from(n) * kmh_to_m_s(v_kmh) / (std::f64::consts::PI * d_m);
+            for i in 1..speeds_kmh.len() {
+                let (v0, v1) = (speeds_kmh[i - 1], speeds_kmh[i]);
+                let (g0, g1) = (f[i - 1] - excite(v0), f[i] - excite(v1));
+                if g0 == 0.0 || g0.signum() != g1.signum() {
+                    let t = if g1 == g0 { 0.0 } else { g0 / (g0 - g1) };
+                    let v = v0 + t * (v1 - v0);
+                    crossings.push(Crossing { order: n, speed_kmh: v, frequency_hz: excite(v) });
+                }
+            }
+        }
+    }
+    Ok(TrainCampbell {
+        diameter_mm,
+        speeds_kmh: speeds_kmh.to_vec(),
+        speeds_rpm: rpm,
+        modes: report.modes,
+        tracked_mode: tracked,
+        orders: [orders.0, orders.1],
+        crossings,
     })
 }
 
@@ -181,14 +291,38 @@ mod tests {
     }
 
     #[test]
+    fn crossings_are_where_the_mode_meets_the_excitation() {
+        let m = WheelsetParameters::default().model();
+        let speeds = sweep("s", 200.0, 380.0, 37, 1000).unwrap();
+        let c = train_campbell(&m, 920.0, &speeds, 8, (15, 30), "vertical bending 3").unwrap();
+        // At 920 mm the forward branch (≈ 583–585 Hz) meets orders 17 … 30 between
+        // 200 and 380 km/h; orders 15 and 16 cross above 380 km/h.
+        let orders: Vec<u32> = c.crossings.iter().map(|x| x.order).collect();
+        assert_eq!(orders, (17..=30).collect::<Vec<_>>());
+        // Independent check: a modal solve at the crossing speed finds the mode at
+        // the crossing frequency (to the linear interpolation between samples).
+        let asm = assemble(&m).unwrap();
+        let solver = ModalSolver::new(&asm).unwrap();
+        for x in c.crossings.iter().filter(|x| [18, 23].contains(&x.order)) {
+            let w = spin_from_train(x.speed_kmh, 920.0).unwrap();
+            let modes = solver.modes(w, 8, Solver::Reduced(usize::MAX)).unwrap();
+            let near = modes.iter().map(|m| (m.damped_frequency_hz - x.frequency_hz).abs()).fold(f64::INFINITY, f64::min);
+            assert!(near / x.frequency_hz < 1e-4, "{x:?}: nearest mode {near} Hz away");
+            // And it is the calculator's critical speed for that frequency.
+            let v = crate::critical::critical_speed_m_s(0.92, x.frequency_hz, x.order) * 3.6;
+            assert!((v - x.speed_kmh).abs() < 1e-9);
+        }
+    }
+
+    #[test]
     fn default_wheelset_report() {
         let m = WheelsetParameters::default().model();
-        let r = modes(&m, 0.0, 8, true).unwrap();
+        let r = modes(&m, 0.0, 8, true, true).unwrap();
         let v3 = r.modes.iter().find(|x| x.label == "vertical bending 3").unwrap();
         assert!((v3.frequency_hz - 581.6).abs() < 0.1);
         let shape = v3.shape.as_ref().unwrap();
         assert_eq!(shape.vertical.len(), m.node_count());
-        assert!(modes(&m, 0.0, 0, false).is_err());
-        assert!(modes(&m, 1e9, 4, false).is_err());
+        assert!(modes(&m, 0.0, 0, false, true).is_err());
+        assert!(modes(&m, 1e9, 4, false, true).is_err());
     }
 }

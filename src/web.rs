@@ -217,3 +217,117 @@ pub fn estimate_frequency(records: JsValue) -> Result<JsValue, JsValue> {
     let records: Vec<RecordInput> = from_js("records", "field records", records)?;
     to_js(&calculator::estimate(&records).map_err(|e| js_error(&e))?)
 }
+
+// ---- Wheelset rotor model ------------------------------------------------
+
+use crate::model_table::{self, ModelTable};
+use crate::modes_report;
+use crate::plot::{axle, campbell as campbell_plot, mode_shape};
+use crate::rotor::wheelset::WheelsetParameters;
+use crate::rotor::RotorModel;
+
+fn errs(e: InputErrors) -> JsValue {
+    js_error(&e)
+}
+
+fn table_from_js(value: JsValue) -> Result<RotorModel, JsValue> {
+    let t: ModelTable = from_js("model", "wheelset table", value)?;
+    t.to_model().map_err(errs)
+}
+
+/// Named starting points for the wheelset panel: `{id, name, table}` each.
+#[wasm_bindgen(js_name = wheelsetPresets)]
+pub fn wheelset_presets() -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct Preset {
+        id: &'static str,
+        name: &'static str,
+        table: ModelTable,
+    }
+    let d = WheelsetParameters::default();
+    let mut plain = WheelsetParameters { hub_outer_diameter_m: d.axle_outer_diameter_m, ..d }.model();
+    plain.name = "Paper's equal-diameter axle, no hub stiffening".into();
+    let mut trailer = WheelsetParameters { brake_disc_count: 3, ..d }.model();
+    trailer.name = "Trailer axle: default with three 115 kg brake discs".into();
+    to_js(&[
+        Preset { id: "default", name: "Paper's wheelset, calibrated to 581.6 Hz (default)", table: ModelTable::from_model(&d.model()) },
+        Preset { id: "equal-diameter", name: "Paper's equal-diameter axle (no hub stiffening)", table: ModelTable::from_model(&plain) },
+        Preset { id: "trailer", name: "Trailer axle with three brake discs", table: ModelTable::from_model(&trailer) },
+    ])
+}
+
+/// Column headings and units of the editing tables.
+#[wasm_bindgen(js_name = modelColumns)]
+pub fn model_columns() -> Result<JsValue, JsValue> {
+    to_js(&model_table::columns())
+}
+
+/// Reads a model file (JSON text) into the editing table; errors name the field.
+#[wasm_bindgen(js_name = modelTableFromJson)]
+pub fn model_table_from_json(text: &str) -> Result<JsValue, JsValue> {
+    let m = RotorModel::from_json(text).map_err(errs)?;
+    to_js(&ModelTable::from_model(&m))
+}
+
+/// The editing table as a model file (JSON text, SI units) to save.
+#[wasm_bindgen(js_name = modelJsonFromTable)]
+pub fn model_json_from_table(table: JsValue) -> Result<String, JsValue> {
+    Ok(table_from_js(table)?.to_json())
+}
+
+/// The axle drawn to scale, as SVG. Main thread only.
+#[wasm_bindgen(js_name = axleSvg)]
+pub fn axle_svg(table: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    axle::axle_svg(&table_from_js(table)?, width_px, height_px).map_err(errs)
+}
+
+/// Modes at a train speed and wheel diameter (`speed_kmh` 0 for standstill), with
+/// shapes; `standstill_names` names each mode after the standstill mode it grows
+/// out of (costs a few more solves).
+#[wasm_bindgen(js_name = wheelsetModes)]
+pub fn wheelset_modes(table: JsValue, speed_kmh: f64, diameter_mm: f64, count: u32, standstill_names: bool) -> Result<JsValue, JsValue> {
+    let m = table_from_js(table)?;
+    let w = if speed_kmh == 0.0 { 0.0 } else { modes_report::spin_from_train(speed_kmh, diameter_mm).map_err(errs)? };
+    to_js(&modes_report::modes(&m, w, count as usize, true, standstill_names).map_err(errs)?)
+}
+
+/// One mode's shape along the axle as SVG (`mode` is a row of `wheelsetModes`).
+#[wasm_bindgen(js_name = modeShapeSvg)]
+pub fn mode_shape_svg(table: JsValue, mode: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    let m = table_from_js(table)?;
+    let row: modes_report::ModeRow = from_js("mode", "mode", mode)?;
+    let z = m.node_positions_m();
+    let disks: Vec<f64> = m.disks.iter().map(|d| z[d.node]).collect();
+    mode_shape::mode_shape_svg(&row, &disks, width_px, height_px).map_err(errs)
+}
+
+/// Campbell diagram over `count_speeds` speeds from `speed_min_kmh` to
+/// `speed_max_kmh` at `diameter_mm`, with the crossings of the mode labelled
+/// `track_label` with the orders `order_min` … `order_max`.
+#[wasm_bindgen(js_name = wheelsetCampbell)]
+#[allow(clippy::too_many_arguments)]
+pub fn wheelset_campbell(
+    table: JsValue,
+    diameter_mm: f64,
+    speed_min_kmh: f64,
+    speed_max_kmh: f64,
+    count_speeds: u32,
+    mode_count: u32,
+    order_min: u32,
+    order_max: u32,
+    track_label: &str,
+) -> Result<JsValue, JsValue> {
+    let m = table_from_js(table)?;
+    let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, crate::modal::MAX_CAMPBELL_SPEEDS)
+        .map_err(errs)?;
+    let c = modes_report::train_campbell(&m, diameter_mm, &speeds, mode_count as usize, (order_min, order_max), track_label)
+        .map_err(errs)?;
+    to_js(&c)
+}
+
+/// The Campbell diagram (a `wheelsetCampbell` result) as SVG. Main thread only.
+#[wasm_bindgen(js_name = campbellSvg)]
+pub fn campbell_svg(campbell: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    let c: modes_report::TrainCampbell = from_js("campbell", "Campbell diagram", campbell)?;
+    campbell_plot::campbell_svg(&c, width_px, height_px).map_err(errs)
+}

@@ -163,3 +163,48 @@ fn tables_csv_export() {
     assert!(s.contains("frequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh"));
     assert!(s.contains("\n580,23,262.39,"));
 }
+
+fn default_table() -> JsValue {
+    let presets = Array::from(&web::wheelset_presets().unwrap());
+    get(&presets.get(0), "table")
+}
+
+#[wasm_bindgen_test]
+fn wheelset_modes_in_the_browser() {
+    let table = default_table();
+    let r = web::wheelset_modes(table.clone(), 0.0, 920.0, 8, true).unwrap();
+    let modes = Array::from(&get(&r, "modes"));
+    let v3 = modes.iter().find(|m| get(m, "label").as_string().as_deref() == Some("vertical bending 3")).unwrap();
+    // docs/wheelset.md: the default is calibrated to the paper's 581.6 Hz.
+    assert!((num(&v3, "frequency_hz") - 581.6).abs() < 0.1);
+    let svg = web::mode_shape_svg(table.clone(), v3, 700, 380).unwrap();
+    assert!(svg.contains("vertical bending 3 — 581.6 Hz"));
+    // Hostile values: errors, and the module answers afterwards.
+    assert!(web::wheelset_modes(table.clone(), f64::NAN, 920.0, 8, true).is_err());
+    assert!(web::wheelset_modes(table.clone(), 300.0, -1.0, 8, true).is_err());
+    assert!(web::wheelset_modes(table.clone(), 0.0, 920.0, 0, true).is_err());
+    assert!(web::wheelset_modes(JsValue::NULL, 0.0, 920.0, 8, true).is_err());
+    assert!(web::model_table_from_json("{").is_err());
+    assert!(error_message(&web::model_table_from_json("{\"name\":1}").unwrap_err()).contains("model file is not valid"));
+    assert!(web::wheelset_modes(table, 0.0, 920.0, 8, true).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn campbell_renders_into_the_dom_with_crossings() {
+    let table = default_table();
+    let c = web::wheelset_campbell(table, 920.0, 200.0, 380.0, 19, 8, 17, 30, "vertical bending 3").unwrap();
+    let crossings = Array::from(&get(&c, "crossings"));
+    assert_eq!(crossings.length(), 14);
+    let svg = web::campbell_svg(c, 900, 540).unwrap();
+    let document = web_sys::window().unwrap().document().unwrap();
+    let holder = document.create_element("div").unwrap();
+    holder.set_inner_html(&svg);
+    document.body().unwrap().append_child(&holder).unwrap();
+    let texts = holder.query_selector_all("svg text").unwrap();
+    let labels: Vec<String> =
+        (0..texts.length()).map(|i| texts.get(i).unwrap().text_content().unwrap_or_default().trim().to_string()).collect();
+    assert!(labels.iter().any(|l| l == "N=18"), "{labels:?}");
+    assert!(labels.iter().any(|l| l == "vertical bending 3"));
+    holder.remove();
+    assert!(web::wheelset_campbell(default_table(), 920.0, 200.0, 380.0, 1, 8, 17, 30, "x").is_err());
+}

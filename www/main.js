@@ -1,5 +1,6 @@
 // Wires the page to the wasm module: inputs -> calls -> DOM. No physics here.
 import init, * as wp from './pkg/wheel_polygon.js';
+import { initWheelset } from './wheelset.js';
 
 const FIELDS = [
   'diameter_mm', 'speed_kmh', 'frequencies_hz', 'tolerance_hz', 'diameter_new_mm',
@@ -157,7 +158,10 @@ function update() {
   state.report = report;
   state.updates += 1;
   state.lastUpdateMs = performance.now() - t0;
+  wheelset?.schedule();
 }
+
+let wheelset = null;
 
 function estimate() {
   clearErrors(['records']);
@@ -263,6 +267,14 @@ async function main() {
   $('export-svg').addEventListener('click', exportSvg);
   let resizeTimer;
   window.addEventListener('resize', () => { clearTimeout(resizeTimer); resizeTimer = setTimeout(update, 150); });
+  const calc = () => ({ form: readForm(), report: state.report });
+  calc.download = download;
+  calc.setFrequency = (hz) => { $('frequencies_hz').value = hz; update(); };
+  try {
+    wheelset = initWheelset(wp, calc);
+  } catch (err) {
+    $('model-err').textContent = `The wheelset panel could not start: ${err?.message ?? err}`;
+  }
   update();
   if (params.has('records')) estimate();
   state.ready = true;

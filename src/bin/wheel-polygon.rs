@@ -298,7 +298,7 @@ fn cmd_modes(args: &[String]) -> Result<(), Failure> {
     let o = Options::parse_with("modes", &["speed-rpm", "speed-kmh", "diameter-mm", "count"], &["shapes"], true, args)?;
     let model = o.model()?;
     let w = spin(&o)?;
-    emit(&modes_report::modes(&model, w, o.count()?, o.text("shapes").is_some())?)
+    emit(&modes_report::modes(&model, w, o.count()?, o.text("shapes").is_some(), true)?)
 }
 
 fn cmd_campbell(args: &[String]) -> Result<(), Failure> {

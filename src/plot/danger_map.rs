@@ -9,9 +9,9 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, clip_polygon, SERIES_COLOURS};
+use super::{check_size, clip_polygon, draw_error, SERIES_COLOURS};
 use crate::calculator::CalculatorInput;
-use crate::limits::{InputError, InputErrors};
+use crate::limits::InputErrors;
 
 /// Speed in km/h on order N's line at diameter `d_mm` for frequency `f_hz`.
 fn line_kmh(d_mm: f64, f_hz: f64, n: u32) -> f64 {
@@ -61,9 +61,6 @@ pub fn bands(input: &CalculatorInput) -> Vec<Band> {
     out
 }
 
-fn draw_err<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> InputErrors {
-    InputError::new("chart", format!("the danger map could not be drawn: {e}")).into()
-}
 
 /// Draws the danger map for checked input as an SVG document.
 pub fn danger_map_svg(
@@ -79,7 +76,7 @@ pub fn danger_map_svg(
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(draw_err)?;
+        root.fill(&WHITE).map_err(draw_error)?;
         // x is −D so that the axis runs from the new wheel (left) to the limit (right).
         let mut chart = ChartBuilder::on(&root)
             .caption(
@@ -90,7 +87,7 @@ pub fn danger_map_svg(
             .x_label_area_size(52)
             .y_label_area_size(64)
             .build_cartesian_2d(-dn..-dl, vmin..vmax)
-            .map_err(draw_err)?;
+            .map_err(draw_error)?;
         chart
             .configure_mesh()
             .x_desc("Wheel diameter (mm), new → limit")
@@ -102,7 +99,7 @@ pub fn danger_map_svg(
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 15))
             .draw()
-            .map_err(draw_err)?;
+            .map_err(draw_error)?;
 
         for (fi, &f) in input.frequencies_hz.iter().enumerate() {
             let (r, g, b) = SERIES_COLOURS[fi % SERIES_COLOURS.len()];
@@ -114,7 +111,7 @@ pub fn danger_map_svg(
                     let shade = if b.order % 2 == 0 { 0.30 } else { 0.20 };
                     Polygon::new(pts, colour.mix(shade).filled())
                 }))
-                .map_err(draw_err)?
+                .map_err(draw_error)?
                 .label(format!("f1 = {f} Hz ± {} Hz", input.tolerance_hz))
                 .legend(move |(x, y)| {
                     Rectangle::new([(x, y - 5), (x + 14, y + 5)], colour.mix(0.5).filled())
@@ -129,7 +126,7 @@ pub fn danger_map_svg(
                             clipped.iter().map(|&(d, v)| (-d, v)),
                             colour.stroke_width(1),
                         ))
-                        .map_err(draw_err)?;
+                        .map_err(draw_error)?;
                 }
                 if let Some((d, v)) = b.label_at {
                     chart
@@ -138,7 +135,7 @@ pub fn danger_map_svg(
                             (-d, v),
                             ("sans-serif", 14).into_font().color(&colour.mix(0.95)),
                         )))
-                        .map_err(draw_err)?;
+                        .map_err(draw_error)?;
                 }
             }
         }
@@ -151,14 +148,14 @@ pub fn danger_map_svg(
                     [(-dn, v), (-dl, v)],
                     RGBColor(90, 90, 90).stroke_width(1),
                 ))
-                .map_err(draw_err)?;
+                .map_err(draw_error)?;
         }
         if (dl..=dn).contains(&d) && (vmin..=vmax).contains(&v) {
             chart
                 .draw_series([EmptyElement::at((-d, v))
                     + Circle::new((0, 0), 6, BLACK.stroke_width(2))
                     + Text::new(format!("{d} mm, {v} km/h"), (10, -20), ("sans-serif", 14))])
-                .map_err(draw_err)?;
+                .map_err(draw_error)?;
         }
         chart
             .configure_series_labels()
@@ -167,8 +164,8 @@ pub fn danger_map_svg(
             .label_font(("sans-serif", 14))
             .position(SeriesLabelPosition::UpperLeft)
             .draw()
-            .map_err(draw_err)?;
-        root.present().map_err(draw_err)?;
+            .map_err(draw_error)?;
+        root.present().map_err(draw_error)?;
     }
     Ok(svg)
 }

@@ -5,9 +5,17 @@
 //! a page's main thread only (not in a Web Worker, not under Node). Natively the
 //! text is placed with plotters' built-in estimate, which is enough for tests.
 
+pub mod axle;
+pub mod campbell;
 pub mod danger_map;
+pub mod mode_shape;
 
-use crate::limits::InputError;
+use crate::limits::{InputError, InputErrors};
+
+/// Wraps a plotters drawing failure as an input error the page can show.
+pub(crate) fn draw_error<E: std::error::Error + Send + Sync>(e: plotters::drawing::DrawingAreaErrorKind<E>) -> InputErrors {
+    InputError::new("chart", format!("the chart could not be drawn: {e}")).into()
+}
 
 /// Smallest and largest chart sides accepted, in pixels.
 pub const MIN_SIDE_PX: u32 = 200;

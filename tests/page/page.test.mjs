@@ -4,70 +4,14 @@
 // under target/, and reports the wasm size and the time of a full page update.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import { readFileSync, mkdirSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
-import net from 'node:net';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { startServer, openPage, www, shots } from './harness.mjs';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const www = path.join(root, 'www');
-const shots = path.join(root, 'target');
-let server, browser, base;
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = net.createServer();
-    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
-    s.on('error', reject);
-  });
-}
-
-async function waitForServer(url, ms = 10000) {
-  const t0 = Date.now();
-  for (;;) {
-    try { const r = await fetch(url); if (r.ok) return; } catch { /* not yet */ }
-    if (Date.now() - t0 > ms) throw new Error(`server at ${url} did not start`);
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
-
-before(async () => {
-  const port = await freePort();
-  base = `http://127.0.0.1:${port}`;
-  server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', www],
-    { stdio: 'ignore' });
-  await waitForServer(`${base}/index.html`);
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
-  });
-});
-
-after(async () => {
-  await browser?.close();
-  server?.kill();
-});
-
-// A page that records every console error, uncaught exception and off-origin request.
-async function openPage(query = '') {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 1100 }, acceptDownloads: true });
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
-  page.on('request', (r) => {
-    const u = r.url();
-    if (!u.startsWith(base) && !u.startsWith('blob:') && !u.startsWith('data:')) problems.push(`off-origin request: ${u}`);
-  });
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
-  await page.goto(`${base}/index.html${query}`);
-  await page.waitForFunction(() => window.wheelPolygon?.ready === true, null, { timeout: 15000 });
-  return { page, context, problems };
-}
+let env;
+before(async () => { env = await startServer(); });
+after(async () => { await env?.stop(); });
 
 const tableRows = (page, id) => page.$$eval(`#${id} tbody tr`, (rows) => rows.map((r) => ({
   cells: [...r.cells].map((c) => c.textContent.trim()), hit: r.classList.contains('hit'),
@@ -84,7 +28,7 @@ async function typeInto(page, id, text) {
 }
 
 test('default view: verdict, tables, danger map labels', async () => {
-  const { page, context, problems } = await openPage();
+  const { page, context, problems } = await openPage(env);
   const verdict = await page.textContent('.verdict .verdict-text');
   assert.match(verdict, /^order 20\.1 — on the critical line for 20 lobes/);
   const speeds = await tableRows(page, 'speeds-table');
@@ -104,7 +48,7 @@ test('default view: verdict, tables, danger map labels', async () => {
 });
 
 test('typing updates the verdict, the tables and the URL', async () => {
-  const { page, context, problems } = await openPage();
+  const { page, context, problems } = await openPage(env);
   await typeInto(page, 'diameter_mm', '915');
   assert.match(await page.textContent('.verdict .verdict-text'), /^order 20\.0 — on the critical line for 20 lobes/);
   await urlMatches(page, /diameter_mm=915(&|$)/);
@@ -124,7 +68,7 @@ test('typing updates the verdict, the tables and the URL', async () => {
 });
 
 test('an input error shows by its field and keeps the last good result', async () => {
-  const { page, context, problems } = await openPage();
+  const { page, context, problems } = await openPage(env);
   await typeInto(page, 'diameter_mm', '915');
   const urlBefore = await urlMatches(page, /diameter_mm=915(&|$)/);
   await typeInto(page, 'diameter_mm', '9200');
@@ -149,7 +93,7 @@ test('an input error shows by its field and keeps the last good result', async (
 });
 
 test('a link reproduces the view; embed mode hides the chrome', async () => {
-  const { page, context, problems } = await openPage('?diameter_mm=875&speed_kmh=300&frequencies_hz=576&embed=1');
+  const { page, context, problems } = await openPage(env, '?diameter_mm=875&speed_kmh=300&frequencies_hz=576&embed=1');
   assert.equal(await page.inputValue('#diameter_mm'), '875');
   assert.match(await page.textContent('.verdict .verdict-text'), /^order 19\.0 — on the critical line for 19 lobes/);
   assert.equal(await page.isVisible('header.chrome'), false);
@@ -160,7 +104,7 @@ test('a link reproduces the view; embed mode hides the chrome', async () => {
 });
 
 test('field records estimate f1 and set it', async () => {
-  const { page, context, problems } = await openPage();
+  const { page, context, problems } = await openPage(env);
   await page.click('#estimate');
   assert.match(await page.textContent('.estimate'), /Estimated f1 = 577\.0 Hz, standard deviation 2\.4 Hz \(3 records/);
   const rows = await page.$$eval('#estimate-result tbody tr', (rs) => rs.map((r) => r.cells[3].textContent));
@@ -177,7 +121,7 @@ test('field records estimate f1 and set it', async () => {
 });
 
 test('exports: tables as CSV, chart as SVG', async () => {
-  const { page, context, problems } = await openPage();
+  const { page, context, problems } = await openPage(env);
   const grab = async (button) => {
     const [dl] = await Promise.all([page.waitForEvent('download'), page.click(button)]);
     const file = await dl.path();
@@ -201,7 +145,7 @@ test('measured: release wasm size and full page update time', async () => {
   const gz = gzipSync(wasm, { level: 9 }).length;
   console.log(`# release wasm: ${wasm.length} bytes, ${gz} bytes gzipped (budget 409600)`);
   assert.ok(gz < 400 * 1024, `gzipped wasm ${gz} bytes exceeds 400 KB`);
-  const { page, context, problems } = await openPage();
+  const { page, context, problems } = await openPage(env);
   const times = await page.evaluate(async () => {
     const input = document.getElementById('diameter_mm');
     const out = [];

@@ -1,0 +1,205 @@
+//! The rotor model as the page's editing tables show it: lengths in mm,
+//! stiffness in MN/m, damping in kN·s/m, Young's modulus in GPa. Converting here
+//! keeps the page's JavaScript free of units; `to_model` checks everything.
+
+use serde::{Deserialize, Serialize};
+
+use crate::limits::InputErrors;
+use crate::rotor::model::ProportionalDamping;
+use crate::rotor::{Disk, Material, RotorModel, ShaftElement, Support};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShaftRow {
+    pub length_mm: f64,
+    pub outer_diameter_mm: f64,
+    pub inner_diameter_mm: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DiskRow {
+    pub node: usize,
+    pub mass_kg: f64,
+    pub polar_inertia_kg_m2: f64,
+    pub diametral_inertia_kg_m2: f64,
+    pub eccentricity_mm: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SupportRow {
+    pub node: usize,
+    pub stiffness_longitudinal_mn_m: f64,
+    pub stiffness_vertical_mn_m: f64,
+    pub damping_longitudinal_kn_s_m: f64,
+    pub damping_vertical_kn_s_m: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelTable {
+    pub name: String,
+    pub density_kg_m3: f64,
+    pub youngs_modulus_gpa: f64,
+    pub poisson_ratio: f64,
+    pub shear_deformation: bool,
+    pub rotary_inertia: bool,
+    pub gyroscopic: bool,
+    pub shaft: Vec<ShaftRow>,
+    pub disks: Vec<DiskRow>,
+    pub supports: Vec<SupportRow>,
+    /// Kept as they are: the tables do not edit them.
+    #[serde(default)]
+    pub cross_coupling_n_m: Vec<[f64; 2]>,
+    #[serde(default)]
+    pub proportional_damping: Option<ProportionalDamping>,
+    #[serde(default)]
+    pub notes: String,
+}
+
+/// Column headings with units, for each table, in the order of the fields.
+pub fn columns() -> serde_json::Value {
+    serde_json::json!({
+        "shaft": [["length_mm", "Length", "mm"], ["outer_diameter_mm", "Outer Ø", "mm"], ["inner_diameter_mm", "Inner Ø", "mm"]],
+        "disks": [["node", "Node", ""], ["mass_kg", "Mass", "kg"], ["polar_inertia_kg_m2", "Polar inertia", "kg·m²"],
+                  ["diametral_inertia_kg_m2", "Diametral inertia", "kg·m²"], ["eccentricity_mm", "Eccentricity", "mm"]],
+        "supports": [["node", "Node", ""], ["stiffness_vertical_mn_m", "Vertical stiffness", "MN/m"],
+                     ["stiffness_longitudinal_mn_m", "Longitudinal stiffness", "MN/m"],
+                     ["damping_vertical_kn_s_m", "Vertical damping", "kN·s/m"],
+                     ["damping_longitudinal_kn_s_m", "Longitudinal damping", "kN·s/m"]]
+    })
+}
+
+impl ModelTable {
+    pub fn from_model(m: &RotorModel) -> Self {
+        Self {
+            name: m.name.clone(),
+            density_kg_m3: m.material.density_kg_m3,
+            youngs_modulus_gpa: m.material.youngs_modulus_pa * 1e-9,
+            poisson_ratio: m.material.poisson_ratio,
+            shear_deformation: m.shear_deformation,
+            rotary_inertia: m.rotary_inertia,
+            gyroscopic: m.gyroscopic,
+            shaft: m
+                .shaft
+                .iter()
+                .map(|e| ShaftRow {
+                    length_mm: e.length_m * 1e3,
+                    outer_diameter_mm: e.outer_diameter_m * 1e3,
+                    inner_diameter_mm: e.inner_diameter_m * 1e3,
+                })
+                .collect(),
+            disks: m
+                .disks
+                .iter()
+                .map(|d| DiskRow {
+                    node: d.node,
+                    mass_kg: d.mass_kg,
+                    polar_inertia_kg_m2: d.polar_inertia_kg_m2,
+                    diametral_inertia_kg_m2: d.diametral_inertia_kg_m2,
+                    eccentricity_mm: d.eccentricity_m * 1e3,
+                })
+                .collect(),
+            supports: m
+                .supports
+                .iter()
+                .map(|s| SupportRow {
+                    node: s.node,
+                    stiffness_longitudinal_mn_m: s.stiffness_longitudinal_n_m * 1e-6,
+                    stiffness_vertical_mn_m: s.stiffness_vertical_n_m * 1e-6,
+                    damping_longitudinal_kn_s_m: s.damping_longitudinal_n_s_m * 1e-3,
+                    damping_vertical_kn_s_m: s.damping_vertical_n_s_m * 1e-3,
+                })
+                .collect(),
+            cross_coupling_n_m: m
+                .supports
+                .iter()
+                .map(|s| [s.stiffness_longitudinal_vertical_n_m, s.stiffness_vertical_longitudinal_n_m])
+                .collect(),
+            proportional_damping: m.proportional_damping,
+            notes: m.notes.clone(),
+        }
+    }
+
+    /// Back to a model file in SI units, checked.
+    pub fn to_model(&self) -> Result<RotorModel, InputErrors> {
+        let m = RotorModel {
+            name: self.name.clone(),
+            material: Material {
+                density_kg_m3: self.density_kg_m3,
+                youngs_modulus_pa: self.youngs_modulus_gpa * 1e9,
+                poisson_ratio: self.poisson_ratio,
+            },
+            shear_deformation: self.shear_deformation,
+            rotary_inertia: self.rotary_inertia,
+            gyroscopic: self.gyroscopic,
+            shaft: self
+                .shaft
+                .iter()
+                .map(|r| ShaftElement {
+                    length_m: r.length_mm * 1e-3,
+                    outer_diameter_m: r.outer_diameter_mm * 1e-3,
+                    inner_diameter_m: r.inner_diameter_mm * 1e-3,
+                })
+                .collect(),
+            disks: self
+                .disks
+                .iter()
+                .map(|r| Disk {
+                    node: r.node,
+                    mass_kg: r.mass_kg,
+                    polar_inertia_kg_m2: r.polar_inertia_kg_m2,
+                    diametral_inertia_kg_m2: r.diametral_inertia_kg_m2,
+                    eccentricity_m: r.eccentricity_mm * 1e-3,
+                })
+                .collect(),
+            supports: self
+                .supports
+                .iter()
+                .enumerate()
+                .map(|(i, r)| {
+                    let cross = self.cross_coupling_n_m.get(i).copied().unwrap_or([0.0, 0.0]);
+                    Support {
+                        node: r.node,
+                        stiffness_longitudinal_n_m: r.stiffness_longitudinal_mn_m * 1e6,
+                        stiffness_vertical_n_m: r.stiffness_vertical_mn_m * 1e6,
+                        damping_longitudinal_n_s_m: r.damping_longitudinal_kn_s_m * 1e3,
+                        damping_vertical_n_s_m: r.damping_vertical_kn_s_m * 1e3,
+                        stiffness_longitudinal_vertical_n_m: cross[0],
+                        stiffness_vertical_longitudinal_n_m: cross[1],
+                    }
+                })
+                .collect(),
+            proportional_damping: self.proportional_damping,
+            notes: self.notes.clone(),
+        };
+        m.validate()?;
+        Ok(m)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotor::wheelset::WheelsetParameters;
+
+    #[test]
+    fn round_trip_keeps_the_model() {
+        let m = WheelsetParameters::default().model();
+        let back = ModelTable::from_model(&m).to_model().unwrap();
+        assert_eq!(back.shaft.len(), m.shaft.len());
+        for (a, b) in back.shaft.iter().zip(&m.shaft) {
+            assert!((a.length_m - b.length_m).abs() < 1e-15);
+        }
+        assert!((back.supports[1].stiffness_vertical_n_m - 20e6).abs() < 1e-6);
+        assert_eq!(back.material.youngs_modulus_pa, 2.059e11);
+    }
+
+    #[test]
+    fn bad_rows_are_reported() {
+        let mut t = ModelTable::from_model(&WheelsetParameters::default().model());
+        t.disks[0].node = 99;
+        assert!(t.to_model().unwrap_err().to_string().contains("disks[0].node"));
+    }
+}

@@ -1,0 +1,59 @@
+// Shared by the page tests: serves www/ on 127.0.0.1 and opens pages in Debian's
+// Chromium that record console errors, uncaught exceptions and off-origin requests.
+import { spawn } from 'node:child_process';
+import net from 'node:net';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+export const www = path.join(root, 'www');
+export const shots = path.join(root, 'target');
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer();
+    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
+    s.on('error', reject);
+  });
+}
+
+async function waitForServer(url, ms = 10000) {
+  const t0 = Date.now();
+  for (;;) {
+    try { const r = await fetch(url); if (r.ok) return; } catch { /* not yet */ }
+    if (Date.now() - t0 > ms) throw new Error(`server at ${url} did not start`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
+export async function startServer() {
+  const port = await freePort();
+  const base = `http://127.0.0.1:${port}`;
+  const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', www],
+    { stdio: 'ignore' });
+  await waitForServer(`${base}/index.html`);
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
+  });
+  return { base, browser, stop: async () => { await browser.close(); server.kill(); } };
+}
+
+export async function openPage({ base, browser }, query = '') {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 1100 }, acceptDownloads: true });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
+  page.on('request', (r) => {
+    const u = r.url();
+    if (!u.startsWith(base) && !u.startsWith('blob:') && !u.startsWith('data:')) problems.push(`off-origin request: ${u}`);
+  });
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+  await page.goto(`${base}/index.html${query}`);
+  await page.waitForFunction(() => window.wheelPolygon?.ready === true, null, { timeout: 15000 });
+  return { page, context, problems };
+}
+

@@ -1,0 +1,207 @@
+// The wheelset panel: model tables, axle drawing, modes, mode shape, Campbell
+// diagram. Wires inputs to the wasm calls and results to the DOM; no physics here.
+
+const $ = (id) => document.getElementById(id);
+const TRACKED = 'vertical bending 3';
+const fmt = (x, d = 1) => Number(x).toFixed(d);
+
+function cell(row, text, cls) {
+  const td = row.insertCell();
+  td.textContent = text;
+  if (cls) td.className = cls;
+  return td;
+}
+
+function svgInto(id, svgText) {
+  // The SVG is the module's own output (numbers and fixed labels), never file text.
+  const frag = document.createRange().createContextualFragment(svgText);
+  const svg = frag.firstElementChild;
+  svg.removeAttribute('height');
+  svg.setAttribute('width', '100%');
+  $(id).replaceChildren(svg);
+}
+
+function widthOf(id, min = 320, max = 1200) {
+  return Math.round(Math.min(max, Math.max(min, $(id).clientWidth || 800)));
+}
+
+export function initWheelset(wp, calc) {
+  const columns = wp.modelColumns();
+  const presets = wp.wheelsetPresets();
+  const st = { table: structuredClone(presets[0].table), modes: null, selected: null, campbell: null, timer: null };
+  window.wheelPolygon.wheelset = st;
+
+  const select = $('preset');
+  for (const p of presets) {
+    const o = document.createElement('option');
+    o.value = p.id; o.textContent = p.name;
+    select.append(o);
+  }
+
+  function showModelError(err) {
+    const list = Array.isArray(err?.errors) ? err.errors : [{ field: null, message: String(err?.message ?? err) }];
+    $('model-err').textContent = list.map((e) => e.message).join(' ');
+    for (const input of document.querySelectorAll('.model-tables input')) input.removeAttribute('aria-invalid');
+    for (const { field } of list) {
+      // "shaft[3].length_m" -> the input of that row and column.
+      const m = /^(shaft|disks|supports)\[(\d+)\]\.(\w+)$/.exec(field ?? '');
+      if (!m) continue;
+      const stem = m[3].replace(/_(m|n_m|n_s_m|pa)$/, '');
+      for (const input of document.querySelectorAll(`input[data-table="${m[1]}"][data-row="${m[2]}"]`)) {
+        if (input.dataset.key.startsWith(stem)) input.setAttribute('aria-invalid', 'true');
+      }
+    }
+  }
+
+  function renderTables() {
+    for (const name of ['shaft', 'disks', 'supports']) {
+      const table = $(`${name}-table`);
+      const head = document.createElement('thead');
+      const hr = head.insertRow();
+      if (name === 'shaft') hr.append(Object.assign(document.createElement('th'), { textContent: 'Element' }));
+      for (const [, label, unit] of columns[name]) {
+        const th = document.createElement('th');
+        th.scope = 'col';
+        th.textContent = unit ? `${label} (${unit})` : label;
+        hr.append(th);
+      }
+      const body = document.createElement('tbody');
+      st.table[name].forEach((row, i) => {
+        const tr = body.insertRow();
+        if (name === 'shaft') cell(tr, `${i} (${i}→${i + 1})`);
+        for (const [key, label, unit] of columns[name]) {
+          const input = document.createElement('input');
+          input.inputMode = 'decimal';
+          input.value = String(Number(row[key].toPrecision(10)));
+          input.dataset.table = name; input.dataset.row = String(i); input.dataset.key = key;
+          input.setAttribute('aria-label', `${name} ${i} ${label}${unit ? ` (${unit})` : ''}`);
+          tr.insertCell().append(input);
+        }
+      });
+      table.replaceChildren(head, body);
+    }
+  }
+
+  function onEdit(ev) {
+    const t = ev.target;
+    if (!t.dataset?.table) return;
+    const text = t.value.trim();
+    st.table[t.dataset.table][Number(t.dataset.row)][t.dataset.key] = text === '' ? NaN : Number(text);
+    schedule();
+  }
+
+  function renderModes(report) {
+    const body = $('modes-table').tBodies[0];
+    body.replaceChildren();
+    report.modes.forEach((m, i) => {
+      const tr = body.insertRow();
+      if (m.label === TRACKED) tr.classList.add('tracked');
+      if (i === st.selected) tr.classList.add('selected');
+      cell(tr, m.label); cell(tr, fmt(m.frequency_hz, 2), 'num'); cell(tr, fmt(m.damped_frequency_hz, 2), 'num');
+      cell(tr, fmt(m.log_dec, 4), 'num'); cell(tr, m.whirl); cell(tr, m.plane);
+      tr.addEventListener('click', () => { st.selected = i; renderModes(report); drawShape(); });
+    });
+  }
+
+  function drawShape() {
+    const mode = st.modes?.modes[st.selected];
+    if (!mode) return;
+    const w = widthOf('mode-shape', 320, 900);
+    svgInto('mode-shape', wp.modeShapeSvg(st.table, mode, w, Math.round(w * 0.55)));
+  }
+
+  function renderCrossings(c, report) {
+    const body = $('crossings-table').tBodies[0];
+    body.replaceChildren();
+    for (const x of c.crossings) {
+      const tr = body.insertRow();
+      const calcRow = report?.critical_speeds.find((r) => r.order === x.order
+        && r.frequency_hz === report.input.frequencies_hz[0]);
+      cell(tr, x.order, 'num'); cell(tr, fmt(x.speed_kmh, 1), 'num'); cell(tr, fmt(x.frequency_hz, 1), 'num');
+      cell(tr, calcRow ? fmt(calcRow.speed_kmh, 1) : '—', 'num');
+    }
+  }
+
+  function refresh() {
+    const t0 = performance.now();
+    const { form, report } = calc();
+    if (!report) return;
+    const { diameter_mm, speed_kmh, speed_min_kmh, speed_max_kmh, order_min, order_max } = report.input;
+    try {
+      svgInto('axle', wp.axleSvg(st.table, widthOf('axle'), 260));
+      st.modes = wp.wheelsetModes(st.table, speed_kmh, diameter_mm, 12, true);
+      if (st.selected == null || st.selected >= st.modes.modes.length) {
+        const k = st.modes.modes.findIndex((m) => m.label === TRACKED);
+        st.selected = k >= 0 ? k : 0;
+      }
+      st.campbell = wp.wheelsetCampbell(st.table, diameter_mm, speed_min_kmh, speed_max_kmh, 37, 10,
+        order_min, order_max, TRACKED);
+    } catch (err) {
+      showModelError(err);
+      $('model-status').textContent = 'Showing the last valid model results: correct the marked value.';
+      return;
+    }
+    $('model-err').textContent = '';
+    for (const input of document.querySelectorAll('.model-tables input')) input.removeAttribute('aria-invalid');
+    $('modes-speed').textContent = fmt(speed_kmh, 1);
+    $('modes-diameter').textContent = fmt(diameter_mm, 1);
+    renderModes(st.modes);
+    drawShape();
+    const w = widthOf('campbell');
+    svgInto('campbell', wp.campbellSvg(st.campbell, w, Math.round(w * 0.6)));
+    renderCrossings(st.campbell, report);
+    const tracked = st.modes.modes.find((m) => m.label === TRACKED);
+    const use = $('use-model-f1');
+    use.disabled = !tracked;
+    if (tracked) {
+      use.textContent = `Use ${fmt(tracked.damped_frequency_hz, 1)} Hz (${tracked.label}) as f1`;
+      use.dataset.hz = fmt(tracked.damped_frequency_hz, 1);
+    }
+    st.lastMs = performance.now() - t0;
+    $('model-status').textContent = `${st.modes.degrees_of_freedom} degrees of freedom, `
+      + `${st.modes.basis_modes} basis modes; solved in ${fmt(st.lastMs, 0)} ms.`;
+    window.wheelPolygon.wheelsetReady = true;
+    void form;
+  }
+
+  function schedule() {
+    clearTimeout(st.timer);
+    st.timer = setTimeout(refresh, 200);
+  }
+
+  select.addEventListener('change', () => {
+    const p = presets.find((x) => x.id === select.value);
+    st.table = structuredClone(p.table);
+    st.selected = null;
+    renderTables();
+    refresh();
+  });
+  $('model-editor').addEventListener('input', onEdit);
+  $('model-file').addEventListener('change', async (ev) => {
+    const file = ev.target.files?.[0];
+    if (!file) return;
+    try {
+      if (file.size > 2_000_000) throw new Error(`model file is ${file.size} bytes; the limit is 2000000`);
+      st.table = wp.modelTableFromJson(await file.text());
+    } catch (err) {
+      showModelError(err);
+      return;
+    } finally {
+      ev.target.value = '';
+    }
+    st.selected = null;
+    renderTables();
+    refresh();
+  });
+  $('save-model').addEventListener('click', () => {
+    try {
+      calc.download('wheelset-model.json', wp.modelJsonFromTable(st.table), 'application/json');
+    } catch (err) {
+      showModelError(err);
+    }
+  });
+  $('use-model-f1').addEventListener('click', (ev) => calc.setFrequency(ev.currentTarget.dataset.hz));
+
+  renderTables();
+  return { refresh, schedule };
+}
