@@ -18,11 +18,13 @@
 pub mod calculator;
 pub mod calibration;
 pub mod critical;
+pub mod fleet;
 pub mod limits;
 pub mod modal;
 pub mod model_table;
 pub mod modes_report;
 pub mod plot;
+pub mod profile;
 pub mod records;
 pub mod rotor;
 pub mod table;

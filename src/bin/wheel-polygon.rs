@@ -8,6 +8,7 @@ use std::process::ExitCode;
 
 use serde::Serialize;
 use wheel_polygon::calculator;
+use wheel_polygon::{fleet, profile};
 use wheel_polygon::modes_report::{self, MAX_MODES, SPEED_RPM};
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::RotorModel;
@@ -28,6 +29,10 @@ USAGE:
   wheel-polygon modes MODEL.json [--speed-rpm R | --speed-kmh V --diameter-mm D] [--count 10] [--shapes]
   wheel-polygon campbell MODEL.json --speeds-rpm START:STOP:COUNT [--count 10]
   wheel-polygon campbell MODEL.json --speeds-kmh START:STOP:COUNT --diameter-mm D [--count 10]
+  wheel-polygon spectrum PROFILE.csv [--max-order 60] [--diameter-mm D] [--alarms '15-25: 20; 1-5: 30']
+                          (columns angle_deg or arc_mm, then deviation_um and any further tracks in µm)
+  wheel-polygon fleet FLEET.csv --frequency-hz F     (columns wheel_id,diameter_mm,speed_kmh
+                          [,measured_order,measured_level_db])
   wheel-polygon calibrate MODEL.json --parameter /disks/0/mass_kg[,/disks/1/mass_kg] --range LOW:HIGH
                           --mode 'vertical bending 3' --target-hz 577       (prints the tuned model)
 
@@ -339,9 +344,65 @@ fn cmd_calibrate(args: &[String]) -> Result<(), Failure> {
     emit(&cal)
 }
 
+/// Reads the file named as the command's positional argument.
+fn read_text(o: &Options, what: &str) -> Result<(String, String), Failure> {
+    let path = o.positional.clone().ok_or_else(|| Failure(format!("'{}' needs a {what} file", o.command)))?;
+    let bytes = std::fs::read(&path).map_err(|e| Failure(format!("cannot read {what} file '{path}': {e}")))?;
+    let text = String::from_utf8(bytes).map_err(|_| Failure(format!("{what} file '{path}' is not UTF-8 text")))?;
+    Ok((path, text))
+}
+
+fn with_path(path: &str, e: InputErrors) -> Failure {
+    let parts: Vec<String> = e.0.iter().map(|x| x.message.clone()).collect();
+    Failure(format!("{path}: {}", parts.join("; ")))
+}
+
+fn cmd_spectrum(args: &[String]) -> Result<(), Failure> {
+    let o = Options::parse_with("spectrum", &["max-order", "diameter-mm", "alarms"], &[], true, args)?;
+    let max_order = match o.text("max-order") {
+        Some(t) => t.trim().parse::<u32>().map_err(|_| {
+            Failure(format!("--max-order must be a whole number between 1 and {}, got '{t}'", profile::MAX_ORDER))
+        })?,
+        None => 60,
+    };
+    if !(1..=profile::MAX_ORDER).contains(&max_order) {
+        return Err(Failure(format!("--max-order must be between 1 and {}, got {max_order}", profile::MAX_ORDER)));
+    }
+    let diameter = match o.text("diameter-mm") {
+        Some(t) => Some(DIAMETER_MM.parse("diameter-mm", t)?),
+        None => None,
+    };
+    let (path, text) = read_text(&o, "profile")?;
+    let measured = profile::parse_csv(&text, diameter).map_err(|e| with_path(&path, e))?;
+    let report = profile::spectrum(&measured, max_order, diameter)?;
+    let mut out = serde_json::to_value(&report).map_err(|e| Failure(format!("cannot write JSON: {e}")))?;
+    // The resampled profiles (720 points a track) stay out of the command line's answer.
+    if let Some(tracks) = out.get_mut("tracks").and_then(|t| t.as_array_mut()) {
+        for t in tracks {
+            if let Some(obj) = t.as_object_mut() {
+                obj.remove("profile_um");
+            }
+        }
+    }
+    if let Some(a) = o.text("alarms") {
+        let alarms = profile::parse_alarms(a)?;
+        out["alarms"] = serde_json::to_value(&alarms).unwrap_or_default();
+        out["exceedances"] = serde_json::to_value(profile::exceedances(&report.orders, &alarms)).unwrap_or_default();
+    }
+    emit(&out)
+}
+
+fn cmd_fleet(args: &[String]) -> Result<(), Failure> {
+    let o = Options::parse_with("fleet", &["frequency-hz"], &[], true, args)?;
+    let (path, text) = read_text(&o, "fleet")?;
+    let f = o.optional("frequency-hz", &FREQUENCY_HZ, 580.0)?;
+    let wheels = fleet::parse_csv(&text).map_err(|e| with_path(&path, e))?;
+    emit(&fleet::fleet(&wheels, f)?)
+}
+
 fn run(args: &[String]) -> Result<(), Failure> {
     let Some(cmd) = args.first() else {
-        return Err(Failure("no command given (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate; see --help)".into()));
+        return Err(Failure("no command given (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet; see --help)".into()));
     };
     let rest = &args[1..];
     match cmd.as_str() {
@@ -353,6 +414,8 @@ fn run(args: &[String]) -> Result<(), Failure> {
         "modes" => cmd_modes(rest),
         "campbell" => cmd_campbell(rest),
         "calibrate" => cmd_calibrate(rest),
+        "spectrum" => cmd_spectrum(rest),
+        "fleet" => cmd_fleet(rest),
         "help" | "--help" | "-h" => {
             let _ = writeln!(std::io::stdout(), "{USAGE}");
             Ok(())
@@ -362,7 +425,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
             Ok(())
         }
         other => Err(Failure(format!(
-            "unknown command '{other}' (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate; see --help)"
+            "unknown command '{other}' (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet; see --help)"
         ))),
     }
 }

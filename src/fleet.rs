@@ -1,0 +1,211 @@
+//! The fleet table: many wheels (`wheel_id,diameter_mm,speed_kmh`, optional
+//! `measured_order`, `measured_level_db`), each with its current polygon order,
+//! its detuning from the nearest whole order, the next critical diameter it will
+//! wear into at its speed, and a risk score to rank them (docs/fleet.md).
+
+use serde::{Deserialize, Serialize};
+
+use crate::critical::{analyse_order, critical_diameter_m};
+use crate::limits::{clip, InputError, InputErrors, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH};
+use crate::table;
+use crate::units::{kmh_to_m_s, m_to_mm, mm_to_m};
+
+/// Most wheels in one table.
+pub const MAX_WHEELS: usize = 100_000;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WheelInput {
+    pub wheel_id: String,
+    pub diameter_mm: f64,
+    pub speed_kmh: f64,
+    pub measured_order: Option<u32>,
+    pub measured_level_db: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WheelRow {
+    pub wheel_id: String,
+    pub diameter_mm: f64,
+    pub speed_kmh: f64,
+    /// m = f1 / f2.
+    pub order: f64,
+    pub nearest_order: u32,
+    /// m − N.
+    pub detuning_orders: f64,
+    /// The next D_N = N v / (π f1) below the current diameter, with N = ⌊m⌋.
+    pub next_critical_diameter_mm: Option<f64>,
+    pub next_critical_order: Option<u32>,
+    /// Wear left before that diameter, mm.
+    pub margin_mm: Option<f64>,
+    /// 0 … 100, see `risk`.
+    pub risk: f64,
+    pub measured_order: Option<u32>,
+    pub measured_level_db: Option<f64>,
+}
+
+/// Risk score, 0 … 100 (a product choice, docs/fleet.md):
+/// 100 × (1 − 2 |m − N|) says how close the wheel runs to a critical line (100
+/// on it, 0 half-way between two); a measured polygon of the predicted order N
+/// adds its level above 0 dB re 1 µm, two points per dB, up to 100.
+pub fn risk(detuning_orders: f64, nearest_order: u32, measured_order: Option<u32>, measured_level_db: Option<f64>) -> f64 {
+    let proximity = 100.0 * (1.0 - 2.0 * detuning_orders.abs()).clamp(0.0, 1.0);
+    let evidence = match (measured_order, measured_level_db) {
+        (Some(n), Some(l)) if n == nearest_order => 2.0 * l.max(0.0),
+        _ => 0.0,
+    };
+    (proximity + evidence).min(100.0)
+}
+
+/// One wheel's row at constant frequency `frequency_hz`.
+pub fn evaluate(w: &WheelInput, frequency_hz: f64) -> WheelRow {
+    let d = mm_to_m(w.diameter_mm);
+    let v = kmh_to_m_s(w.speed_kmh);
+    let a = analyse_order(d, v, frequency_hz);
+    // As the wheel wears, m = π D f1 / v falls: the next whole order below m.
+    let n_next = if a.order.fract() == 0.0 { a.order as u32 - 1 } else { a.order.floor() as u32 };
+    let next = (n_next >= 1).then(|| critical_diameter_m(v, frequency_hz, n_next));
+    WheelRow {
+        wheel_id: w.wheel_id.clone(),
+        diameter_mm: w.diameter_mm,
+        speed_kmh: w.speed_kmh,
+        order: a.order,
+        nearest_order: a.nearest_order,
+        detuning_orders: a.detuning_orders,
+        next_critical_diameter_mm: next.map(m_to_mm),
+        next_critical_order: next.map(|_| n_next),
+        margin_mm: next.map(|dn| m_to_mm(d - dn)),
+        risk: risk(a.detuning_orders, a.nearest_order, w.measured_order, w.measured_level_db),
+        measured_order: w.measured_order,
+        measured_level_db: w.measured_level_db,
+    }
+}
+
+/// Parses a fleet CSV; errors carry line numbers.
+pub fn parse_csv(text: &str) -> Result<Vec<WheelInput>, InputErrors> {
+    let field = "fleet";
+    let t = table::parse(field, "fleet", text)?;
+    let need = |name: &str| t.column(field, name).map_err(|e| InputError::new(field, format!("{}; expected wheel_id,diameter_mm,speed_kmh", e.message)));
+    let (iid, idm, iv) = (need("wheel_id")?, need("diameter_mm")?, need("speed_kmh")?);
+    let io = t.columns.iter().position(|c| c == "measured_order");
+    let il = t.columns.iter().position(|c| c == "measured_level_db");
+    if t.rows.len() > MAX_WHEELS {
+        return Err(InputError::new(field, format!("at most {MAX_WHEELS} wheels at once, got {}", t.rows.len())).into());
+    }
+    let mut out = Vec::with_capacity(t.rows.len());
+    let mut errors = Vec::new();
+    for row in &t.rows {
+        let at = |e: InputError| InputError::new(field, format!("line {}: {}", row.line, e.message));
+        let parsed = (|| -> Result<WheelInput, InputError> {
+            let id = row.cells[iid].trim();
+            if id.is_empty() {
+                return Err(InputError::new(field, "wheel_id is empty".to_string()));
+            }
+            let opt = |i: Option<usize>| i.map(|i| row.cells[i].trim()).filter(|c| !c.is_empty());
+            Ok(WheelInput {
+                wheel_id: clip(id),
+                diameter_mm: DIAMETER_MM.parse(field, &row.cells[idm])?,
+                speed_kmh: SPEED_KMH.parse(field, &row.cells[iv])?,
+                measured_order: opt(io).map(|c| ORDER.parse_integer(field, c)).transpose()?,
+                measured_level_db: opt(il)
+                    .map(|c| crate::limits::Limit { what: "measured level", unit: "dB", min: -60.0, max: 100.0, min_inclusive: true }.parse(field, c))
+                    .transpose()?,
+            })
+        })();
+        match parsed {
+            Ok(w) => out.push(w),
+            Err(e) => {
+                errors.push(at(e));
+                if errors.len() >= 20 {
+                    break;
+                }
+            }
+        }
+    }
+    if !errors.is_empty() {
+        return Err(InputErrors(errors));
+    }
+    Ok(out)
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FleetReport {
+    pub frequency_hz: f64,
+    /// Highest risk first.
+    pub wheels: Vec<WheelRow>,
+}
+
+/// Every wheel at one constant frequency, ranked by risk (ties: smallest margin first).
+pub fn fleet(wheels: &[WheelInput], frequency_hz: f64) -> Result<FleetReport, InputErrors> {
+    FREQUENCY_HZ.check("frequency_hz", frequency_hz)?;
+    let mut rows: Vec<WheelRow> = wheels.iter().map(|w| evaluate(w, frequency_hz)).collect();
+    rows.sort_by(|a, b| {
+        b.risk.total_cmp(&a.risk).then(a.margin_mm.unwrap_or(f64::INFINITY).total_cmp(&b.margin_mm.unwrap_or(f64::INFINITY)))
+    });
+    Ok(FleetReport { frequency_hz, wheels: rows })
+}
+
+impl FleetReport {
+    pub fn to_csv(&self) -> String {
+        let mut s = format!(
+            "# fleet at f1 = {} Hz; risk 0-100 (docs/fleet.md)\nwheel_id,diameter_mm,speed_kmh,order,nearest_order,detuning_orders,next_critical_diameter_mm,next_critical_order,margin_mm,risk,measured_order,measured_level_db\n",
+            self.frequency_hz
+        );
+        let o = |x: Option<f64>| x.map(|v| format!("{v:.2}")).unwrap_or_default();
+        for w in &self.wheels {
+            let id = if w.wheel_id.contains([',', '"']) { format!("\"{}\"", w.wheel_id.replace('"', "\"\"")) } else { w.wheel_id.clone() };
+            s.push_str(&format!(
+                "{id},{},{},{:.3},{},{:.3},{},{},{},{:.1},{},{}\n",
+                w.diameter_mm,
+                w.speed_kmh,
+                w.order,
+                w.nearest_order,
+                w.detuning_orders,
+                o(w.next_critical_diameter_mm),
+                w.next_critical_order.map(|n| n.to_string()).unwrap_or_default(),
+                o(w.margin_mm),
+                w.risk,
+                w.measured_order.map(|n| n.to_string()).unwrap_or_default(),
+                o(w.measured_level_db),
+            ));
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wheel(id: &str, d: f64, v: f64) -> WheelInput {
+        WheelInput { wheel_id: id.into(), diameter_mm: d, speed_kmh: v, measured_order: None, measured_level_db: None }
+    }
+
+    #[test]
+    fn table_1_wheels() {
+        // 915 mm at 300 km/h and 580 Hz: m = 20.007, on order 20's line; wearing, it
+        // crosses that line's exact diameter D_20 = 914.68 mm next.
+        let r = evaluate(&wheel("a", 915.0, 300.0), 580.0);
+        assert_eq!(r.nearest_order, 20);
+        assert!((r.next_critical_diameter_mm.unwrap() - 914.68).abs() < 0.01);
+        assert!(r.risk > 98.0);
+        // 895 mm: m = 19.57, next critical D_19 = 868.95 mm, 26.05 mm of wear away.
+        let r = evaluate(&wheel("b", 895.0, 300.0), 580.0);
+        assert_eq!(r.next_critical_order, Some(19));
+        assert!((r.margin_mm.unwrap() - 26.05).abs() < 0.01);
+        assert!(r.risk < 90.0);
+    }
+
+    #[test]
+    fn ranking_and_errors() {
+        let f = fleet(&[wheel("far", 895.0, 300.0), wheel("on", 915.0, 300.0)], 580.0).unwrap();
+        assert_eq!(f.wheels[0].wheel_id, "on");
+        let e = parse_csv("wheel_id,diameter_mm,speed_kmh\nA,915,300\nB,9200,300\n").unwrap_err();
+        assert!(e.to_string().starts_with("line 3: wheel diameter must be between 300 and 1500 mm"), "{e}");
+        assert!(parse_csv("wheel,diameter_mm,speed_kmh\nA,915,300\n").is_err());
+        let ok = parse_csv("wheel_id,diameter_mm,speed_kmh,measured_order,measured_level_db\nA,915,300,20,12\nB,900,300,,\n").unwrap();
+        assert_eq!(ok[0].measured_order, Some(20));
+        assert_eq!(ok[1].measured_level_db, None);
+        // Measured evidence of the predicted order raises the risk.
+        assert!(evaluate(&ok[0], 580.0).risk >= evaluate(&wheel("A", 915.0, 300.0), 580.0).risk);
+    }
+}

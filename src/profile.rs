@@ -1,0 +1,536 @@
+//! Measured out-of-roundness: a wheel's radial deviation around its
+//! circumference (../shared/reference/domain.md, "Measured out-of-roundness").
+//!
+//! Read a CSV of `angle_deg,deviation_um` (or `arc_mm,deviation_um` with the
+//! diameter given), one or more revolutions, rows in any order, extra columns as
+//! further measuring tracks. Each revolution is resampled to a uniform grid
+//! (periodic linear interpolation), the revolutions are averaged, the mean is
+//! removed, and per order n the Fourier coefficient c_n = (1/M) Σ r_k e^(−i n θ_k)
+//! gives the amplitude A_n = 2|c_n| (zero-to-peak), the phase (r = A cos(nθ + φ)),
+//! and the level L_n = 20 log10((A_n/√2) / 1 µm) in dB re 1 µm (rms convention;
+//! an amplitude convention reads 3.01 dB higher).
+
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+use realfft::{RealFftPlanner, RealToComplex};
+use serde::{Deserialize, Serialize};
+
+use crate::limits::{clip, InputError, InputErrors, DIAMETER_MM};
+use crate::table;
+
+/// Points per revolution of the uniform grid (0.5°) when the samples are not
+/// already uniform; uniformly spaced samples are used as they are (exact).
+pub const GRID_POINTS: usize = 720;
+/// Highest order that can be asked for: below the default grid's Nyquist order.
+pub const MAX_ORDER: u32 = (GRID_POINTS / 2 - 1) as u32;
+/// Most revolutions in one file.
+pub const MAX_REVOLUTIONS: usize = 100;
+/// Levels are not reported below this, dB re 1 µm (a zero amplitude has no level).
+pub const LEVEL_FLOOR_DB: f64 = -120.0;
+
+const FIELD: &str = "profile";
+
+/// How the position around the wheel is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Position {
+    AngleDeg,
+    ArcMm,
+}
+
+/// A measured profile as read: positions in degrees and one series per track.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MeasuredProfile {
+    pub position: Position,
+    pub tracks: Vec<String>,
+    /// Angle of each sample, degrees from the first revolution's zero.
+    pub angles_deg: Vec<f64>,
+    /// deviations_um[track][sample].
+    pub deviations_um: Vec<Vec<f64>>,
+    /// Things the reader did that a user should know (e.g. a closing point).
+    pub notes: Vec<String>,
+}
+
+fn bad(msg: String) -> InputErrors {
+    InputError::new(FIELD, msg).into()
+}
+
+/// Parses a profile CSV. `diameter_mm` is needed when positions are arc lengths.
+pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile, InputErrors> {
+    let t = table::parse(FIELD, "profile", text)?;
+    let (position, pos_col) = if let Some(i) = t.columns.iter().position(|c| c == "angle_deg") {
+        (Position::AngleDeg, i)
+    } else if let Some(i) = t.columns.iter().position(|c| c == "arc_mm") {
+        (Position::ArcMm, i)
+    } else {
+        return Err(bad(format!(
+            "line 1: the header needs a position column 'angle_deg' or 'arc_mm' and at least one deviation column such as 'deviation_um' (found: {})",
+            clip(&t.columns.join(","))
+        )));
+    };
+    let track_cols: Vec<usize> = (0..t.columns.len()).filter(|&i| i != pos_col).collect();
+    if track_cols.is_empty() {
+        return Err(bad("line 1: the header has no deviation column (for example 'deviation_um')".into()));
+    }
+    let circumference_mm = match (position, diameter_mm) {
+        (Position::ArcMm, None) => {
+            return Err(bad("positions are arc lengths (arc_mm): give the wheel diameter to turn them into angles".into()))
+        }
+        (_, Some(d)) => Some(std::f64::consts::PI * DIAMETER_MM.check("diameter_mm", d)?),
+        _ => None,
+    };
+    if t.rows.is_empty() {
+        return Err(bad("the profile has a header but no rows".into()));
+    }
+    let mut angles = Vec::with_capacity(t.rows.len());
+    let mut devs = vec![Vec::with_capacity(t.rows.len()); track_cols.len()];
+    let mut errors = Vec::new();
+    let mut seen: std::collections::HashMap<u64, u64> = std::collections::HashMap::new();
+    for row in &t.rows {
+        let num = |i: usize| -> Result<f64, String> {
+            let c = row.cells[i].trim();
+            match c.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ if c.is_empty() => Err(format!("line {}: column '{}' is empty", row.line, t.columns[i])),
+                _ => Err(format!("line {}: column '{}': '{}' is not a number", row.line, t.columns[i], clip(c))),
+            }
+        };
+        let pos = match num(pos_col) {
+            Ok(p) => p,
+            Err(e) => {
+                errors.push(InputError::new(FIELD, e));
+                continue;
+            }
+        };
+        let angle = match circumference_mm {
+            Some(c) if position == Position::ArcMm => pos / c * 360.0,
+            _ => pos,
+        };
+        if angle < 0.0 {
+            errors.push(InputError::new(FIELD, format!("line {}: the position must be 0 or more, got {pos}", row.line)));
+            continue;
+        }
+        if angle >= 360.0 * MAX_REVOLUTIONS as f64 + 1e-9 {
+            errors.push(InputError::new(
+                FIELD,
+                format!("line {}: position {pos} is beyond {MAX_REVOLUTIONS} revolutions, the limit", row.line),
+            ));
+            continue;
+        }
+        if let Some(first) = seen.insert(angle.to_bits(), row.line) {
+            errors.push(InputError::new(FIELD, format!("line {}: position {pos} repeats line {first}", row.line)));
+            continue;
+        }
+        let mut vals = Vec::with_capacity(track_cols.len());
+        for &c in &track_cols {
+            match num(c) {
+                Ok(v) => vals.push(v),
+                Err(e) => {
+                    errors.push(InputError::new(FIELD, e));
+                    break;
+                }
+            }
+        }
+        if vals.len() == track_cols.len() {
+            angles.push(angle);
+            for (k, v) in vals.into_iter().enumerate() {
+                devs[k].push(v);
+            }
+        }
+        if errors.len() >= 20 {
+            break;
+        }
+    }
+    if !errors.is_empty() {
+        return Err(InputErrors(errors));
+    }
+    Ok(MeasuredProfile {
+        position,
+        tracks: track_cols.iter().map(|&i| t.columns[i].clone()).collect(),
+        angles_deg: angles,
+        deviations_um: devs,
+        notes: Vec::new(),
+    })
+}
+
+/// One order of the spectrum.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OrderLevel {
+    pub order: u32,
+    /// Zero-to-peak amplitude, µm.
+    pub amplitude_um: f64,
+    /// φ in r = A cos(nθ + φ), rad.
+    pub phase_rad: f64,
+    /// 20 log10((A/√2) / 1 µm): rms convention, dB re 1 µm.
+    pub level_db: f64,
+    /// Wavelength on the tread π D / n, mm (when the diameter is known).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wavelength_mm: Option<f64>,
+}
+
+/// A one-third-octave wavelength band.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BandLevel {
+    /// Centre 10^(k/10) mm; edges at 10^(±1/20) of it.
+    pub centre_mm: f64,
+    pub low_mm: f64,
+    pub high_mm: f64,
+    /// Orders whose wavelength lies in the band.
+    pub orders: [u32; 2],
+    /// 10 log10(Σ (A_n/√2)² / 1 µm²), dB re 1 µm.
+    pub level_db: f64,
+}
+
+/// The spectrum of one track, averaged over the revolutions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrackSpectrum {
+    pub track: String,
+    pub orders: Vec<OrderLevel>,
+    /// Peak-to-peak of the averaged, mean-free profile, µm.
+    pub runout_um: f64,
+    pub bands: Vec<BandLevel>,
+    /// The averaged, mean-free profile on the uniform grid, µm.
+    pub profile_um: Vec<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SpectrumReport {
+    /// The first track's results, at the top for the command line's contract.
+    pub orders: Vec<OrderLevel>,
+    pub runout_um: f64,
+    pub bands: Vec<BandLevel>,
+    pub revolutions: usize,
+    pub samples: usize,
+    pub grid_points: usize,
+    pub diameter_mm: Option<f64>,
+    pub convention: String,
+    pub tracks: Vec<TrackSpectrum>,
+    pub notes: Vec<String>,
+}
+
+/// dB re 1 µm of an rms value in µm, floored.
+pub fn level_db(rms_um: f64) -> f64 {
+    if rms_um > 0.0 {
+        (20.0 * rms_um.log10()).max(LEVEL_FLOOR_DB)
+    } else {
+        LEVEL_FLOOR_DB
+    }
+}
+
+/// A real FFT of one grid size, planned once and reused ("plan once, run many").
+pub struct OrderAnalyser {
+    fft: Arc<dyn RealToComplex<f64>>,
+    points: usize,
+}
+
+impl OrderAnalyser {
+    pub fn new(points: usize) -> Self {
+        Self { fft: RealFftPlanner::<f64>::new().plan_fft_forward(points), points }
+    }
+
+    /// Orders 1 … max_order of a mean-free profile on a uniform grid whose first
+    /// point sits at `offset_deg`.
+    pub fn orders(&self, profile_um: &[f64], max_order: u32, offset_deg: f64, diameter_mm: Option<f64>) -> Vec<OrderLevel> {
+        let mut input = profile_um.to_vec();
+        let mut out = self.fft.make_output_vec();
+        // Lengths match by construction; a failure would leave zeros, never a panic.
+        let _ = self.fft.process(&mut input, &mut out);
+        let m = self.points as f64;
+        let top = (self.points.saturating_sub(1) / 2) as u32;
+        (1..=max_order.min(top))
+            .map(|n| {
+                // Samples at θ_k = θ0 + 2πk/M: c_n = e^(−i n θ0) × DFT_n / M.
+                let shift = realfft::num_complex::Complex::from_polar(1.0, -f64::from(n) * offset_deg.to_radians());
+                let c = out[n as usize] * shift / m;
+                let a = 2.0 * c.norm();
+                OrderLevel {
+                    order: n,
+                    amplitude_um: a,
+                    phase_rad: c.arg(),
+                    level_db: level_db(a / std::f64::consts::SQRT_2),
+                    wavelength_mm: diameter_mm.map(|d| PI * d / f64::from(n)),
+                }
+            })
+            .collect()
+    }
+}
+
+/// Periodic linear interpolation of (angle°, value) samples of one revolution
+/// onto the uniform grid θ_k = 360° k / M.
+fn resample(samples: &mut [(f64, f64)]) -> Vec<f64> {
+    samples.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let n = samples.len();
+    let mut out = Vec::with_capacity(GRID_POINTS);
+    let mut j = 0; // samples[j] is the last sample at or before the grid angle
+    for k in 0..GRID_POINTS {
+        let th = 360.0 * k as f64 / GRID_POINTS as f64;
+        while j + 1 < n && samples[j + 1].0 <= th {
+            j += 1;
+        }
+        let (a, b) = if th < samples[0].0 {
+            // Before the first sample: between the last (one turn back) and the first.
+            (samples[n - 1], samples[0])
+        } else {
+            (samples[j], samples[(j + 1) % n])
+        };
+        let (ta, mut tb) = (a.0, b.0);
+        let th_eff = if th < ta { th + 360.0 } else { th };
+        if tb <= ta {
+            tb += 360.0;
+        }
+        let t = if tb > ta { (th_eff - ta) / (tb - ta) } else { 0.0 };
+        out.push(a.1 + t * (b.1 - a.1));
+    }
+    out
+}
+
+fn bands(orders_all: &[OrderLevel], diameter_mm: f64) -> Vec<BandLevel> {
+    let circ = PI * diameter_mm;
+    let top = orders_all.last().map(|o| o.order).unwrap_or(1);
+    let lambda_min = circ / f64::from(top);
+    let mut out = Vec::new();
+    // Centres 10^(k/10) mm from about 1 mm to the circumference.
+    for k in 0..=40 {
+        let centre = 10f64.powf(f64::from(k) / 10.0);
+        let (low, high) = (centre * 10f64.powf(-0.05), centre * 10f64.powf(0.05));
+        if high < lambda_min || low > circ {
+            continue;
+        }
+        let inside: Vec<&OrderLevel> = orders_all
+            .iter()
+            .filter(|o| {
+                let l = circ / f64::from(o.order);
+                l >= low && l < high
+            })
+            .collect();
+        if inside.is_empty() {
+            continue;
+        }
+        let energy: f64 = inside.iter().map(|o| (o.amplitude_um / std::f64::consts::SQRT_2).powi(2)).sum();
+        out.push(BandLevel {
+            centre_mm: centre,
+            low_mm: low,
+            high_mm: high,
+            orders: [inside.iter().map(|o| o.order).min().unwrap_or(0), inside.iter().map(|o| o.order).max().unwrap_or(0)],
+            level_db: level_db(energy.sqrt()),
+        });
+    }
+    out
+}
+
+/// Spectrum of every track of a measured profile.
+pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f64>) -> Result<SpectrumReport, InputErrors> {
+    if !(1..=MAX_ORDER).contains(&max_order) {
+        return Err(InputError::new("max_order", format!("the highest order must be between 1 and {MAX_ORDER}, got {max_order}")).into());
+    }
+    if let Some(d) = diameter_mm {
+        DIAMETER_MM.check("diameter_mm", d)?;
+    }
+    let mut notes = profile.notes.clone();
+    // Revolution k holds angles in [360 k, 360 (k + 1)); a lone last point at
+    // exactly 360 k closes revolution k − 1 (the same place on the wheel).
+    let mut revs = profile.angles_deg.iter().map(|a| (a / 360.0).floor() as usize).max().unwrap_or(0) + 1;
+    let last_start = 360.0 * (revs - 1) as f64;
+    let lone_closing = revs > 1 && profile.angles_deg.iter().filter(|&&a| a >= last_start).all(|&a| a == last_start);
+    if lone_closing {
+        revs -= 1;
+        notes.push(format!("the sample at {last_start}° closes revolution {revs} and is counted there"));
+    }
+    let need = (2 * max_order as usize + 1).max(8);
+    let mut per_rev: Vec<Vec<usize>> = vec![Vec::new(); revs];
+    let mut notes = notes;
+    for (i, &a) in profile.angles_deg.iter().enumerate() {
+        let k = ((a / 360.0).floor() as usize).min(revs - 1);
+        per_rev[k].push(i);
+    }
+    for (k, idx) in per_rev.iter().enumerate() {
+        if idx.len() < need {
+            return Err(bad(format!(
+                "revolution {} has {} samples; resolving order {max_order} needs at least {need} per revolution",
+                k + 1,
+                idx.len()
+            )));
+        }
+    }
+    // Each revolution's samples, angles within the revolution, sorted.
+    let rev_samples = |t: usize| -> Vec<Vec<(f64, f64)>> {
+        per_rev
+            .iter()
+            .enumerate()
+            .map(|(k, idx)| {
+                let mut s: Vec<(f64, f64)> =
+                    idx.iter().map(|&i| (profile.angles_deg[i] - 360.0 * k as f64, profile.deviations_um[t][i])).collect();
+                // The closing sample sits at 360° of its revolution: the same place as 0°.
+                for p in s.iter_mut() {
+                    if p.0 >= 360.0 {
+                        p.0 -= 360.0;
+                    }
+                }
+                s.sort_by(|a, b| a.0.total_cmp(&b.0));
+                s.dedup_by(|a, b| a.0 == b.0);
+                s
+            })
+            .collect()
+    };
+    // Uniform samples, the same in every revolution, are used as they are: the DFT
+    // on them is exact. Otherwise periodic linear interpolation onto 0.5°.
+    let first = rev_samples(0);
+    let uniform = first.iter().all(|s| s.len() == first[0].len()) && first.iter().all(|s| {
+        let n = s.len() as f64;
+        s.iter().enumerate().all(|(i, p)| (p.0 - first[0][0].0 - 360.0 * i as f64 / n).abs() < 1e-6)
+            && (s[0].0 - first[0][0].0).abs() < 1e-9
+    });
+    let (points, offset) = if uniform { (first[0].len(), first[0][0].0) } else { (GRID_POINTS, 0.0) };
+    if uniform {
+        notes.push(format!("samples are uniform ({points} per revolution): used as they are, no resampling"));
+    } else {
+        notes.push(format!("samples resampled by linear interpolation onto {GRID_POINTS} points per revolution"));
+    }
+    let analyser = OrderAnalyser::new(points);
+    let mut tracks = Vec::new();
+    for (t, name) in profile.tracks.iter().enumerate() {
+        let mut avg = vec![0.0; points];
+        for mut s in rev_samples(t) {
+            let grid = if uniform { s.iter().map(|p| p.1).collect() } else { resample(&mut s) };
+            for (g, v) in avg.iter_mut().zip(grid) {
+                *g += v / revs as f64;
+            }
+        }
+        let mean = avg.iter().sum::<f64>() / points as f64;
+        for v in avg.iter_mut() {
+            *v -= mean;
+        }
+        let all = analyser.orders(&avg, u32::MAX, offset, diameter_mm);
+        let runout = avg.iter().copied().fold(f64::NEG_INFINITY, f64::max) - avg.iter().copied().fold(f64::INFINITY, f64::min);
+        tracks.push(TrackSpectrum {
+            track: name.clone(),
+            orders: all[..(max_order as usize).min(all.len())].to_vec(),
+            runout_um: runout,
+            bands: diameter_mm.map(|d| bands(&all, d)).unwrap_or_default(),
+            profile_um: avg,
+        });
+    }
+    if diameter_mm.is_none() {
+        notes.push("no wheel diameter given: wavelengths and one-third-octave bands are left out".into());
+    }
+    let first = tracks.first().cloned().ok_or_else(|| bad("the profile has no deviation column".into()))?;
+    Ok(SpectrumReport {
+        orders: first.orders,
+        runout_um: first.runout_um,
+        bands: first.bands,
+        revolutions: revs,
+        samples: profile.angles_deg.len(),
+        grid_points: points,
+        diameter_mm,
+        convention: "amplitude_um: zero-to-peak; level_db: 20 log10(rms / 1 µm), rms = amplitude / √2 (an amplitude convention reads 3.01 dB higher); runout_um: peak-to-peak of the averaged profile".into(),
+        tracks,
+        notes,
+    })
+}
+
+/// An operator's own alarm level for a band of orders.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Alarm {
+    pub order_min: u32,
+    pub order_max: u32,
+    pub level_db: f64,
+}
+
+/// An order above its alarm level.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Exceedance {
+    pub order: u32,
+    pub level_db: f64,
+    pub alarm_db: f64,
+    pub excess_db: f64,
+}
+
+/// Parses alarm levels like "15-25: 20; 1-5: 30" (orders: dB re 1 µm).
+pub fn parse_alarms(text: &str) -> Result<Vec<Alarm>, InputErrors> {
+    let mut out = Vec::new();
+    for part in text.split([';', '\n']).map(str::trim).filter(|p| !p.is_empty()) {
+        let bad = || InputErrors::from(InputError::new("alarms", format!("alarm levels look like '15-25: 20' (orders: dB), got '{}'", clip(part))));
+        let (orders, level) = part.split_once(':').ok_or_else(bad)?;
+        let (a, b) = match orders.trim().split_once('-') {
+            Some((a, b)) => (a.trim(), b.trim()),
+            None => (orders.trim(), orders.trim()),
+        };
+        let (a, b): (u32, u32) = (a.parse().map_err(|_| bad())?, b.parse().map_err(|_| bad())?);
+        let level: f64 = level.trim().parse().map_err(|_| bad())?;
+        if a == 0 || b < a || b > MAX_ORDER || !level.is_finite() || !(-60.0..=100.0).contains(&level) {
+            return Err(InputError::new(
+                "alarms",
+                format!("alarm '{}': orders must run 1 … {MAX_ORDER} upwards and the level lie between −60 and 100 dB", clip(part)),
+            )
+            .into());
+        }
+        out.push(Alarm { order_min: a, order_max: b, level_db: level });
+    }
+    Ok(out)
+}
+
+/// Orders whose level is above the operator's alarm for them.
+pub fn exceedances(orders: &[OrderLevel], alarms: &[Alarm]) -> Vec<Exceedance> {
+    orders
+        .iter()
+        .filter_map(|o| {
+            let alarm = alarms
+                .iter()
+                .filter(|a| (a.order_min..=a.order_max).contains(&o.order))
+                .map(|a| a.level_db)
+                .fold(f64::INFINITY, f64::min);
+            (o.level_db > alarm).then(|| Exceedance { order: o.order, level_db: o.level_db, alarm_db: alarm, excess_db: o.level_db - alarm })
+        })
+        .collect()
+}
+
+impl SpectrumReport {
+    /// The first track's orders as CSV.
+    pub fn orders_csv(&self) -> String {
+        let mut s = format!("# {}\norder,wavelength_mm,amplitude_um,phase_rad,level_db\n", self.convention);
+        for o in &self.orders {
+            let w = o.wavelength_mm.map(|w| format!("{w:.2}")).unwrap_or_default();
+            s.push_str(&format!("{},{w},{:.4},{:.4},{:.2}\n", o.order, o.amplitude_um, o.phase_rad, o.level_db));
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn levels_follow_the_rms_convention() {
+        // domain.md: 20 dB = 10 µm rms = 14.1 µm amplitude.
+        assert!((level_db(14.142_135_6 / std::f64::consts::SQRT_2) - 20.0).abs() < 1e-6);
+        assert_eq!(level_db(0.0), LEVEL_FLOOR_DB);
+    }
+
+    #[test]
+    fn resampling_is_exact_on_the_grid_and_periodic() {
+        let mut s: Vec<(f64, f64)> = (0..GRID_POINTS).rev().map(|k| (k as f64 * 0.5, k as f64)).collect();
+        let g = resample(&mut s);
+        assert_eq!(g[10], 10.0);
+        // Sparse samples: halfway between 350° and 10° (wrapping) at 0°.
+        let mut s = vec![(10.0, 2.0), (180.0, 0.0), (350.0, 0.0)];
+        let g = resample(&mut s);
+        assert!((g[0] - 1.0).abs() < 1e-12, "{}", g[0]);
+    }
+
+    #[test]
+    fn alarms_parse_and_apply() {
+        let a = parse_alarms("15-25: 20; 3: 30").unwrap();
+        assert_eq!(a.len(), 2);
+        let o = vec![
+            OrderLevel { order: 3, amplitude_um: 1.0, phase_rad: 0.0, level_db: 31.0, wavelength_mm: None },
+            OrderLevel { order: 20, amplitude_um: 1.0, phase_rad: 0.0, level_db: 19.0, wavelength_mm: None },
+        ];
+        let e = exceedances(&o, &a);
+        assert_eq!(e.len(), 1);
+        assert_eq!(e[0].order, 3);
+        assert!(parse_alarms("x").is_err());
+        assert!(parse_alarms("25-15: 20").is_err());
+    }
+}
