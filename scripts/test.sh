@@ -18,4 +18,4 @@ echo "== release build"
 bash scripts/build.sh
 
 echo "== page test (playwright-core + Chromium)"
-timeout 600 node --test tests/page/
+timeout 900 node --test --test-concurrency=1 tests/page/

@@ -339,7 +339,6 @@ pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f
     }
     let need = (2 * max_order as usize + 1).max(8);
     let mut per_rev: Vec<Vec<usize>> = vec![Vec::new(); revs];
-    let mut notes = notes;
     for (i, &a) in profile.angles_deg.iter().enumerate() {
         let k = ((a / 360.0).floor() as usize).min(revs - 1);
         per_rev[k].push(i);
@@ -480,7 +479,7 @@ pub fn exceedances(orders: &[OrderLevel], alarms: &[Alarm]) -> Vec<Exceedance> {
                 .filter(|a| (a.order_min..=a.order_max).contains(&o.order))
                 .map(|a| a.level_db)
                 .fold(f64::INFINITY, f64::min);
-            (o.level_db > alarm).then(|| Exceedance { order: o.order, level_db: o.level_db, alarm_db: alarm, excess_db: o.level_db - alarm })
+            (o.level_db > alarm).then_some(Exceedance { order: o.order, level_db: o.level_db, alarm_db: alarm, excess_db: o.level_db - alarm })
         })
         .collect()
 }
@@ -495,6 +494,29 @@ impl SpectrumReport {
         }
         s
     }
+}
+
+/// An order the calculator predicts at the measured wheel's diameter and the
+/// cruise speed: the nearest whole order of f1 / f2 for each constant frequency.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PredictedOrder {
+    pub order: u32,
+    pub frequency_hz: f64,
+    /// m = f1 / f2 itself.
+    pub exact_order: f64,
+    /// "critical", "near" or "clear", as the calculator's verdict.
+    pub status: crate::calculator::Status,
+}
+
+/// The calculator's orders for the measured wheel (its own diameter, the
+/// calculator's speed, frequencies and tolerance).
+pub fn predicted_orders(input: &crate::calculator::CalculatorInput, wheel_diameter_mm: f64) -> Result<Vec<PredictedOrder>, InputErrors> {
+    let at = crate::calculator::CalculatorInput { diameter_mm: wheel_diameter_mm, ..input.clone() };
+    let r = crate::calculator::calculate(&at)?;
+    Ok(r.verdicts
+        .iter()
+        .map(|v| PredictedOrder { order: v.order.nearest_order, frequency_hz: v.order.frequency_hz, exact_order: v.order.order, status: v.status })
+        .collect())
 }
 
 #[cfg(test)]

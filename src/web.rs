@@ -331,3 +331,66 @@ pub fn campbell_svg(campbell: JsValue, width_px: u32, height_px: u32) -> Result<
     let c: modes_report::TrainCampbell = from_js("campbell", "Campbell diagram", campbell)?;
     campbell_plot::campbell_svg(&c, width_px, height_px).map_err(errs)
 }
+
+// ---- Measured out-of-roundness and the fleet table --------------------------
+
+use crate::{fleet, profile};
+
+/// Reads a measured profile (CSV text, never uploaded) and returns its spectrum,
+/// the calculator's predicted orders for this wheel, the operator's alarms and
+/// their exceedances, and the charts as SVG. `diameter_mm` is the measured
+/// wheel's; `form` is the calculator's form (speed, frequencies, tolerance).
+#[wasm_bindgen(js_name = measuredProfile)]
+pub fn measured_profile(text: &str, diameter_mm: f64, max_order: u32, alarms: &str, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
+    if text.len() > crate::table::MAX_BYTES {
+        return Err(js_error(&InputError::new("profile", format!("the file is {} bytes; the limit is {}", text.len(), crate::table::MAX_BYTES)).into()));
+    }
+    crate::limits::DIAMETER_MM.check("profile_diameter_mm", diameter_mm).map_err(|e| js_error(&e.into()))?;
+    let measured = profile::parse_csv(text, Some(diameter_mm)).map_err(errs)?;
+    let report = profile::spectrum(&measured, max_order, Some(diameter_mm)).map_err(errs)?;
+    let alarms = profile::parse_alarms(alarms).map_err(errs)?;
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(errs)?;
+    let predicted = profile::predicted_orders(&input, diameter_mm).map_err(errs)?;
+    let exceed = profile::exceedances(&report.orders, &alarms);
+    let p = &report.tracks[0].profile_um;
+    let (polar, exaggeration) = crate::plot::profile::polar_svg(p, diameter_mm, None, width_px.min(700)).map_err(errs)?;
+    let line = crate::plot::profile::line_svg(p, width_px, width_px / 3 + 120).map_err(errs)?;
+    let bars = crate::plot::profile::spectrum_svg(&report.orders, &predicted, &alarms, width_px, width_px / 2).map_err(errs)?;
+    #[derive(Serialize)]
+    struct Out<'a> {
+        spectrum: &'a profile::SpectrumReport,
+        predicted: Vec<profile::PredictedOrder>,
+        alarms: Vec<profile::Alarm>,
+        exceedances: Vec<profile::Exceedance>,
+        orders_csv: String,
+        polar_svg: String,
+        exaggeration: f64,
+        line_svg: String,
+        spectrum_svg: String,
+    }
+    to_js(&Out {
+        spectrum: &report,
+        predicted,
+        alarms,
+        exceedances: exceed,
+        orders_csv: report.orders_csv(),
+        polar_svg: polar,
+        exaggeration,
+        line_svg: line,
+        spectrum_svg: bars,
+    })
+}
+
+/// The fleet table from CSV text at constant frequency `frequency_hz`, ranked by risk.
+#[wasm_bindgen(js_name = fleetTable)]
+pub fn fleet_table(text: &str, frequency_hz: f64) -> Result<JsValue, JsValue> {
+    let wheels = fleet::parse_csv(text).map_err(errs)?;
+    to_js(&fleet::fleet(&wheels, frequency_hz).map_err(errs)?)
+}
+
+/// The fleet table as CSV text for export.
+#[wasm_bindgen(js_name = fleetCsv)]
+pub fn fleet_csv(text: &str, frequency_hz: f64) -> Result<String, JsValue> {
+    let wheels = fleet::parse_csv(text).map_err(errs)?;
+    Ok(fleet::fleet(&wheels, frequency_hz).map_err(errs)?.to_csv())
+}

@@ -208,3 +208,32 @@ fn campbell_renders_into_the_dom_with_crossings() {
     holder.remove();
     assert!(web::wheelset_campbell(default_table(), 920.0, 200.0, 380.0, 1, 8, 17, 30, "x").is_err());
 }
+
+#[wasm_bindgen_test]
+fn measured_profile_and_fleet_in_the_browser() {
+    let mut csv = String::from("angle_deg,deviation_um\n");
+    for k in 0..360 {
+        let th = (k as f64).to_radians();
+        csv.push_str(&format!("{k},{}\n", 30.0 * (18.0 * th).cos()));
+    }
+    let r = web::measured_profile(&csv, 920.0, 40, "15-25: 20", form(&[]), 700).unwrap();
+    let orders = Array::from(&get(&get(&r, "spectrum"), "orders"));
+    assert!((num(&orders.get(17), "amplitude_um") - 30.0).abs() < 1e-6);
+    assert_eq!(Array::from(&get(&r, "exceedances")).length(), 1);
+    let document = web_sys::window().unwrap().document().unwrap();
+    let holder = document.create_element("div").unwrap();
+    holder.set_inner_html(&get(&r, "spectrum_svg").as_string().unwrap());
+    assert!(holder.text_content().unwrap().contains("Order (lobes per revolution)"));
+    // Hostile inputs give errors, and the module still answers.
+    assert!(error_message(&web::measured_profile("angle_deg,deviation_um\n0,x\n", 920.0, 40, "", form(&[]), 700).unwrap_err())
+        .contains("line 2"));
+    assert!(web::measured_profile(&csv, f64::NAN, 40, "", form(&[]), 700).is_err());
+    assert!(web::measured_profile(&csv, 920.0, 0, "", form(&[]), 700).is_err());
+    assert!(web::measured_profile(&csv, 920.0, 40, "garbage", form(&[]), 700).is_err());
+    assert!(web::measured_profile(&csv, 920.0, 40, "", JsValue::NULL, 700).is_err());
+    let f = web::fleet_table("wheel_id,diameter_mm,speed_kmh\nA,915,300\n", 580.0).unwrap();
+    assert_eq!(Array::from(&get(&f, "wheels")).length(), 1);
+    assert!(web::fleet_table("wheel_id,diameter_mm,speed_kmh\nA,915,300\n", f64::INFINITY).is_err());
+    assert!(web::fleet_table("", 580.0).is_err());
+    assert!(web::measured_profile(&csv, 920.0, 40, "", form(&[]), 700).is_ok());
+}

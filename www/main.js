@@ -1,6 +1,7 @@
 // Wires the page to the wasm module: inputs -> calls -> DOM. No physics here.
 import init, * as wp from './pkg/wheel_polygon.js';
 import { initWheelset } from './wheelset.js';
+import { initMeasured, initFleet } from './measured.js';
 
 const FIELDS = [
   'diameter_mm', 'speed_kmh', 'frequencies_hz', 'tolerance_hz', 'diameter_new_mm',
@@ -276,6 +277,12 @@ async function main() {
     $('model-err').textContent = `The wheelset panel could not start: ${err?.message ?? err}`;
   }
   update();
+  try {
+    initMeasured(wp, calc);
+    initFleet(wp, calc);
+  } catch (err) {
+    $('profile-err').textContent = `The measured-wheel panels could not start: ${err?.message ?? err}`;
+  }
   if (params.has('records')) estimate();
   state.ready = true;
 }

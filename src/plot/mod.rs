@@ -9,6 +9,7 @@ pub mod axle;
 pub mod campbell;
 pub mod danger_map;
 pub mod mode_shape;
+pub mod profile;
 
 use crate::limits::{InputError, InputErrors};
 

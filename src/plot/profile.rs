@@ -1,0 +1,160 @@
+//! Charts of a measured profile: the wheel as a polar plot with the deviation
+//! exaggerated by a stated factor, the deviation over angle, and the order
+//! spectrum as bars with the predicted orders and the alarm levels marked.
+
+use std::f64::consts::PI;
+
+use plotters::prelude::*;
+
+use super::{check_size, draw_error};
+use crate::limits::{InputError, InputErrors};
+use crate::profile::{Alarm, OrderLevel, PredictedOrder};
+
+fn check_profile(profile_um: &[f64]) -> Result<(), InputErrors> {
+    if profile_um.len() < 8 || profile_um.iter().any(|v| !v.is_finite()) {
+        return Err(InputError::new("profile", "the profile needs at least 8 finite points").into());
+    }
+    Ok(())
+}
+
+/// The wheel's outline, deviation × `exaggeration` on a unit circle.
+/// `exaggeration` None chooses one that makes the largest deviation 15 % of the radius.
+pub fn polar_svg(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>, width_px: u32) -> Result<(String, f64), InputErrors> {
+    check_profile(profile_um)?;
+    let (w, _) = check_size(width_px, width_px)?;
+    let radius_um = diameter_mm * 500.0;
+    let peak = profile_um.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-9);
+    let k = exaggeration.unwrap_or(0.15 * radius_um / peak);
+    if !(k.is_finite() && k > 0.0) {
+        return Err(InputError::new("exaggeration", "the exaggeration factor must be a positive number").into());
+    }
+    let n = profile_um.len();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, w)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_error)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(format!("Measured profile, deviation × {k:.0}"), ("sans-serif", 15))
+            .margin(12)
+            .build_cartesian_2d(-1.25..1.25, -1.25..1.25)
+            .map_err(draw_error)?;
+        let grey = RGBColor(190, 190, 190);
+        chart
+            .draw_series(LineSeries::new((0..=360).map(|i| { let t = f64::from(i).to_radians(); (t.cos(), t.sin()) }), grey.stroke_width(1)))
+            .map_err(draw_error)?;
+        let pts: Vec<(f64, f64)> = (0..=n)
+            .map(|i| {
+                let t = 2.0 * PI * (i % n) as f64 / n as f64;
+                let r = 1.0 + k * profile_um[i % n] / radius_um;
+                (r * t.cos(), r * t.sin())
+            })
+            .collect();
+        chart.draw_series(LineSeries::new(pts, RGBColor(0, 114, 178).stroke_width(2))).map_err(draw_error)?;
+        for (deg, label) in [(0.0, "0°"), (90.0, "90°"), (180.0, "180°"), (270.0, "270°")] {
+            let t: f64 = f64::to_radians(deg);
+            chart
+                .draw_series(std::iter::once(Text::new(label, (1.15 * t.cos() - 0.05, 1.15 * t.sin()), ("sans-serif", 12))))
+                .map_err(draw_error)?;
+        }
+        root.present().map_err(draw_error)?;
+    }
+    Ok((svg, k))
+}
+
+/// Deviation over the angle, µm.
+pub fn line_svg(profile_um: &[f64], width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+    check_profile(profile_um)?;
+    let (w, h) = check_size(width_px, height_px)?;
+    let n = profile_um.len();
+    let peak = profile_um.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-3) * 1.1;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_error)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption("Radial deviation around the wheel", ("sans-serif", 15))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..360.0, -peak..peak)
+            .map_err(draw_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("Angle (°)")
+            .y_desc("Deviation (µm)")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(("sans-serif", 12))
+            .light_line_style(RGBColor(240, 240, 240))
+            .draw()
+            .map_err(draw_error)?;
+        chart
+            .draw_series(LineSeries::new((0..n).map(|i| (360.0 * i as f64 / n as f64, profile_um[i])), RGBColor(0, 114, 178).stroke_width(2)))
+            .map_err(draw_error)?;
+        root.present().map_err(draw_error)?;
+    }
+    Ok(svg)
+}
+
+/// The order spectrum as bars (dB re 1 µm, rms), predicted orders in red with a
+/// label, the operator's alarm levels as steps.
+pub fn spectrum_svg(orders: &[OrderLevel], predicted: &[PredictedOrder], alarms: &[Alarm], width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+    let (w, h) = check_size(width_px, height_px)?;
+    let top = orders.last().map(|o| o.order).unwrap_or(1);
+    if orders.is_empty() {
+        return Err(InputError::new("orders", "no orders to draw").into());
+    }
+    let hi = orders.iter().map(|o| o.level_db).fold(0.0f64, f64::max).max(alarms.iter().map(|a| a.level_db).fold(0.0, f64::max)) + 6.0;
+    let lo = -20.0;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_error)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption("Order spectrum, level in dB re 1 µm (rms)", ("sans-serif", 15))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..f64::from(top) + 1.0, lo..hi)
+            .map_err(draw_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("Order (lobes per revolution)")
+            .y_desc("Level (dB re 1 µm)")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(("sans-serif", 12))
+            .light_line_style(RGBColor(240, 240, 240))
+            .draw()
+            .map_err(draw_error)?;
+        let blue = RGBColor(0, 114, 178);
+        let red = RGBColor(179, 38, 30);
+        chart
+            .draw_series(orders.iter().map(|o| {
+                let x = f64::from(o.order);
+                let c = if predicted.iter().any(|p| p.order == o.order) { red } else { blue };
+                Rectangle::new([(x - 0.35, lo), (x + 0.35, o.level_db.max(lo))], c.mix(0.85).filled())
+            }))
+            .map_err(draw_error)?;
+        for p in predicted {
+            if p.order <= top {
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("predicted N={}", p.order),
+                        (f64::from(p.order) + 0.4, hi - 3.0),
+                        ("sans-serif", 12).into_font().color(&red),
+                    )))
+                    .map_err(draw_error)?;
+            }
+        }
+        let amber = RGBColor(230, 159, 0);
+        for a in alarms {
+            let (x0, x1) = (f64::from(a.order_min) - 0.5, f64::from(a.order_max.min(top)) + 0.5);
+            chart.draw_series(LineSeries::new([(x0, a.level_db), (x1, a.level_db)], amber.stroke_width(2))).map_err(draw_error)?;
+            chart
+                .draw_series(std::iter::once(Text::new(format!("alarm {} dB", a.level_db), (x0, a.level_db + 1.0), ("sans-serif", 11).into_font().color(&amber))))
+                .map_err(draw_error)?;
+        }
+        root.present().map_err(draw_error)?;
+    }
+    Ok(svg)
+}

@@ -1,0 +1,183 @@
+// The measured-wheel and fleet panels: files read in the browser, wired to the
+// wasm calls; results to the DOM. No physics here.
+
+const $ = (id) => document.getElementById(id);
+const fmt = (x, d = 1) => Number(x).toFixed(d);
+
+function cell(row, text, cls) {
+  const td = row.insertCell();
+  td.textContent = text;
+  if (cls) td.className = cls;
+}
+
+function svgInto(id, svgText) {
+  // The SVG is the module's own output: numbers and fixed labels, never file text.
+  const svg = document.createRange().createContextualFragment(svgText).firstElementChild;
+  svg.removeAttribute('height');
+  svg.setAttribute('width', '100%');
+  $(id).replaceChildren(svg);
+}
+
+function errorText(err) {
+  const list = Array.isArray(err?.errors) ? err.errors : [{ message: String(err?.message ?? err) }];
+  return list.map((e) => e.message).join(' ');
+}
+
+export function initMeasured(wp, calc) {
+  const st = { text: null, name: null, result: null };
+  window.wheelPolygon.measured = st;
+  $('profile_diameter_mm').value = calc().report?.input.diameter_mm ?? 920;
+
+  function run() {
+    if (st.text == null) return;
+    for (const id of ['profile-err', 'profile_diameter_mm-err', 'profile_alarms-err']) $(id).textContent = '';
+    const w = Math.round(Math.min(1000, Math.max(400, $('profile-bars').clientWidth || 700)));
+    let r;
+    try {
+      r = wp.measuredProfile(st.text, Number($('profile_diameter_mm').value), Number($('profile_max_order').value),
+        $('profile_alarms').value, calc().form, w);
+    } catch (err) {
+      const field = err?.errors?.[0]?.field;
+      const box = field === 'profile_diameter_mm' ? 'profile_diameter_mm-err' : field === 'alarms' ? 'profile_alarms-err' : 'profile-err';
+      $(box).textContent = errorText(err);
+      return;
+    }
+    st.result = r;
+    const s = r.spectrum;
+    const predicted = r.predicted.map((p) => `N = ${p.order} (m = ${fmt(p.exact_order, 2)} at ${p.frequency_hz} Hz, ${p.status})`).join('; ');
+    $('profile-summary').textContent = `${st.name}: ${s.samples} samples, ${s.revolutions} revolution${s.revolutions === 1 ? '' : 's'}, `
+      + `${s.tracks.length} track${s.tracks.length === 1 ? '' : 's'} (shown: ${s.tracks[0].track}); radial run-out ${fmt(s.runout_um, 1)} µm peak-to-peak. `
+      + `Predicted by the calculator at ${$('profile_diameter_mm').value} mm: ${predicted}. ${s.notes.join('. ')}.`;
+    svgInto('profile-polar', r.polar_svg);
+    svgInto('profile-bars', r.spectrum_svg);
+    svgInto('profile-line', r.line_svg);
+    const ob = $('orders-table').tBodies[0];
+    ob.replaceChildren();
+    for (const o of s.orders) {
+      const tr = ob.insertRow();
+      const pred = r.predicted.some((p) => p.order === o.order);
+      if (pred) tr.className = 'hit';
+      cell(tr, o.order, 'num'); cell(tr, o.wavelength_mm == null ? '' : fmt(o.wavelength_mm, 1), 'num');
+      cell(tr, fmt(o.amplitude_um, 2), 'num'); cell(tr, fmt(o.level_db, 1), 'num'); cell(tr, pred ? 'predicted' : '');
+    }
+    const bb = $('bands-table').tBodies[0];
+    bb.replaceChildren();
+    for (const b of s.bands.filter((x) => x.centre_mm >= 1 && x.centre_mm <= 400)) {
+      const tr = bb.insertRow();
+      cell(tr, fmt(b.centre_mm, 1), 'num'); cell(tr, `${b.orders[0]}–${b.orders[1]}`, 'num'); cell(tr, fmt(b.level_db, 1), 'num');
+    }
+    const eb = $('exceed-table').tBodies[0];
+    eb.replaceChildren();
+    for (const e of r.exceedances) {
+      const tr = eb.insertRow();
+      cell(tr, e.order, 'num'); cell(tr, fmt(e.level_db, 1), 'num'); cell(tr, fmt(e.alarm_db, 1), 'num'); cell(tr, fmt(e.excess_db, 1), 'num');
+    }
+    $('exceed-none').hidden = r.exceedances.length > 0;
+    for (const id of ['export-spectrum', 'export-polar', 'export-bars', 'print-report']) $(id).disabled = false;
+    window.wheelPolygon.measuredReady = true;
+  }
+
+  async function load(file) {
+    if (!file) return;
+    $('profile-err').textContent = '';
+    if (file.size > 10 * 1024 * 1024) {
+      $('profile-err').textContent = `${file.name} is ${file.size} bytes; the limit is 10485760 bytes`;
+      return;
+    }
+    st.text = await file.text();
+    st.name = file.name;
+    run();
+  }
+
+  $('profile-file').addEventListener('change', async (ev) => { await load(ev.target.files?.[0]); ev.target.value = ''; });
+  const zone = $('drop-zone');
+  zone.addEventListener('dragover', (ev) => { ev.preventDefault(); zone.classList.add('over'); });
+  zone.addEventListener('dragleave', () => zone.classList.remove('over'));
+  zone.addEventListener('drop', (ev) => { ev.preventDefault(); zone.classList.remove('over'); load(ev.dataTransfer?.files?.[0]); });
+  for (const id of ['profile_diameter_mm', 'profile_max_order', 'profile_alarms']) $(id).addEventListener('input', run);
+  $('export-spectrum').addEventListener('click', () => calc.download('order-spectrum.csv', st.result.orders_csv, 'text/csv'));
+  $('export-polar').addEventListener('click', () => calc.download('profile-polar.svg', st.result.polar_svg, 'image/svg+xml'));
+  $('export-bars').addEventListener('click', () => calc.download('order-spectrum.svg', st.result.spectrum_svg, 'image/svg+xml'));
+  $('print-report').addEventListener('click', () => {
+    document.body.classList.add('print-measured');
+    window.print();
+    document.body.classList.remove('print-measured');
+  });
+  return { refresh: run };
+}
+
+export function initFleet(wp, calc) {
+  const st = { report: null, sort: 'risk', desc: true, lastMs: NaN };
+  window.wheelPolygon.fleet = st;
+  const MAX_ROWS = 500;
+
+  function render() {
+    if (!st.report) return;
+    const t0 = performance.now();
+    const q = $('fleet-filter').value.trim().toLowerCase();
+    let rows = q ? st.report.wheels.filter((w) => w.wheel_id.toLowerCase().includes(q)) : st.report.wheels.slice();
+    const k = st.sort;
+    rows.sort((a, b) => {
+      const x = a[k] ?? -Infinity; const y = b[k] ?? -Infinity;
+      const c = typeof x === 'string' ? x.localeCompare(y) : x - y;
+      return st.desc ? -c : c;
+    });
+    const shown = rows.slice(0, MAX_ROWS);
+    const body = $('fleet-table').tBodies[0];
+    const frag = document.createDocumentFragment();
+    for (const w of shown) {
+      const tr = document.createElement('tr');
+      if (w.risk >= 80) tr.className = 'hit';
+      for (const [v, cls] of [[w.wheel_id], [fmt(w.diameter_mm, 1), 'num'], [fmt(w.speed_kmh, 0), 'num'], [fmt(w.order, 2), 'num'],
+        [fmt(w.detuning_orders, 2), 'num'], [w.next_critical_diameter_mm == null ? '—' : fmt(w.next_critical_diameter_mm, 1), 'num'],
+        [w.margin_mm == null ? '—' : fmt(w.margin_mm, 1), 'num'], [fmt(w.risk, 0), 'num']]) {
+        const td = document.createElement('td'); td.textContent = v; if (cls) td.className = cls; tr.append(td);
+      }
+      frag.append(tr);
+    }
+    body.replaceChildren(frag);
+    for (const th of document.querySelectorAll('#fleet-table th')) th.classList.toggle('sorted', th.dataset.key === k);
+    st.renderMs = performance.now() - t0;
+    $('fleet-status').textContent = `${rows.length} of ${st.report.wheels.length} wheels${rows.length > MAX_ROWS ? `, first ${MAX_ROWS} shown` : ''}`
+      + ` at f1 = ${st.report.frequency_hz} Hz; ranked in ${fmt(st.lastMs, 0)} ms.`;
+  }
+
+  function run() {
+    $('fleet-err').textContent = '';
+    const f1 = calc().report?.input.frequencies_hz[0] ?? 580;
+    const t0 = performance.now();
+    try {
+      st.report = wp.fleetTable($('fleet-text').value, f1);
+    } catch (err) {
+      $('fleet-err').textContent = errorText(err);
+      return;
+    }
+    st.lastMs = performance.now() - t0;
+    $('fleet-export').disabled = false;
+    render();
+  }
+
+  $('fleet-run').addEventListener('click', run);
+  $('fleet-filter').addEventListener('input', render);
+  $('fleet-file').addEventListener('change', async (ev) => {
+    const file = ev.target.files?.[0];
+    if (file) { $('fleet-text').value = await file.text(); run(); }
+    ev.target.value = '';
+  });
+  $('fleet-export').addEventListener('click', () => {
+    try {
+      calc.download('fleet.csv', wp.fleetCsv($('fleet-text').value, st.report.frequency_hz), 'text/csv');
+    } catch (err) {
+      $('fleet-err').textContent = errorText(err);
+    }
+  });
+  for (const th of document.querySelectorAll('#fleet-table th[data-key]')) {
+    th.addEventListener('click', () => {
+      st.desc = st.sort === th.dataset.key ? !st.desc : th.dataset.key !== 'wheel_id';
+      st.sort = th.dataset.key;
+      render();
+    });
+  }
+  run();
+  return { refresh: run };
+}
