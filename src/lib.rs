@@ -28,6 +28,7 @@ pub mod profile;
 pub mod records;
 pub mod rotor;
 pub mod table;
+pub mod transient;
 pub mod units;
 
 #[cfg(target_arch = "wasm32")]

@@ -1,0 +1,172 @@
+//! Newmark-β time integration of M q'' + D q' + K q = F(t, q, q') for the rotor
+//! at constant speed (D = C + Ω G). The average-acceleration rule (β = 1/4,
+//! γ = 1/2) is unconditionally stable and conserves the energy of an undamped
+//! linear system. The effective stiffness K̂ = K + γ/(βΔt) D + 1/(βΔt²) M is
+//! factorised once and reused every step ("plan once, run many").
+//!
+//! This module is the integrator only; the wheel–rail contact and the wear
+//! that feed F are the transient-simulation issue's next steps.
+
+use nalgebra::{DMatrix, DVector, LU};
+
+use crate::limits::{InputError, InputErrors};
+
+/// Most time steps in one run (bounds memory and time).
+pub const MAX_STEPS: usize = 20_000_000;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Newmark {
+    pub beta: f64,
+    pub gamma: f64,
+    pub time_step_s: f64,
+}
+
+impl Newmark {
+    /// The average-acceleration (trapezoidal) rule.
+    pub fn average_acceleration(time_step_s: f64) -> Self {
+        Self { beta: 0.25, gamma: 0.5, time_step_s }
+    }
+}
+
+fn err(field: &str, msg: impl Into<String>) -> InputErrors {
+    InputError::new(field, msg).into()
+}
+
+/// State after a step.
+pub struct State<'a> {
+    pub step: usize,
+    pub time_s: f64,
+    pub displacement: &'a DVector<f64>,
+    pub velocity: &'a DVector<f64>,
+    pub acceleration: &'a DVector<f64>,
+}
+
+/// A linear system prepared for one time step: its effective stiffness factorised once.
+pub struct Integrator {
+    scheme: Newmark,
+    m: DMatrix<f64>,
+    d: DMatrix<f64>,
+    k: DMatrix<f64>,
+    khat: LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
+}
+
+impl Integrator {
+    pub fn new(m: &DMatrix<f64>, d: &DMatrix<f64>, k: &DMatrix<f64>, scheme: Newmark) -> Result<Self, InputErrors> {
+        let dt = scheme.time_step_s;
+        if !(dt.is_finite() && dt > 0.0 && dt <= 1.0) {
+            return Err(err("time_step_s", format!("time step must be above 0 and at most 1 s, got {dt}")));
+        }
+        if !(scheme.beta > 0.0 && scheme.beta <= 0.5 && scheme.gamma >= 0.5 && scheme.gamma <= 1.0) {
+            return Err(err("newmark", "Newmark parameters must satisfy 0 < β ≤ 1/2 and 1/2 ≤ γ ≤ 1"));
+        }
+        let n = m.nrows();
+        if m.ncols() != n || d.shape() != (n, n) || k.shape() != (n, n) {
+            return Err(err("matrices", "M, D and K must be square and of one size"));
+        }
+        let khat = k + d * (scheme.gamma / (scheme.beta * dt)) + m * (1.0 / (scheme.beta * dt * dt));
+        let lu = khat.lu();
+        if !lu.is_invertible() {
+            return Err(err("matrices", "the effective stiffness is singular: check the model's masses and supports"));
+        }
+        Ok(Self { scheme, m: m.clone(), d: d.clone(), k: k.clone(), khat: lu })
+    }
+
+    /// Integrates `steps` steps from rest-or-given initial state. `force(t, q, q', f)`
+    /// fills the load at time t (it may depend on the state, as a contact force
+    /// does: the state passed is the last one, an explicit treatment); `observe`
+    /// sees every state, step 0 included.
+    pub fn run(
+        &self,
+        q0: DVector<f64>,
+        v0: DVector<f64>,
+        steps: usize,
+        mut force: impl FnMut(f64, &DVector<f64>, &DVector<f64>, &mut DVector<f64>),
+        mut observe: impl FnMut(State),
+    ) -> Result<(), InputErrors> {
+        if steps > MAX_STEPS {
+            return Err(err("steps", format!("at most {MAX_STEPS} time steps in one run, got {steps}")));
+        }
+        let n = self.m.nrows();
+        let Newmark { beta, gamma, time_step_s: dt } = self.scheme;
+        let (mut q, mut v) = (q0, v0);
+        let mut f = DVector::zeros(n);
+        force(0.0, &q, &v, &mut f);
+        let rhs0 = &f - &self.d * &v - &self.k * &q;
+        let mut a = self.m.clone().lu().solve(&rhs0).ok_or_else(|| err("matrices", "the mass matrix is singular"))?;
+        observe(State { step: 0, time_s: 0.0, displacement: &q, velocity: &v, acceleration: &a });
+        let (a0, a1, a2) = (1.0 / (beta * dt * dt), 1.0 / (beta * dt), 1.0 / (2.0 * beta) - 1.0);
+        let (b0, b1, b2) = (gamma / (beta * dt), gamma / beta - 1.0, dt * (gamma / (2.0 * beta) - 1.0));
+        for step in 1..=steps {
+            let t = step as f64 * dt;
+            force(t, &q, &v, &mut f);
+            let mass_part = &q * a0 + &v * a1 + &a * a2;
+            let damp_part = &q * b0 + &v * b1 + &a * b2;
+            let rhs = &f + &self.m * mass_part + &self.d * damp_part;
+            let q_new = self.khat.solve(&rhs).ok_or_else(|| err("matrices", "the effective stiffness is singular"))?;
+            let a_new = (&q_new - &q) * a0 - &v * a1 - &a * a2;
+            let v_new = &v + (&a * (1.0 - gamma) + &a_new * gamma) * dt;
+            (q, v, a) = (q_new, v_new, a_new);
+            if !q.iter().all(|x| x.is_finite()) {
+                return Err(err("transient", format!("the simulation diverged at t = {t} s")));
+            }
+            observe(State { step, time_s: t, displacement: &q, velocity: &v, acceleration: &a });
+        }
+        Ok(())
+    }
+}
+
+/// Steady harmonic response X of (K − w² M + i w D) X = F to a load F e^(i w t).
+pub fn harmonic_response(
+    m: &DMatrix<f64>,
+    d: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    w: f64,
+    f: &DVector<nalgebra::Complex<f64>>,
+) -> Result<DVector<nalgebra::Complex<f64>>, InputErrors> {
+    use nalgebra::Complex;
+    let n = m.nrows();
+    let z = DMatrix::from_fn(n, n, |i, j| Complex::new(k[(i, j)] - w * w * m[(i, j)], w * d[(i, j)]));
+    z.lu().solve(f).ok_or_else(|| err("harmonic", format!("the system is singular at {w} rad/s (undamped resonance)")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn undamped_oscillator_keeps_its_energy_and_frequency() {
+        // m = 1, k = (2π · 10)²: 10 Hz. Average acceleration conserves energy exactly
+        // for a linear undamped system; the period lengthens by O((ω Δt)²).
+        let w: f64 = 2.0 * std::f64::consts::PI * 10.0;
+        let m = DMatrix::from_element(1, 1, 1.0);
+        let k = DMatrix::from_element(1, 1, w * w);
+        let d = DMatrix::zeros(1, 1);
+        let dt = 1e-4;
+        let integ = Integrator::new(&m, &d, &k, Newmark::average_acceleration(dt)).unwrap();
+        let e0 = 0.5 * w * w * 1e-6;
+        let mut worst: f64 = 0.0;
+        let mut crossings = Vec::new();
+        let mut last = 1e-3;
+        integ
+            .run(DVector::from_element(1, 1e-3), DVector::zeros(1), 10_000, |_, _, _, f| f[0] = 0.0, |s| {
+                let (q, v) = (s.displacement[0], s.velocity[0]);
+                worst = worst.max(((0.5 * v * v + 0.5 * w * w * q * q) - e0).abs() / e0);
+                if last > 0.0 && q <= 0.0 {
+                    crossings.push(s.time_s);
+                }
+                last = q;
+            })
+            .unwrap();
+        assert!(worst < 1e-10, "energy drift {worst:e}");
+        let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+        // Period error of the trapezoidal rule: ω Δt)² / 12 = 3.3e-5 here.
+        assert!((period * 10.0 - 1.0).abs() < 1e-4, "{period}");
+    }
+
+    #[test]
+    fn bad_steps_are_errors() {
+        let m = DMatrix::from_element(1, 1, 1.0);
+        assert!(Integrator::new(&m, &m, &m, Newmark::average_acceleration(0.0)).is_err());
+        assert!(Integrator::new(&m, &m, &m, Newmark::average_acceleration(f64::NAN)).is_err());
+    }
+}
