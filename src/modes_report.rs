@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::limits::{InputError, InputErrors, Limit, DIAMETER_MM, SPEED_KMH};
-use crate::modal::{self, ModalSolver, Plane, Solver, Whirl};
+use crate::modal::{self, ModalSolver, Solver, Whirl};
 use crate::rotor::{assemble, RotorModel, U, V};
 use crate::units::{kmh_to_m_s, mm_to_m};
 
@@ -32,17 +32,11 @@ pub struct ModeShape {
     pub vertical: Vec<f64>,
 }
 
+/// A mode as reported: the solver's numbers and names, and optionally its shape.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModeRow {
-    pub frequency_hz: f64,
-    pub damped_frequency_hz: f64,
-    pub damping_ratio: f64,
-    pub log_dec: f64,
-    pub whirl: Whirl,
-    pub plane: Plane,
-    pub vertical_energy_fraction: f64,
-    pub bending_order: u32,
-    pub label: String,
+    #[serde(flatten)]
+    pub mode: modal::Mode,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shape: Option<ModeShape>,
 }
@@ -105,20 +99,12 @@ pub fn modes(
         modes: modes
             .iter()
             .map(|m| ModeRow {
-                frequency_hz: m.frequency_hz,
-                damped_frequency_hz: m.damped_frequency_hz,
-                damping_ratio: m.damping_ratio,
-                log_dec: m.log_dec,
-                whirl: m.whirl,
-                plane: m.plane,
-                vertical_energy_fraction: m.vertical_energy_fraction,
-                bending_order: m.bending_order,
-                label: m.label.clone(),
                 shape: with_shapes.then(|| ModeShape {
                     node_positions_m: asm.node_positions_m.clone(),
                     longitudinal: m.deflection(U),
                     vertical: m.deflection(V),
                 }),
+                mode: m.clone(),
             })
             .collect(),
     })
@@ -318,8 +304,8 @@ mod tests {
     fn default_wheelset_report() {
         let m = WheelsetParameters::default().model();
         let r = modes(&m, 0.0, 8, true, true).unwrap();
-        let v3 = r.modes.iter().find(|x| x.label == "vertical bending 3").unwrap();
-        assert!((v3.frequency_hz - 581.6).abs() < 0.1);
+        let v3 = r.modes.iter().find(|x| x.mode.label == "vertical bending 3").unwrap();
+        assert!((v3.mode.frequency_hz - 581.6).abs() < 0.1);
         let shape = v3.shape.as_ref().unwrap();
         assert_eq!(shape.vertical.len(), m.node_count());
         assert!(modes(&m, 0.0, 0, false, true).is_err());

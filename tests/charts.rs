@@ -25,7 +25,7 @@ fn axle_drawing_names_supports_and_disks() {
 fn mode_shape_plot_is_titled_with_label_and_frequency() {
     let m = WheelsetParameters::default().model();
     let r = modes(&m, 0.0, 8, true, true).unwrap();
-    let v3 = r.modes.iter().find(|x| x.label == "vertical bending 3").unwrap();
+    let v3 = r.modes.iter().find(|x| x.mode.label == "vertical bending 3").unwrap();
     let disks: Vec<f64> = m.disks.iter().map(|d| m.node_positions_m()[d.node]).collect();
     let t = texts(&mode_shape_svg(v3, &disks, 800, 360).unwrap());
     assert!(t.iter().any(|x| x.starts_with("vertical bending 3 — 581.6 Hz")), "{t:?}");

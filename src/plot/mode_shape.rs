@@ -19,7 +19,7 @@ pub fn mode_shape_svg(mode: &ModeRow, disk_positions_m: &[f64], width_px: u32, h
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(format!("{} — {:.1} Hz ({})", mode.label, mode.damped_frequency_hz, whirl_word(mode)), ("sans-serif", 16))
+            .caption(format!("{} — {:.1} Hz ({})", mode.mode.label, mode.mode.damped_frequency_hz, whirl_word(mode)), ("sans-serif", 16))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(50)
@@ -65,7 +65,7 @@ pub fn mode_shape_svg(mode: &ModeRow, disk_positions_m: &[f64], width_px: u32, h
 }
 
 fn whirl_word(m: &ModeRow) -> &'static str {
-    match m.whirl {
+    match m.mode.whirl {
         crate::modal::Whirl::Forward => "forward whirl",
         crate::modal::Whirl::Backward => "backward whirl",
         crate::modal::Whirl::Mixed => "mixed whirl",
