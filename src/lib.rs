@@ -17,6 +17,7 @@
 
 pub mod calculator;
 pub mod calibration;
+pub mod contact;
 pub mod critical;
 pub mod fleet;
 pub mod limits;

@@ -1,0 +1,252 @@
+//! Wheel–rail contact: Hertz's contact ellipse (paper, equations 7–8) and
+//! Kalker's linear creep force with saturation (equation 6). SI units.
+//!
+//! Geometry: x is the rolling direction, y lateral. The wheel's principal radii
+//! are its rolling radius (x) and its tread's transverse radius (y, infinite for a
+//! straight cone); the rail's are infinite along x and its crown radius in y.
+
+use std::f64::consts::PI;
+
+use serde::{Deserialize, Serialize};
+
+use crate::limits::{InputError, InputErrors};
+
+/// Complete elliptic integrals K(e) and E(e) of modulus e (0 ≤ e < 1), by the
+/// arithmetic–geometric mean (converges quadratically; at most 30 steps).
+pub fn elliptic_k_e(e: f64) -> (f64, f64) {
+    let (mut a, mut g) = (1.0f64, (1.0 - e * e).max(0.0).sqrt());
+    let mut c = e;
+    let mut sum = 0.5 * c * c;
+    let mut pow = 0.5;
+    for _ in 0..30 {
+        if (a - g).abs() <= 1e-16 * a {
+            break;
+        }
+        let a1 = 0.5 * (a + g);
+        let g1 = (a * g).sqrt();
+        c = 0.5 * (a - g);
+        pow *= 2.0;
+        sum += pow * c * c;
+        a = a1;
+        g = g1;
+    }
+    let k = PI / (2.0 * a);
+    (k, k * (1.0 - sum))
+}
+
+/// Principal radii of curvature of both bodies, m (f64::INFINITY for flat).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ContactGeometry {
+    /// Wheel rolling radius (x).
+    pub wheel_rolling_radius_m: f64,
+    /// Wheel tread transverse radius (y).
+    pub wheel_transverse_radius_m: f64,
+    /// Rail longitudinal radius (x), infinite on straight track.
+    pub rail_longitudinal_radius_m: f64,
+    /// Rail crown radius (y).
+    pub rail_crown_radius_m: f64,
+}
+
+/// Elastic constants of the two bodies.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ContactMaterial {
+    pub youngs_modulus_pa: f64,
+    pub poisson_ratio: f64,
+}
+
+/// The Hertz contact ellipse under a normal load.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HertzContact {
+    /// Semi-axis in the rolling direction, m.
+    pub a_m: f64,
+    /// Lateral semi-axis, m.
+    pub b_m: f64,
+    /// Peak pressure 3 F / (2 π a b), Pa.
+    pub peak_pressure_pa: f64,
+    /// Eccentricity of the ellipse √(1 − (minor/major)²).
+    pub eccentricity: f64,
+}
+
+fn curvature(r: f64) -> f64 {
+    if r.is_infinite() {
+        0.0
+    } else {
+        1.0 / r
+    }
+}
+
+/// Hertz's ellipse for a normal force `normal_force_n` (equations 7–8 of the paper):
+/// a = m_c [3π (δ1 + δ2) F / (2 β)]^(1/3), b = n_c [·]^(1/3), with
+/// m_c = [2 E(e) / (π (1 − e²))]^(1/3), n_c = [2 E(e) √(1 − e²) / π]^(1/3),
+/// δ_i = (1 − ν_i²) / (π E_i), β the sum of the four principal curvatures, and the
+/// eccentricity e from the ratio of the relative curvatures A (x) and B (y).
+pub fn hertz(
+    geometry: &ContactGeometry,
+    wheel: &ContactMaterial,
+    rail: &ContactMaterial,
+    normal_force_n: f64,
+) -> Result<HertzContact, InputErrors> {
+    let bad = |m: String| InputErrors::from(InputError::new("contact", m));
+    if !(normal_force_n.is_finite() && normal_force_n > 0.0 && normal_force_n < 1e7) {
+        return Err(bad(format!("normal force must be above 0 and below 1e7 N, got {normal_force_n}")));
+    }
+    for (name, r) in [
+        ("wheel rolling radius", geometry.wheel_rolling_radius_m),
+        ("wheel transverse radius", geometry.wheel_transverse_radius_m),
+        ("rail longitudinal radius", geometry.rail_longitudinal_radius_m),
+        ("rail crown radius", geometry.rail_crown_radius_m),
+    ] {
+        if !(r > 0.0) || r.is_nan() {
+            return Err(bad(format!("{name} must be above 0 m (infinite for flat), got {r}")));
+        }
+    }
+    for m in [wheel, rail] {
+        if !(m.youngs_modulus_pa.is_finite() && m.youngs_modulus_pa > 0.0 && (0.0..0.5).contains(&m.poisson_ratio)) {
+            return Err(bad("Young's modulus must be positive and Poisson's ratio in 0 … 0.5".into()));
+        }
+    }
+    // Relative curvatures along x and y (principal axes aligned).
+    let ax = 0.5 * (curvature(geometry.wheel_rolling_radius_m) + curvature(geometry.rail_longitudinal_radius_m));
+    let by = 0.5 * (curvature(geometry.wheel_transverse_radius_m) + curvature(geometry.rail_crown_radius_m));
+    if ax <= 0.0 || by <= 0.0 {
+        return Err(bad("both directions need a curvature: the bodies would touch along a line".into()));
+    }
+    let beta = 2.0 * (ax + by);
+    // The major semi-axis lies along the direction of the smaller curvature.
+    let ratio = ax.max(by) / ax.min(by);
+    // Solve ratio = [(1/k²) E − K] / [K − E], k = minor/major, e² = 1 − k², by bisection in e.
+    let f = |e: f64| {
+        let (k_int, e_int) = elliptic_k_e(e);
+        let k2 = 1.0 - e * e;
+        (e_int / k2 - k_int) / (k_int - e_int) - ratio
+    };
+    let e = if (ratio - 1.0).abs() < 1e-12 {
+        0.0
+    } else {
+        let (mut lo, mut hi) = (1e-9, 1.0 - 1e-12);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if f(mid) > 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    };
+    let (_, e_int) = elliptic_k_e(e);
+    let m_c = (2.0 * e_int / (PI * (1.0 - e * e))).cbrt();
+    let n_c = (2.0 * e_int * (1.0 - e * e).sqrt() / PI).cbrt();
+    let delta = |m: &ContactMaterial| (1.0 - m.poisson_ratio.powi(2)) / (PI * m.youngs_modulus_pa);
+    let core = (3.0 * PI * (delta(wheel) + delta(rail)) * normal_force_n / (2.0 * beta)).cbrt();
+    let (major, minor) = (m_c * core, n_c * core);
+    let (a, b) = if ax <= by { (major, minor) } else { (minor, major) };
+    Ok(HertzContact { a_m: a, b_m: b, peak_pressure_pa: 3.0 * normal_force_n / (2.0 * PI * a * b), eccentricity: e })
+}
+
+/// Kalker's longitudinal creepage coefficient C11 (standard Kalker table, as
+/// given in domain.md: a/b = 0.5, 1, 2 at ν = 0, 0.25, 0.5), interpolated
+/// linearly in ln(a/b) and in ν; a/b outside 0.5 … 2 takes the nearest end.
+pub fn kalker_c11(a_over_b: f64, poisson_ratio: f64) -> f64 {
+    const NU: [f64; 3] = [0.0, 0.25, 0.5];
+    const C11: [[f64; 3]; 3] = [[2.88, 3.40, 4.37], [3.62, 4.12, 5.10], [4.83, 5.20, 6.11]];
+    let x = (a_over_b.clamp(0.5, 2.0)).ln() / 2f64.ln(); // −1 … 1 over 0.5, 1, 2
+    let at = |row: &[f64; 3]| if x <= 0.0 { row[1] + (row[1] - row[0]) * x } else { row[1] + (row[2] - row[1]) * x };
+    let nu = poisson_ratio.clamp(0.0, 0.5);
+    let (i, t) = if nu <= 0.25 { (0, nu / 0.25) } else { (1, (nu - 0.25) / 0.25) };
+    at(&C11[i]) * (1.0 - t) + at(&C11[i + 1]) * t
+}
+
+/// Kalker's linear longitudinal creep force F_x = −G a b C11 ξ, saturated at μ F_z.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CreepLaw {
+    pub shear_modulus_pa: f64,
+    pub a_m: f64,
+    pub b_m: f64,
+    pub c11: f64,
+    pub friction: f64,
+}
+
+impl CreepLaw {
+    /// The paper's section 4: G 7.9e10 Pa, a 10 mm, b 5 mm, C11 5.10, μ 0.25.
+    pub fn paper() -> Self {
+        Self { shear_modulus_pa: 7.9e10, a_m: 0.010, b_m: 0.005, c11: 5.10, friction: 0.25 }
+    }
+
+    /// G a b C11, N per unit creepage.
+    pub fn stiffness_n(&self) -> f64 {
+        self.shear_modulus_pa * self.a_m * self.b_m * self.c11
+    }
+
+    /// Creep force for creepage ξ under normal force F_z ≥ 0 (zero without contact).
+    pub fn force_n(&self, creepage: f64, normal_force_n: f64) -> f64 {
+        if !(normal_force_n > 0.0) {
+            return 0.0;
+        }
+        let linear = -self.stiffness_n() * creepage;
+        let limit = self.friction * normal_force_n;
+        linear.clamp(-limit, limit)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn elliptic_integrals_known_values() {
+        // K(0) = E(0) = π/2; K(1/√2) = 1.854074677, E(1/√2) = 1.350643881 (Abramowitz & Stegun 17.3).
+        let (k, e) = elliptic_k_e(0.0);
+        assert!((k - PI / 2.0).abs() < 1e-14 && (e - PI / 2.0).abs() < 1e-14);
+        let (k, e) = elliptic_k_e(std::f64::consts::FRAC_1_SQRT_2);
+        assert!((k - 1.854_074_677).abs() < 1e-8, "{k}");
+        assert!((e - 1.350_643_881).abs() < 1e-8, "{e}");
+    }
+
+    #[test]
+    fn hertz_for_the_papers_wheel_on_a_300_mm_crown() {
+        // domain.md: 920 mm wheel, rail crown 300 mm, 70 kN: a ≈ 6.4 mm, b ≈ 4.8 mm, p0 ≈ 1.1 GPa.
+        let g = ContactGeometry {
+            wheel_rolling_radius_m: 0.46,
+            wheel_transverse_radius_m: f64::INFINITY,
+            rail_longitudinal_radius_m: f64::INFINITY,
+            rail_crown_radius_m: 0.30,
+        };
+        let steel = ContactMaterial { youngs_modulus_pa: 2.059e11, poisson_ratio: 0.3 };
+        let h = hertz(&g, &steel, &steel, 70e3).unwrap();
+        assert!((h.a_m * 1e3 - 6.4).abs() < 0.1, "a = {} mm", h.a_m * 1e3);
+        assert!((h.b_m * 1e3 - 4.8).abs() < 0.1, "b = {} mm", h.b_m * 1e3);
+        assert!((h.peak_pressure_pa / 1e9 - 1.1).abs() < 0.05, "p0 = {} GPa", h.peak_pressure_pa / 1e9);
+        // Sphere on a flat reduces to a = (3 F R (1 − ν²) / (2 E))^(1/3).
+        let s = ContactGeometry {
+            wheel_rolling_radius_m: 0.1,
+            wheel_transverse_radius_m: 0.1,
+            rail_longitudinal_radius_m: f64::INFINITY,
+            rail_crown_radius_m: f64::INFINITY,
+        };
+        let h = hertz(&s, &steel, &steel, 1e3).unwrap();
+        let exact = (3.0f64 * 1e3 * 0.1 * (1.0 - 0.09) / (2.0 * 2.059e11)).cbrt();
+        assert!((h.a_m - exact).abs() / exact < 1e-9 && (h.b_m - exact).abs() / exact < 1e-9);
+        assert!(hertz(&g, &steel, &steel, -1.0).is_err());
+        assert!(hertz(&g, &steel, &steel, f64::NAN).is_err());
+    }
+
+    #[test]
+    fn kalker_table_and_the_papers_creep_stiffness() {
+        // The table's own points (domain.md).
+        assert!((kalker_c11(2.0, 0.25) - 5.10).abs() < 1e-12);
+        assert!((kalker_c11(1.0, 0.0) - 3.40).abs() < 1e-12);
+        assert!((kalker_c11(0.5, 0.5) - 4.83).abs() < 1e-12);
+        // Between them it lies between them.
+        let c = kalker_c11(1.33, 0.3);
+        assert!(c > 4.12 && c < 5.20, "{c}");
+        // Paper, section 4: G a b C11 = 7.9e10 × 0.01 × 0.005 × 5.10 ≈ 2.0e7 N.
+        let law = CreepLaw::paper();
+        assert!((law.stiffness_n() - 2.0145e7).abs() < 1.0);
+        // Linear below saturation, μ F_z above it, zero without contact.
+        assert!((law.force_n(1e-4, 70e3) + 2014.5).abs() < 1e-6);
+        assert_eq!(law.force_n(0.01, 70e3), -0.25 * 70e3);
+        assert_eq!(law.force_n(-0.01, 70e3), 0.25 * 70e3);
+        assert_eq!(law.force_n(0.01, 0.0), 0.0);
+    }
+}
