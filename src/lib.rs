@@ -28,6 +28,7 @@ pub mod plot;
 pub mod profile;
 pub mod records;
 pub mod rotor;
+pub mod spectrum;
 pub mod table;
 pub mod transient;
 pub mod units;
