@@ -96,7 +96,7 @@ pub fn hertz(
         ("rail longitudinal radius", geometry.rail_longitudinal_radius_m),
         ("rail crown radius", geometry.rail_crown_radius_m),
     ] {
-        if !(r > 0.0) || r.is_nan() {
+        if r.is_nan() || r <= 0.0 {
             return Err(bad(format!("{name} must be above 0 m (infinite for flat), got {r}")));
         }
     }
@@ -148,7 +148,6 @@ pub fn hertz(
 /// given in domain.md: a/b = 0.5, 1, 2 at ν = 0, 0.25, 0.5), interpolated
 /// linearly in ln(a/b) and in ν; a/b outside 0.5 … 2 takes the nearest end.
 pub fn kalker_c11(a_over_b: f64, poisson_ratio: f64) -> f64 {
-    const NU: [f64; 3] = [0.0, 0.25, 0.5];
     const C11: [[f64; 3]; 3] = [[2.88, 3.40, 4.37], [3.62, 4.12, 5.10], [4.83, 5.20, 6.11]];
     let x = (a_over_b.clamp(0.5, 2.0)).ln() / 2f64.ln(); // −1 … 1 over 0.5, 1, 2
     let at = |row: &[f64; 3]| if x <= 0.0 { row[1] + (row[1] - row[0]) * x } else { row[1] + (row[2] - row[1]) * x };
@@ -180,7 +179,7 @@ impl CreepLaw {
 
     /// Creep force for creepage ξ under normal force F_z ≥ 0 (zero without contact).
     pub fn force_n(&self, creepage: f64, normal_force_n: f64) -> f64 {
-        if !(normal_force_n > 0.0) {
+        if normal_force_n.is_nan() || normal_force_n <= 0.0 {
             return 0.0;
         }
         let linear = -self.stiffness_n() * creepage;

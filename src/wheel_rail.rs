@@ -283,6 +283,71 @@ pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<Simulatio
     Ok(out)
 }
 
+/// A spectral peak with its name.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NamedPeak {
+    pub frequency_hz: f64,
+    pub amplitude_m: f64,
+    pub name: String,
+}
+
+/// The command line's `transient` answer: the named peaks of the left wheel's
+/// vertical displacement, contact losses, and the histories as CSV.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TransientReport {
+    pub rotation_frequency_hz: f64,
+    pub time_step_s: f64,
+    pub steps: usize,
+    pub peaks: Vec<NamedPeak>,
+    pub contact_losses: usize,
+    pub csv: String,
+}
+
+/// Runs the simulation and names the peaks of the first wheel's vertical
+/// displacement: the rotation frequency f2, and the constant frequency (the
+/// largest peak within ±10 % of the model's "vertical bending 3" mode, or the
+/// largest above 5 f2 when the model has no such mode).
+pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<TransientReport, InputErrors> {
+    let r = simulate(model, input)?;
+    let s = crate::spectrum::amplitude_spectrum(&r.vertical_m[0], r.time_step_s)?;
+    let f2 = r.rotation_frequency_hz;
+    let mut peaks = Vec::new();
+    if let Some(p) = crate::spectrum::peak_between(&s, 0.8 * f2, 1.2 * f2) {
+        peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, name: "rotation frequency f2".into() });
+    }
+    let mode = crate::calibration::mode_frequency(model, "vertical bending 3").ok();
+    let (lo, hi, name) = match mode {
+        Some(f) => (0.9 * f, 1.1 * f, format!("constant frequency (vertical bending 3, {f:.1} Hz at standstill)")),
+        None => (5.0 * f2, 0.45 / r.time_step_s, "largest high-frequency peak".to_string()),
+    };
+    if let Some(p) = crate::spectrum::peak_between(&s, lo, hi) {
+        peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, name });
+    }
+    let mut csv = String::from("time_s");
+    for (w, node) in r.wheel_nodes.iter().enumerate() {
+        csv.push_str(&format!(",wheel{w}_node{node}_vertical_m,wheel{w}_longitudinal_m,wheel{w}_normal_force_n,wheel{w}_creep_force_n"));
+    }
+    csv.push('\n');
+    for k in 0..r.vertical_m[0].len() {
+        csv.push_str(&format!("{:.6e}", k as f64 * r.time_step_s));
+        for w in 0..r.wheel_nodes.len() {
+            csv.push_str(&format!(
+                ",{:.6e},{:.6e},{:.6e},{:.6e}",
+                r.vertical_m[w][k], r.longitudinal_m[w][k], r.normal_force_n[w][k], r.creep_force_n[w][k]
+            ));
+        }
+        csv.push('\n');
+    }
+    Ok(TransientReport {
+        rotation_frequency_hz: f2,
+        time_step_s: r.time_step_s,
+        steps: r.vertical_m[0].len() - 1,
+        peaks,
+        contact_losses: r.contact_losses.iter().sum(),
+        csv,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

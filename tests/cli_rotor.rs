@@ -129,3 +129,28 @@ fn rotor_errors_are_one_line_exit_2() {
     }
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn transient_form() {
+    // f2 = 30 Hz (312.2 km/h on 920 mm), e = 0.5 mm, 0.2 s: named peaks at f2 and
+    // near the model's constant frequency (paper, Figure 6: 579.56 Hz).
+    let path = model_file("transient");
+    let csv = std::path::Path::new(&path).with_file_name("hist.csv");
+    let v = json(&[
+        "transient", &path, "--speed-kmh", "312.2", "--duration-s", "0.2", "--eccentricity-mm", "0.5",
+        "--csv", csv.to_str().unwrap(),
+    ]);
+    assert!((v["rotation_frequency_hz"].as_f64().unwrap() - 29.9995).abs() < 0.01);
+    let peaks = v["peaks"].as_array().unwrap();
+    assert_eq!(peaks[0]["name"], "rotation frequency f2");
+    assert!((peaks[0]["frequency_hz"].as_f64().unwrap() - 30.0).abs() < 1.0);
+    assert!(peaks[1]["name"].as_str().unwrap().starts_with("constant frequency"));
+    assert!((peaks[1]["frequency_hz"].as_f64().unwrap() - 581.6).abs() / 581.6 < 0.02);
+    assert_eq!(v["contact_losses"], 0);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("time_s,wheel0_node2_vertical_m"));
+    assert_eq!(text.lines().count(), 10_002);
+    let (code, _, err) = run(&["transient", &path, "--speed-kmh", "300", "--time-step-s", "1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("time step must be between"), "{err}");
+}

@@ -33,6 +33,8 @@ USAGE:
                           (columns angle_deg or arc_mm, then deviation_um and any further tracks in µm)
   wheel-polygon fleet FLEET.csv --frequency-hz F     (columns wheel_id,diameter_mm,speed_kmh
                           [,measured_order,measured_level_db])
+  wheel-polygon transient MODEL.json --speed-kmh V [--diameter-mm 920] [--duration-s 0.5] [--time-step-s 2e-5]
+                          [--eccentricity-mm 0.1] [--rail-roughness-db 0] [--wheel-load-kn 70] [--csv FILE]
   wheel-polygon calibrate MODEL.json --parameter /disks/0/mass_kg[,/disks/1/mass_kg] --range LOW:HIGH
                           --mode 'vertical bending 3' --target-hz 577       (prints the tuned model)
 
@@ -400,9 +402,46 @@ fn cmd_fleet(args: &[String]) -> Result<(), Failure> {
     emit(&fleet::fleet(&wheels, f)?)
 }
 
+fn cmd_transient(args: &[String]) -> Result<(), Failure> {
+    let o = Options::parse_with(
+        "transient",
+        &["speed-kmh", "diameter-mm", "duration-s", "time-step-s", "eccentricity-mm", "rail-roughness-db", "wheel-load-kn", "csv"],
+        &[],
+        true,
+        args,
+    )?;
+    let model = o.model()?;
+    let num = |name: &str, default: f64| -> Result<f64, Failure> {
+        match o.text(name) {
+            Some(t) => t.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| Failure(format!("--{name} must be a number, got '{t}'"))),
+            None => Ok(default),
+        }
+    };
+    let d = wheel_polygon::wheel_rail::SimulationInput::default();
+    let input = wheel_polygon::wheel_rail::SimulationInput {
+        speed_kmh: o.required("speed-kmh", &SPEED_KMH)?,
+        diameter_mm: o.optional("diameter-mm", &DIAMETER_MM, d.diameter_mm)?,
+        duration_s: num("duration-s", d.duration_s)?,
+        time_step_s: num("time-step-s", d.time_step_s)?,
+        eccentricity_m: num("eccentricity-mm", 0.1)? * 1e-3,
+        rail_roughness_db: Some(num("rail-roughness-db", 0.0)?),
+        wheel_load_n: num("wheel-load-kn", d.wheel_load_n * 1e-3)? * 1e3,
+        ..d
+    };
+    let report = wheel_polygon::wheel_rail::transient_report(&model, &input)?;
+    if let Some(path) = o.text("csv") {
+        std::fs::write(path, report.csv.as_bytes()).map_err(|e| Failure(format!("--csv: cannot write '{path}': {e}")))?;
+    }
+    let mut out = serde_json::to_value(&report).map_err(|e| Failure(format!("cannot write JSON: {e}")))?;
+    if let Some(obj) = out.as_object_mut() {
+        obj.remove("csv");
+    }
+    emit(&out)
+}
+
 fn run(args: &[String]) -> Result<(), Failure> {
     let Some(cmd) = args.first() else {
-        return Err(Failure("no command given (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet; see --help)".into()));
+        return Err(Failure("no command given (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet, transient; see --help)".into()));
     };
     let rest = &args[1..];
     match cmd.as_str() {
@@ -415,6 +454,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         "campbell" => cmd_campbell(rest),
         "calibrate" => cmd_calibrate(rest),
         "spectrum" => cmd_spectrum(rest),
+        "transient" => cmd_transient(rest),
         "fleet" => cmd_fleet(rest),
         "help" | "--help" | "-h" => {
             let _ = writeln!(std::io::stdout(), "{USAGE}");
@@ -425,7 +465,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
             Ok(())
         }
         other => Err(Failure(format!(
-            "unknown command '{other}' (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet; see --help)"
+            "unknown command '{other}' (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet, transient; see --help)"
         ))),
     }
 }
