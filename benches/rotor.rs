@@ -24,12 +24,30 @@ fn bench(c: &mut Criterion) {
     let solver = ModalSolver::new(&asm).unwrap();
     c.bench_function("modal solve, full state space, 12 modes", |b| b.iter(|| solver.modes(181.16, 12, Solver::Full).unwrap()));
     let speeds: Vec<f64> = (0..100).map(|i| i as f64 * 4.0).collect();
+    // 1-400 km/h on 920 mm wheels (0.6-241.5 rad/s): the page's and the browser benchmark's case.
+    let train: Vec<f64> = (0..100).map(|i| 2.0 * (1.0 + 399.0 * i as f64 / 99.0) / 3.6 / 0.92).collect();
     let mut g = c.benchmark_group("campbell");
     g.sample_size(10);
+    g.bench_function("100 speeds 1-400 km/h at 920 mm, 12 modes, reduced", |b| {
+        b.iter(|| campbell(&solver, black_box(&train), 12, Solver::Reduced(usize::MAX)).unwrap())
+    });
     g.bench_function("100 speeds 0-396 rad/s, 12 modes, reduced", |b| {
         b.iter(|| campbell(&solver, black_box(&speeds), 12, Solver::Reduced(usize::MAX)).unwrap())
     });
     g.finish();
+    let model_ref = &model;
+    let mut t = c.benchmark_group("transient");
+    t.sample_size(10);
+    t.bench_function("wheel-track run, 0.1 s simulated at 2e-5 s, rail roughness", |b| {
+        let input = wheel_polygon::wheel_rail::SimulationInput {
+            duration_s: 0.1,
+            eccentricity_m: 1e-4,
+            rail_roughness_db: Some(0.0),
+            ..Default::default()
+        };
+        b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
+    });
+    t.finish();
 }
 
 criterion_group!(benches, bench);

@@ -460,8 +460,8 @@ impl<'a> ModalSolver<'a> {
         }
     }
 
-    /// Grows the basis from `basis_size` (by half each time) until no wanted
-    /// eigenvalue moves by more than BASIS_TOLERANCE; returns the basis size, the
+    /// Grows the basis from `basis_size` (by half each time) until growing it no
+    /// longer moves any wanted eigenvalue by BASIS_TOLERANCE; returns the basis size, the
     /// eigenvalues in it and the projected damping-plus-gyroscopic matrix.
     fn converge(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<(usize, Reduced), InputErrors> {
         let cap = self.basis_cap(count).min(max_modes.max(1));
@@ -479,10 +479,12 @@ impl<'a> ModalSolver<'a> {
                 .zip(&red2.ev)
                 .map(|(a, b)| (a - b).norm() / b.norm())
                 .fold(if red.ev.len() == red2.ev.len() { 0.0 } else { f64::INFINITY }, f64::max);
-            (r, red) = (r2, red2);
             if change < BASIS_TOLERANCE {
+                // The smaller basis is within the tolerance of the larger one: keep it
+                // (its error is about `change`, ten times inside the 1e-4 bound).
                 return Ok((r, red));
             }
+            (r, red) = (r2, red2);
         }
     }
 
