@@ -144,7 +144,49 @@ pub fn fleet(wheels: &[WheelInput], frequency_hz: f64) -> Result<FleetReport, In
     Ok(FleetReport { frequency_hz, wheels: rows })
 }
 
+/// A sorted, filtered slice of the fleet for display.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FleetView {
+    pub frequency_hz: f64,
+    pub total: usize,
+    pub matched: usize,
+    pub rows: Vec<WheelRow>,
+}
+
 impl FleetReport {
+    /// Rows whose id contains `filter` (case-insensitive), sorted by `key`
+    /// (a WheelRow field name; unknown keys sort by risk), at most `limit`.
+    pub fn view(&self, key: &str, descending: bool, filter: &str, limit: usize) -> FleetView {
+        let f = filter.trim().to_lowercase();
+        let mut rows: Vec<&WheelRow> =
+            self.wheels.iter().filter(|w| f.is_empty() || w.wheel_id.to_lowercase().contains(&f)).collect();
+        let num = |w: &WheelRow| -> f64 {
+            match key {
+                "diameter_mm" => w.diameter_mm,
+                "speed_kmh" => w.speed_kmh,
+                "order" => w.order,
+                "detuning_orders" => w.detuning_orders,
+                "next_critical_diameter_mm" => w.next_critical_diameter_mm.unwrap_or(f64::NEG_INFINITY),
+                "margin_mm" => w.margin_mm.unwrap_or(f64::NEG_INFINITY),
+                _ => w.risk,
+            }
+        };
+        if key == "wheel_id" {
+            rows.sort_by(|a, b| a.wheel_id.cmp(&b.wheel_id));
+        } else {
+            rows.sort_by(|a, b| num(a).total_cmp(&num(b)));
+        }
+        if descending {
+            rows.reverse();
+        }
+        FleetView {
+            frequency_hz: self.frequency_hz,
+            total: self.wheels.len(),
+            matched: rows.len(),
+            rows: rows.into_iter().take(limit).cloned().collect(),
+        }
+    }
+
     pub fn to_csv(&self) -> String {
         let mut s = format!(
             "# fleet at f1 = {} Hz; risk 0-100 (docs/fleet.md)\nwheel_id,diameter_mm,speed_kmh,order,nearest_order,detuning_orders,next_critical_diameter_mm,next_critical_order,margin_mm,risk,measured_order,measured_level_db\n",
@@ -207,5 +249,26 @@ mod tests {
         assert_eq!(ok[1].measured_level_db, None);
         // Measured evidence of the predicted order raises the risk.
         assert!(evaluate(&ok[0], 580.0).risk >= evaluate(&wheel("A", 915.0, 300.0), 580.0).risk);
+    }
+}
+
+#[cfg(test)]
+mod view_tests {
+    use super::*;
+
+    #[test]
+    fn views_sort_filter_and_limit() {
+        let wheels: Vec<WheelInput> = (0..50)
+            .map(|i| WheelInput { wheel_id: format!("W{i:02}"), diameter_mm: 830.0 + i as f64, speed_kmh: 300.0, measured_order: None, measured_level_db: None })
+            .collect();
+        let f = fleet(&wheels, 580.0).unwrap();
+        let v = f.view("diameter_mm", true, "", 5);
+        assert_eq!((v.total, v.matched, v.rows.len()), (50, 50, 5));
+        assert_eq!(v.rows[0].diameter_mm, 879.0);
+        let v = f.view("wheel_id", false, "w1", 100);
+        assert_eq!(v.matched, 10);
+        assert_eq!(v.rows[0].wheel_id, "W10");
+        let v = f.view("risk", true, "", 3);
+        assert!(v.rows[0].risk >= v.rows[1].risk && v.rows[1].risk >= v.rows[2].risk);
     }
 }

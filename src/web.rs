@@ -381,6 +381,33 @@ pub fn measured_profile(text: &str, diameter_mm: f64, max_order: u32, alarms: &s
     })
 }
 
+/// A fleet held in the module (parsed and ranked once); the page asks it for
+/// sorted, filtered views and the CSV, so 10,000 wheels never cross to JavaScript.
+#[wasm_bindgen]
+pub struct FleetTable {
+    report: fleet::FleetReport,
+}
+
+#[wasm_bindgen]
+impl FleetTable {
+    /// Parses and ranks a fleet CSV at constant frequency `frequency_hz`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(text: &str, frequency_hz: f64) -> Result<FleetTable, JsValue> {
+        let wheels = fleet::parse_csv(text).map_err(errs)?;
+        Ok(FleetTable { report: fleet::fleet(&wheels, frequency_hz).map_err(errs)? })
+    }
+
+    /// At most `limit` rows (≤ 10,000) matching `filter`, sorted by `key`.
+    pub fn view(&self, key: &str, descending: bool, filter: &str, limit: u32) -> Result<JsValue, JsValue> {
+        to_js(&self.report.view(key, descending, crate::limits::clip(filter).trim_end_matches('…'), (limit as usize).min(10_000)))
+    }
+
+    /// All wheels as CSV.
+    pub fn csv(&self) -> String {
+        self.report.to_csv()
+    }
+}
+
 /// The fleet table from CSV text at constant frequency `frequency_hz`, ranked by risk.
 #[wasm_bindgen(js_name = fleetTable)]
 pub fn fleet_table(text: &str, frequency_hz: f64) -> Result<JsValue, JsValue> {

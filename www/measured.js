@@ -107,25 +107,17 @@ export function initMeasured(wp, calc) {
 }
 
 export function initFleet(wp, calc) {
-  const st = { report: null, sort: 'risk', desc: true, lastMs: NaN };
+  const st = { table: null, sort: 'risk', desc: true, lastMs: NaN };
   window.wheelPolygon.fleet = st;
-  const MAX_ROWS = 500;
+  const MAX_ROWS = 200;
 
   function render() {
-    if (!st.report) return;
+    if (!st.table) return;
     const t0 = performance.now();
-    const q = $('fleet-filter').value.trim().toLowerCase();
-    let rows = q ? st.report.wheels.filter((w) => w.wheel_id.toLowerCase().includes(q)) : st.report.wheels.slice();
-    const k = st.sort;
-    rows.sort((a, b) => {
-      const x = a[k] ?? -Infinity; const y = b[k] ?? -Infinity;
-      const c = typeof x === 'string' ? x.localeCompare(y) : x - y;
-      return st.desc ? -c : c;
-    });
-    const shown = rows.slice(0, MAX_ROWS);
+    const view = st.table.view(st.sort, st.desc, $('fleet-filter').value, MAX_ROWS);
     const body = $('fleet-table').tBodies[0];
     const frag = document.createDocumentFragment();
-    for (const w of shown) {
+    for (const w of view.rows) {
       const tr = document.createElement('tr');
       if (w.risk >= 80) tr.className = 'hit';
       for (const [v, cls] of [[w.wheel_id], [fmt(w.diameter_mm, 1), 'num'], [fmt(w.speed_kmh, 0), 'num'], [fmt(w.order, 2), 'num'],
@@ -136,22 +128,25 @@ export function initFleet(wp, calc) {
       frag.append(tr);
     }
     body.replaceChildren(frag);
-    for (const th of document.querySelectorAll('#fleet-table th')) th.classList.toggle('sorted', th.dataset.key === k);
+    for (const th of document.querySelectorAll('#fleet-table th')) th.classList.toggle('sorted', th.dataset.key === st.sort);
     st.renderMs = performance.now() - t0;
-    $('fleet-status').textContent = `${rows.length} of ${st.report.wheels.length} wheels${rows.length > MAX_ROWS ? `, first ${MAX_ROWS} shown` : ''}`
-      + ` at f1 = ${st.report.frequency_hz} Hz; ranked in ${fmt(st.lastMs, 0)} ms.`;
+    $('fleet-status').textContent = `${view.matched} of ${view.total} wheels${view.matched > MAX_ROWS ? `, first ${MAX_ROWS} shown` : ''}`
+      + ` at f1 = ${view.frequency_hz} Hz; ranked in ${fmt(st.lastMs, 0)} ms.`;
   }
 
   function run() {
     $('fleet-err').textContent = '';
     const f1 = calc().report?.input.frequencies_hz[0] ?? 580;
     const t0 = performance.now();
+    let table;
     try {
-      st.report = wp.fleetTable($('fleet-text').value, f1);
+      table = new wp.FleetTable($('fleet-text').value, f1);
     } catch (err) {
       $('fleet-err').textContent = errorText(err);
       return;
     }
+    st.table?.free();
+    st.table = table;
     st.lastMs = performance.now() - t0;
     $('fleet-export').disabled = false;
     render();
@@ -164,13 +159,7 @@ export function initFleet(wp, calc) {
     if (file) { $('fleet-text').value = await file.text(); run(); }
     ev.target.value = '';
   });
-  $('fleet-export').addEventListener('click', () => {
-    try {
-      calc.download('fleet.csv', wp.fleetCsv($('fleet-text').value, st.report.frequency_hz), 'text/csv');
-    } catch (err) {
-      $('fleet-err').textContent = errorText(err);
-    }
-  });
+  $('fleet-export').addEventListener('click', () => { if (st.table) calc.download('fleet.csv', st.table.csv(), 'text/csv'); });
   for (const th of document.querySelectorAll('#fleet-table th[data-key]')) {
     th.addEventListener('click', () => {
       st.desc = st.sort === th.dataset.key ? !st.desc : th.dataset.key !== 'wheel_id';

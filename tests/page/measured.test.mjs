@@ -83,17 +83,17 @@ test('the fleet table ranks, sorts, filters; 10,000 wheels are timed', async () 
     for (let i = 0; i < 10000; i += 1) rows.push(`W${i},${830 + (i % 900) / 10},${250 + (i % 11) * 10},${18 + (i % 4)},${i % 25}`);
     const text = rows.join('\n');
     const wp = window.wheelPolygon.wasm;
-    wp.fleetTable(text, 580);
+    new wp.FleetTable(text, 580).free();
     const n = 5; const t0 = performance.now();
-    for (let i = 0; i < n; i += 1) wp.fleetTable(text, 580);
+    for (let i = 0; i < n; i += 1) { const t = new wp.FleetTable(text, 580); t.view('risk', true, '', 200); t.free(); }
     const compute = (performance.now() - t0) / n;
     document.getElementById('fleet-text').value = text;
     const t1 = performance.now();
     document.getElementById('fleet-run').click();
     return { compute, full: performance.now() - t1, shown: document.querySelectorAll('#fleet-table tbody tr').length };
   });
-  console.log(`# fleet of 10,000 wheels in Chromium: ${t.compute.toFixed(1)} ms to parse and rank, ${t.full.toFixed(1)} ms with the table update (target 100 ms)`);
-  assert.equal(t.shown, 500);
+  console.log(`# fleet of 10,000 wheels in Chromium: ${t.compute.toFixed(1)} ms to parse, rank and take the first 200 rows, ${t.full.toFixed(1)} ms with the table update (target 100 ms)`);
+  assert.equal(t.shown, 200);
   assert.deepEqual(problems, []);
   await context.close();
 });
