@@ -9,8 +9,10 @@ use super::shaft::Effects;
 use super::{Disk, ShaftElement, Support};
 use crate::limits::{InputError, InputErrors, Limit};
 
-/// Most shaft elements a model may have (keeps every solve fast and bounded).
-pub const MAX_ELEMENTS: usize = 400;
+/// Most shaft elements a model may have: 60 elements are 244 degrees of freedom,
+/// whose solve takes about 0.1 s natively (100 elements took 0.4 s), so the page
+/// stays responsive; the reference cases need at most 48 and the default wheelset 14.
+pub const MAX_ELEMENTS: usize = 60;
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -220,6 +222,16 @@ mod tests {
         let bad = m.to_json().replacen("\"name\"", "\"colour\": 1, \"name\"", 1);
         let e = RotorModel::from_json(&bad).unwrap_err();
         assert!(e.to_string().contains("unknown field `colour`"), "{e}");
+    }
+
+    #[test]
+    fn element_count_is_bounded() {
+        let mut m = tiny();
+        m.shaft = vec![m.shaft[0]; MAX_ELEMENTS + 1];
+        let e = m.validate().unwrap_err();
+        assert!(e.to_string().contains("at most 60 shaft elements, got 61"), "{e}");
+        m.shaft.truncate(MAX_ELEMENTS);
+        assert!(m.validate().is_ok());
     }
 
     #[test]
