@@ -75,7 +75,9 @@ pub fn modes(
     let asm = assemble(model)?;
     let solver = ModalSolver::new(&asm)?;
     let basis_modes = solver.converged_basis_size(speed_rad_s, count, usize::MAX)?;
-    let mut modes = solver.modes(speed_rad_s, count, Solver::Reduced(usize::MAX))?;
+    // The basis is converged once above; solving in exactly that basis gives the
+    // same modes as a second convergence would.
+    let mut modes = solver.modes(speed_rad_s, count, Solver::Fixed(basis_modes))?;
     if standstill_names && speed_rad_s != 0.0 {
         let steps: Vec<f64> = (0..=LEAD_IN).map(|i| speed_rad_s * i as f64 / LEAD_IN as f64).collect();
         let tracks = modal::campbell(&solver, &steps, count, Solver::Reduced(usize::MAX))?;
