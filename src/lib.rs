@@ -32,6 +32,7 @@ pub mod spectrum;
 pub mod table;
 pub mod transient;
 pub mod units;
+pub mod wear;
 pub mod wheel_rail;
 
 #[cfg(target_arch = "wasm32")]

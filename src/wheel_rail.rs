@@ -13,7 +13,7 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{Complex, DVector};
+use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use crate::contact::CreepLaw;
@@ -46,6 +46,8 @@ pub struct SimulationInput {
     pub rail_roughness_db: Option<f64>,
     pub seed: u64,
     pub creep: CreepLaw,
+    pub start: Start,
+    pub coordinates: Coordinates,
 }
 
 impl Default for SimulationInput {
@@ -63,6 +65,8 @@ impl Default for SimulationInput {
             rail_roughness_db: None,
             seed: 1,
             creep: CreepLaw::paper(),
+            start: Start::SteadyUnbalance,
+            coordinates: Coordinates::default(),
         }
     }
 }
@@ -134,6 +138,39 @@ impl RailRoughness {
     }
 }
 
+/// How the wheel–track run begins.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Start {
+    /// From the steady unbalance response: the wheelset has been turning for a while.
+    #[default]
+    SteadyUnbalance,
+    /// From rest in static equilibrium, the unbalance switched on at t = 0, as the
+    /// paper's transient analysis does: the start rings every mode.
+    Rest,
+}
+
+/// Which coordinates the run integrates.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum Coordinates {
+    /// Every degree of freedom of the model.
+    Full,
+    /// The standstill modes (with the track springs in place) up to a frequency:
+    /// the fast path, validated against `Full` in tests/wheel_track_reduced.rs.
+    Modal { max_frequency_hz: f64 },
+}
+
+impl Default for Coordinates {
+    fn default() -> Self {
+        Coordinates::Modal { max_frequency_hz: DEFAULT_MODAL_CUTOFF_HZ }
+    }
+}
+
+/// Highest standstill mode kept by default in the modal coordinates, Hz: five
+/// times the constant frequency, so the wheels' static flexibility is kept too.
+pub const DEFAULT_MODAL_CUTOFF_HZ: f64 = 3000.0;
+
 /// Histories at the contact wheels, one sample per step.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimulationResult {
@@ -151,14 +188,16 @@ pub struct SimulationResult {
     pub creepage: Vec<Vec<f64>>,
     /// Steps in which a wheel left the rail (F_z clipped to 0), per wheel.
     pub contact_losses: Vec<usize>,
+    /// Degrees of freedom integrated (modes kept, or the model's DOFs).
+    pub coordinates: usize,
 }
 
 fn bad(field: &str, msg: String) -> InputErrors {
     InputError::new(field, msg).into()
 }
 
-/// Runs the transient simulation.
-pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<SimulationResult, InputErrors> {
+/// Checks the parts of the input that every run needs.
+pub fn check_input(input: &SimulationInput) -> Result<(), InputErrors> {
     SPEED_KMH.check("speed_kmh", input.speed_kmh)?;
     DIAMETER_MM.check("diameter_mm", input.diameter_mm)?;
     if !(input.duration_s.is_finite() && input.duration_s > 0.0 && input.duration_s <= 20.0) {
@@ -166,10 +205,6 @@ pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<Simulatio
     }
     if !(input.time_step_s.is_finite() && input.time_step_s >= 1e-7 && input.time_step_s <= 1e-3) {
         return Err(bad("time_step_s", format!("time step must be between 1e-7 and 1e-3 s, got {}", input.time_step_s)));
-    }
-    let steps = (input.duration_s / input.time_step_s).round() as usize;
-    if steps > 2_000_000 {
-        return Err(bad("duration_s", format!("{steps} time steps is more than the 2000000 allowed: shorten the run or lengthen the step")));
     }
     if !(input.eccentricity_m.is_finite() && (0.0..=0.01).contains(&input.eccentricity_m)) {
         return Err(bad("eccentricity_m", format!("eccentricity must be between 0 and 10 mm, got {} m", input.eccentricity_m)));
@@ -180,106 +215,469 @@ pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<Simulatio
     if !(input.traction_creepage.is_finite() && input.traction_creepage.abs() <= 0.1) {
         return Err(bad("traction_creepage", format!("traction creepage must be within ±0.1, got {}", input.traction_creepage)));
     }
-    model.validate()?;
-    // Contacts: nodes with a wheel disk and a support; the support's vertical
-    // spring becomes the contact spring k_R.
-    let mut m = model.clone();
-    let mut contacts: Vec<(usize, f64, f64)> = Vec::new(); // (node, k_R, disk mass)
-    for s in m.supports.iter_mut() {
-        if let Some(d) = model.disks.iter().find(|d| d.node == s.node) {
-            if s.stiffness_vertical_n_m > 0.0 {
-                contacts.push((s.node, s.stiffness_vertical_n_m, d.mass_kg));
-                s.stiffness_vertical_n_m = 0.0;
+    for (name, level) in [("roughness_level_db", input.roughness_level_db), ("rail_roughness_db", input.rail_roughness_db)] {
+        if let Some(l) = level {
+            if !(l.is_finite() && (-60.0..=40.0).contains(&l)) {
+                return Err(bad(name, format!("roughness level must be between -60 and 40 dB re 1 µm, got {l}")));
             }
         }
     }
-    if contacts.is_empty() {
-        return Err(bad("model", "the model has no wheel on a track support (a disk and a support at one node)".into()));
+    if input.roughness_max_order == 0 || input.roughness_max_order > crate::profile::MAX_ORDER {
+        return Err(bad("roughness_max_order", format!("roughness orders must be 1 to {}, got {}", crate::profile::MAX_ORDER, input.roughness_max_order)));
     }
-    let asm = assemble(&m)?;
-    let v = kmh_to_m_s(input.speed_kmh);
-    let radius = 0.5 * mm_to_m(input.diameter_mm);
-    let omega = v / radius;
-    let d = &asm.damping + &asm.gyroscopic * omega;
-    let integ = Integrator::new(&asm.mass, &d, &asm.stiffness, Newmark::average_acceleration(input.time_step_s))?;
-    let rough = input.roughness_level_db.map(|l| Roughness::seeded(l, input.roughness_max_order, input.seed));
-    let rails: Option<Vec<RailRoughness>> = input
-        .rail_roughness_db
-        .map(|l| (0..contacts.len()).map(|w| RailRoughness::seeded(l, input.seed.wrapping_add(1000 + w as u64))).collect());
-    let n = asm.dof();
-    let nw = contacts.len();
+    let c = &input.creep;
+    if !(c.shear_modulus_pa.is_finite() && c.shear_modulus_pa > 0.0 && c.a_m > 0.0 && c.a_m < 0.1 && c.b_m > 0.0 && c.b_m < 0.1
+        && c.c11.is_finite() && c.c11 > 0.0 && c.c11 < 100.0 && c.friction.is_finite() && c.friction > 0.0 && c.friction <= 1.0)
+    {
+        return Err(bad("creep", "contact parameters must be positive: G, a and b below 0.1 m, C11 below 100, friction 0 … 1".into()));
+    }
+    if let Coordinates::Modal { max_frequency_hz } = input.coordinates {
+        if !(max_frequency_hz.is_finite() && (100.0..=1e5).contains(&max_frequency_hz)) {
+            return Err(bad("coordinates", format!("the highest mode kept must be between 100 and 100000 Hz, got {max_frequency_hz}")));
+        }
+    }
+    Ok(())
+}
+
+/// A wheel–rail contact: the wheel node, its contact spring and the rows of the
+/// coordinate basis at its longitudinal (u) and vertical (v) DOFs.
+struct Contact {
+    node: usize,
+    k_r: f64,
+    mass: f64,
+    row_u: DVector<f64>,
+    row_v: DVector<f64>,
+}
+
+/// One step at one wheel, as the wear integration sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactSample {
+    pub wheel: usize,
+    pub time_s: f64,
+    /// Angle of the contact point on the wheel, 0 … 2π (it runs backwards as the wheel turns).
+    pub angle_rad: f64,
+    pub vertical_m: f64,
+    pub longitudinal_m: f64,
+    pub normal_force_n: f64,
+    pub creep_force_n: f64,
+    pub creepage: f64,
+}
+
+/// The state of a run, to continue it later.
+#[derive(Debug, Clone)]
+pub struct RunState {
+    pub time_s: f64,
+    q: DVector<f64>,
+    v: DVector<f64>,
+}
+
+/// A wheel's radius deviation on a uniform grid of angles, m: the wheel's
+/// current profile, read by linear interpolation at the contact angle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WheelProfile {
+    pub radius_deviation_m: Vec<f64>,
+}
+
+impl WheelProfile {
+    pub fn at(&self, angle_rad: f64) -> f64 {
+        let m = self.radius_deviation_m.len();
+        if m == 0 {
+            return 0.0;
+        }
+        let x = angle_rad.rem_euclid(2.0 * PI) / (2.0 * PI) * m as f64;
+        let i = (x.floor() as usize).min(m - 1);
+        let t = x - i as f64;
+        self.radius_deviation_m[i] * (1.0 - t) + self.radius_deviation_m[(i + 1) % m] * t
+    }
+
+    /// The seeded roughness sampled on `bins` angles.
+    pub fn from_roughness(r: &Roughness, bins: usize) -> Self {
+        Self { radius_deviation_m: (0..bins).map(|k| r.at(2.0 * PI * k as f64 / bins as f64)).collect() }
+    }
+}
+
+/// Steps the rails' roughness along the track by rotating phasors (one complex
+/// product per component and step), re-synchronised with the exact sum every
+/// 1024 steps so round-off cannot build up.
+struct RailSampler<'a> {
+    rail: &'a RailRoughness,
+    dx: f64,
+    step: usize,
+    x0: f64,
+    z: Vec<(f64, f64)>,
+    rot: Vec<(f64, f64)>,
+}
+
+impl<'a> RailSampler<'a> {
+    fn new(rail: &'a RailRoughness, x0: f64, dx: f64) -> Self {
+        let rot = rail.wavenumbers.iter().map(|k| ((k * dx).cos(), (k * dx).sin())).collect();
+        let mut s = Self { rail, dx, step: 0, x0, z: Vec::new(), rot };
+        s.sync();
+        s
+    }
+    fn sync(&mut self) {
+        let x = self.x0 + self.step as f64 * self.dx;
+        self.z = self.rail.wavenumbers.iter().zip(&self.rail.phases).map(|(k, p)| ((k * x + p).cos(), (k * x + p).sin())).collect();
+    }
+    /// The roughness at the current position; then moves one step on.
+    fn next(&mut self) -> f64 {
+        let value = self.rail.amplitude_m * self.z.iter().map(|z| z.0).sum::<f64>();
+        self.step += 1;
+        if self.step % 1024 == 0 {
+            self.sync();
+        } else {
+            for (z, r) in self.z.iter_mut().zip(&self.rot) {
+                *z = (z.0 * r.0 - z.1 * r.1, z.0 * r.1 + z.1 * r.0);
+            }
+        }
+        value
+    }
+}
+
+/// The wheelset on the track at one speed, prepared once and run as often as
+/// needed ("plan once, run many"): contacts found, coordinates chosen, the
+/// effective stiffness factorised.
+pub struct WheelTrack {
+    input: SimulationInput,
+    pub speed_m_s: f64,
+    pub spin_rad_s: f64,
+    pub radius_m: f64,
+    contacts: Vec<Contact>,
+    integ: Integrator,
+    /// Model DOFs → coordinates: q = Φ η (Φ = I for full coordinates).
+    basis: DMatrix<f64>,
+    /// Steady unbalance response in the coordinates (displacement, velocity).
+    steady: (DVector<f64>, DVector<f64>),
+    rails: Option<Vec<RailRoughness>>,
+    /// The projected M, C + Ω G and K (without the contact springs), for the
+    /// frequency-domain response.
+    reduced: (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>),
+    /// The static deflection under the wheel loads, in the coordinates.
+    loaded: DVector<f64>,
+}
+
+impl WheelTrack {
+    pub fn new(model: &RotorModel, input: &SimulationInput) -> Result<Self, InputErrors> {
+        check_input(input)?;
+        model.validate()?;
+        // Contacts: nodes with a wheel disk and a support; the support's vertical
+        // spring becomes the contact spring k_R.
+        let mut free = model.clone();
+        let mut found: Vec<(usize, f64, f64)> = Vec::new();
+        for s in free.supports.iter_mut() {
+            if let Some(d) = model.disks.iter().find(|d| d.node == s.node) {
+                if s.stiffness_vertical_n_m > 0.0 {
+                    found.push((s.node, s.stiffness_vertical_n_m, d.mass_kg));
+                    s.stiffness_vertical_n_m = 0.0;
+                }
+            }
+        }
+        if found.is_empty() {
+            return Err(bad("model", "the model has no wheel on a track support (a disk and a support at one node)".into()));
+        }
+        let on_track = assemble(model)?;
+        let asm = assemble(&free)?;
+        let n = asm.dof();
+        let speed_m_s = kmh_to_m_s(input.speed_kmh);
+        let radius_m = 0.5 * mm_to_m(input.diameter_mm);
+        let omega = speed_m_s / radius_m;
+        let d_full = &asm.damping + &asm.gyroscopic * omega;
+        let basis = match input.coordinates {
+            Coordinates::Full => DMatrix::identity(n, n),
+            Coordinates::Modal { max_frequency_hz } => {
+                // Mass-normalised standstill modes of the wheelset on its track springs.
+                let b = crate::modal::standstill_basis(&on_track)?;
+                let w_max = 2.0 * PI * max_frequency_hz;
+                let keep: Vec<usize> = (0..n).filter(|&j| b.omega_sq[j] <= w_max * w_max).collect();
+                if keep.len() < 4 {
+                    return Err(bad("coordinates", format!("only {} modes lie below {max_frequency_hz} Hz: keep more", keep.len())));
+                }
+                b.vectors.select_columns(&keep)
+            }
+        };
+        let project = |a: &DMatrix<f64>| basis.transpose() * a * &basis;
+        let reduced = (project(&asm.mass), project(&d_full), project(&asm.stiffness));
+        // Integrated: the contact's linear part in K (k_R) and D (G a b C11 / v).
+        let mut k_lin = reduced.2.clone();
+        let mut d_lin = reduced.1.clone();
+        let damper = input.creep.stiffness_n() / speed_m_s;
+        for &(node, k_r, _) in &found {
+            let (ru, rv) = (basis.row(node * 4 + U), basis.row(node * 4 + V));
+            k_lin += rv.transpose() * rv * k_r;
+            d_lin += ru.transpose() * ru * damper;
+        }
+        let integ = Integrator::new(&reduced.0, &d_lin, &k_lin, Newmark::average_acceleration(input.time_step_s))?;
+        let contacts: Vec<Contact> = found
+            .iter()
+            .map(|&(node, k_r, mass)| Contact {
+                node,
+                k_r,
+                mass,
+                row_u: basis.row(node * 4 + U).transpose(),
+                row_v: basis.row(node * 4 + V).transpose(),
+            })
+            .collect();
+        // The steady unbalance response, solved with the contact springs in K as they act in contact.
+        let e = input.eccentricity_m;
+        let r = basis.ncols();
+        let steady = if e > 0.0 {
+            let mut fu = DVector::from_element(n, Complex::new(0.0, 0.0));
+            for c in &contacts {
+                let fe = c.mass * e * omega * omega;
+                fu[c.node * 4 + U] = Complex::new(fe, 0.0);
+                fu[c.node * 4 + V] = Complex::new(0.0, -fe);
+            }
+            // The creep law acts as a damper G a b C11 / v on each wheel's longitudinal motion.
+            let mut d_on = &on_track.damping + &on_track.gyroscopic * omega;
+            for c in &contacts {
+                d_on[(c.node * 4 + U, c.node * 4 + U)] += input.creep.stiffness_n() / speed_m_s;
+            }
+            let x = harmonic_response(&on_track.mass, &d_on, &on_track.stiffness, omega, &fu)?;
+            let (q, v) = (x.map(|z| z.re), x.map(|z| -omega * z.im));
+            // Into the coordinates: η = (Φᵀ M Φ)⁻¹ Φᵀ M q (the identity when Φ = I).
+            let mp = &asm.mass * &basis;
+            let gram = (basis.transpose() * &mp).lu();
+            let to = |x: &DVector<f64>| gram.solve(&(mp.transpose() * x)).unwrap_or_else(|| DVector::zeros(r));
+            (to(&q), to(&v))
+        } else {
+            (DVector::zeros(r), DVector::zeros(r))
+        };
+        // Static deflection under the wheel loads (contact springs in K): a start
+        // from rest begins undeflected, this far from equilibrium.
+        let loaded = {
+            let mut f = DVector::zeros(n);
+            for c in &contacts {
+                f[c.node * 4 + V] = input.wheel_load_n;
+            }
+            let x = on_track.stiffness.clone().lu().solve(&f).ok_or_else(|| bad("model", "the wheelset on its track is not held: check the supports".into()))?;
+            let mp = &asm.mass * &basis;
+            let gram = (basis.transpose() * &mp).lu();
+            gram.solve(&(mp.transpose() * x)).unwrap_or_else(|| DVector::zeros(r))
+        };
+        let rails = input
+            .rail_roughness_db
+            .map(|l| (0..contacts.len()).map(|w| RailRoughness::seeded(l, input.seed.wrapping_add(1000 + w as u64))).collect());
+        Ok(Self { input: input.clone(), speed_m_s, spin_rad_s: omega, radius_m, contacts, integ, basis, steady, rails, reduced, loaded })
+    }
+
+    pub fn input(&self) -> &SimulationInput {
+        &self.input
+    }
+
+    /// The linearised steady response at angular frequency `w` about the static
+    /// state: contact springs in K, the unsaturated creep law as a damper
+    /// G a b C11 / v on each wheel's longitudinal motion. Returns `h[i][j]`, the
+    /// longitudinal displacement of wheel i per newton of vertical force at wheel j
+    /// (complex amplitudes of e^(i w t)), and the longitudinal displacement of each
+    /// wheel under the rotating unbalance when `w` is the spin speed.
+    pub fn longitudinal_response(&self, w: f64) -> Result<(Vec<Vec<Complex<f64>>>, Vec<Complex<f64>>), InputErrors> {
+        let (m, d, k) = &self.reduced;
+        let r = m.nrows();
+        let creep_damper = self.input.creep.stiffness_n() / self.speed_m_s;
+        let mut z = DMatrix::from_fn(r, r, |i, j| Complex::new(k[(i, j)] - w * w * m[(i, j)], w * d[(i, j)]));
+        for c in &self.contacts {
+            for i in 0..r {
+                for j in 0..r {
+                    z[(i, j)] += Complex::new(c.k_r * c.row_v[i] * c.row_v[j], w * creep_damper * c.row_u[i] * c.row_u[j]);
+                }
+            }
+        }
+        let lu = z.lu();
+        let solve = |rhs: DVector<Complex<f64>>| {
+            lu.solve(&rhs).ok_or_else(|| bad("frequency", format!("the wheelset on its track is singular at {:.1} Hz", w / (2.0 * PI))))
+        };
+        let u_of = |x: &DVector<Complex<f64>>| -> Vec<Complex<f64>> {
+            self.contacts.iter().map(|c| c.row_u.iter().zip(x.iter()).map(|(a, b)| b * *a).sum()).collect()
+        };
+        let mut h = vec![vec![Complex::new(0.0, 0.0); self.contacts.len()]; self.contacts.len()];
+        for (j, c) in self.contacts.iter().enumerate() {
+            let x = solve(c.row_v.map(|x| Complex::new(x, 0.0)))?;
+            for (i, u) in u_of(&x).into_iter().enumerate() {
+                h[i][j] = u;
+            }
+        }
+        let e = self.input.eccentricity_m;
+        let unbalance = if e > 0.0 && (w - self.spin_rad_s).abs() <= 1e-9 * w.abs().max(1.0) {
+            let mut f = DVector::from_element(r, Complex::new(0.0, 0.0));
+            for c in &self.contacts {
+                let fe = c.mass * e * w * w;
+                for i in 0..r {
+                    f[i] += Complex::new(c.row_u[i] * fe, -c.row_v[i] * fe);
+                }
+            }
+            u_of(&solve(f)?)
+        } else {
+            vec![Complex::new(0.0, 0.0); self.contacts.len()]
+        };
+        Ok((h, unbalance))
+    }
+
+    pub fn wheel_nodes(&self) -> Vec<usize> {
+        self.contacts.iter().map(|c| c.node).collect()
+    }
+
+    /// Each contact's spring k_R, N/m.
+    pub fn contact_stiffness(&self) -> Vec<f64> {
+        self.contacts.iter().map(|c| c.k_r).collect()
+    }
+
+    pub fn coordinates(&self) -> usize {
+        self.basis.ncols()
+    }
+
+    pub fn time_step_s(&self) -> f64 {
+        self.input.time_step_s
+    }
+
+    /// Steps in one revolution of the wheel (rounded).
+    pub fn steps_per_revolution(&self) -> usize {
+        (2.0 * PI / self.spin_rad_s / self.input.time_step_s).round().max(1.0) as usize
+    }
+
+    /// The state at t = 0 set by `input.start`.
+    pub fn initial_state(&self) -> RunState {
+        let r = self.basis.ncols();
+        match self.input.start {
+            Start::SteadyUnbalance => RunState { time_s: 0.0, q: self.steady.0.clone(), v: self.steady.1.clone() },
+            Start::Rest => RunState { time_s: 0.0, q: -self.loaded.clone(), v: DVector::zeros(r) },
+        }
+    }
+
+    /// Integrates `steps` steps from `state` (which it advances), with each wheel's
+    /// radius profile (None: the input's seeded roughness, or a smooth wheel), and
+    /// hands every step at every wheel to `sink` (a continued run does not repeat
+    /// the step it starts from). Returns the contact losses per wheel.
+    ///
+    /// The contact's linear part (spring k_R, creep damper G a b C11 / v) sits in
+    /// the integrated matrices, so in contact the loads are known in advance:
+    /// k_R r(θ) vertically, −G a b C11 ξ0 longitudinally. Only loss of contact
+    /// and creep saturation are corrected explicitly, from the state one step
+    /// earlier. The samples are the contact quantities at each step's own state.
+    pub fn run(
+        &self,
+        state: &mut RunState,
+        profiles: Option<&[WheelProfile]>,
+        steps: usize,
+        mut sink: impl FnMut(&ContactSample),
+    ) -> Result<Vec<usize>, InputErrors> {
+        let input = &self.input;
+        let omega = self.spin_rad_s;
+        let v = self.speed_m_s;
+        let e = input.eccentricity_m;
+        let t0 = state.time_s;
+        let dt = input.time_step_s;
+        let nw = self.contacts.len();
+        if let Some(p) = profiles {
+            if p.len() != nw {
+                return Err(bad("profiles", format!("the model has {nw} wheels on the track, {} profiles were given", p.len())));
+            }
+        }
+        let rough = input.roughness_level_db.map(|l| Roughness::seeded(l, input.roughness_max_order, input.seed));
+        let mut rails: Option<Vec<RailSampler>> = self.rails.as_ref().map(|rl| rl.iter().map(|r| RailSampler::new(r, v * t0, v * dt)).collect());
+        let damper = input.creep.stiffness_n() / v;
+        // The track's total roughness under each wheel at the current step (set by
+        // the force evaluation, read by the observer of the same step).
+        let now: Vec<std::cell::Cell<f64>> = (0..nw).map(|_| std::cell::Cell::new(0.0)).collect();
+        let losses: Vec<std::cell::Cell<usize>> = (0..nw).map(|_| std::cell::Cell::new(0)).collect();
+        let wheel_at = |w: usize, angle: f64| match profiles {
+            Some(p) => p[w].at(angle),
+            None => rough.as_ref().map(|rg| rg.at(angle)).unwrap_or(0.0),
+        };
+        let contact = |c: &Contact, vert: f64, vel_u: f64, r: f64| {
+            let fz = (c.k_r * (input.wheel_load_n / c.k_r - vert + r)).max(0.0);
+            let xi = input.traction_creepage + vel_u / v;
+            (fz, input.creep.force_n(xi, fz), xi)
+        };
+        let mut last = (state.q.clone(), state.v.clone());
+        let first = t0 == 0.0;
+        self.integ.run(
+            state.q.clone(),
+            state.v.clone(),
+            steps,
+            |t_rel, q, qd, f| {
+                f.fill(0.0);
+                let t = t0 + t_rel;
+                let theta = omega * t;
+                // The contact point's angle on the wheel runs backwards as the wheel turns.
+                let angle = (-theta).rem_euclid(2.0 * PI);
+                for (w, c) in self.contacts.iter().enumerate() {
+                    let r = wheel_at(w, angle) + rails.as_mut().map(|rl| rl[w].next()).unwrap_or(0.0);
+                    now[w].set(r);
+                    let (vert, vel_u) = (c.row_v.dot(q), c.row_u.dot(qd));
+                    let (fz, fx, _) = contact(c, vert, vel_u, r);
+                    if fz == 0.0 {
+                        losses[w].set(losses[w].get() + 1);
+                    }
+                    // Unbalance rotating with the wheel.
+                    let fe = c.mass * e * omega * omega;
+                    // Contact forces less their linear part, which the matrices carry.
+                    let fu = fe * theta.cos() + fx + damper * vel_u;
+                    let fv = fe * theta.sin() + fz - input.wheel_load_n + c.k_r * vert;
+                    f.axpy(fu, &c.row_u, 1.0);
+                    f.axpy(fv, &c.row_v, 1.0);
+                }
+            },
+            |s| {
+                if s.step == steps {
+                    last = (s.displacement.clone(), s.velocity.clone());
+                }
+                if s.step == 0 && !first {
+                    return;
+                }
+                let t = t0 + s.time_s;
+                let angle = (-omega * t).rem_euclid(2.0 * PI);
+                for (w, c) in self.contacts.iter().enumerate() {
+                    let (vert, vel_u) = (c.row_v.dot(s.displacement), c.row_u.dot(s.velocity));
+                    let (fz, fx, xi) = contact(c, vert, vel_u, now[w].get());
+                    sink(&ContactSample {
+                        wheel: w,
+                        time_s: t,
+                        angle_rad: angle,
+                        vertical_m: vert,
+                        longitudinal_m: c.row_u.dot(s.displacement),
+                        normal_force_n: fz,
+                        creep_force_n: fx,
+                        creepage: xi,
+                    });
+                }
+            },
+        )?;
+        state.time_s = t0 + steps as f64 * dt;
+        (state.q, state.v) = last;
+        Ok(losses.iter().map(|l| l.get()).collect())
+    }
+}
+
+/// Runs the transient simulation and records the histories at the wheels.
+pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<SimulationResult, InputErrors> {
+    check_input(input)?;
+    let steps = (input.duration_s / input.time_step_s).round() as usize;
+    if steps > 2_000_000 {
+        return Err(bad("duration_s", format!("{steps} time steps is more than the 2000000 allowed: shorten the run or lengthen the step")));
+    }
+    let track = WheelTrack::new(model, input)?;
+    let nw = track.contacts.len();
     let mut out = SimulationResult {
-        rotation_frequency_hz: omega / (2.0 * PI),
-        spin_rad_s: omega,
+        rotation_frequency_hz: track.spin_rad_s / (2.0 * PI),
+        spin_rad_s: track.spin_rad_s,
         time_step_s: input.time_step_s,
-        wheel_nodes: contacts.iter().map(|c| c.0).collect(),
+        wheel_nodes: track.wheel_nodes(),
         vertical_m: vec![Vec::with_capacity(steps + 1); nw],
         longitudinal_m: vec![Vec::with_capacity(steps + 1); nw],
         normal_force_n: vec![Vec::with_capacity(steps + 1); nw],
         creep_force_n: vec![Vec::with_capacity(steps + 1); nw],
         creepage: vec![Vec::with_capacity(steps + 1); nw],
         contact_losses: vec![0; nw],
+        coordinates: track.coordinates(),
     };
-    // Start from the steady unbalance response (the wheelset has been turning for a
-    // long time), so the run's transient comes from the track, not from switching the
-    // unbalance on. It is solved with the contact springs in K, as they act in contact.
-    let e = input.eccentricity_m;
-    let (q0, v0) = if e > 0.0 {
-        let full = assemble(model)?;
-        let mut fu = DVector::from_element(n, Complex::new(0.0, 0.0));
-        for &(node, _, mass) in &contacts {
-            let fe = mass * e * omega * omega;
-            fu[node * 4 + U] = Complex::new(fe, 0.0);
-            fu[node * 4 + V] = Complex::new(0.0, -fe);
-        }
-        let x = harmonic_response(&full.mass, &(&full.damping + &full.gyroscopic * omega), &full.stiffness, omega, &fu)?;
-        (x.map(|z| z.re), x.map(|z| -omega * z.im))
-    } else {
-        (DVector::zeros(n), DVector::zeros(n))
-    };
-    let mut losses = vec![0usize; nw];
-    let (mut hist_fz, mut hist_fx, mut hist_xi) = (out.normal_force_n.clone(), out.creep_force_n.clone(), out.creepage.clone());
-    integ.run(
-        q0,
-        v0,
-        steps,
-        |t, q, qd, f| {
-            f.fill(0.0);
-            let theta = omega * t;
-            for (w, &(node, k_r, mass)) in contacts.iter().enumerate() {
-                let (iu, iv) = (node * 4 + U, node * 4 + V);
-                // Unbalance rotating with the wheel.
-                let fe = mass * e * omega * omega;
-                f[iu] += fe * theta.cos();
-                f[iv] += fe * theta.sin();
-                // Wheel load and the contact spring; the contact point's angle on the
-                // wheel runs backwards as the wheel turns.
-                let r = rough.as_ref().map(|rg| rg.at(-theta)).unwrap_or(0.0)
-                    + rails.as_ref().map(|rl| rl[w].at(v * t)).unwrap_or(0.0);
-                let f_st = input.wheel_load_n / k_r;
-                let fz = (k_r * (f_st - q[iv] + r)).max(0.0);
-                if fz == 0.0 {
-                    losses[w] += 1;
-                }
-                f[iv] += fz - input.wheel_load_n;
-                let xi = input.traction_creepage + qd[iu] / v;
-                let fx = input.creep.force_n(xi, fz);
-                f[iu] += fx;
-                // Recorded as applied (the contact uses the state of the step before).
-                hist_fz[w].push(fz);
-                hist_fx[w].push(fx);
-                hist_xi[w].push(xi);
-            }
-        },
-        |s| {
-            for (w, &(node, _, _)) in contacts.iter().enumerate() {
-                out.vertical_m[w].push(s.displacement[node * 4 + V]);
-                out.longitudinal_m[w].push(s.displacement[node * 4 + U]);
-            }
-        },
-    )?;
-    out.contact_losses = losses;
-    (out.normal_force_n, out.creep_force_n, out.creepage) = (hist_fz, hist_fx, hist_xi);
+    let mut state = track.initial_state();
+    out.contact_losses = track.run(&mut state, None, steps, |s| {
+        out.vertical_m[s.wheel].push(s.vertical_m);
+        out.longitudinal_m[s.wheel].push(s.longitudinal_m);
+        out.normal_force_n[s.wheel].push(s.normal_force_n);
+        out.creep_force_n[s.wheel].push(s.creep_force_n);
+        out.creepage[s.wheel].push(s.creepage);
+    })?;
     Ok(out)
 }
 

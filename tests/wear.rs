@@ -1,0 +1,198 @@
+//! Wear around the circumference against the paper's Figure 7 (section 4.2), in
+//! both evolution modes, and the fast frequency-domain growth against the time
+//! domain it stands in for.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::f64::consts::PI;
+
+use wheel_polygon::calibration::mode_frequency;
+use wheel_polygon::rotor::wheelset::WheelsetParameters;
+use wheel_polygon::rotor::RotorModel;
+use wheel_polygon::wear::{parse_speed_range, predict, revolutions_in, sweep, Engine, SweepInput, SweepReport, WearInput};
+
+fn model() -> RotorModel {
+    WheelsetParameters::default().model()
+}
+
+/// v_N = π D f1 / N in km/h.
+fn critical_kmh(d_m: f64, f1: f64, n: u32) -> f64 {
+    PI * d_m * f1 / n as f64 * 3.6
+}
+
+fn at(r: &SweepReport, kmh: f64) -> usize {
+    r.speeds_kmh.iter().position(|&v| (v - kmh).abs() < 1e-9).unwrap()
+}
+
+/// The largest dominant amplitude within ±2 % of a speed, and where.
+fn peak_near(r: &SweepReport, kmh: f64) -> (f64, usize) {
+    (0..r.speeds_kmh.len())
+        .filter(|&i| (r.speeds_kmh[i] - kmh).abs() <= 0.02 * kmh)
+        .map(|i| (r.dominant_amplitude_um[i], i))
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .unwrap()
+}
+
+fn print(r: &SweepReport) {
+    for i in 0..r.speeds_kmh.len() {
+        eprintln!("{:6.1} km/h: order {:2} {:.3e} µm", r.speeds_kmh[i], r.dominant_order[i], r.dominant_amplitude_um[i]);
+    }
+}
+
+#[test]
+fn figure_7_in_the_paper_mode() {
+    // Paper, Figure 7: D = 920 mm; 262 km/h gives a 23-lobed and 335 km/h an
+    // 18-lobed polygon; at 240 and 260 km/h the wear evens out. The issue's
+    // reading: the sweep over 240–350 km/h peaks within 2 % of every v_N, and at
+    // 240 and 260 km/h the dominant amplitude is below a third of its value at the
+    // nearest critical speed.
+    let m = model();
+    let f1 = mode_frequency(&m, "vertical bending 3").unwrap();
+    let r = sweep(&m, &SweepInput { speeds_kmh: parse_speed_range("240:350:111").unwrap(), wear: WearInput::paper() }).unwrap();
+    print(&r);
+    assert_eq!(r.dominant_order[at(&r, 262.0)], 23);
+    assert_eq!(r.dominant_order[at(&r, 335.0)], 18);
+    // Every critical speed in the range has a peak of its own order within 2 %.
+    let mut median = r.dominant_amplitude_um.clone();
+    median.sort_by(f64::total_cmp);
+    let median = median[median.len() / 2];
+    let mut peaks = Vec::new();
+    for n in 18..=25 {
+        let v = critical_kmh(0.92, f1, n);
+        let (a, i) = peak_near(&r, v);
+        eprintln!("N = {n}: v_N = {v:.1} km/h, peak {a:.3e} µm at {} km/h, order {}", r.speeds_kmh[i], r.dominant_order[i]);
+        assert_eq!(r.dominant_order[i], n, "order at the peak near v_{n}");
+        assert!((r.speeds_kmh[i] - v).abs() / v < 0.02);
+        assert!(a > 3.0 * median, "the peak near v_{n} ({a:e}) stands out of the median {median:e}");
+        peaks.push((v, a));
+    }
+    // … and every local maximum that stands out lies within 2 % of a critical speed.
+    for i in 1..r.speeds_kmh.len() - 1 {
+        let a = r.dominant_amplitude_um[i];
+        if a > 3.0 * median && a >= r.dominant_amplitude_um[i - 1] && a >= r.dominant_amplitude_um[i + 1] {
+            let v = r.speeds_kmh[i];
+            assert!(peaks.iter().any(|(vn, _)| (v - vn).abs() / vn < 0.02), "a peak at {v} km/h far from every v_N");
+        }
+    }
+    // 240 km/h lies nearest v_25, 260 km/h nearest v_23.
+    for (v, n) in [(240.0, 25), (260.0, 23)] {
+        let (a_crit, _) = peak_near(&r, critical_kmh(0.92, f1, n));
+        let a = r.dominant_amplitude_um[at(&r, v)];
+        eprintln!("{v} km/h: {a:.3e} µm = {:.2} of the peak at v_{n}", a / a_crit);
+        assert!(a < a_crit / 3.0, "{v} km/h: {a:e} against {a_crit:e} at v_{n}");
+    }
+}
+
+#[test]
+fn figure_7_in_the_feedback_mode_and_where_it_departs() {
+    // The long-term loop (frequency-domain engine, 50,000 km in 5,000 km steps,
+    // 0 dB re 1 µm initial roughness). docs/wear.md records what this test checks:
+    // the polygons of the paper grow, but only in a band far narrower than the
+    // paper's, and the 760–790 Hz disk-rocking modes grow orders of their own.
+    let m = model();
+    let f1 = mode_frequency(&m, "vertical bending 3").unwrap();
+    let wear = WearInput { engine: Engine::Frequency, ..WearInput::feedback() };
+    let r = sweep(&m, &SweepInput { speeds_kmh: parse_speed_range("240:350:111").unwrap(), wear }).unwrap();
+    print(&r);
+    let initial_um = 1.0 * std::f64::consts::SQRT_2; // 0 dB rms per order
+    for n in [18, 23] {
+        let (a, i) = peak_near(&r, critical_kmh(0.92, f1, n));
+        assert_eq!(r.dominant_order[i], n);
+        assert!(a > 1e3 * initial_um, "order {n} grows at its critical speed: {a:e} µm");
+        // Within ±2 % of v_N, the band in which order N dominates is at most 2 km/h wide.
+        let v_n = critical_kmh(0.92, f1, n);
+        let band: Vec<f64> = (0..r.speeds_kmh.len())
+            .filter(|&k| (r.speeds_kmh[k] - v_n).abs() <= 0.02 * v_n && r.dominant_order[k] == n && r.dominant_amplitude_um[k] > 10.0 * initial_um)
+            .map(|k| r.speeds_kmh[k])
+            .collect();
+        assert!(band.len() <= 2, "order {n} dominates at {band:?}");
+    }
+    // Departure from the paper: 262 km/h (0.4 % below v_23) is not 23-lobed here;
+    // the growth is set by the third vertical bending's damping (ζ ≈ 0.1 %), a band
+    // well under 1 km/h wide.
+    assert_ne!(r.dominant_order[at(&r, 262.0)], 23);
+    // 240 and 260 km/h stay far below the critical speeds' growth.
+    for (v, n) in [(240.0, 25), (260.0, 23)] {
+        let (a_crit, _) = peak_near(&r, critical_kmh(0.92, f1, n));
+        assert!(r.dominant_amplitude_um[at(&r, v)] < a_crit / 3.0);
+    }
+}
+
+/// Orders 10 … 60 of what one distance step took off the first wheel, µm.
+fn worn_orders(input: &WearInput) -> Vec<f64> {
+    let r = predict(&model(), input).unwrap();
+    let g = &r.growth;
+    // Amplitudes change by the wear's projection; compare the wear itself through
+    // the profile's change in each order (phases kept by the report's profile).
+    let before = wheel_polygon::wheel_rail::WheelProfile::from_roughness(
+        &wheel_polygon::wheel_rail::Roughness::seeded(input.initial_roughness_db.unwrap(), input.simulation.roughness_max_order, input.simulation.seed),
+        input.bins,
+    );
+    let mean = before.radius_deviation_m.iter().sum::<f64>() / input.bins as f64;
+    let diff: Vec<f64> = r.profile_um.iter().zip(&before.radius_deviation_m).map(|(a, b)| a - (b - mean) * 1e6).collect();
+    let o = wheel_polygon::profile::OrderAnalyser::new(input.bins).orders(&diff, 60, 0.0, None);
+    assert_eq!(g.len(), 2);
+    o[9..].iter().map(|x| x.amplitude_um).collect()
+}
+
+#[test]
+fn frequency_domain_growth_matches_the_time_domain() {
+    // One 200 km step at two speeds (one off every critical speed, one at v_22):
+    // the wear the linearised order-by-order growth predicts against the Newmark
+    // run mapped onto the bins, after 40 revolutions of settling. The time step is
+    // 5e-6 s: at 2e-5 s the trapezoidal rule's period error, (ω Δt)²/12 = 0.04 %,
+    // moves the third vertical bending by 0.26 Hz, half its resonance width.
+    for kmh in [300.0, 275.0] {
+        let base = WearInput { distance_km: Some(200.0), step_km: 200.0, settle_revolutions: 40, revolutions: 8, ..WearInput::feedback() };
+        let mut time = base.clone();
+        time.simulation.speed_kmh = kmh;
+        time.simulation.time_step_s = 5e-6;
+        let freq = WearInput { engine: Engine::Frequency, ..time.clone() };
+        let (t, f) = (worn_orders(&time), worn_orders(&freq));
+        let top = f.iter().cloned().fold(0.0, f64::max);
+        let mut worst: f64 = 0.0;
+        for (k, (a, b)) in t.iter().zip(&f).enumerate() {
+            // Orders that carry at least a tenth of the largest wear agree within 10 %.
+            if *b > 0.1 * top {
+                worst = worst.max((a - b).abs() / b);
+                eprintln!("{kmh} km/h order {}: time {a:.4e} µm, frequency {b:.4e} µm", k + 10);
+            }
+        }
+        assert!(worst < 0.10, "{kmh} km/h: worst relative difference {worst}");
+    }
+}
+
+#[test]
+fn paper_mode_distance_scales_the_simulated_wear() {
+    let m = model();
+    let base = WearInput { simulation: wheel_polygon::wheel_rail::SimulationInput { speed_kmh: 263.0, ..WearInput::paper().simulation }, ..WearInput::paper() };
+    let run = predict(&m, &base).unwrap();
+    let far = predict(&m, &WearInput { distance_km: Some(10_000.0), ..base.clone() }).unwrap();
+    let scale = revolutions_in(10_000.0, 0.92) / base.revolutions as f64;
+    assert_eq!(run.dominant_order, 23);
+    assert!((far.dominant_amplitude_um / run.dominant_amplitude_um / scale - 1.0).abs() < 1e-9);
+    // Mean wear over 10,000 km: domain.md's 0.05 mm (the mean creepage is set for it).
+    assert!((far.wheels[0].mean_wear_um - 50.0).abs() < 8.0, "{} µm", far.wheels[0].mean_wear_um);
+    assert!(far.notes.iter().any(|n| n.contains("repeated")));
+}
+
+#[test]
+fn wear_inputs_are_checked() {
+    let m = model();
+    let mut bad = WearInput::paper();
+    bad.bins = 3;
+    assert!(predict(&m, &bad).is_err());
+    let mut bad = WearInput::feedback();
+    bad.step_km = 1.0;
+    let e = predict(&m, &bad).unwrap_err().to_string();
+    assert!(e.contains("200"), "{e}");
+    let mut bad = WearInput::feedback();
+    bad.engine = Engine::Frequency;
+    bad.simulation.traction_creepage = 0.0;
+    assert!(predict(&m, &bad).unwrap_err().to_string().contains("traction creepage"));
+    let mut bad = WearInput::paper();
+    bad.law.band_width_m = f64::NAN;
+    assert!(predict(&m, &bad).is_err());
+    let mut bad = WearInput::paper();
+    bad.revolutions = 100_000;
+    assert!(predict(&m, &bad).unwrap_err().to_string().contains("400"));
+}

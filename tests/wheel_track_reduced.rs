@@ -1,0 +1,43 @@
+//! The fast path of the wheel–track run — the standstill modes up to 3 kHz as
+//! coordinates — against every degree of freedom of the model.
+#![cfg(not(target_arch = "wasm32"))]
+
+use wheel_polygon::rotor::wheelset::WheelsetParameters;
+use wheel_polygon::spectrum::{amplitude_spectrum, peak_between};
+use wheel_polygon::wheel_rail::{simulate, Coordinates, SimulationInput, Start};
+
+#[test]
+fn modal_coordinates_reproduce_the_full_model() {
+    let model = WheelsetParameters::default().model();
+    // A start from rest rings every mode; unbalance, rail roughness and a saturating
+    // mean creepage load the run as hard as the wear runs do.
+    let input = SimulationInput {
+        speed_kmh: 300.0,
+        duration_s: 0.25,
+        eccentricity_m: 1e-4,
+        rail_roughness_db: Some(0.0),
+        traction_creepage: 1.444e-4,
+        start: Start::Rest,
+        ..Default::default()
+    };
+    let full = simulate(&model, &SimulationInput { coordinates: Coordinates::Full, ..input.clone() }).unwrap();
+    let fast = simulate(&model, &input).unwrap();
+    assert_eq!(full.coordinates, 60);
+    assert!(fast.coordinates < 24, "{} modes kept", fast.coordinates);
+    for w in 0..2 {
+        for (name, a, b) in [
+            ("vertical", &full.vertical_m[w], &fast.vertical_m[w]),
+            ("longitudinal", &full.longitudinal_m[w], &fast.longitudinal_m[w]),
+            ("creep force", &full.creep_force_n[w], &fast.creep_force_n[w]),
+        ] {
+            let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let worst = a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+            eprintln!("wheel {w} {name}: max {scale:.3e}, worst difference {worst:.3e}");
+            assert!(worst < 0.01 * scale, "wheel {w} {name}: {worst:e} against {scale:e}");
+        }
+        // The constant-frequency peak: same frequency, same height.
+        let (sa, sb) = (amplitude_spectrum(&full.vertical_m[w], full.time_step_s).unwrap(), amplitude_spectrum(&fast.vertical_m[w], fast.time_step_s).unwrap());
+        let (pa, pb) = (peak_between(&sa, 500.0, 700.0).unwrap(), peak_between(&sb, 500.0, 700.0).unwrap());
+        assert!((pa.frequency_hz - pb.frequency_hz).abs() < 0.05 && (pa.amplitude - pb.amplitude).abs() < 0.01 * pa.amplitude, "{pa:?} {pb:?}");
+    }
+}
