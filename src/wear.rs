@@ -421,7 +421,7 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
                     return Err(cancelled());
                 }
             }
-            simulated = input.revolutions;
+            simulated = input.settle_revolutions + input.revolutions;
             let scale = match input.distance_km {
                 Some(d) => revolutions_in(d, diameter_m) / input.revolutions as f64,
                 None => 1.0,
@@ -777,9 +777,11 @@ impl Sweep {
         self.report.dominant_amplitude_um.push(r.dominant_amplitude_um);
         self.report.amplitudes_um.push(r.orders.iter().map(|o| o.amplitude_um).collect());
         self.report.distance_km = r.distance_km;
-        for n in r.notes.into_iter().skip(1) {
-            let note = format!("{v:.1} km/h: {n}");
-            if self.report.notes.len() < 20 {
+        for n in r.notes.into_iter() {
+            // Notes that hold at every speed once, the others with their speed.
+            let general = n.starts_with("frequency-domain growth") || n.starts_with("Δr =");
+            let note = if general { n } else { format!("{v:.1} km/h: {n}") };
+            if self.report.notes.len() < 20 && !self.report.notes.contains(&note) {
                 self.report.notes.push(note);
             }
         }

@@ -8,7 +8,7 @@ use std::process::ExitCode;
 
 use serde::Serialize;
 use wheel_polygon::calculator;
-use wheel_polygon::{fleet, profile};
+use wheel_polygon::{fleet, profile, wear};
 use wheel_polygon::modes_report::{self, MAX_MODES, SPEED_RPM};
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::RotorModel;
@@ -35,6 +35,11 @@ USAGE:
                           [,measured_order,measured_level_db])
   wheel-polygon transient MODEL.json --speed-kmh V [--diameter-mm 920] [--duration-s 0.5] [--time-step-s 2e-5]
                           [--eccentricity-mm 0.1] [--rail-roughness-db 0] [--wheel-load-kn 70] [--csv FILE]
+  wheel-polygon wear MODEL.json --speed-kmh V [--diameter-mm 920] [--mode paper|feedback]
+                          [--distance-km L | --revolutions K] [--step-km 5000] [--engine time|frequency]
+                          [--wear-form consistent|paper] [--eccentricity-mm 0.1] [--initial-roughness-db 0]
+                          [--traction-creepage 1.444e-4] [--time-step-s 2e-5] [--max-order 60]
+  wheel-polygon wear-sweep MODEL.json --speeds-kmh START:STOP:COUNT [the options of wear]
   wheel-polygon calibrate MODEL.json --parameter /disks/0/mass_kg[,/disks/1/mass_kg] --range LOW:HIGH
                           --mode 'vertical bending 3' --target-hz 577       (prints the tuned model)
 
@@ -439,9 +444,121 @@ fn cmd_transient(args: &[String]) -> Result<(), Failure> {
     emit(&out)
 }
 
+/// Options shared by `wear` and `wear-sweep`.
+const WEAR_OPTIONS: [&str; 13] = [
+    "diameter-mm",
+    "mode",
+    "engine",
+    "distance-km",
+    "revolutions",
+    "step-km",
+    "wear-form",
+    "eccentricity-mm",
+    "time-step-s",
+    "initial-roughness-db",
+    "traction-creepage",
+    "max-order",
+    "rail-roughness-db",
+];
+
+fn number(o: &Options, name: &str) -> Result<Option<f64>, Failure> {
+    match o.text(name) {
+        Some(t) => t
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .map(Some)
+            .ok_or_else(|| Failure(format!("--{name} must be a number, got '{t}'"))),
+        None => Ok(None),
+    }
+}
+
+fn whole(o: &Options, name: &str) -> Result<Option<usize>, Failure> {
+    match o.text(name) {
+        Some(t) => t.trim().parse::<usize>().map(Some).map_err(|_| Failure(format!("--{name} must be a whole number, got '{t}'"))),
+        None => Ok(None),
+    }
+}
+
+/// A wear prediction's input from the command line: the mode's defaults, then the options.
+fn wear_input(o: &Options) -> Result<wear::WearInput, Failure> {
+    let mut w = match o.text("mode").unwrap_or("paper") {
+        "paper" => wear::WearInput::paper(),
+        "feedback" => wear::WearInput::feedback(),
+        other => return Err(Failure(format!("--mode must be 'paper' or 'feedback', got '{other}'"))),
+    };
+    w.engine = match o.text("engine") {
+        None | Some("time") => wear::Engine::TimeDomain,
+        Some("frequency") => wear::Engine::Frequency,
+        Some(other) => return Err(Failure(format!("--engine must be 'time' or 'frequency', got '{other}'"))),
+    };
+    w.law.form = match o.text("wear-form") {
+        None | Some("consistent") => wear::WearForm::Consistent,
+        Some("paper") => wear::WearForm::PaperLiteral,
+        Some(other) => return Err(Failure(format!("--wear-form must be 'consistent' (K_w F_x ξ / ρ b_w) or 'paper' (K_w F_x / ρ b_w), got '{other}'"))),
+    };
+    if o.text("distance-km").is_some() && o.text("revolutions").is_some() && w.mode == wear::Evolution::Paper {
+        return Err(Failure("give --distance-km or --revolutions, not both".into()));
+    }
+    w.simulation.diameter_mm = o.optional("diameter-mm", &DIAMETER_MM, w.simulation.diameter_mm)?;
+    if let Some(d) = number(o, "distance-km")? {
+        w.distance_km = Some(d);
+    }
+    if let Some(k) = whole(o, "revolutions")? {
+        w.revolutions = k;
+        if w.mode == wear::Evolution::Paper {
+            w.distance_km = None;
+        }
+    }
+    if let Some(s) = number(o, "step-km")? {
+        w.step_km = s;
+    }
+    if let Some(e) = number(o, "eccentricity-mm")? {
+        w.simulation.eccentricity_m = e * 1e-3;
+    }
+    if let Some(dt) = number(o, "time-step-s")? {
+        w.simulation.time_step_s = dt;
+    }
+    if let Some(l) = number(o, "initial-roughness-db")? {
+        w.initial_roughness_db = Some(l);
+    }
+    if let Some(l) = number(o, "rail-roughness-db")? {
+        w.simulation.rail_roughness_db = Some(l);
+    }
+    if let Some(x) = number(o, "traction-creepage")? {
+        w.simulation.traction_creepage = x;
+    }
+    if let Some(n) = whole(o, "max-order")? {
+        w.max_order = n.min(u32::MAX as usize) as u32;
+    }
+    Ok(w)
+}
+
+fn cmd_wear(args: &[String]) -> Result<(), Failure> {
+    let mut allowed = vec!["speed-kmh"];
+    allowed.extend(WEAR_OPTIONS);
+    let o = Options::parse_with("wear", &allowed, &[], true, args)?;
+    let model = o.model()?;
+    let mut w = wear_input(&o)?;
+    w.simulation.speed_kmh = o.required("speed-kmh", &SPEED_KMH)?;
+    emit(&wear::predict(&model, &w)?)
+}
+
+fn cmd_wear_sweep(args: &[String]) -> Result<(), Failure> {
+    let mut allowed = vec!["speeds-kmh"];
+    allowed.extend(WEAR_OPTIONS);
+    let o = Options::parse_with("wear-sweep", &allowed, &[], true, args)?;
+    let model = o.model()?;
+    let wear = wear_input(&o)?;
+    let text = o.text("speeds-kmh").ok_or_else(|| Failure("--speeds-kmh is missing: 'wear-sweep' needs START:STOP:COUNT in km/h, for example 240:350:111".into()))?;
+    let speeds_kmh = wear::parse_speed_range(text)?;
+    emit(&wear::sweep(&model, &wear::SweepInput { speeds_kmh, wear })?)
+}
+
 fn run(args: &[String]) -> Result<(), Failure> {
     let Some(cmd) = args.first() else {
-        return Err(Failure("no command given (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet, transient; see --help)".into()));
+        return Err(Failure("no command given (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet, transient, wear, wear-sweep; see --help)".into()));
     };
     let rest = &args[1..];
     match cmd.as_str() {
@@ -455,6 +572,8 @@ fn run(args: &[String]) -> Result<(), Failure> {
         "calibrate" => cmd_calibrate(rest),
         "spectrum" => cmd_spectrum(rest),
         "transient" => cmd_transient(rest),
+        "wear" => cmd_wear(rest),
+        "wear-sweep" => cmd_wear_sweep(rest),
         "fleet" => cmd_fleet(rest),
         "help" | "--help" | "-h" => {
             let _ = writeln!(std::io::stdout(), "{USAGE}");
@@ -465,7 +584,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
             Ok(())
         }
         other => Err(Failure(format!(
-            "unknown command '{other}' (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet, transient; see --help)"
+            "unknown command '{other}' (order, critical-speeds, critical-diameters, estimate-frequency, default-model, modes, campbell, calibrate, spectrum, fleet, transient, wear, wear-sweep; see --help)"
         ))),
     }
 }

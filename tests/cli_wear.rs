@@ -1,0 +1,95 @@
+//! The wear commands of the command-line contract (transient/wear issue).
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::process::Command;
+
+use serde_json::Value;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_wheel-polygon")).args(args).output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
+}
+
+fn json(args: &[&str]) -> Value {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap()
+}
+
+fn model_file(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("wp-cli-wear-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("wheelset.json");
+    let (code, out, _) = run(&["default-model"]);
+    assert_eq!(code, 0);
+    std::fs::write(&path, out).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn wear_form() {
+    let path = model_file("wear");
+    // The paper mode at 263 km/h (the model's v_23): a 23-lobed polygon.
+    let v = json(&["wear", &path, "--speed-kmh", "263"]);
+    assert_eq!(v["dominant_order"], 23);
+    let orders = v["orders"].as_array().unwrap();
+    assert_eq!(orders.len(), 60);
+    assert_eq!(orders[0]["order"], 1);
+    for o in orders {
+        assert!(o["amplitude_um"].as_f64().unwrap() >= 0.0 && o["level_db"].as_f64().is_some());
+    }
+    assert_eq!(v["profile_um"].as_array().unwrap().len(), 720);
+    // The largest order ≥ 10 is the dominant one, and its level is 20 log10(A/√2).
+    let a = orders[22]["amplitude_um"].as_f64().unwrap();
+    assert_eq!(v["dominant_amplitude_um"].as_f64().unwrap(), a);
+    assert!((orders[22]["level_db"].as_f64().unwrap() - 20.0 * (a / 2f64.sqrt()).log10()).abs() < 1e-9);
+    // Distance or revolutions; the feedback mode with the fast engine.
+    let far = json(&["wear", &path, "--speed-kmh", "263", "--distance-km", "10000"]);
+    assert!(far["dominant_amplitude_um"].as_f64().unwrap() > 1e4 * a);
+    let few = json(&["wear", &path, "--speed-kmh", "263", "--revolutions", "5"]);
+    assert_eq!(few["revolutions_simulated"], 6);
+    let fb = json(&["wear", &path, "--speed-kmh", "300", "--mode", "feedback", "--engine", "frequency", "--distance-km", "10000", "--step-km", "2000"]);
+    assert_eq!(fb["mode"], "feedback");
+    assert_eq!(fb["growth"].as_array().unwrap().len(), 6);
+    let literal = json(&["wear", &path, "--speed-kmh", "263", "--wear-form", "paper"]);
+    assert!(literal["law"].as_str().unwrap().contains("as printed"));
+}
+
+#[test]
+fn wear_sweep_form() {
+    let path = model_file("sweep");
+    let v = json(&["wear-sweep", &path, "--speeds-kmh", "262:264:3"]);
+    assert_eq!(v["speeds_kmh"], serde_json::json!([262.0, 263.0, 264.0]));
+    let orders = v["dominant_order"].as_array().unwrap();
+    assert_eq!(orders[1], 23);
+    let amps: Vec<f64> = v["dominant_amplitude_um"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!(amps[1] > amps[0] && amps[1] > amps[2], "{amps:?}");
+    let fb = json(&["wear-sweep", &path, "--speeds-kmh", "240:350:12", "--mode", "feedback", "--engine", "frequency"]);
+    assert_eq!(fb["dominant_order"].as_array().unwrap().len(), 12);
+}
+
+#[test]
+fn wear_errors_are_one_line_with_status_2() {
+    let path = model_file("errors");
+    for (args, says) in [
+        (vec!["wear", &path], "--speed-kmh is missing"),
+        (vec!["wear", &path, "--speed-kmh", "9000"], "speed"),
+        (vec!["wear", &path, "--speed-kmh", "300", "--mode", "fast"], "--mode"),
+        (vec!["wear", &path, "--speed-kmh", "300", "--engine", "gpu"], "--engine"),
+        (vec!["wear", &path, "--speed-kmh", "300", "--distance-km", "10", "--revolutions", "3"], "not both"),
+        (vec!["wear", &path, "--speed-kmh", "300", "--revolutions", "100000"], "400"),
+        (vec!["wear", &path, "--speed-kmh", "300", "--distance-km", "-5"], "distance"),
+        (vec!["wear", &path, "--speed-kmh", "300", "--mode", "feedback", "--step-km", "1"], "200"),
+        (vec!["wear", &path, "--speed-kmh", "300", "--time-step-s", "abc"], "number"),
+        (vec!["wear", "/nonexistent.json", "--speed-kmh", "300"], "cannot read"),
+        (vec!["wear-sweep", &path, "--speeds-kmh", "350:240:3"], "lower to a higher"),
+        (vec!["wear-sweep", &path, "--speeds-kmh", "240:350:100000"], "400"),
+        (vec!["wear-sweep", &path], "--speeds-kmh is missing"),
+    ] {
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(out.is_empty(), "{args:?}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+}
