@@ -47,7 +47,37 @@ fn bench(c: &mut Criterion) {
         };
         b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
+    t.bench_function("wheel-track run, 1 s simulated at 2e-5 s, unbalance only (modal coordinates)", |b| {
+        let input = wheel_polygon::wheel_rail::SimulationInput { duration_s: 1.0, eccentricity_m: 1e-4, ..Default::default() };
+        b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
+    });
+    t.bench_function("wheel-track run, 1 s simulated at 2e-5 s, rail roughness (modal coordinates)", |b| {
+        let input = wheel_polygon::wheel_rail::SimulationInput { duration_s: 1.0, eccentricity_m: 1e-4, rail_roughness_db: Some(0.0), ..Default::default() };
+        b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
+    });
+    t.bench_function("wheel-track run, 0.1 s simulated at 2e-5 s, rail roughness, full coordinates", |b| {
+        let input = wheel_polygon::wheel_rail::SimulationInput {
+            duration_s: 0.1,
+            eccentricity_m: 1e-4,
+            rail_roughness_db: Some(0.0),
+            coordinates: wheel_polygon::wheel_rail::Coordinates::Full,
+            ..Default::default()
+        };
+        b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
+    });
     t.finish();
+    use wheel_polygon::wear::{parse_speed_range, predict, sweep, Engine, SweepInput, WearInput};
+    let mut w = c.benchmark_group("wear");
+    w.sample_size(10);
+    let mut paper = WearInput::paper();
+    paper.simulation.speed_kmh = 263.0;
+    w.bench_function("paper mode at 263 km/h (21 revolutions)", |b| b.iter(|| predict(model_ref, black_box(&paper)).unwrap()));
+    let mut feedback = WearInput::feedback();
+    feedback.simulation.speed_kmh = 263.0;
+    w.bench_function("feedback, time domain, 263 km/h, 50,000 km in 10 steps", |b| b.iter(|| predict(model_ref, black_box(&feedback)).unwrap()));
+    let fast = SweepInput { speeds_kmh: parse_speed_range("240:350:111").unwrap(), wear: WearInput { engine: Engine::Frequency, ..WearInput::feedback() } };
+    w.bench_function("feedback sweep 240-350 km/h at 1 km/h, frequency engine", |b| b.iter(|| sweep(model_ref, black_box(&fast)).unwrap()));
+    w.finish();
 }
 
 criterion_group!(benches, bench);

@@ -485,28 +485,30 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
                     let mut coeffs: Vec<Vec<Complex<f64>>> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.max_order)).collect();
                     let mut mean_wear = vec![0.0; nw];
                     let mut km = 0.0;
-                    // Each distance step is split so that no order changes by more
-                    // than 2 % per sub-step: the growth then follows the exponential
-                    // the linear law implies, however long the step.
-                    let fastest = g.fastest_per_km(diameter_m).map(|f| f.1).unwrap_or(0.0);
+                    // Each distance step advances every order exactly: the linear law
+                    // dR/dP = −A R − u over P passages is R ← e^(−A P) R − (…) u,
+                    // the exponential of the augmented matrix [[−A P, −u P], [0, 0]].
                     for _ in 0..steps {
                         let step = input.step_km.min(total_km - km);
-                        let sub = ((fastest * step / 0.02).ceil() as usize).clamp(1, 100_000);
-                        let passages = revolutions_in(step, diameter_m) / sub as f64;
-                        for _ in 0..sub {
-                            let (w, mean) = g.wear_per_passage(&coeffs);
-                            for i in 0..nw {
-                                for n in 0..coeffs[i].len() {
-                                    coeffs[i][n] -= w[i][n] * passages;
-                                }
-                                mean_wear[i] += mean[i] * passages;
-                            }
+                        let passages = revolutions_in(step, diameter_m);
+                        g.advance(&mut coeffs, passages);
+                        for m in mean_wear.iter_mut() {
+                            *m += g.mean_m * passages;
                         }
                         km += step;
-                        for (p, c) in profiles.iter_mut().zip(&coeffs) {
-                            p.radius_deviation_m = synthesise(c, input.bins);
-                        }
-                        growth.push(step_record(km, &profiles[0].radius_deviation_m));
+                        // The orders' amplitudes are the coefficients' magnitudes.
+                        let amplitudes_um: Vec<f64> = coeffs[0].iter().map(|c| c.norm() * 1e6).collect();
+                        let (n, a) = amplitudes_um
+                            .iter()
+                            .enumerate()
+                            .filter(|(i, _)| *i as u32 + 1 >= input.dominant_min_order)
+                            .max_by(|x, y| x.1.total_cmp(y.1))
+                            .map(|(i, a)| (i as u32 + 1, *a))
+                            .unwrap_or((0, 0.0));
+                        growth.push(GrowthStep { distance_km: km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um });
+                    }
+                    for (p, c) in profiles.iter_mut().zip(&coeffs) {
+                        p.radius_deviation_m = synthesise(c, input.bins);
                     }
                     for (p, m) in profiles.iter_mut().zip(&mean_wear) {
                         for r in p.radius_deviation_m.iter_mut() {
@@ -651,20 +653,37 @@ impl Growth {
         (out, vec![self.mean_m; nw])
     }
 
-    /// Growth rate per passage of each order for equal profiles on all wheels:
-    /// −Re of the eigen-ish diagonal sum (positive grows).
-    pub fn rate_per_passage(&self) -> Vec<f64> {
-        self.a.iter().map(|an| -an[0].iter().sum::<Complex<f64>>().re).collect()
-    }
-
-    /// The order whose amplitude changes fastest, and that change per km.
-    fn fastest_per_km(&self, diameter_m: f64) -> Option<(u32, f64)> {
-        let per_km = revolutions_in(1.0, diameter_m);
-        self.a
-            .iter()
-            .enumerate()
-            .map(|(n, an)| (n as u32 + 1, an.iter().flatten().map(|z| z.norm()).fold(0.0, f64::max) * per_km))
-            .max_by(|x, y| x.1.total_cmp(&y.1))
+    /// Advances the coefficients [wheel][order-1] by `passages` passages exactly.
+    pub fn advance(&self, coeffs: &mut [Vec<Complex<f64>>], passages: f64) {
+        let nw = coeffs.len();
+        for (n, an) in self.a.iter().enumerate() {
+            let mut b = nalgebra::DMatrix::<Complex<f64>>::zeros(nw + 1, nw + 1);
+            for i in 0..nw {
+                for j in 0..nw {
+                    b[(i, j)] = -an[i][j] * passages;
+                }
+                if n == 0 {
+                    b[(i, nw)] = -self.unbalance[i] * passages;
+                }
+            }
+            // Keep the exponential finite (and nalgebra's Padé solve well posed): a
+            // growth beyond e^500 is frozen there; the report already says that
+            // anything above LINEAR_LIMIT_UM is outside the model.
+            let norm = b.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            if !norm.is_finite() {
+                continue;
+            }
+            if norm > 500.0 {
+                b *= Complex::new(500.0 / norm, 0.0);
+            }
+            let e = b.exp();
+            let old: Vec<Complex<f64>> = (0..nw).map(|j| coeffs[j][n]).collect();
+            for i in 0..nw {
+                let c = (0..nw).map(|j| e[(i, j)] * old[j]).sum::<Complex<f64>>() + e[(i, nw)];
+                // Bounded at 1 m so that numbers stay finite however far the run goes.
+                coeffs[i][n] = if c.norm() > 1.0 { c / c.norm() } else { c };
+            }
+        }
     }
 }
 

@@ -304,30 +304,38 @@ struct RailSampler<'a> {
     dx: f64,
     step: usize,
     x0: f64,
-    z: Vec<(f64, f64)>,
-    rot: Vec<(f64, f64)>,
+    re: Vec<f64>,
+    im: Vec<f64>,
+    rot_re: Vec<f64>,
+    rot_im: Vec<f64>,
 }
 
 impl<'a> RailSampler<'a> {
     fn new(rail: &'a RailRoughness, x0: f64, dx: f64) -> Self {
-        let rot = rail.wavenumbers.iter().map(|k| ((k * dx).cos(), (k * dx).sin())).collect();
-        let mut s = Self { rail, dx, step: 0, x0, z: Vec::new(), rot };
+        let rot_re = rail.wavenumbers.iter().map(|k| (k * dx).cos()).collect();
+        let rot_im = rail.wavenumbers.iter().map(|k| (k * dx).sin()).collect();
+        let mut s = Self { rail, dx, step: 0, x0, re: Vec::new(), im: Vec::new(), rot_re, rot_im };
         s.sync();
         s
     }
     fn sync(&mut self) {
         let x = self.x0 + self.step as f64 * self.dx;
-        self.z = self.rail.wavenumbers.iter().zip(&self.rail.phases).map(|(k, p)| ((k * x + p).cos(), (k * x + p).sin())).collect();
+        let arg = |(k, p): (&f64, &f64)| k * x + p;
+        self.re = self.rail.wavenumbers.iter().zip(&self.rail.phases).map(|kp| arg(kp).cos()).collect();
+        self.im = self.rail.wavenumbers.iter().zip(&self.rail.phases).map(|kp| arg(kp).sin()).collect();
     }
     /// The roughness at the current position; then moves one step on.
     fn next(&mut self) -> f64 {
-        let value = self.rail.amplitude_m * self.z.iter().map(|z| z.0).sum::<f64>();
+        let value = self.rail.amplitude_m * self.re.iter().sum::<f64>();
         self.step += 1;
         if self.step % 1024 == 0 {
             self.sync();
         } else {
-            for (z, r) in self.z.iter_mut().zip(&self.rot) {
-                *z = (z.0 * r.0 - z.1 * r.1, z.0 * r.1 + z.1 * r.0);
+            // Separate real and imaginary parts: the loop vectorises.
+            for (((re, im), cr), ci) in self.re.iter_mut().zip(self.im.iter_mut()).zip(&self.rot_re).zip(&self.rot_im) {
+                let (a, b) = (*re, *im);
+                *re = a * cr - b * ci;
+                *im = a * ci + b * cr;
             }
         }
         value
