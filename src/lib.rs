@@ -20,6 +20,7 @@ pub mod calibration;
 pub mod contact;
 pub mod critical;
 pub mod fleet;
+pub mod fuzzing;
 pub mod limits;
 pub mod modal;
 pub mod model_table;

@@ -38,6 +38,10 @@ pub const MAX_STEPS: usize = 200;
 pub const MAX_DISTANCE_KM: f64 = 2.0e6;
 /// Above this amplitude (µm) the report says that the linear model no longer holds.
 pub const LINEAR_LIMIT_UM: f64 = 100.0;
+/// The frequency engine holds an order's amplitude at this bound, m: the wheel
+/// would leave the rail near the static contact deflection (3.5 mm under 70 kN
+/// on 20 MN/m), long before; the linear growth means nothing there.
+pub const AMPLITUDE_BOUND_M: f64 = 1e-3;
 /// Highest order reported.
 pub const MAX_ORDER: u32 = 120;
 
@@ -190,6 +194,7 @@ impl WearInput {
     /// mapped; the next 20 are. The lightly damped third vertical bending mode
     /// keeps ringing through them: that is the constant-frequency vibration whose
     /// wear lands on the same places every revolution only when f1/f2 is whole.
+    /// Their wear is repeated to 10,000 km (no feedback).
     pub fn paper() -> Self {
         Self {
             mode: Evolution::Paper,
@@ -202,7 +207,7 @@ impl WearInput {
                 ..SimulationInput::default()
             },
             bins: DEFAULT_BINS,
-            distance_km: None,
+            distance_km: Some(10_000.0),
             revolutions: 20,
             step_km: 5000.0,
             settle_revolutions: 1,
@@ -680,8 +685,8 @@ impl Growth {
             let old: Vec<Complex<f64>> = (0..nw).map(|j| coeffs[j][n]).collect();
             for i in 0..nw {
                 let c = (0..nw).map(|j| e[(i, j)] * old[j]).sum::<Complex<f64>>() + e[(i, nw)];
-                // Bounded at 1 m so that numbers stay finite however far the run goes.
-                coeffs[i][n] = if c.norm() > 1.0 { c / c.norm() } else { c };
+                // Bounded so that numbers stay finite however far the run goes.
+                coeffs[i][n] = if c.norm() > AMPLITUDE_BOUND_M { c * (AMPLITUDE_BOUND_M / c.norm()) } else { c };
             }
         }
     }
@@ -731,6 +736,62 @@ pub fn parse_speed_range(text: &str) -> Result<Vec<f64>, InputErrors> {
         return Err(bad("speeds_kmh", format!("the sweep must run from a lower to a higher speed, got {a} to {b} km/h")));
     }
     Ok(if n == 1 { vec![a] } else { (0..n).map(|k| a + (b - a) * k as f64 / (n - 1) as f64).collect() })
+}
+
+/// Speeds from `from_kmh` to `to_kmh` every `step_kmh` (the last one included when it lands on `to_kmh`).
+pub fn speeds_by_step(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f64>, InputErrors> {
+    crate::limits::SPEED_KMH.check("sweep_from_kmh", from_kmh)?;
+    crate::limits::SPEED_KMH.check("sweep_to_kmh", to_kmh)?;
+    if to_kmh <= from_kmh {
+        return Err(bad("sweep_to_kmh", format!("the sweep must end above where it starts ({from_kmh} km/h), got {to_kmh} km/h")));
+    }
+    if !(step_kmh.is_finite() && step_kmh > 0.0) {
+        return Err(bad("sweep_step_kmh", format!("the speed step must be above 0 km/h, got {step_kmh}")));
+    }
+    let n = ((to_kmh - from_kmh) / step_kmh + 1e-9).floor() as usize + 1;
+    if n > MAX_SWEEP_SPEEDS {
+        return Err(bad("sweep_step_kmh", format!("{n} speeds is more than the {MAX_SWEEP_SPEEDS} a sweep may have: lengthen the step")));
+    }
+    Ok((0..n).map(|k| from_kmh + step_kmh * k as f64).collect())
+}
+
+/// Predicted profiles side by side: `angle_deg`, then one column per prediction.
+pub fn profiles_csv(reports: &[WearReport]) -> Result<String, InputErrors> {
+    let Some(first) = reports.first() else { return Err(bad("reports", "no predictions to export")) };
+    let m = first.profile_um.len();
+    if reports.iter().any(|r| r.profile_um.len() != m) {
+        return Err(bad("reports", "the predictions have different numbers of bins"));
+    }
+    let mut out = String::from("angle_deg");
+    for r in reports {
+        out.push_str(&format!(",deviation_um_{:.1}kmh_{}", r.speed_kmh, match r.mode { Evolution::Paper => "paper", Evolution::Feedback => "feedback" }));
+    }
+    out.push('\n');
+    for k in 0..m {
+        out.push_str(&format!("{:.4}", 360.0 * k as f64 / m as f64));
+        for r in reports {
+            out.push_str(&format!(",{:.6e}", r.profile_um[k]));
+        }
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+/// A sweep as CSV: speed, dominant order, its amplitude, and every order's amplitude (µm).
+pub fn sweep_csv(r: &SweepReport) -> String {
+    let mut out = String::from("speed_kmh,dominant_order,dominant_amplitude_um");
+    for n in 1..=r.max_order {
+        out.push_str(&format!(",order{n}_amplitude_um"));
+    }
+    out.push('\n');
+    for i in 0..r.dominant_order.len() {
+        out.push_str(&format!("{:.3},{},{:.6e}", r.speeds_kmh[i], r.dominant_order[i], r.dominant_amplitude_um[i]));
+        for a in &r.amplitudes_um[i] {
+            out.push_str(&format!(",{a:.6e}"));
+        }
+        out.push('\n');
+    }
+    out
 }
 
 /// A wear sweep that runs one speed per call, so a Web Worker can report

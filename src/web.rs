@@ -421,3 +421,154 @@ pub fn fleet_csv(text: &str, frequency_hz: f64) -> Result<String, JsValue> {
     let wheels = fleet::parse_csv(text).map_err(errs)?;
     Ok(fleet::fleet(&wheels, frequency_hz).map_err(errs)?.to_csv())
 }
+
+// ---- Transient run and wear (the wear worker calls these; charts on the main thread) ----
+
+use crate::plot::wear as wear_plot;
+use crate::wear;
+use crate::wheel_rail;
+
+/// The defaults of a wear mode ("paper" or "feedback"), to fill the page's form.
+#[wasm_bindgen(js_name = wearDefaults)]
+pub fn wear_defaults(mode: &str) -> Result<JsValue, JsValue> {
+    match mode {
+        "paper" => to_js(&wear::WearInput::paper()),
+        "feedback" => to_js(&wear::WearInput::feedback()),
+        other => Err(js_error(&InputError::new("mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", crate::limits::clip(other))).into())),
+    }
+}
+
+fn wear_input_from_js(input: JsValue) -> Result<wear::WearInput, JsValue> {
+    reject_unknown_keys(
+        &input,
+        &["mode", "engine", "law", "simulation", "bins", "distance_km", "revolutions", "step_km", "settle_revolutions", "initial_roughness_db", "max_order", "dominant_min_order"],
+        "the wear input",
+    )?;
+    from_js("wear", "wear input", input)
+}
+
+/// One wear prediction on the wheelset table's model. `progress(fraction)` is
+/// called as the run advances (a Web Worker posts it to the page).
+#[wasm_bindgen(js_name = wearPredict)]
+pub fn wear_predict(table: JsValue, input: JsValue, progress: &js_sys::Function) -> Result<JsValue, JsValue> {
+    let m = table_from_js(table)?;
+    let w = wear_input_from_js(input)?;
+    let r = wear::predict_with_progress(&m, &w, &mut |f| {
+        let _ = progress.call1(&JsValue::NULL, &JsValue::from_f64(f));
+        true
+    })
+    .map_err(errs)?;
+    to_js(&r)
+}
+
+/// The wheel–track run at one speed: named peaks, the first wheel's vertical
+/// displacement spectrum and the histories as CSV.
+#[wasm_bindgen(js_name = transientRun)]
+pub fn transient_run(table: JsValue, input: JsValue) -> Result<JsValue, JsValue> {
+    let m = table_from_js(table)?;
+    reject_unknown_keys(
+        &input,
+        &["speed_kmh", "diameter_mm", "duration_s", "time_step_s", "eccentricity_m", "wheel_load_n", "traction_creepage", "roughness_level_db", "roughness_max_order", "rail_roughness_db", "seed", "creep", "start", "coordinates"],
+        "the simulation input",
+    )?;
+    let s: wheel_rail::SimulationInput = from_js("simulation", "simulation input", input)?;
+    to_js(&wheel_rail::transient_report(&m, &s).map_err(errs)?)
+}
+
+/// A speed sweep run one speed per `step()`, so the worker can report progress
+/// and the page can cancel between speeds.
+#[wasm_bindgen]
+pub struct WearSweep {
+    inner: wear::Sweep,
+}
+
+#[wasm_bindgen]
+impl WearSweep {
+    /// `speeds_kmh` is an array of speeds; `input` a wear input (its speed is replaced).
+    #[wasm_bindgen(constructor)]
+    pub fn new(table: JsValue, input: JsValue, speeds_kmh: Vec<f64>) -> Result<WearSweep, JsValue> {
+        let m = table_from_js(table)?;
+        let w = wear_input_from_js(input)?;
+        let inner = wear::Sweep::new(&m, &wear::SweepInput { speeds_kmh, wear: w }).map_err(errs)?;
+        Ok(WearSweep { inner })
+    }
+
+    /// Computes the next speed; false once all are done.
+    pub fn step(&mut self) -> Result<bool, JsValue> {
+        self.inner.step().map_err(errs)
+    }
+
+    pub fn done(&self) -> usize {
+        self.inner.done()
+    }
+
+    pub fn len(&self) -> usize {
+        self.inner.len()
+    }
+
+    pub fn report(&self) -> Result<JsValue, JsValue> {
+        to_js(self.inner.report())
+    }
+}
+
+/// Speeds from text "START:STOP:COUNT" or the page's from/to/step in km/h.
+#[wasm_bindgen(js_name = sweepSpeeds)]
+pub fn sweep_speeds(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f64>, JsValue> {
+    wear::speeds_by_step(from_kmh, to_kmh, step_kmh).map_err(errs)
+}
+
+/// The worn wheel as a polar plot; `exaggeration` 0 chooses one. Returns
+/// `{svg, exaggeration}` so several wheels can share one factor. Main thread only.
+#[wasm_bindgen(js_name = wearPolarSvg)]
+pub fn wear_polar_svg(profile_um: Vec<f64>, diameter_mm: f64, exaggeration: f64, title: &str, width_px: u32) -> Result<JsValue, JsValue> {
+    let k = if exaggeration == 0.0 { None } else { Some(exaggeration) };
+    let (svg, k) = crate::plot::profile::polar_svg_titled(&profile_um, diameter_mm, k, &crate::limits::clip(title), width_px).map_err(errs)?;
+    #[derive(Serialize)]
+    struct Out {
+        svg: String,
+        exaggeration: f64,
+        exaggeration_text: String,
+    }
+    to_js(&Out { svg, exaggeration: k, exaggeration_text: crate::plot::profile::exaggeration_text(k) })
+}
+
+/// A prediction's order spectrum (its `orders` and `dominant_order`). Main thread only.
+#[wasm_bindgen(js_name = wearOrdersSvg)]
+pub fn wear_orders_svg(orders: JsValue, dominant_order: u32, caption: &str, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    let o: Vec<profile::OrderLevel> = from_js("orders", "order spectrum", orders)?;
+    wear_plot::orders_svg(&o, dominant_order, &crate::limits::clip(caption), width_px, height_px).map_err(errs)
+}
+
+/// The sweep's heat map with v_N = π D f1 / N drawn on it. Main thread only.
+#[wasm_bindgen(js_name = wearSweepSvg)]
+pub fn wear_sweep_svg(sweep: JsValue, f1_hz: f64, min_order: u32, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    let r: wear::SweepReport = from_js("sweep", "speed sweep", sweep)?;
+    wear_plot::sweep_map_svg(&r, f1_hz, min_order, width_px, height_px).map_err(errs)
+}
+
+/// Displacement spectra (the `spectrum` of several `transientRun` results). Main thread only.
+#[wasm_bindgen(js_name = displacementSpectraSvg)]
+pub fn displacement_spectra_svg(lines: JsValue, max_frequency_hz: f64, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    let l: Vec<wear_plot::SpectrumLine> = from_js("spectra", "spectra", lines)?;
+    wear_plot::spectra_svg(&l, max_frequency_hz, width_px, height_px).map_err(errs)
+}
+
+/// Predicted profiles as CSV: angle and each prediction's deviation in µm.
+#[wasm_bindgen(js_name = wearProfilesCsv)]
+pub fn wear_profiles_csv(reports: JsValue) -> Result<String, JsValue> {
+    let r: Vec<wear::WearReport> = from_js("reports", "wear predictions", reports)?;
+    wear::profiles_csv(&r).map_err(errs)
+}
+
+/// The sweep as CSV: speed, dominant order and amplitude, every order's amplitude.
+#[wasm_bindgen(js_name = wearSweepCsv)]
+pub fn wear_sweep_csv(sweep: JsValue) -> Result<String, JsValue> {
+    let r: wear::SweepReport = from_js("sweep", "speed sweep", sweep)?;
+    Ok(wear::sweep_csv(&r))
+}
+
+/// The standstill frequency of the model's mode with this label, Hz.
+#[wasm_bindgen(js_name = modelModeFrequency)]
+pub fn model_mode_frequency(table: JsValue, label: &str) -> Result<f64, JsValue> {
+    crate::calibration::mode_frequency(&table_from_js(table)?, label).map_err(errs)
+}

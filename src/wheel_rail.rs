@@ -706,8 +706,13 @@ pub struct TransientReport {
     pub steps: usize,
     pub peaks: Vec<NamedPeak>,
     pub contact_losses: usize,
+    /// The first wheel's vertical displacement spectrum up to SPECTRUM_MAX_HZ.
+    pub spectrum: crate::plot::wear::SpectrumLine,
     pub csv: String,
 }
+
+/// Highest frequency kept in a report's spectrum, Hz.
+pub const SPECTRUM_MAX_HZ: f64 = 2000.0;
 
 /// Runs the simulation and names the peaks of the first wheel's vertical
 /// displacement: the rotation frequency f2, and the constant frequency (the
@@ -744,7 +749,14 @@ pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<T
         }
         csv.push('\n');
     }
+    let keep = ((SPECTRUM_MAX_HZ / s.frequency_step_hz).ceil() as usize + 1).min(s.amplitude.len());
+    let spectrum = crate::plot::wear::SpectrumLine {
+        label: format!("{:.0} km/h", input.speed_kmh),
+        frequency_step_hz: s.frequency_step_hz,
+        amplitude_m: s.amplitude[..keep].to_vec(),
+    };
     Ok(TransientReport {
+        spectrum,
         rotation_frequency_hz: f2,
         time_step_s: r.time_step_s,
         steps: r.vertical_m[0].len() - 1,

@@ -44,8 +44,11 @@ fn wear_form() {
     assert_eq!(v["dominant_amplitude_um"].as_f64().unwrap(), a);
     assert!((orders[22]["level_db"].as_f64().unwrap() - 20.0 * (a / 2f64.sqrt()).log10()).abs() < 1e-9);
     // Distance or revolutions; the feedback mode with the fast engine.
-    let far = json(&["wear", &path, "--speed-kmh", "263", "--distance-km", "10000"]);
-    assert!(far["dominant_amplitude_um"].as_f64().unwrap() > 1e4 * a);
+    // By default the 20 mapped revolutions are repeated to 10,000 km; --revolutions alone maps just them.
+    assert_eq!(v["distance_km"], 10000.0);
+    let run = json(&["wear", &path, "--speed-kmh", "263", "--revolutions", "20"]);
+    let scale = 10_000e3 / (std::f64::consts::PI * 0.92) / 20.0;
+    assert!((a / run["dominant_amplitude_um"].as_f64().unwrap() / scale - 1.0).abs() < 1e-9);
     let few = json(&["wear", &path, "--speed-kmh", "263", "--revolutions", "5"]);
     assert_eq!(few["revolutions_simulated"], 6);
     let fb = json(&["wear", &path, "--speed-kmh", "300", "--mode", "feedback", "--engine", "frequency", "--distance-km", "10000", "--step-km", "2000"]);

@@ -2,6 +2,7 @@
 import init, * as wp from './pkg/wheel_polygon.js';
 import { initWheelset } from './wheelset.js';
 import { initMeasured, initFleet } from './measured.js';
+import { initWear } from './wear.js';
 
 const FIELDS = [
   'diameter_mm', 'speed_kmh', 'frequencies_hz', 'tolerance_hz', 'diameter_new_mm',
@@ -282,6 +283,11 @@ async function main() {
     initFleet(wp, calc);
   } catch (err) {
     $('profile-err').textContent = `The measured-wheel panels could not start: ${err?.message ?? err}`;
+  }
+  try {
+    initWear(wp, calc);
+  } catch (err) {
+    $('wear-err').textContent = `The predicted-polygons panel could not start: ${err?.message ?? err}`;
   }
   if (params.has('records')) estimate();
   state.ready = true;

@@ -440,6 +440,7 @@ fn cmd_transient(args: &[String]) -> Result<(), Failure> {
     let mut out = serde_json::to_value(&report).map_err(|e| Failure(format!("cannot write JSON: {e}")))?;
     if let Some(obj) = out.as_object_mut() {
         obj.remove("csv");
+        obj.remove("spectrum");
     }
     emit(&out)
 }

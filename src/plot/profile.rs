@@ -20,6 +20,11 @@ fn check_profile(profile_um: &[f64]) -> Result<(), InputErrors> {
 /// The wheel's outline, deviation × `exaggeration` on a unit circle.
 /// `exaggeration` None chooses one that makes the largest deviation 15 % of the radius.
 pub fn polar_svg(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>, width_px: u32) -> Result<(String, f64), InputErrors> {
+    polar_svg_titled(profile_um, diameter_mm, exaggeration, "Measured profile", width_px)
+}
+
+/// As `polar_svg`, with the caption's first words given ("… , deviation × k" follows).
+pub fn polar_svg_titled(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>, title: &str, width_px: u32) -> Result<(String, f64), InputErrors> {
     check_profile(profile_um)?;
     let (w, _) = check_size(width_px, width_px)?;
     let radius_um = diameter_mm * 500.0;
@@ -34,7 +39,7 @@ pub fn polar_svg(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>
         let root = SVGBackend::with_string(&mut svg, (w, w)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(format!("Measured profile, deviation × {k:.0}"), ("sans-serif", 15))
+            .caption(format!("{title}, deviation × {}", exaggeration_text(k)), ("sans-serif", 15))
             .margin(12)
             .build_cartesian_2d(-1.25..1.25, -1.25..1.25)
             .map_err(draw_error)?;
@@ -59,6 +64,15 @@ pub fn polar_svg(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>
         root.present().map_err(draw_error)?;
     }
     Ok((svg, k))
+}
+
+/// The factor as people read it: 1500, 2.4e6.
+pub fn exaggeration_text(k: f64) -> String {
+    if k < 1e5 {
+        format!("{k:.0}")
+    } else {
+        format!("{k:.1e}")
+    }
 }
 
 /// Deviation over the angle, µm.
