@@ -188,7 +188,8 @@ pub fn order(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64) -> Result<JsVa
 
 /// f1 estimated from field records given as CSV text (header `diameter_mm,speed_kmh,order`).
 #[wasm_bindgen(js_name = estimateFrequencyCsv)]
-pub fn estimate_frequency_csv(text: &str) -> Result<JsValue, JsValue> {
+pub fn estimate_frequency_csv(text: JsValue) -> Result<JsValue, JsValue> {
+    let text = &text_arg("text", text)?;
     to_js(&calculator::estimate_csv(text).map_err(|e| js_error(&e))?)
 }
 
@@ -225,6 +226,25 @@ use crate::modes_report;
 use crate::plot::{axle, campbell as campbell_plot, mode_shape};
 use crate::rotor::wheelset::WheelsetParameters;
 use crate::rotor::RotorModel;
+
+/// A text argument from JavaScript. wasm-bindgen's own `&str` conversion misbehaves
+/// on non-strings (it can corrupt the module's heap), so text arrives as a JsValue.
+fn text_arg(field: &str, value: JsValue) -> Result<String, JsValue> {
+    let what = if field == "text" { "the file's text".to_string() } else { field.replace('_', " ") };
+    value.as_string().ok_or_else(|| js_error(&InputError::new(field, format!("{what} must be text (a string)")).into()))
+}
+
+/// A list of numbers from JavaScript (an Array or Float64Array), at most `max` long.
+fn numbers_arg(field: &str, value: JsValue, max: usize) -> Result<Vec<f64>, JsValue> {
+    let bad = |m: String| js_error(&InputError::new(field, m).into());
+    let len = js_sys::Reflect::get(&value, &JsValue::from_str("length")).ok().and_then(|l| l.as_f64());
+    match len {
+        Some(n) if value.is_object() && n <= max as f64 => {}
+        Some(n) if value.is_object() => return Err(bad(format!("{} has {n} entries; at most {max} are allowed", field.replace('_', " ")))),
+        _ => return Err(bad(format!("{} must be a list of numbers", field.replace('_', " ")))),
+    }
+    from_js(field, &field.replace('_', " "), value)
+}
 
 fn errs(e: InputErrors) -> JsValue {
     js_error(&e)
@@ -264,7 +284,8 @@ pub fn model_columns() -> Result<JsValue, JsValue> {
 
 /// Reads a model file (JSON text) into the editing table; errors name the field.
 #[wasm_bindgen(js_name = modelTableFromJson)]
-pub fn model_table_from_json(text: &str) -> Result<JsValue, JsValue> {
+pub fn model_table_from_json(text: JsValue) -> Result<JsValue, JsValue> {
+    let text = &text_arg("text", text)?;
     let m = RotorModel::from_json(text).map_err(errs)?;
     to_js(&ModelTable::from_model(&m))
 }
@@ -315,8 +336,9 @@ pub fn wheelset_campbell(
     mode_count: u32,
     order_min: u32,
     order_max: u32,
-    track_label: &str,
+    track_label: JsValue,
 ) -> Result<JsValue, JsValue> {
+    let track_label = &text_arg("track_label", track_label)?;
     let m = table_from_js(table)?;
     let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, crate::modal::MAX_CAMPBELL_SPEEDS)
         .map_err(errs)?;
@@ -341,7 +363,9 @@ use crate::{fleet, profile};
 /// their exceedances, and the charts as SVG. `diameter_mm` is the measured
 /// wheel's; `form` is the calculator's form (speed, frequencies, tolerance).
 #[wasm_bindgen(js_name = measuredProfile)]
-pub fn measured_profile(text: &str, diameter_mm: f64, max_order: u32, alarms: &str, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
+pub fn measured_profile(text: JsValue, diameter_mm: f64, max_order: u32, alarms: JsValue, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
+    let text = &text_arg("text", text)?;
+    let alarms = &text_arg("alarms", alarms)?;
     if text.len() > crate::table::MAX_BYTES {
         return Err(js_error(&InputError::new("profile", format!("the file is {} bytes; the limit is {}", text.len(), crate::table::MAX_BYTES)).into()));
     }
@@ -392,13 +416,16 @@ pub struct FleetTable {
 impl FleetTable {
     /// Parses and ranks a fleet CSV at constant frequency `frequency_hz`.
     #[wasm_bindgen(constructor)]
-    pub fn new(text: &str, frequency_hz: f64) -> Result<FleetTable, JsValue> {
+    pub fn new(text: JsValue, frequency_hz: f64) -> Result<FleetTable, JsValue> {
+    let text = &text_arg("text", text)?;
         let wheels = fleet::parse_csv(text).map_err(errs)?;
         Ok(FleetTable { report: fleet::fleet(&wheels, frequency_hz).map_err(errs)? })
     }
 
     /// At most `limit` rows (≤ 10,000) matching `filter`, sorted by `key`.
-    pub fn view(&self, key: &str, descending: bool, filter: &str, limit: u32) -> Result<JsValue, JsValue> {
+    pub fn view(&self, key: JsValue, descending: bool, filter: JsValue, limit: u32) -> Result<JsValue, JsValue> {
+    let key = &text_arg("key", key)?;
+    let filter = &text_arg("filter", filter)?;
         to_js(&self.report.view(key, descending, crate::limits::clip(filter).trim_end_matches('…'), (limit as usize).min(10_000)))
     }
 
@@ -410,14 +437,16 @@ impl FleetTable {
 
 /// The fleet table from CSV text at constant frequency `frequency_hz`, ranked by risk.
 #[wasm_bindgen(js_name = fleetTable)]
-pub fn fleet_table(text: &str, frequency_hz: f64) -> Result<JsValue, JsValue> {
+pub fn fleet_table(text: JsValue, frequency_hz: f64) -> Result<JsValue, JsValue> {
+    let text = &text_arg("text", text)?;
     let wheels = fleet::parse_csv(text).map_err(errs)?;
     to_js(&fleet::fleet(&wheels, frequency_hz).map_err(errs)?)
 }
 
 /// The fleet table as CSV text for export.
 #[wasm_bindgen(js_name = fleetCsv)]
-pub fn fleet_csv(text: &str, frequency_hz: f64) -> Result<String, JsValue> {
+pub fn fleet_csv(text: JsValue, frequency_hz: f64) -> Result<String, JsValue> {
+    let text = &text_arg("text", text)?;
     let wheels = fleet::parse_csv(text).map_err(errs)?;
     Ok(fleet::fleet(&wheels, frequency_hz).map_err(errs)?.to_csv())
 }
@@ -430,8 +459,9 @@ use crate::wheel_rail;
 
 /// The defaults of a wear mode ("paper" or "feedback"), to fill the page's form.
 #[wasm_bindgen(js_name = wearDefaults)]
-pub fn wear_defaults(mode: &str) -> Result<JsValue, JsValue> {
-    match mode {
+pub fn wear_defaults(mode: JsValue) -> Result<JsValue, JsValue> {
+    let mode = &text_arg("mode", mode)?;
+    match mode.as_str() {
         "paper" => to_js(&wear::WearInput::paper()),
         "feedback" => to_js(&wear::WearInput::feedback()),
         other => Err(js_error(&InputError::new("mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", crate::limits::clip(other))).into())),
@@ -486,7 +516,8 @@ pub struct WearSweep {
 impl WearSweep {
     /// `speeds_kmh` is an array of speeds; `input` a wear input (its speed is replaced).
     #[wasm_bindgen(constructor)]
-    pub fn new(table: JsValue, input: JsValue, speeds_kmh: Vec<f64>) -> Result<WearSweep, JsValue> {
+    pub fn new(table: JsValue, input: JsValue, speeds_kmh: JsValue) -> Result<WearSweep, JsValue> {
+    let speeds_kmh = numbers_arg("speeds_kmh", speeds_kmh, wear::MAX_SWEEP_SPEEDS)?;
         let m = table_from_js(table)?;
         let w = wear_input_from_js(input)?;
         let inner = wear::Sweep::new(&m, &wear::SweepInput { speeds_kmh, wear: w }).map_err(errs)?;
@@ -520,7 +551,9 @@ pub fn sweep_speeds(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f64
 /// The worn wheel as a polar plot; `exaggeration` 0 chooses one. Returns
 /// `{svg, exaggeration}` so several wheels can share one factor. Main thread only.
 #[wasm_bindgen(js_name = wearPolarSvg)]
-pub fn wear_polar_svg(profile_um: Vec<f64>, diameter_mm: f64, exaggeration: f64, title: &str, width_px: u32) -> Result<JsValue, JsValue> {
+pub fn wear_polar_svg(profile_um: JsValue, diameter_mm: f64, exaggeration: f64, title: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
+    let title = &text_arg("title", title)?;
+    let profile_um = numbers_arg("profile_um", profile_um, wear::MAX_BINS)?;
     let k = if exaggeration == 0.0 { None } else { Some(exaggeration) };
     let (svg, k) = crate::plot::profile::polar_svg_titled(&profile_um, diameter_mm, k, &crate::limits::clip(title), width_px).map_err(errs)?;
     #[derive(Serialize)]
@@ -534,7 +567,8 @@ pub fn wear_polar_svg(profile_um: Vec<f64>, diameter_mm: f64, exaggeration: f64,
 
 /// A prediction's order spectrum (its `orders` and `dominant_order`). Main thread only.
 #[wasm_bindgen(js_name = wearOrdersSvg)]
-pub fn wear_orders_svg(orders: JsValue, dominant_order: u32, caption: &str, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+pub fn wear_orders_svg(orders: JsValue, dominant_order: u32, caption: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    let caption = &text_arg("caption", caption)?;
     let o: Vec<profile::OrderLevel> = from_js("orders", "order spectrum", orders)?;
     wear_plot::orders_svg(&o, dominant_order, &crate::limits::clip(caption), width_px, height_px).map_err(errs)
 }
@@ -569,6 +603,7 @@ pub fn wear_sweep_csv(sweep: JsValue) -> Result<String, JsValue> {
 
 /// The standstill frequency of the model's mode with this label, Hz.
 #[wasm_bindgen(js_name = modelModeFrequency)]
-pub fn model_mode_frequency(table: JsValue, label: &str) -> Result<f64, JsValue> {
+pub fn model_mode_frequency(table: JsValue, label: JsValue) -> Result<f64, JsValue> {
+    let label = &text_arg("label", label)?;
     crate::calibration::mode_frequency(&table_from_js(table)?, label).map_err(errs)
 }

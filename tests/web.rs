@@ -101,9 +101,9 @@ fn bad_input_is_a_js_error_with_fields_and_the_module_lives_on() {
     let unknown = Object::new();
     Reflect::set(&unknown, &"bogus".into(), &1.into()).unwrap();
     assert!(error_message(&web::calculate(unknown.into()).unwrap_err()).contains("bogus"));
-    assert!(web::estimate_frequency_csv("").is_err());
+    assert!(web::estimate_frequency_csv(t("")).is_err());
     assert!(error_message(
-        &web::estimate_frequency_csv("diameter_mm,speed_kmh,order\n915,x,20\n").unwrap_err()
+        &web::estimate_frequency_csv(t("diameter_mm,speed_kmh,order\n915,x,20\n")).unwrap_err()
     )
     .contains("line 2"));
     assert!(web::danger_map_svg(form(&[]), f64::NAN, 400.0).is_err());
@@ -112,11 +112,15 @@ fn bad_input_is_a_js_error_with_fields_and_the_module_lives_on() {
     assert!((num(&web::order(915.0, 300.0, 580.0).unwrap(), "order") - 20.0069).abs() < 1e-4);
 }
 
+fn t(text: &str) -> JsValue {
+    JsValue::from_str(text)
+}
+
 #[wasm_bindgen_test]
 fn estimate_from_records() {
-    let r = web::estimate_frequency_csv(
+    let r = web::estimate_frequency_csv(t(
         "diameter_mm,speed_kmh,order\n915,300,20\n875,300,19\n830,300,18\n",
-    )
+    ))
     .unwrap();
     assert!((num(&r, "frequency_hz") - 577.016).abs() < 1e-3);
     assert!((num(&r, "std_hz") - 2.438).abs() < 1e-3);
@@ -184,15 +188,15 @@ fn wheelset_modes_in_the_browser() {
     assert!(web::wheelset_modes(table.clone(), 300.0, -1.0, 8, true).is_err());
     assert!(web::wheelset_modes(table.clone(), 0.0, 920.0, 0, true).is_err());
     assert!(web::wheelset_modes(JsValue::NULL, 0.0, 920.0, 8, true).is_err());
-    assert!(web::model_table_from_json("{").is_err());
-    assert!(error_message(&web::model_table_from_json("{\"name\":1}").unwrap_err()).contains("model file is not valid"));
+    assert!(web::model_table_from_json(t("{")).is_err());
+    assert!(error_message(&web::model_table_from_json(t("{\"name\":1}")).unwrap_err()).contains("model file is not valid"));
     assert!(web::wheelset_modes(table, 0.0, 920.0, 8, true).is_ok());
 }
 
 #[wasm_bindgen_test]
 fn campbell_renders_into_the_dom_with_crossings() {
     let table = default_table();
-    let c = web::wheelset_campbell(table, 920.0, 200.0, 380.0, 19, 8, 17, 30, "vertical bending 3").unwrap();
+    let c = web::wheelset_campbell(table, 920.0, 200.0, 380.0, 19, 8, 17, 30, t("vertical bending 3")).unwrap();
     let crossings = Array::from(&get(&c, "crossings"));
     assert_eq!(crossings.length(), 14);
     let svg = web::campbell_svg(c, 900, 540).unwrap();
@@ -206,7 +210,7 @@ fn campbell_renders_into_the_dom_with_crossings() {
     assert!(labels.iter().any(|l| l == "N=18"), "{labels:?}");
     assert!(labels.iter().any(|l| l == "vertical bending 3"));
     holder.remove();
-    assert!(web::wheelset_campbell(default_table(), 920.0, 200.0, 380.0, 1, 8, 17, 30, "x").is_err());
+    assert!(web::wheelset_campbell(default_table(), 920.0, 200.0, 380.0, 1, 8, 17, 30, t("x")).is_err());
 }
 
 #[wasm_bindgen_test]
@@ -216,7 +220,7 @@ fn measured_profile_and_fleet_in_the_browser() {
         let th = (k as f64).to_radians();
         csv.push_str(&format!("{k},{}\n", 30.0 * (18.0 * th).cos()));
     }
-    let r = web::measured_profile(&csv, 920.0, 40, "15-25: 20", form(&[]), 700).unwrap();
+    let r = web::measured_profile(t(&csv), 920.0, 40, t("15-25: 20"), form(&[]), 700).unwrap();
     let orders = Array::from(&get(&get(&r, "spectrum"), "orders"));
     assert!((num(&orders.get(17), "amplitude_um") - 30.0).abs() < 1e-6);
     assert_eq!(Array::from(&get(&r, "exceedances")).length(), 1);
@@ -225,15 +229,15 @@ fn measured_profile_and_fleet_in_the_browser() {
     holder.set_inner_html(&get(&r, "spectrum_svg").as_string().unwrap());
     assert!(holder.text_content().unwrap().contains("Order (lobes per revolution)"));
     // Hostile inputs give errors, and the module still answers.
-    assert!(error_message(&web::measured_profile("angle_deg,deviation_um\n0,x\n", 920.0, 40, "", form(&[]), 700).unwrap_err())
+    assert!(error_message(&web::measured_profile(t("angle_deg,deviation_um\n0,x\n"), 920.0, 40, t(""), form(&[]), 700).unwrap_err())
         .contains("line 2"));
-    assert!(web::measured_profile(&csv, f64::NAN, 40, "", form(&[]), 700).is_err());
-    assert!(web::measured_profile(&csv, 920.0, 0, "", form(&[]), 700).is_err());
-    assert!(web::measured_profile(&csv, 920.0, 40, "garbage", form(&[]), 700).is_err());
-    assert!(web::measured_profile(&csv, 920.0, 40, "", JsValue::NULL, 700).is_err());
-    let f = web::fleet_table("wheel_id,diameter_mm,speed_kmh\nA,915,300\n", 580.0).unwrap();
+    assert!(web::measured_profile(t(&csv), f64::NAN, 40, t(""), form(&[]), 700).is_err());
+    assert!(web::measured_profile(t(&csv), 920.0, 0, t(""), form(&[]), 700).is_err());
+    assert!(web::measured_profile(t(&csv), 920.0, 40, t("garbage"), form(&[]), 700).is_err());
+    assert!(web::measured_profile(t(&csv), 920.0, 40, t(""), JsValue::NULL, 700).is_err());
+    let f = web::fleet_table(t("wheel_id,diameter_mm,speed_kmh\nA,915,300\n"), 580.0).unwrap();
     assert_eq!(Array::from(&get(&f, "wheels")).length(), 1);
-    assert!(web::fleet_table("wheel_id,diameter_mm,speed_kmh\nA,915,300\n", f64::INFINITY).is_err());
-    assert!(web::fleet_table("", 580.0).is_err());
-    assert!(web::measured_profile(&csv, 920.0, 40, "", form(&[]), 700).is_ok());
+    assert!(web::fleet_table(t("wheel_id,diameter_mm,speed_kmh\nA,915,300\n"), f64::INFINITY).is_err());
+    assert!(web::fleet_table(t(""), 580.0).is_err());
+    assert!(web::measured_profile(t(&csv), 920.0, 40, t(""), form(&[]), 700).is_ok());
 }

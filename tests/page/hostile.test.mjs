@@ -1,0 +1,84 @@
+// The wasm boundary under hostile values: every exported function and class is
+// called with NaN, ±Infinity, negatives, zero, strings, null, missing arguments,
+// wrong shapes and arrays of a million entries. Each call must either answer or
+// throw a JavaScript Error with a readable message — never trap the module — and
+// the module must still answer correctly afterwards.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, openPage } from './harness.mjs';
+
+let env;
+before(async () => { env = await startServer(); });
+after(async () => { await env?.stop(); });
+
+test('every export survives hostile values', async () => {
+  const { page, context, problems } = await openPage(env);
+  await page.waitForFunction(() => window.wheelPolygon?.wheelsetReady === true, null, { timeout: 30000 });
+  const result = await page.evaluate(() => {
+    const wp = window.wheelPolygon.wasm;
+    const table = window.wheelPolygon.wheelset.table;
+    const big = new Array(1_000_000).fill(1);
+    const hostile = [undefined, null, NaN, Infinity, -Infinity, -1, 0, 1e308, 'abc', '', true, {}, [], big,
+      { diameter_mm: NaN, speed_kmh: 'fast' }, { shaft: 'x' }, new Float64Array(3)];
+    const sane = () => {
+      const r = wp.order(920, 300, 580);
+      if (r.nearest_order !== 20) throw new Error(`order() now answers ${JSON.stringify(r)}`);
+      const m = wp.wheelsetModes(table, 0, 920, 4, false);
+      if (m.modes.length !== 4) throw new Error('wheelsetModes no longer answers');
+    };
+    const skip = new Set(['default', 'initSync', 'start', 'FleetTable', 'WearSweep']);
+    const report = { calls: 0, threw: 0, answered: 0, bad: [], functions: [] };
+    const judge = (name, args, fn) => {
+      report.calls += 1;
+      try {
+        fn();
+        report.answered += 1;
+      } catch (e) {
+        report.threw += 1;
+        const msg = String(e?.message ?? '');
+        const isError = e instanceof Error;
+        const trapped = e instanceof WebAssembly.RuntimeError || /unreachable|RuntimeError|memory access out of bounds/i.test(msg);
+        if (!isError || msg.length < 8 || trapped) report.bad.push(`${name}(${args}): ${isError ? '' : 'not an Error: '}${msg.slice(0, 160)}`);
+      }
+      try { sane(); } catch (e) { report.bad.push(`after ${name}(${args}): ${e.message}`); throw e; }
+    };
+    const label = (v) => (Array.isArray(v) && v.length > 10 ? `[${v.length} entries]` : (() => { try { return JSON.stringify(v) ?? String(v); } catch { return String(v); } })());
+    for (const [name, f] of Object.entries(wp)) {
+      if (typeof f !== 'function' || skip.has(name)) continue;
+      report.functions.push(name);
+      const k = Math.max(f.length, 1);
+      for (const v of hostile) {
+        // All arguments hostile, then each one alone hostile with a valid table elsewhere.
+        judge(name, `all ${label(v)}`, () => f(...Array(k).fill(v)));
+        for (let i = 0; i < k; i++) {
+          const args = Array(k).fill(table).map((a, j) => (j === i ? v : (j === 0 ? table : 400)));
+          judge(name, `arg ${i} ${label(v)}`, () => f(...args));
+        }
+      }
+      judge(name, 'no arguments', () => f());
+    }
+    for (const v of hostile) {
+      judge('new FleetTable', label(v), () => new wp.FleetTable(v, v).free());
+      judge('new WearSweep', label(v), () => new wp.WearSweep(v, v, v).free());
+      judge('new WearSweep', `speeds ${label(v)}`, () => new wp.WearSweep(table, wp.wearDefaults('paper'), v).free());
+    }
+    // Hostile fields inside otherwise valid inputs.
+    for (const [path, v] of [['revolutions', 1e9], ['bins', -1], ['bins', 1e9], ['max_order', 0], ['distance_km', NaN], ['step_km', 0],
+      ['simulation.time_step_s', 0], ['simulation.duration_s', Infinity], ['simulation.eccentricity_m', -1], ['simulation.creep', null],
+      ['simulation.speed_kmh', 'fast'], ['law.band_width_m', 0], ['law.form', 'magic'], ['mode', 'both'], ['extra_field', 1]]) {
+      const w = wp.wearDefaults('paper');
+      const keys = path.split('.');
+      let o = w;
+      for (const key of keys.slice(0, -1)) o = o[key];
+      o[keys.at(-1)] = v;
+      judge('wearPredict', `${path} = ${label(v)}`, () => wp.wearPredict(table, w, () => {}));
+      judge('transientRun', `${path} = ${label(v)}`, () => wp.transientRun(table, w.simulation));
+    }
+    return report;
+  });
+  console.log(`# hostile calls: ${result.calls} (${result.threw} threw a readable Error, ${result.answered} answered) over ${result.functions.length} functions and 2 classes`);
+  assert.deepEqual(result.bad, []);
+  assert.ok(result.functions.length >= 30, `${result.functions}`);
+  assert.deepEqual(problems.filter((p) => !p.startsWith('console warning')), []);
+  await context.close();
+});
