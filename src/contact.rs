@@ -160,21 +160,67 @@ pub fn kalker_c11(a_over_b: f64, poisson_ratio: f64) -> f64 {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CreepLaw {
     pub shear_modulus_pa: f64,
+    /// Contact semi-axes at the reference load (or always, without one).
     pub a_m: f64,
     pub b_m: f64,
     pub c11: f64,
     pub friction: f64,
+    /// When set, a and b follow Hertz with the current normal force: both scale as
+    /// (F_z / F_ref)^(1/3), so G a b C11 as (F_z / F_ref)^(2/3) (a/b and C11 stay).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hertz_reference_load_n: Option<f64>,
 }
 
 impl CreepLaw {
     /// The paper's section 4: G 7.9e10 Pa, a 10 mm, b 5 mm, C11 5.10, μ 0.25.
     pub fn paper() -> Self {
-        Self { shear_modulus_pa: 7.9e10, a_m: 0.010, b_m: 0.005, c11: 5.10, friction: 0.25 }
+        Self { shear_modulus_pa: 7.9e10, a_m: 0.010, b_m: 0.005, c11: 5.10, friction: 0.25, hertz_reference_load_n: None }
     }
 
-    /// G a b C11, N per unit creepage.
+    /// Contact from Hertz (equations 7–8) at `load_n` for the geometry and
+    /// materials, C11 from Kalker's table at the ellipse's a/b, G = E / 2(1 + ν) of
+    /// the wheel; a and b then follow the current load.
+    pub fn hertz(
+        geometry: &ContactGeometry,
+        wheel: &ContactMaterial,
+        rail: &ContactMaterial,
+        load_n: f64,
+        friction: f64,
+    ) -> Result<Self, InputErrors> {
+        let h = hertz(geometry, wheel, rail, load_n)?;
+        Ok(Self {
+            shear_modulus_pa: wheel.youngs_modulus_pa / (2.0 * (1.0 + wheel.poisson_ratio)),
+            a_m: h.a_m,
+            b_m: h.b_m,
+            c11: kalker_c11(h.a_m / h.b_m, wheel.poisson_ratio),
+            friction,
+            hertz_reference_load_n: Some(load_n),
+        })
+    }
+
+    /// The paper's wheel (920 mm) on a 300 mm rail crown, steel (domain.md), at a load.
+    pub fn hertz_default(wheel_radius_m: f64, load_n: f64) -> Result<Self, InputErrors> {
+        let g = ContactGeometry {
+            wheel_rolling_radius_m: wheel_radius_m,
+            wheel_transverse_radius_m: f64::INFINITY,
+            rail_longitudinal_radius_m: f64::INFINITY,
+            rail_crown_radius_m: 0.30,
+        };
+        let steel = ContactMaterial { youngs_modulus_pa: 2.059e11, poisson_ratio: 0.3 };
+        Self::hertz(&g, &steel, &steel, load_n, 0.25)
+    }
+
+    /// G a b C11 at the reference load, N per unit creepage.
     pub fn stiffness_n(&self) -> f64 {
         self.shear_modulus_pa * self.a_m * self.b_m * self.c11
+    }
+
+    /// G a b C11 under the normal force F_z.
+    pub fn stiffness_at_n(&self, normal_force_n: f64) -> f64 {
+        match self.hertz_reference_load_n {
+            Some(f_ref) if f_ref > 0.0 => self.stiffness_n() * (normal_force_n.max(0.0) / f_ref).powf(2.0 / 3.0),
+            _ => self.stiffness_n(),
+        }
     }
 
     /// Creep force for creepage ξ under normal force F_z ≥ 0 (zero without contact).
@@ -182,7 +228,7 @@ impl CreepLaw {
         if normal_force_n.is_nan() || normal_force_n <= 0.0 {
             return 0.0;
         }
-        let linear = -self.stiffness_n() * creepage;
+        let linear = -self.stiffness_at_n(normal_force_n) * creepage;
         let limit = self.friction * normal_force_n;
         linear.clamp(-limit, limit)
     }
@@ -247,5 +293,20 @@ mod tests {
         assert_eq!(law.force_n(0.01, 70e3), -0.25 * 70e3);
         assert_eq!(law.force_n(-0.01, 70e3), 0.25 * 70e3);
         assert_eq!(law.force_n(0.01, 0.0), 0.0);
+    }
+
+    #[test]
+    fn hertz_creep_follows_the_load() {
+        // domain.md: 920 mm wheel, 300 mm crown, 70 kN: a ≈ 6.4, b ≈ 4.8 mm; C11 from the
+        // table at a/b ≈ 1.33 and ν = 0.3; G = E / 2.6.
+        let law = CreepLaw::hertz_default(0.46, 70e3).unwrap();
+        assert!((law.a_m * 1e3 - 6.4).abs() < 0.1 && (law.b_m * 1e3 - 4.8).abs() < 0.1);
+        assert!((law.shear_modulus_pa - 2.059e11 / 2.6).abs() < 1.0);
+        assert!(law.c11 > 4.12 && law.c11 < 5.2);
+        // Hertz: a b ∝ F^(2/3), so doubling the load raises the creep stiffness by 2^(2/3).
+        let direct = CreepLaw::hertz_default(0.46, 140e3).unwrap();
+        assert!((law.stiffness_at_n(140e3) / direct.stiffness_n() - 1.0).abs() < 1e-9);
+        assert!((law.stiffness_at_n(140e3) / law.stiffness_n() - 2f64.powf(2.0 / 3.0)).abs() < 1e-12);
+        assert!(CreepLaw::hertz_default(0.46, -1.0).is_err());
     }
 }

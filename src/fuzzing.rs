@@ -19,6 +19,11 @@ use crate::wear::{Engine, Evolution, WearInput};
 /// state-space solve (its 2n × 2n Schur form is the slow path).
 const FULL_SOLVE_MAX_DOF: usize = 48;
 
+/// Degrees of freedom up to which the model harness also builds the modes
+/// report (a Campbell lead-in of several solves); larger models get the two
+/// direct solves only, so one execution stays well under a second.
+const REPORT_MAX_DOF: usize = 100;
+
 /// Most time steps a wear run may take in the wear harness.
 pub const WEAR_MAX_STEPS: f64 = 20_000.0;
 
@@ -45,8 +50,10 @@ pub fn model_file(data: &[u8]) {
     if asm.dof() <= FULL_SOLVE_MAX_DOF {
         let _ = solver.modes(300.0, 4, Solver::Full);
     }
-    let _ = crate::modes_report::modes(&model, 0.0, 4, true, true);
-    let _ = crate::modes_report::modes(&model, 300.0, 4, true, true);
+    if asm.dof() <= REPORT_MAX_DOF {
+        let _ = crate::modes_report::modes(&model, 0.0, 4, true, true);
+        let _ = crate::modes_report::modes(&model, 300.0, 4, true, true);
+    }
 }
 
 /// Bytes → UTF-8 → `profile::parse_csv` (angles alone, and with a diameter for

@@ -607,3 +607,12 @@ pub fn model_mode_frequency(table: JsValue, label: JsValue) -> Result<f64, JsVal
     let label = &text_arg("label", label)?;
     crate::calibration::mode_frequency(&table_from_js(table)?, label).map_err(errs)
 }
+
+/// Kalker creep from Hertz (equations 7–8) for the paper's wheel profile on a
+/// 300 mm rail crown at this wheel diameter and load; a and b then follow the
+/// current normal force. The page puts it in `simulation.creep`.
+#[wasm_bindgen(js_name = hertzCreep)]
+pub fn hertz_creep(diameter_mm: f64, wheel_load_n: f64) -> Result<JsValue, JsValue> {
+    crate::limits::DIAMETER_MM.check("diameter_mm", diameter_mm).map_err(|e| errs(e.into()))?;
+    to_js(&crate::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, wheel_load_n).map_err(errs)?)
+}

@@ -231,6 +231,11 @@ pub fn check_input(input: &SimulationInput) -> Result<(), InputErrors> {
     {
         return Err(bad("creep", "contact parameters must be positive: G, a and b below 0.1 m, C11 below 100, friction 0 … 1".into()));
     }
+    if let Some(f) = c.hertz_reference_load_n {
+        if !(f.is_finite() && f > 0.0 && f <= 5e5) {
+            return Err(bad("creep", format!("the Hertz reference load must be above 0 and at most 500 kN, got {f} N")));
+        }
+    }
     if let Coordinates::Modal { max_frequency_hz } = input.coordinates {
         if !(max_frequency_hz.is_finite() && (100.0..=1e5).contains(&max_frequency_hz)) {
             return Err(bad("coordinates", format!("the highest mode kept must be between 100 and 100000 Hz, got {max_frequency_hz}")));

@@ -54,6 +54,9 @@ fn wear_form() {
     let fb = json(&["wear", &path, "--speed-kmh", "300", "--mode", "feedback", "--engine", "frequency", "--distance-km", "10000", "--step-km", "2000"]);
     assert_eq!(fb["mode"], "feedback");
     assert_eq!(fb["growth"].as_array().unwrap().len(), 6);
+    // Contact from Hertz at the wheel load: a ≈ 6.4 mm, b ≈ 4.8 mm at 70 kN instead of 10 × 5 mm.
+    let hertz = json(&["wear", &path, "--speed-kmh", "263", "--contact", "hertz"]);
+    assert_eq!(hertz["dominant_order"], 23);
     let literal = json(&["wear", &path, "--speed-kmh", "263", "--wear-form", "paper"]);
     assert!(literal["law"].as_str().unwrap().contains("as printed"));
 }
@@ -88,6 +91,7 @@ fn wear_errors_are_one_line_with_status_2() {
         (vec!["wear-sweep", &path, "--speeds-kmh", "350:240:3"], "lower to a higher"),
         (vec!["wear-sweep", &path, "--speeds-kmh", "240:350:100000"], "400"),
         (vec!["wear-sweep", &path], "--speeds-kmh is missing"),
+        (vec!["wear", &path, "--speed-kmh", "300", "--contact", "rigid"], "--contact"),
     ] {
         let (code, out, err) = run(&args);
         assert_eq!(code, 2, "{args:?}");

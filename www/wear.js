@@ -80,6 +80,7 @@ export function initWear(wp, calc) {
     w.law.coefficient_kg_per_n_m = num('wear_coefficient') ?? NaN;
     w.law.band_width_m = (num('wear_band_mm') ?? NaN) * 1e-3;
     w.simulation.traction_creepage = num('wear_traction') ?? NaN;
+    if ($('wear_contact').value === 'hertz') w.simulation.creep = wp.hertzCreep(w.simulation.diameter_mm, w.simulation.wheel_load_n);
     return w;
   }
 
@@ -273,7 +274,9 @@ export function initWear(wp, calc) {
       for (const c of cells) { const td = tr.insertCell(); td.textContent = c; td.className = 'num'; }
       const notes = tr.insertCell();
       notes.className = 'notes';
-      notes.textContent = [...r.notes.slice(1), run.contact_losses ? `${run.contact_losses} steps without contact` : ''].filter(Boolean).join(' ');
+      const growth = r.growth.length > 2
+        ? `Dominant order per ${sci(r.growth[1].distance_km)} km step: ${r.growth.map((g) => `${g.dominant_order}: ${sci(g.dominant_amplitude_um)}`).join(' → ')} µm.` : '';
+      notes.textContent = [growth, ...r.notes.slice(1), run.contact_losses ? `${run.contact_losses} steps without contact` : ''].filter(Boolean).join(' ');
     });
     $('wear-export-profiles').disabled = false;
     $('wear-export-history').disabled = !st.runs[0].csv;

@@ -34,11 +34,11 @@ USAGE:
   wheel-polygon fleet FLEET.csv --frequency-hz F     (columns wheel_id,diameter_mm,speed_kmh
                           [,measured_order,measured_level_db])
   wheel-polygon transient MODEL.json --speed-kmh V [--diameter-mm 920] [--duration-s 0.5] [--time-step-s 2e-5]
-                          [--eccentricity-mm 0.1] [--rail-roughness-db 0] [--wheel-load-kn 70] [--csv FILE]
+                          [--eccentricity-mm 0.1] [--rail-roughness-db 0] [--wheel-load-kn 70] [--contact paper|hertz] [--csv FILE]
   wheel-polygon wear MODEL.json --speed-kmh V [--diameter-mm 920] [--mode paper|feedback]
                           [--distance-km L | --revolutions K] [--step-km 5000] [--engine time|frequency]
                           [--wear-form consistent|paper] [--eccentricity-mm 0.1] [--initial-roughness-db 0]
-                          [--traction-creepage 1.444e-4] [--time-step-s 2e-5] [--max-order 60]
+                          [--traction-creepage 1.444e-4] [--time-step-s 2e-5] [--max-order 60] [--contact paper|hertz]
   wheel-polygon wear-sweep MODEL.json --speeds-kmh START:STOP:COUNT [the options of wear]
   wheel-polygon calibrate MODEL.json --parameter /disks/0/mass_kg[,/disks/1/mass_kg] --range LOW:HIGH
                           --mode 'vertical bending 3' --target-hz 577       (prints the tuned model)
@@ -410,7 +410,7 @@ fn cmd_fleet(args: &[String]) -> Result<(), Failure> {
 fn cmd_transient(args: &[String]) -> Result<(), Failure> {
     let o = Options::parse_with(
         "transient",
-        &["speed-kmh", "diameter-mm", "duration-s", "time-step-s", "eccentricity-mm", "rail-roughness-db", "wheel-load-kn", "csv"],
+        &["speed-kmh", "diameter-mm", "duration-s", "time-step-s", "eccentricity-mm", "rail-roughness-db", "wheel-load-kn", "contact", "csv"],
         &[],
         true,
         args,
@@ -433,6 +433,8 @@ fn cmd_transient(args: &[String]) -> Result<(), Failure> {
         wheel_load_n: num("wheel-load-kn", d.wheel_load_n * 1e-3)? * 1e3,
         ..d
     };
+    let mut input = input;
+    input.creep = contact_law(&o, input.diameter_mm, input.wheel_load_n, input.creep)?;
     let report = wheel_polygon::wheel_rail::transient_report(&model, &input)?;
     if let Some(path) = o.text("csv") {
         std::fs::write(path, report.csv.as_bytes()).map_err(|e| Failure(format!("--csv: cannot write '{path}': {e}")))?;
@@ -446,7 +448,8 @@ fn cmd_transient(args: &[String]) -> Result<(), Failure> {
 }
 
 /// Options shared by `wear` and `wear-sweep`.
-const WEAR_OPTIONS: [&str; 13] = [
+const WEAR_OPTIONS: [&str; 14] = [
+    "contact",
     "diameter-mm",
     "mode",
     "engine",
@@ -479,6 +482,15 @@ fn whole(o: &Options, name: &str) -> Result<Option<usize>, Failure> {
     match o.text(name) {
         Some(t) => t.trim().parse::<usize>().map(Some).map_err(|_| Failure(format!("--{name} must be a whole number, got '{t}'"))),
         None => Ok(None),
+    }
+}
+
+/// `--contact paper` (the paper's a, b, C11) or `hertz` (Hertz at the wheel load, following the current load).
+fn contact_law(o: &Options, diameter_mm: f64, load_n: f64, paper: wheel_polygon::contact::CreepLaw) -> Result<wheel_polygon::contact::CreepLaw, Failure> {
+    match o.text("contact") {
+        None | Some("paper") => Ok(paper),
+        Some("hertz") => Ok(wheel_polygon::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, load_n)?),
+        Some(other) => Err(Failure(format!("--contact must be 'paper' (a 10 mm, b 5 mm, C11 5.10) or 'hertz' (from the wheel load), got '{other}'"))),
     }
 }
 
@@ -533,6 +545,7 @@ fn wear_input(o: &Options) -> Result<wear::WearInput, Failure> {
     if let Some(n) = whole(o, "max-order")? {
         w.max_order = n.min(u32::MAX as usize) as u32;
     }
+    w.simulation.creep = contact_law(o, w.simulation.diameter_mm, w.simulation.wheel_load_n, w.simulation.creep)?;
     Ok(w)
 }
 
