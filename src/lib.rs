@@ -20,6 +20,7 @@ pub mod calibration;
 pub mod contact;
 pub mod critical;
 pub mod fleet;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod fuzzing;
 pub mod limits;
 pub mod modal;

@@ -681,7 +681,7 @@ impl Growth {
             if norm > 500.0 {
                 b *= Complex::new(500.0 / norm, 0.0);
             }
-            let e = b.exp();
+            let e = expm(&b);
             let old: Vec<Complex<f64>> = (0..nw).map(|j| coeffs[j][n]).collect();
             for i in 0..nw {
                 let c = (0..nw).map(|j| e[(i, j)] * old[j]).sum::<Complex<f64>>() + e[(i, nw)];
@@ -690,6 +690,25 @@ impl Growth {
             }
         }
     }
+}
+
+/// e^B by scaling and squaring with a Taylor series (‖B / 2^s‖ ≤ 1/2, 18 terms:
+/// truncation below 1e-22 relative). Small matrices only (wheels + 1 on a side).
+fn expm(b: &nalgebra::DMatrix<Complex<f64>>) -> nalgebra::DMatrix<Complex<f64>> {
+    let n = b.nrows();
+    let norm = (0..n).map(|i| b.row(i).iter().map(|z| z.norm()).sum::<f64>()).fold(0.0, f64::max);
+    let s = if norm > 0.5 { (norm / 0.5).log2().ceil() as i32 } else { 0 };
+    let a = b * Complex::new(0.5f64.powi(s), 0.0);
+    let id = nalgebra::DMatrix::<Complex<f64>>::identity(n, n);
+    let (mut term, mut sum) = (id.clone(), id);
+    for k in 1..=18 {
+        term = &term * &a * Complex::new(1.0 / k as f64, 0.0);
+        sum += &term;
+    }
+    for _ in 0..s {
+        sum = &sum * &sum;
+    }
+    sum
 }
 
 /// A sweep's inputs: speeds START:STOP:COUNT and one wear prediction per speed.
@@ -897,6 +916,23 @@ mod tests {
         assert!((c * WEAR_TRACTION_CREEPAGE * WEAR_TRACTION_CREEPAGE - 0.42).abs() < 0.005);
         let literal = WearLaw { form: WearForm::PaperLiteral, ..law };
         assert!((literal.depth_m(-100.0, 1e-4) / law.depth_m(-100.0, 1e-4) - 1e4).abs() < 1e-6);
+    }
+
+    #[test]
+    fn matrix_exponential_of_known_cases() {
+        use nalgebra::DMatrix;
+        // Diagonal: e^(−3), e^(2i); a nilpotent block: e^[[0,1],[0,0]] = [[1,1],[0,1]].
+        let d = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![Complex::new(-3.0, 0.0), Complex::new(0.0, 2.0)]));
+        let e = expm(&d);
+        assert!((e[(0, 0)].re - (-3.0f64).exp()).abs() < 1e-15);
+        assert!((e[(1, 1)] - Complex::from_polar(1.0, 2.0)).norm() < 1e-14);
+        let nil = DMatrix::from_row_slice(2, 2, &[Complex::new(0.0, 0.0), Complex::new(1.0, 0.0), Complex::new(0.0, 0.0), Complex::new(0.0, 0.0)]);
+        let e = expm(&nil);
+        assert!((e[(0, 1)].re - 1.0).abs() < 1e-15 && (e[(0, 0)].re - 1.0).abs() < 1e-15);
+        // Large norm: e^(−400) stays finite and tiny; a rotation by 300 rad stays on the unit circle.
+        let big = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![Complex::new(-400.0, 0.0), Complex::new(0.0, 300.0)]));
+        let e = expm(&big);
+        assert!(e[(0, 0)].norm() < 1e-150 && (e[(1, 1)] - Complex::from_polar(1.0, 300.0)).norm() < 1e-9);
     }
 
     #[test]

@@ -115,8 +115,13 @@ fn figure_7_in_the_feedback_mode_and_where_it_departs() {
     // modes (order 10 at 240 km/h: 231 Hz; orders 30–33: the 760–790 Hz disk
     // rocking), which the paper's criterion does not see.
     for (v, n) in [(240.0, 25u32), (260.0, 23)] {
-        let (_, i_crit) = peak_near(&r, critical_kmh(0.92, f1, n));
         let order_n = |i: usize| r.amplitudes_um[i][n as usize - 1];
+        // Where order N itself is largest within ±2 % of v_N.
+        let v_n = critical_kmh(0.92, f1, n);
+        let i_crit = (0..r.speeds_kmh.len())
+            .filter(|&i| (r.speeds_kmh[i] - v_n).abs() <= 0.02 * v_n)
+            .max_by(|&a, &b| order_n(a).total_cmp(&order_n(b)))
+            .unwrap();
         assert!(order_n(at(&r, v)) < order_n(i_crit) / 3.0, "{v} km/h: order {n} {} against {}", order_n(at(&r, v)), order_n(i_crit));
         assert_ne!(r.dominant_order[at(&r, v)], n);
     }
