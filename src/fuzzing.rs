@@ -118,7 +118,7 @@ fn wear_steps(input: &WearInput) -> Option<f64> {
         Evolution::Feedback if input.engine == Engine::Frequency => 0.0,
         Evolution::Feedback => {
             let distance_steps = (input.distance_km.unwrap_or(input.step_km) / input.step_km).ceil().max(1.0);
-            if !(distance_steps <= WEAR_MAX_DISTANCE_STEPS) {
+            if distance_steps.is_nan() || distance_steps > WEAR_MAX_DISTANCE_STEPS {
                 // Too many steps, or a step the input's check rejects: let it.
                 return if input.step_km.is_finite() && input.step_km > 0.0 { Some(f64::INFINITY) } else { None };
             }
@@ -137,7 +137,7 @@ pub fn wear_input_json(data: &[u8]) {
     input.revolutions = input.revolutions.min(2);
     input.settle_revolutions = input.settle_revolutions.min(2);
     input.simulation.time_step_s = input.simulation.time_step_s.max(1e-4);
-    if wear_steps(&input).is_some_and(|n| !(n <= WEAR_MAX_STEPS)) {
+    if wear_steps(&input).is_some_and(|n| n.is_nan() || n > WEAR_MAX_STEPS) {
         return;
     }
     let _ = crate::wear::predict(default_model(), &input);

@@ -66,7 +66,9 @@ pub struct RotorModel {
     pub notes: String,
 }
 
-const DENSITY: Limit = Limit { what: "density", unit: "kg/m³", min: 0.0, max: 1e5, min_inclusive: false };
+// At least 1 kg/m³: fuzzing found that 1e-300 passes "above 0" and drives every
+// solve at speed to the eigen solver's iteration cap (docs/hardening.md).
+const DENSITY: Limit = Limit { what: "density", unit: "kg/m³", min: 1.0, max: 1e5, min_inclusive: true };
 const YOUNGS: Limit = Limit { what: "Young's modulus", unit: "Pa", min: 0.0, max: 1e13, min_inclusive: false };
 const POISSON: Limit = Limit { what: "Poisson's ratio", unit: "", min: 0.0, max: 0.499, min_inclusive: true };
 const LENGTH: Limit = Limit { what: "length", unit: "m", min: 0.0, max: 100.0, min_inclusive: false };
