@@ -1,30 +1,9 @@
 //! The rotor commands of the command-line contract (rotor-model issue).
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
+mod common;
 
-use serde_json::Value;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheel-polygon")).args(args).output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
-}
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
-
-fn model_file(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("wp-cli-rotor-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("wheelset.json");
-    let (code, out, _) = run(&["default-model"]);
-    assert_eq!(code, 0);
-    std::fs::write(&path, out).unwrap();
-    path.to_str().unwrap().to_string()
-}
+use common::{json, model_file, run};
 
 #[test]
 fn default_model_is_the_papers_wheelset() {
@@ -43,7 +22,7 @@ fn default_model_is_the_papers_wheelset() {
 
 #[test]
 fn modes_at_standstill_and_at_speed() {
-    let path = model_file("modes");
+    let path = model_file("rotor-modes");
     let v = json(&["modes", &path, "--count", "8"]);
     let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 8);
@@ -72,7 +51,7 @@ fn modes_at_standstill_and_at_speed() {
 
 #[test]
 fn campbell_follows_modes() {
-    let path = model_file("campbell");
+    let path = model_file("rotor-campbell");
     let v = json(&["campbell", &path, "--speeds-rpm", "0:3000:7", "--count", "6"]);
     assert_eq!(v["speeds_rpm"].as_array().unwrap().len(), 7);
     let tracks = v["modes"].as_array().unwrap();
@@ -89,7 +68,7 @@ fn campbell_follows_modes() {
 
 #[test]
 fn calibrate_to_a_measured_frequency() {
-    let path = model_file("calibrate");
+    let path = model_file("rotor-calibrate");
     let v = json(&[
         "calibrate", &path, "--parameter", "/disks/0/mass_kg,/disks/1/mass_kg", "--range", "250:320",
         "--mode", "vertical bending 3", "--target-hz", "577",
@@ -100,7 +79,7 @@ fn calibrate_to_a_measured_frequency() {
 
 #[test]
 fn rotor_errors_are_one_line_exit_2() {
-    let path = model_file("errors");
+    let path = model_file("rotor-errors");
     let dir = std::path::Path::new(&path).parent().unwrap();
     let bad = dir.join("bad.json");
     let write = |text: &str| std::fs::write(&bad, text).unwrap();
@@ -134,7 +113,7 @@ fn rotor_errors_are_one_line_exit_2() {
 fn transient_form() {
     // f2 = 30 Hz (312.2 km/h on 920 mm), e = 0.5 mm, 0.2 s: named peaks at f2 and
     // near the model's constant frequency (paper, Figure 6: 579.56 Hz).
-    let path = model_file("transient");
+    let path = model_file("rotor-transient");
     let csv = std::path::Path::new(&path).with_file_name("hist.csv");
     let v = json(&[
         "transient", &path, "--speed-kmh", "312.2", "--duration-s", "0.2", "--eccentricity-mm", "0.5",

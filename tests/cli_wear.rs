@@ -1,34 +1,13 @@
 //! The wear commands of the command-line contract (transient/wear issue).
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
+mod common;
 
-use serde_json::Value;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheel-polygon")).args(args).output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
-}
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
-
-fn model_file(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("wp-cli-wear-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("wheelset.json");
-    let (code, out, _) = run(&["default-model"]);
-    assert_eq!(code, 0);
-    std::fs::write(&path, out).unwrap();
-    path.to_str().unwrap().to_string()
-}
+use common::{json, model_file, run};
 
 #[test]
 fn wear_form() {
-    let path = model_file("wear");
+    let path = model_file("wear-wear");
     // The paper mode at 263 km/h (the model's v_23): a 23-lobed polygon.
     let v = json(&["wear", &path, "--speed-kmh", "263"]);
     assert_eq!(v["dominant_order"], 23);
@@ -63,7 +42,7 @@ fn wear_form() {
 
 #[test]
 fn wear_sweep_form() {
-    let path = model_file("sweep");
+    let path = model_file("wear-sweep");
     let v = json(&["wear-sweep", &path, "--speeds-kmh", "262:264:3"]);
     assert_eq!(v["speeds_kmh"], serde_json::json!([262.0, 263.0, 264.0]));
     let orders = v["dominant_order"].as_array().unwrap();
@@ -76,7 +55,7 @@ fn wear_sweep_form() {
 
 #[test]
 fn wear_errors_are_one_line_with_status_2() {
-    let path = model_file("errors");
+    let path = model_file("wear-errors");
     for (args, says) in [
         (vec!["wear", &path], "--speed-kmh is missing"),
         (vec!["wear", &path, "--speed-kmh", "9000"], "speed"),
