@@ -10,10 +10,8 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::critical::{self, OrderAnalysis};
-use crate::limits::{
-    check_frequencies, parse_frequencies, InputError, InputErrors, Limit, DIAMETER_MM,
-    FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ,
-};
+use crate::error::{Error, Errors};
+use crate::limits::{check_frequencies, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
 use crate::records::{self, RecordInput};
 use crate::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
 
@@ -80,23 +78,23 @@ pub const FORM_KEYS: [&str; 10] = [
     "tolerance_hz",
 ];
 
-struct Collector(Vec<InputError>);
+struct Collector(Vec<Error>);
 
 impl Collector {
-    fn take<T>(&mut self, r: Result<T, InputError>, fallback: T) -> T {
+    fn take<T>(&mut self, r: Result<T, Error>, fallback: T) -> T {
         r.unwrap_or_else(|e| {
             self.0.push(e);
             fallback
         })
     }
     fn push(&mut self, field: &str, msg: String) {
-        self.0.push(InputError::new(field, msg));
+        self.0.push(Error::new(field, msg));
     }
-    fn finish<T>(self, v: T) -> Result<T, InputErrors> {
+    fn finish<T>(self, v: T) -> Result<T, Errors> {
         if self.0.is_empty() {
             Ok(v)
         } else {
-            Err(InputErrors(self.0))
+            Err(Errors(self.0))
         }
     }
 }
@@ -104,7 +102,7 @@ impl Collector {
 impl CalculatorInput {
     /// Reads the page's form (or URL query): text for each key, missing keys take
     /// their defaults, other keys are ignored. Every bad field is reported.
-    pub fn from_form(form: &BTreeMap<String, String>) -> Result<Self, InputErrors> {
+    pub fn from_form(form: &BTreeMap<String, String>) -> Result<Self, Errors> {
         let d = Self::default();
         let mut c = Collector(Vec::new());
         let num = |c: &mut Collector, key: &str, lim: &Limit, dflt: f64| match form.get(key) {
@@ -162,7 +160,7 @@ impl CalculatorInput {
     }
 
     /// Checks every value and the relations between them.
-    pub fn validate(&self) -> Result<(), InputErrors> {
+    pub fn validate(&self) -> Result<(), Errors> {
         let mut c = Collector(Vec::new());
         c.take(
             DIAMETER_MM.check("diameter_mm", self.diameter_mm).map(drop),
@@ -297,7 +295,7 @@ pub fn order(
     diameter_mm: f64,
     speed_kmh: f64,
     frequency_hz: f64,
-) -> Result<OrderReport, InputErrors> {
+) -> Result<OrderReport, Errors> {
     let mut c = Collector(Vec::new());
     c.take(DIAMETER_MM.check("diameter_mm", diameter_mm).map(drop), ());
     c.take(SPEED_KMH.check("speed_kmh", speed_kmh).map(drop), ());
@@ -401,7 +399,7 @@ pub fn critical_speeds(
     frequencies_hz: &[f64],
     tolerance_hz: f64,
     orders: (u32, u32),
-) -> Result<Vec<CriticalSpeedRow>, InputErrors> {
+) -> Result<Vec<CriticalSpeedRow>, Errors> {
     let mut c = Collector(Vec::new());
     c.take(DIAMETER_MM.check("diameter_mm", diameter_mm).map(drop), ());
     let freqs = c.take(
@@ -423,7 +421,7 @@ pub fn critical_diameters(
     frequencies_hz: &[f64],
     tolerance_hz: f64,
     range_mm: (f64, f64),
-) -> Result<Vec<CriticalDiameterRow>, InputErrors> {
+) -> Result<Vec<CriticalDiameterRow>, Errors> {
     let mut c = Collector(Vec::new());
     c.take(SPEED_KMH.check("speed_kmh", speed_kmh).map(drop), ());
     let freqs = c.take(
@@ -535,7 +533,7 @@ pub struct CalculatorReport {
 }
 
 /// Runs the whole calculator on checked input.
-pub fn calculate(input: &CalculatorInput) -> Result<CalculatorReport, InputErrors> {
+pub fn calculate(input: &CalculatorInput) -> Result<CalculatorReport, Errors> {
     input.validate()?;
     let freqs = &input.frequencies_hz;
     Ok(CalculatorReport {
@@ -621,16 +619,16 @@ pub struct EstimateReport {
 }
 
 /// Estimates f1 from checked records.
-pub fn estimate(records: &[RecordInput]) -> Result<EstimateReport, InputErrors> {
+pub fn estimate(records: &[RecordInput]) -> Result<EstimateReport, Errors> {
     if records.is_empty() {
-        return Err(InputError::new(
+        return Err(Error::new(
             "records",
             "give at least one field record (diameter_mm, speed_kmh, order)",
         )
         .into());
     }
     if records.len() > crate::table::MAX_ROWS {
-        return Err(InputError::new(
+        return Err(Error::new(
             "records",
             format!(
                 "at most {} field records at once, got {}",
@@ -664,7 +662,7 @@ pub fn estimate(records: &[RecordInput]) -> Result<EstimateReport, InputErrors> 
 }
 
 /// Parses a records CSV and estimates f1 from it.
-pub fn estimate_csv(text: &str) -> Result<EstimateReport, InputErrors> {
+pub fn estimate_csv(text: &str) -> Result<EstimateReport, Errors> {
     let recs = records::parse_csv("records", text)?;
     estimate(&recs)
 }

@@ -8,7 +8,7 @@
 
 use serde::Serialize;
 
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 use crate::modal::{ModalSolver, Solver};
 use crate::rotor::wheelset::WheelsetParameters;
 use crate::rotor::{assemble, RotorModel};
@@ -26,17 +26,22 @@ pub struct Calibration {
     pub model: RotorModel,
 }
 
-fn fail(msg: String) -> InputErrors {
-    InputError::new("calibration", msg).into()
+fn fail(msg: String) -> Errors {
+    Errors::numerical(msg)
+}
+
+/// A rejected calibration input: `parameter`, `range`, `mode` or `target_hz`.
+fn bad(field: &str, msg: String) -> Errors {
+    Error::new(field, msg).into()
 }
 
 /// Sets every pointer in the model to `value`.
-pub fn with_value(model: &RotorModel, pointers: &[String], value: f64) -> Result<RotorModel, InputErrors> {
+pub fn with_value(model: &RotorModel, pointers: &[String], value: f64) -> Result<RotorModel, Errors> {
     let mut json = serde_json::to_value(model).map_err(|e| fail(format!("model cannot be edited: {e}")))?;
     for p in pointers {
-        let slot = json.pointer_mut(p).ok_or_else(|| fail(format!("the model has no parameter '{p}'")))?;
+        let slot = json.pointer_mut(p).ok_or_else(|| bad("parameter", format!("the model has no parameter '{p}'")))?;
         if !slot.is_number() {
-            return Err(fail(format!("'{p}' is not a number in the model")));
+            return Err(bad("parameter", format!("'{p}' is not a number in the model")));
         }
         *slot = serde_json::json!(value);
     }
@@ -46,36 +51,36 @@ pub fn with_value(model: &RotorModel, pointers: &[String], value: f64) -> Result
 }
 
 /// Frequency (Hz, at standstill) of the lowest mode whose label is `label`.
-pub fn mode_frequency(model: &RotorModel, label: &str) -> Result<f64, InputErrors> {
+pub fn mode_frequency(model: &RotorModel, label: &str) -> Result<f64, Errors> {
     let asm = assemble(model)?;
     let modes = ModalSolver::new(&asm)?.modes(0.0, MODES_SEARCHED, Solver::Reduced(usize::MAX))?;
     modes.iter().find(|m| m.label == label).map(|m| m.frequency_hz).ok_or_else(|| {
         let labels: Vec<String> = modes.iter().map(|m| format!("{} ({:.1} Hz)", m.label, m.frequency_hz)).collect();
-        fail(format!("no mode labelled '{label}' among the lowest {MODES_SEARCHED}: {}", labels.join(", ")))
+        bad("mode", format!("no mode labelled '{label}' among the lowest {MODES_SEARCHED}: {}", labels.join(", ")))
     })
 }
 
 /// Finds the value in [low, high] for which mode `label` of the model built by
 /// `build(value)` sits at `target_hz`. `name` names the parameter in messages.
 pub fn calibrate_with(
-    build: impl Fn(f64) -> Result<RotorModel, InputErrors>,
+    build: impl Fn(f64) -> Result<RotorModel, Errors>,
     name: &str,
     label: &str,
     target_hz: f64,
     low: f64,
     high: f64,
-) -> Result<Calibration, InputErrors> {
+) -> Result<Calibration, Errors> {
     if !(target_hz.is_finite() && target_hz > 0.0) {
-        return Err(fail(format!("target frequency must be above 0 Hz, got {target_hz}")));
+        return Err(bad("target_hz", format!("target frequency must be above 0 Hz, got {target_hz}")));
     }
     if !(low.is_finite() && high.is_finite() && low < high) {
-        return Err(fail(format!("the search range must be two finite values, low < high, got {low} … {high}")));
+        return Err(bad("range", format!("the search range must be two finite values, low < high, got {low} … {high}")));
     }
-    let f = |x: f64| -> Result<f64, InputErrors> { mode_frequency(&build(x)?, label) };
+    let f = |x: f64| -> Result<f64, Errors> { mode_frequency(&build(x)?, label) };
     let (mut a, mut b) = (low, high);
     let (mut fa, fb) = (f(a)? - target_hz, f(b)? - target_hz);
     if fa.signum() == fb.signum() {
-        return Err(fail(format!(
+        return Err(bad("range", format!(
             "'{label}' cannot reach {target_hz} Hz with {name} between {low} and {high}: it runs from {:.2} to {:.2} Hz",
             fa + target_hz,
             fb + target_hz
@@ -104,7 +109,7 @@ pub fn calibrate_with(
     // A label can pass from one mode to another as the parameter moves; then the
     // frequency jumps and bisection ends beside the target instead of on it.
     if (frequency_hz - target_hz).abs() > 1e-3 * target_hz {
-        return Err(fail(format!(
+        return Err(bad("range", format!(
             "'{label}' changes shape as {name} varies between {low} and {high}: the closest reached is {frequency_hz:.2} Hz; narrow the range"
         )));
     }
@@ -119,9 +124,9 @@ pub fn calibrate(
     target_hz: f64,
     low: f64,
     high: f64,
-) -> Result<Calibration, InputErrors> {
+) -> Result<Calibration, Errors> {
     if pointers.is_empty() {
-        return Err(fail("name at least one parameter to tune".into()));
+        return Err(bad("parameter", "name at least one parameter to tune".into()));
     }
     calibrate_with(|x| with_value(model, pointers, x), &pointers.join(", "), label, target_hz, low, high)
 }
@@ -134,16 +139,16 @@ pub fn calibrate_wheelset(
     target_hz: f64,
     low: f64,
     high: f64,
-) -> Result<(WheelsetParameters, Calibration), InputErrors> {
+) -> Result<(WheelsetParameters, Calibration), Errors> {
     let base = serde_json::to_value(params).map_err(|e| fail(format!("parameters cannot be edited: {e}")))?;
     if !base.get(field).is_some_and(|v| v.is_f64()) {
         let names: Vec<&str> = base
             .as_object()
             .map(|o| o.iter().filter(|(_, v)| v.is_f64()).map(|(k, _)| k.as_str()).collect())
             .unwrap_or_default();
-        return Err(fail(format!("'{field}' is not a tunable wheelset parameter (tunable: {})", names.join(", "))));
+        return Err(bad("parameter", format!("'{field}' is not a tunable wheelset parameter (tunable: {})", names.join(", "))));
     }
-    let with = |x: f64| -> Result<WheelsetParameters, InputErrors> {
+    let with = |x: f64| -> Result<WheelsetParameters, Errors> {
         let mut v = base.clone();
         v[field] = serde_json::json!(x);
         serde_json::from_value(v).map_err(|e| fail(format!("parameters cannot be edited: {e}")))

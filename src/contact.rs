@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 
 /// Complete elliptic integrals K(e) and E(e) of modulus e (0 ≤ e < 1), by the
 /// arithmetic–geometric mean (converges quadratically; at most 30 steps).
@@ -85,8 +85,8 @@ pub fn hertz(
     wheel: &ContactMaterial,
     rail: &ContactMaterial,
     normal_force_n: f64,
-) -> Result<HertzContact, InputErrors> {
-    let bad = |m: String| InputErrors::from(InputError::new("contact", m));
+) -> Result<HertzContact, Errors> {
+    let bad = |m: String| Errors::from(Error::new("contact", m));
     if !(normal_force_n.is_finite() && normal_force_n > 0.0 && normal_force_n < 1e7) {
         return Err(bad(format!("normal force must be above 0 and below 1e7 N, got {normal_force_n}")));
     }
@@ -186,7 +186,7 @@ impl CreepLaw {
         rail: &ContactMaterial,
         load_n: f64,
         friction: f64,
-    ) -> Result<Self, InputErrors> {
+    ) -> Result<Self, Errors> {
         let h = hertz(geometry, wheel, rail, load_n)?;
         Ok(Self {
             shear_modulus_pa: wheel.youngs_modulus_pa / (2.0 * (1.0 + wheel.poisson_ratio)),
@@ -199,7 +199,7 @@ impl CreepLaw {
     }
 
     /// The paper's wheel (920 mm) on a 300 mm rail crown, steel (domain.md), at a load.
-    pub fn hertz_default(wheel_radius_m: f64, load_n: f64) -> Result<Self, InputErrors> {
+    pub fn hertz_default(wheel_radius_m: f64, load_n: f64) -> Result<Self, Errors> {
         let g = ContactGeometry {
             wheel_rolling_radius_m: wheel_radius_m,
             wheel_transverse_radius_m: f64::INFINITY,

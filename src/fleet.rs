@@ -6,7 +6,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::critical::{analyse_order, critical_diameter_m};
-use crate::limits::{clip, InputError, InputErrors, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH};
+use crate::error::{Error, Errors};
+use crate::limits::{clip, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH};
 use crate::table;
 use crate::units::{kmh_to_m_s, m_to_mm, mm_to_m};
 
@@ -81,24 +82,24 @@ pub fn evaluate(w: &WheelInput, frequency_hz: f64) -> WheelRow {
 }
 
 /// Parses a fleet CSV; errors carry line numbers.
-pub fn parse_csv(text: &str) -> Result<Vec<WheelInput>, InputErrors> {
+pub fn parse_csv(text: &str) -> Result<Vec<WheelInput>, Errors> {
     let field = "fleet";
     let t = table::parse(field, "fleet", text)?;
-    let need = |name: &str| t.column(field, name).map_err(|e| InputError::new(field, format!("{}; expected wheel_id,diameter_mm,speed_kmh", e.message)));
+    let need = |name: &str| t.column(field, name).map_err(|e| Error::new(field, format!("{}; expected wheel_id,diameter_mm,speed_kmh", e.message)));
     let (iid, idm, iv) = (need("wheel_id")?, need("diameter_mm")?, need("speed_kmh")?);
     let io = t.columns.iter().position(|c| c == "measured_order");
     let il = t.columns.iter().position(|c| c == "measured_level_db");
     if t.rows.len() > MAX_WHEELS {
-        return Err(InputError::new(field, format!("at most {MAX_WHEELS} wheels at once, got {}", t.rows.len())).into());
+        return Err(Error::new(field, format!("at most {MAX_WHEELS} wheels at once, got {}", t.rows.len())).into());
     }
     let mut out = Vec::with_capacity(t.rows.len());
     let mut errors = Vec::new();
     for row in &t.rows {
-        let at = |e: InputError| InputError::new(field, format!("line {}: {}", row.line, e.message));
-        let parsed = (|| -> Result<WheelInput, InputError> {
+        let at = |e: Error| Error::new(field, format!("line {}: {}", row.line, e.message));
+        let parsed = (|| -> Result<WheelInput, Error> {
             let id = row.cells[iid].trim();
             if id.is_empty() {
-                return Err(InputError::new(field, "wheel_id is empty".to_string()));
+                return Err(Error::new(field, "wheel_id is empty".to_string()));
             }
             let opt = |i: Option<usize>| i.map(|i| row.cells[i].trim()).filter(|c| !c.is_empty());
             Ok(WheelInput {
@@ -122,7 +123,7 @@ pub fn parse_csv(text: &str) -> Result<Vec<WheelInput>, InputErrors> {
         }
     }
     if !errors.is_empty() {
-        return Err(InputErrors(errors));
+        return Err(Errors(errors));
     }
     Ok(out)
 }
@@ -135,7 +136,7 @@ pub struct FleetReport {
 }
 
 /// Every wheel at one constant frequency, ranked by risk (ties: smallest margin first).
-pub fn fleet(wheels: &[WheelInput], frequency_hz: f64) -> Result<FleetReport, InputErrors> {
+pub fn fleet(wheels: &[WheelInput], frequency_hz: f64) -> Result<FleetReport, Errors> {
     FREQUENCY_HZ.check("frequency_hz", frequency_hz)?;
     let mut rows: Vec<WheelRow> = wheels.iter().map(|w| evaluate(w, frequency_hz)).collect();
     rows.sort_by(|a, b| {

@@ -1,7 +1,7 @@
 //! Fuzzing harnesses: each takes arbitrary bytes, feeds them to one of the
 //! library's readers and whatever runs on what it reads, and throws the results
 //! away. None of them may panic, whatever the bytes: every error must come back as
-//! an `InputErrors`. The cargo-fuzz targets in `fuzz/` call these, and
+//! an `Errors`. The cargo-fuzz targets in `fuzz/` call these, and
 //! tests/fuzz_corpus.rs replays the kept corpus through them in `cargo test`
 //! (docs/hardening.md).
 //!

@@ -19,6 +19,7 @@ pub mod calculator;
 pub mod calibration;
 pub mod contact;
 pub mod critical;
+pub mod error;
 pub mod fleet;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod fuzzing;

@@ -5,51 +5,7 @@
 //! names the field in words, the allowed range with its unit, and what was given:
 //! "wheel diameter must be between 300 and 1500 mm, got 9200".
 
-use std::fmt;
-
-/// A rejected input: which field (its machine name, as in the URL query and the
-/// JSON interface) and a sentence a depot user understands.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct InputError {
-    pub field: String,
-    pub message: String,
-}
-
-impl InputError {
-    pub fn new(field: &str, message: impl Into<String>) -> Self {
-        Self {
-            field: field.to_string(),
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for InputError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for InputError {}
-
-/// Several rejected inputs at once, so a form can mark every bad field.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct InputErrors(pub Vec<InputError>);
-
-impl fmt::Display for InputErrors {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let msgs: Vec<&str> = self.0.iter().map(|e| e.message.as_str()).collect();
-        f.write_str(&msgs.join("; "))
-    }
-}
-
-impl std::error::Error for InputErrors {}
-
-impl From<InputError> for InputErrors {
-    fn from(e: InputError) -> Self {
-        InputErrors(vec![e])
-    }
-}
+use crate::error::Error;
 
 /// The allowed interval of one kind of quantity, in the unit people type.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -148,7 +104,7 @@ impl Limit {
     }
 
     /// Checks a number against this limit; `field` is the machine name reported back.
-    pub fn check(&self, field: &str, value: f64) -> Result<f64, InputError> {
+    pub fn check(&self, field: &str, value: f64) -> Result<f64, Error> {
         let low_ok = if self.min_inclusive {
             value >= self.min
         } else {
@@ -157,7 +113,7 @@ impl Limit {
         if value.is_finite() && low_ok && value <= self.max {
             Ok(value)
         } else {
-            Err(InputError::new(
+            Err(Error::new(
                 field,
                 format!(
                     "{} must be {}, got {}",
@@ -170,10 +126,10 @@ impl Limit {
     }
 
     /// Parses text typed by a user, then checks it.
-    pub fn parse(&self, field: &str, text: &str) -> Result<f64, InputError> {
+    pub fn parse(&self, field: &str, text: &str) -> Result<f64, Error> {
         let t = text.trim();
         if t.is_empty() {
-            return Err(InputError::new(
+            return Err(Error::new(
                 field,
                 format!(
                     "{} is missing: enter a number {}",
@@ -183,7 +139,7 @@ impl Limit {
             ));
         }
         let value: f64 = t.parse().map_err(|_| {
-            InputError::new(
+            Error::new(
                 field,
                 format!(
                     "{} must be a number {}, got '{}'",
@@ -197,10 +153,10 @@ impl Limit {
     }
 
     /// Parses a whole number (orders) and checks it.
-    pub fn parse_integer(&self, field: &str, text: &str) -> Result<u32, InputError> {
+    pub fn parse_integer(&self, field: &str, text: &str) -> Result<u32, Error> {
         let v = self.parse(field, text)?;
         if v.fract() != 0.0 {
-            return Err(InputError::new(
+            return Err(Error::new(
                 field,
                 format!(
                     "{} must be a whole number {}, got {}",
@@ -232,7 +188,7 @@ pub fn parse_range(
     field: &str,
     what: &str,
     text: &str,
-) -> Result<(f64, f64), InputError> {
+) -> Result<(f64, f64), Error> {
     let t = text.trim();
     // Split on the first '-' or ':' that is not a leading sign.
     let split = t
@@ -241,7 +197,7 @@ pub fn parse_range(
         .find(|&(_, c)| c == '-' || c == ':' || c == '–')
         .map(|(i, c)| (i, c.len_utf8()));
     let Some((i, w)) = split else {
-        return Err(InputError::new(
+        return Err(Error::new(
             field,
             format!(
                 "{what} must be two values like 830-920 ({}), got '{}'",
@@ -254,7 +210,7 @@ pub fn parse_range(
     let b = limit.parse(field, &t[i + w..])?;
     let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
     if lo == hi {
-        return Err(InputError::new(
+        return Err(Error::new(
             field,
             format!("{what} must span more than one value, got {}", clip(t)),
         ));
@@ -263,14 +219,14 @@ pub fn parse_range(
 }
 
 /// Parses a list of constant frequencies such as "580, 300" (commas, semicolons or spaces).
-pub fn parse_frequencies(field: &str, text: &str) -> Result<Vec<f64>, InputError> {
+pub fn parse_frequencies(field: &str, text: &str) -> Result<Vec<f64>, Error> {
     let parts: Vec<&str> = text
         .split([',', ';', ' ', '\t', '\n'])
         .map(str::trim)
         .filter(|p| !p.is_empty())
         .collect();
     if parts.is_empty() {
-        return Err(InputError::new(
+        return Err(Error::new(
             field,
             format!(
                 "constant frequency is missing: enter one or more values {}",
@@ -279,7 +235,7 @@ pub fn parse_frequencies(field: &str, text: &str) -> Result<Vec<f64>, InputError
         ));
     }
     if parts.len() > MAX_FREQUENCIES {
-        return Err(InputError::new(
+        return Err(Error::new(
             field,
             format!(
                 "at most {MAX_FREQUENCIES} constant frequencies at once, got {}",
@@ -291,9 +247,9 @@ pub fn parse_frequencies(field: &str, text: &str) -> Result<Vec<f64>, InputError
 }
 
 /// Checks a list of frequencies given as numbers (the JSON interface).
-pub fn check_frequencies(field: &str, values: &[f64]) -> Result<Vec<f64>, InputError> {
+pub fn check_frequencies(field: &str, values: &[f64]) -> Result<Vec<f64>, Error> {
     if values.is_empty() || values.len() > MAX_FREQUENCIES {
-        return Err(InputError::new(
+        return Err(Error::new(
             field,
             format!(
                 "give between 1 and {MAX_FREQUENCIES} constant frequencies, got {}",

@@ -18,7 +18,7 @@ use std::f64::consts::PI;
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 use crate::rotor::{Assembled, ALPHA, BETA, DOF_PER_NODE, U, V};
 
 type C64 = Complex<f64>;
@@ -113,8 +113,8 @@ pub enum Solver {
     Fixed(usize),
 }
 
-fn err(msg: impl Into<String>) -> InputErrors {
-    InputError::new("model", msg).into()
+fn err(msg: impl Into<String>) -> Errors {
+    Errors::numerical(msg)
 }
 
 /// The undamped standstill modes, mass-normalised (Φᵀ M Φ = I), ascending ω².
@@ -124,7 +124,7 @@ pub struct StandstillBasis {
 }
 
 /// Solves K φ = ω² M φ through M = L Lᵀ: (L⁻¹ K L⁻ᵀ) y = ω² y, φ = L⁻ᵀ y.
-pub fn standstill_basis(asm: &Assembled) -> Result<StandstillBasis, InputErrors> {
+pub fn standstill_basis(asm: &Assembled) -> Result<StandstillBasis, Errors> {
     let chol = asm.mass.clone().cholesky().ok_or_else(|| {
         err("the mass matrix is singular: every shaft element needs a positive density and section")
     })?;
@@ -160,7 +160,7 @@ fn normalise(shape: &mut [C64]) {
 
 /// Eigenvalues of the state matrix with positive imaginary part (one of each
 /// conjugate pair), rigid-body modes dropped, ascending damped frequency, at most `want`.
-fn state_eigenvalues(a: &DMatrix<f64>, want: usize) -> Result<Vec<C64>, InputErrors> {
+fn state_eigenvalues(a: &DMatrix<f64>, want: usize) -> Result<Vec<C64>, Errors> {
     let schur = nalgebra::Schur::try_new(a.clone(), 1e-14, MAX_ITERATIONS)
         .ok_or_else(|| err("the eigenvalue solver did not converge for this model and speed"))?;
     let mut lambdas: Vec<C64> = schur
@@ -180,7 +180,7 @@ fn state_eigenvalues(a: &DMatrix<f64>, want: usize) -> Result<Vec<C64>, InputErr
 /// skew-symmetric, so its eigenvalues are ±iω and the ω² are the eigenvalues of
 /// the symmetric SᵀS, each twice. A symmetric solve is several times faster
 /// than the general Schur form and cannot produce spurious damping.
-fn skew_eigenvalues(omega_sq: &[f64], gr: &DMatrix<f64>, want: usize) -> Result<(Vec<C64>, Vec<DVector<C64>>), InputErrors> {
+fn skew_eigenvalues(omega_sq: &[f64], gr: &DMatrix<f64>, want: usize) -> Result<(Vec<C64>, Vec<DVector<C64>>), Errors> {
     // SᵀS = [[W², W G], [−G W, W² − G²]] with W = Λ^½: one r × r product, not (2r)³.
     let r = omega_sq.len();
     let w: Vec<f64> = omega_sq.iter().map(|x| x.sqrt()).collect();
@@ -407,7 +407,7 @@ pub struct ModalSolver<'a> {
 }
 
 impl<'a> ModalSolver<'a> {
-    pub fn new(asm: &'a Assembled) -> Result<Self, InputErrors> {
+    pub fn new(asm: &'a Assembled) -> Result<Self, Errors> {
         let basis = standstill_basis(asm)?;
         let phi = &basis.vectors;
         let gyroscopic_modal = phi.transpose() * &asm.gyroscopic * phi;
@@ -433,7 +433,7 @@ impl<'a> ModalSolver<'a> {
     }
 
     /// Eigenvalues in a basis of the lowest `r` standstill modes.
-    fn reduced_eigenvalues(&self, speed_rad_s: f64, r: usize, count: usize) -> Result<Reduced, InputErrors> {
+    fn reduced_eigenvalues(&self, speed_rad_s: f64, r: usize, count: usize) -> Result<Reduced, Errors> {
         let cr = self.projected(speed_rad_s, r);
         let undamped = is_zero(&self.asm.damping) && self.basis.omega_sq[..r].iter().all(|&w2| w2 > 0.0);
         if undamped {
@@ -463,7 +463,7 @@ impl<'a> ModalSolver<'a> {
     /// Grows the basis from `basis_size` (by half each time) until growing it no
     /// longer moves any wanted eigenvalue by BASIS_TOLERANCE; returns the basis size, the
     /// eigenvalues in it and the projected damping-plus-gyroscopic matrix.
-    fn converge(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<(usize, Reduced), InputErrors> {
+    fn converge(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<(usize, Reduced), Errors> {
         let cap = self.basis_cap(count).min(max_modes.max(1));
         let mut r = self.basis_size(count, max_modes).min(cap);
         let mut red = self.reduced_eigenvalues(speed_rad_s, r, count)?;
@@ -489,7 +489,7 @@ impl<'a> ModalSolver<'a> {
     }
 
     /// The basis size `modes` would settle on at this speed (for reports and tests).
-    pub fn converged_basis_size(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<usize, InputErrors> {
+    pub fn converged_basis_size(&self, speed_rad_s: f64, count: usize, max_modes: usize) -> Result<usize, Errors> {
         Ok(self.converge(speed_rad_s, count, max_modes)?.0)
     }
 
@@ -503,9 +503,9 @@ impl<'a> ModalSolver<'a> {
     }
 
     /// The lowest `count` modes at spin speed `speed_rad_s`.
-    pub fn modes(&self, speed_rad_s: f64, count: usize, solver: Solver) -> Result<Vec<Mode>, InputErrors> {
+    pub fn modes(&self, speed_rad_s: f64, count: usize, solver: Solver) -> Result<Vec<Mode>, Errors> {
         if !speed_rad_s.is_finite() || speed_rad_s.abs() > 1e5 {
-            return Err(InputError::new("speed", format!("spin speed must be finite and at most 1e5 rad/s, got {speed_rad_s}")).into());
+            return Err(Error::new("speed", format!("spin speed must be finite and at most 1e5 rad/s, got {speed_rad_s}")).into());
         }
         let asm = self.asm;
         let n = asm.dof();
@@ -584,9 +584,9 @@ pub fn campbell(
     speeds_rad_s: &[f64],
     count: usize,
     method: Solver,
-) -> Result<Vec<CampbellTrack>, InputErrors> {
+) -> Result<Vec<CampbellTrack>, Errors> {
     if speeds_rad_s.is_empty() || speeds_rad_s.len() > MAX_CAMPBELL_SPEEDS {
-        return Err(InputError::new(
+        return Err(Error::new(
             "speeds",
             format!("a Campbell diagram needs 1 to {MAX_CAMPBELL_SPEEDS} speeds, got {}", speeds_rad_s.len()),
         )

@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::limits::InputErrors;
+use crate::error::Errors;
 use crate::rotor::model::ProportionalDamping;
 use crate::rotor::{Disk, Material, RotorModel, ShaftElement, Support};
 
@@ -123,7 +123,7 @@ impl ModelTable {
     }
 
     /// Back to a model file in SI units, checked.
-    pub fn to_model(&self) -> Result<RotorModel, InputErrors> {
+    pub fn to_model(&self) -> Result<RotorModel, Errors> {
         let m = RotorModel {
             name: self.name.clone(),
             material: Material {

@@ -4,7 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{InputError, InputErrors, Limit, DIAMETER_MM, SPEED_KMH};
+use crate::error::{Error, Errors};
+use crate::limits::{Limit, DIAMETER_MM, SPEED_KMH};
 use crate::modal::{self, ModalSolver, Solver, Whirl};
 use crate::rotor::{assemble, RotorModel, U, V};
 use crate::units::{kmh_to_m_s, mm_to_m};
@@ -17,7 +18,7 @@ pub const MAX_MODES: usize = 60;
 const RPM_PER_RAD_S: f64 = 30.0 / std::f64::consts::PI;
 
 /// Wheel spin speed Ω = 2 v / D in rad/s for a train speed and wheel diameter.
-pub fn spin_from_train(speed_kmh: f64, diameter_mm: f64) -> Result<f64, InputErrors> {
+pub fn spin_from_train(speed_kmh: f64, diameter_mm: f64) -> Result<f64, Errors> {
     SPEED_KMH.check("speed_kmh", speed_kmh)?;
     DIAMETER_MM.check("diameter_mm", diameter_mm)?;
     Ok(2.0 * kmh_to_m_s(speed_kmh) / mm_to_m(diameter_mm))
@@ -52,11 +53,11 @@ pub struct ModesReport {
     pub modes: Vec<ModeRow>,
 }
 
-fn check_count(count: usize) -> Result<usize, InputErrors> {
+fn check_count(count: usize) -> Result<usize, Errors> {
     if (1..=MAX_MODES).contains(&count) {
         Ok(count)
     } else {
-        Err(InputError::new("count", format!("number of modes must be between 1 and {MAX_MODES}, got {count}")).into())
+        Err(Error::new("count", format!("number of modes must be between 1 and {MAX_MODES}, got {count}")).into())
     }
 }
 
@@ -69,7 +70,7 @@ pub fn modes(
     count: usize,
     with_shapes: bool,
     standstill_names: bool,
-) -> Result<ModesReport, InputErrors> {
+) -> Result<ModesReport, Errors> {
     let count = check_count(count)?;
     SPEED_RPM.check("speed_rpm", speed_rad_s * RPM_PER_RAD_S)?;
     let asm = assemble(model)?;
@@ -127,9 +128,9 @@ pub struct CampbellReport {
 }
 
 /// Parses "START:STOP:COUNT" into COUNT evenly spaced values (COUNT 2 … max).
-pub fn parse_sweep(field: &str, text: &str, limit: &Limit, max: usize) -> Result<Vec<f64>, InputErrors> {
+pub fn parse_sweep(field: &str, text: &str, limit: &Limit, max: usize) -> Result<Vec<f64>, Errors> {
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
-    let bad = || InputErrors::from(InputError::new(field, format!("{field} must look like START:STOP:COUNT, got '{}'", crate::limits::clip(text))));
+    let bad = || Errors::from(Error::new(field, format!("{field} must look like START:STOP:COUNT, got '{}'", crate::limits::clip(text))));
     if parts.len() != 3 {
         return Err(bad());
     }
@@ -140,12 +141,12 @@ pub fn parse_sweep(field: &str, text: &str, limit: &Limit, max: usize) -> Result
 }
 
 /// `n` evenly spaced values from `start` to `stop` inclusive.
-pub fn sweep(field: &str, start: f64, stop: f64, n: usize, max: usize) -> Result<Vec<f64>, InputErrors> {
+pub fn sweep(field: &str, start: f64, stop: f64, n: usize, max: usize) -> Result<Vec<f64>, Errors> {
     if !(2..=max).contains(&n) {
-        return Err(InputError::new(field, format!("{field}: the number of speeds must be between 2 and {max}, got {n}")).into());
+        return Err(Error::new(field, format!("{field}: the number of speeds must be between 2 and {max}, got {n}")).into());
     }
     if !(start.is_finite() && stop.is_finite()) || start == stop {
-        return Err(InputError::new(field, format!("{field}: start and stop must differ, got {start} and {stop}")).into());
+        return Err(Error::new(field, format!("{field}: start and stop must differ, got {start} and {stop}")).into());
     }
     Ok((0..n).map(|i| start + (stop - start) * i as f64 / (n - 1) as f64).collect())
 }
@@ -155,7 +156,7 @@ pub const LEAD_IN: usize = 8;
 
 /// Campbell diagram over `speeds_rpm`, modes followed by MAC and named by their
 /// standstill shape.
-pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<CampbellReport, InputErrors> {
+pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<CampbellReport, Errors> {
     let count = check_count(count)?;
     for &s in speeds_rpm {
         SPEED_RPM.check("speeds_rpm", s)?;
@@ -216,17 +217,17 @@ pub fn train_campbell(
     count: usize,
     orders: (u32, u32),
     track_label: &str,
-) -> Result<TrainCampbell, InputErrors> {
+) -> Result<TrainCampbell, Errors> {
     DIAMETER_MM.check("diameter_mm", diameter_mm)?;
     crate::limits::ORDER.check("order_min", f64::from(orders.0))?;
     crate::limits::ORDER.check("order_max", f64::from(orders.1))?;
     if speeds_kmh.len() < 2 || speeds_kmh.len() > modal::MAX_CAMPBELL_SPEEDS {
-        return Err(InputError::new("speeds_kmh", format!("give 2 to {} speeds, got {}", modal::MAX_CAMPBELL_SPEEDS, speeds_kmh.len())).into());
+        return Err(Error::new("speeds_kmh", format!("give 2 to {} speeds, got {}", modal::MAX_CAMPBELL_SPEEDS, speeds_kmh.len())).into());
     }
     let rpm: Vec<f64> = speeds_kmh
         .iter()
         .map(|&v| Ok(spin_from_train(v, diameter_mm)? * RPM_PER_RAD_S))
-        .collect::<Result<_, InputErrors>>()?;
+        .collect::<Result<_, Errors>>()?;
     let report = campbell(model, &rpm, count)?;
     let tracked = report.modes.iter().position(|m| m.label == track_label);
     let mut crossings = Vec::new();

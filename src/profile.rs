@@ -16,7 +16,8 @@ use std::sync::Arc;
 use realfft::{RealFftPlanner, RealToComplex};
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{clip, InputError, InputErrors, DIAMETER_MM};
+use crate::error::{Error, Errors};
+use crate::limits::{clip, DIAMETER_MM};
 use crate::table;
 
 /// Points per revolution of the uniform grid (0.5°) when the samples are not
@@ -52,12 +53,12 @@ pub struct MeasuredProfile {
     pub notes: Vec<String>,
 }
 
-fn bad(msg: String) -> InputErrors {
-    InputError::new(FIELD, msg).into()
+fn bad(msg: String) -> Errors {
+    Error::new(FIELD, msg).into()
 }
 
 /// Parses a profile CSV. `diameter_mm` is needed when positions are arc lengths.
-pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile, InputErrors> {
+pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile, Errors> {
     let t = table::parse(FIELD, "profile", text)?;
     let (position, pos_col) = if let Some(i) = t.columns.iter().position(|c| c == "angle_deg") {
         (Position::AngleDeg, i)
@@ -99,7 +100,7 @@ pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile
         let pos = match num(pos_col) {
             Ok(p) => p,
             Err(e) => {
-                errors.push(InputError::new(FIELD, e));
+                errors.push(Error::new(FIELD, e));
                 continue;
             }
         };
@@ -108,18 +109,18 @@ pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile
             _ => pos,
         };
         if angle < 0.0 {
-            errors.push(InputError::new(FIELD, format!("line {}: the position must be 0 or more, got {pos}", row.line)));
+            errors.push(Error::new(FIELD, format!("line {}: the position must be 0 or more, got {pos}", row.line)));
             continue;
         }
         if angle >= 360.0 * MAX_REVOLUTIONS as f64 + 1e-9 {
-            errors.push(InputError::new(
+            errors.push(Error::new(
                 FIELD,
                 format!("line {}: position {pos} is beyond {MAX_REVOLUTIONS} revolutions, the limit", row.line),
             ));
             continue;
         }
         if let Some(first) = seen.insert(angle.to_bits(), row.line) {
-            errors.push(InputError::new(FIELD, format!("line {}: position {pos} repeats line {first}", row.line)));
+            errors.push(Error::new(FIELD, format!("line {}: position {pos} repeats line {first}", row.line)));
             continue;
         }
         let mut vals = Vec::with_capacity(track_cols.len());
@@ -127,7 +128,7 @@ pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile
             match num(c) {
                 Ok(v) => vals.push(v),
                 Err(e) => {
-                    errors.push(InputError::new(FIELD, e));
+                    errors.push(Error::new(FIELD, e));
                     break;
                 }
             }
@@ -143,7 +144,7 @@ pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile
         }
     }
     if !errors.is_empty() {
-        return Err(InputErrors(errors));
+        return Err(Errors(errors));
     }
     Ok(MeasuredProfile {
         position,
@@ -320,9 +321,9 @@ fn bands(orders_all: &[OrderLevel], diameter_mm: f64) -> Vec<BandLevel> {
 }
 
 /// Spectrum of every track of a measured profile.
-pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f64>) -> Result<SpectrumReport, InputErrors> {
+pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f64>) -> Result<SpectrumReport, Errors> {
     if !(1..=MAX_ORDER).contains(&max_order) {
-        return Err(InputError::new("max_order", format!("the highest order must be between 1 and {MAX_ORDER}, got {max_order}")).into());
+        return Err(Error::new("max_order", format!("the highest order must be between 1 and {MAX_ORDER}, got {max_order}")).into());
     }
     if let Some(d) = diameter_mm {
         DIAMETER_MM.check("diameter_mm", d)?;
@@ -446,10 +447,10 @@ pub struct Exceedance {
 }
 
 /// Parses alarm levels like "15-25: 20; 1-5: 30" (orders: dB re 1 µm).
-pub fn parse_alarms(text: &str) -> Result<Vec<Alarm>, InputErrors> {
+pub fn parse_alarms(text: &str) -> Result<Vec<Alarm>, Errors> {
     let mut out = Vec::new();
     for part in text.split([';', '\n']).map(str::trim).filter(|p| !p.is_empty()) {
-        let bad = || InputErrors::from(InputError::new("alarms", format!("alarm levels look like '15-25: 20' (orders: dB), got '{}'", clip(part))));
+        let bad = || Errors::from(Error::new("alarms", format!("alarm levels look like '15-25: 20' (orders: dB), got '{}'", clip(part))));
         let (orders, level) = part.split_once(':').ok_or_else(bad)?;
         let (a, b) = match orders.trim().split_once('-') {
             Some((a, b)) => (a.trim(), b.trim()),
@@ -458,7 +459,7 @@ pub fn parse_alarms(text: &str) -> Result<Vec<Alarm>, InputErrors> {
         let (a, b): (u32, u32) = (a.parse().map_err(|_| bad())?, b.parse().map_err(|_| bad())?);
         let level: f64 = level.trim().parse().map_err(|_| bad())?;
         if a == 0 || b < a || b > MAX_ORDER || !level.is_finite() || !(-60.0..=100.0).contains(&level) {
-            return Err(InputError::new(
+            return Err(Error::new(
                 "alarms",
                 format!("alarm '{}': orders must run 1 … {MAX_ORDER} upwards and the level lie between −60 and 100 dB", clip(part)),
             )
@@ -510,7 +511,7 @@ pub struct PredictedOrder {
 
 /// The calculator's orders for the measured wheel (its own diameter, the
 /// calculator's speed, frequencies and tolerance).
-pub fn predicted_orders(input: &crate::calculator::CalculatorInput, wheel_diameter_mm: f64) -> Result<Vec<PredictedOrder>, InputErrors> {
+pub fn predicted_orders(input: &crate::calculator::CalculatorInput, wheel_diameter_mm: f64) -> Result<Vec<PredictedOrder>, Errors> {
     let at = crate::calculator::CalculatorInput { diameter_mm: wheel_diameter_mm, ..input.clone() };
     let r = crate::calculator::calculate(&at)?;
     Ok(r.verdicts

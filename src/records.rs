@@ -2,7 +2,8 @@
 //! page or read from a CSV file with the header `diameter_mm,speed_kmh,order`.
 
 use crate::critical::FieldRecord;
-use crate::limits::{InputError, DIAMETER_MM, ORDER, SPEED_KMH};
+use crate::error::Error;
+use crate::limits::{DIAMETER_MM, ORDER, SPEED_KMH};
 use crate::table;
 use crate::units::{kmh_to_m_s, mm_to_m};
 
@@ -27,8 +28,8 @@ impl RecordInput {
     }
 
     /// Checks one record's values; `place` prefixes the message ("line 3: ").
-    pub fn validate(&self, field: &str, place: &str) -> Result<(), InputError> {
-        let at = |e: InputError| InputError::new(field, format!("{place}{}", e.message));
+    pub fn validate(&self, field: &str, place: &str) -> Result<(), Error> {
+        let at = |e: Error| Error::new(field, format!("{place}{}", e.message));
         DIAMETER_MM.check(field, self.diameter_mm).map_err(at)?;
         SPEED_KMH.check(field, self.speed_kmh).map_err(at)?;
         ORDER.check(field, f64::from(self.order)).map_err(at)?;
@@ -37,11 +38,11 @@ impl RecordInput {
 }
 
 /// Parses a records CSV. Errors name the line and the column.
-pub fn parse_csv(field: &str, text: &str) -> Result<Vec<RecordInput>, InputError> {
+pub fn parse_csv(field: &str, text: &str) -> Result<Vec<RecordInput>, Error> {
     let t = table::parse(field, "field records", text)?;
     let col = |name: &str| {
         t.column(field, name).map_err(|e| {
-            InputError::new(
+            Error::new(
                 field,
                 format!("{}; expected the header {HEADER}", e.message),
             )
@@ -49,7 +50,7 @@ pub fn parse_csv(field: &str, text: &str) -> Result<Vec<RecordInput>, InputError
     };
     let (id, iv, io) = (col("diameter_mm")?, col("speed_kmh")?, col("order")?);
     if t.rows.is_empty() {
-        return Err(InputError::new(
+        return Err(Error::new(
             field,
             "field records have a header but no records",
         ));
@@ -58,7 +59,7 @@ pub fn parse_csv(field: &str, text: &str) -> Result<Vec<RecordInput>, InputError
         .iter()
         .map(|row| {
             let place = format!("line {}: ", row.line);
-            let at = |e: InputError| InputError::new(field, format!("{place}{}", e.message));
+            let at = |e: Error| Error::new(field, format!("{place}{}", e.message));
             Ok(RecordInput {
                 diameter_mm: DIAMETER_MM.parse(field, &row.cells[id]).map_err(at)?,
                 speed_kmh: SPEED_KMH.parse(field, &row.cells[iv]).map_err(at)?,

@@ -6,7 +6,7 @@
 use realfft::RealFftPlanner;
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 
 /// Most samples in one spectrum.
 pub const MAX_SAMPLES: usize = 1 << 24;
@@ -32,13 +32,13 @@ pub struct Peak {
 
 /// The amplitude spectrum of `signal` sampled every `dt_s` seconds, mean removed,
 /// Hann-windowed: a sinusoid of amplitude A reads A at its bin.
-pub fn amplitude_spectrum(signal: &[f64], dt_s: f64) -> Result<Spectrum, InputErrors> {
+pub fn amplitude_spectrum(signal: &[f64], dt_s: f64) -> Result<Spectrum, Errors> {
     let n = signal.len();
     if !(16..=MAX_SAMPLES).contains(&n) {
-        return Err(InputError::new("signal", format!("a spectrum needs 16 to {MAX_SAMPLES} samples, got {n}")).into());
+        return Err(Error::new("signal", format!("a spectrum needs 16 to {MAX_SAMPLES} samples, got {n}")).into());
     }
     if !(dt_s.is_finite() && dt_s > 0.0) {
-        return Err(InputError::new("time_step_s", format!("the sample interval must be above 0 s, got {dt_s}")).into());
+        return Err(Error::new("time_step_s", format!("the sample interval must be above 0 s, got {dt_s}")).into());
     }
     let mean = signal.iter().sum::<f64>() / n as f64;
     let w = |k: usize| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * k as f64 / n as f64).cos();

@@ -3,7 +3,8 @@
 //! UTF-8 byte-order mark and CRLF line ends are accepted, and every complaint
 //! carries the 1-based line number of the file as the user sees it.
 
-use crate::limits::{clip, InputError};
+use crate::error::Error;
+use crate::limits::clip;
 
 /// Largest file accepted, in bytes.
 pub const MAX_BYTES: usize = 10 * 1024 * 1024;
@@ -26,9 +27,9 @@ pub struct Row {
 
 impl Table {
     /// Index of a required column, or an error that lists what the file has.
-    pub fn column(&self, field: &str, name: &str) -> Result<usize, InputError> {
+    pub fn column(&self, field: &str, name: &str) -> Result<usize, Error> {
         self.columns.iter().position(|c| c == name).ok_or_else(|| {
-            InputError::new(
+            Error::new(
                 field,
                 format!(
                     "line 1: the header has no column '{name}' (found: {})",
@@ -43,9 +44,9 @@ impl Table {
 ///
 /// The delimiter is a comma, or a semicolon when the header line has semicolons
 /// and no commas. Cells are trimmed and may be wrapped in double quotes.
-pub fn parse(field: &str, what: &str, text: &str) -> Result<Table, InputError> {
+pub fn parse(field: &str, what: &str, text: &str) -> Result<Table, Error> {
     if text.len() > MAX_BYTES {
-        return Err(InputError::new(
+        return Err(Error::new(
             field,
             format!(
                 "{what} file is {} bytes; the limit is {MAX_BYTES} bytes",
@@ -77,7 +78,7 @@ pub fn parse(field: &str, what: &str, text: &str) -> Result<Table, InputError> {
             Some(cols) => {
                 let cells: Vec<String> = split(body, delimiter).collect();
                 if cells.len() != cols.len() {
-                    return Err(InputError::new(
+                    return Err(Error::new(
                         field,
                         format!(
                             "line {line}: expected {} values ({}), found {}",
@@ -88,7 +89,7 @@ pub fn parse(field: &str, what: &str, text: &str) -> Result<Table, InputError> {
                     ));
                 }
                 if rows.len() == MAX_ROWS {
-                    return Err(InputError::new(
+                    return Err(Error::new(
                         field,
                         format!("{what} has more than {MAX_ROWS} rows; the limit is {MAX_ROWS}"),
                     ));
@@ -98,7 +99,7 @@ pub fn parse(field: &str, what: &str, text: &str) -> Result<Table, InputError> {
         }
     }
     let Some(columns) = columns else {
-        return Err(InputError::new(
+        return Err(Error::new(
             field,
             format!("the {what} file is empty: expected a header line and rows"),
         ));

@@ -9,7 +9,7 @@
 
 use nalgebra::{DMatrix, DVector, LU};
 
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 
 /// Most time steps in one run (bounds memory and time).
 pub const MAX_STEPS: usize = 20_000_000;
@@ -28,8 +28,8 @@ impl Newmark {
     }
 }
 
-fn err(field: &str, msg: impl Into<String>) -> InputErrors {
-    InputError::new(field, msg).into()
+fn err(field: &str, msg: impl Into<String>) -> Errors {
+    Error::new(field, msg).into()
 }
 
 /// State after a step.
@@ -51,7 +51,7 @@ pub struct Integrator {
 }
 
 impl Integrator {
-    pub fn new(m: &DMatrix<f64>, d: &DMatrix<f64>, k: &DMatrix<f64>, scheme: Newmark) -> Result<Self, InputErrors> {
+    pub fn new(m: &DMatrix<f64>, d: &DMatrix<f64>, k: &DMatrix<f64>, scheme: Newmark) -> Result<Self, Errors> {
         let dt = scheme.time_step_s;
         if !(dt.is_finite() && dt > 0.0 && dt <= 1.0) {
             return Err(err("time_step_s", format!("time step must be above 0 and at most 1 s, got {dt}")));
@@ -61,12 +61,12 @@ impl Integrator {
         }
         let n = m.nrows();
         if m.ncols() != n || d.shape() != (n, n) || k.shape() != (n, n) {
-            return Err(err("matrices", "M, D and K must be square and of one size"));
+            return Err(Errors::numerical("M, D and K must be square and of one size"));
         }
         let khat = k + d * (scheme.gamma / (scheme.beta * dt)) + m * (1.0 / (scheme.beta * dt * dt));
         let lu = khat.lu();
         if !lu.is_invertible() {
-            return Err(err("matrices", "the effective stiffness is singular: check the model's masses and supports"));
+            return Err(Errors::numerical("the effective stiffness is singular: check the model's masses and supports"));
         }
         Ok(Self { scheme, m: m.clone(), d: d.clone(), k: k.clone(), khat: lu })
     }
@@ -82,9 +82,9 @@ impl Integrator {
         steps: usize,
         mut force: impl FnMut(f64, &DVector<f64>, &DVector<f64>, &mut DVector<f64>),
         mut observe: impl FnMut(State),
-    ) -> Result<(), InputErrors> {
+    ) -> Result<(), Errors> {
         if steps > MAX_STEPS {
-            return Err(err("steps", format!("at most {MAX_STEPS} time steps in one run, got {steps}")));
+            return Err(Error::limit("steps", format!("at most {MAX_STEPS} time steps in one run, got {steps}")).into());
         }
         let n = self.m.nrows();
         let Newmark { beta, gamma, time_step_s: dt } = self.scheme;
@@ -92,7 +92,7 @@ impl Integrator {
         let mut f = DVector::zeros(n);
         force(0.0, &q, &v, &mut f);
         let rhs0 = &f - &self.d * &v - &self.k * &q;
-        let mut a = self.m.clone().lu().solve(&rhs0).ok_or_else(|| err("matrices", "the mass matrix is singular"))?;
+        let mut a = self.m.clone().lu().solve(&rhs0).ok_or_else(|| Errors::numerical("the mass matrix is singular"))?;
         observe(State { step: 0, time_s: 0.0, displacement: &q, velocity: &v, acceleration: &a });
         let (a0, a1, a2) = (1.0 / (beta * dt * dt), 1.0 / (beta * dt), 1.0 / (2.0 * beta) - 1.0);
         let (b0, b1, b2) = (gamma / (beta * dt), gamma / beta - 1.0, dt * (gamma / (2.0 * beta) - 1.0));
@@ -102,12 +102,12 @@ impl Integrator {
             let mass_part = &q * a0 + &v * a1 + &a * a2;
             let damp_part = &q * b0 + &v * b1 + &a * b2;
             let rhs = &f + &self.m * mass_part + &self.d * damp_part;
-            let q_new = self.khat.solve(&rhs).ok_or_else(|| err("matrices", "the effective stiffness is singular"))?;
+            let q_new = self.khat.solve(&rhs).ok_or_else(|| Errors::numerical("the effective stiffness is singular"))?;
             let a_new = (&q_new - &q) * a0 - &v * a1 - &a * a2;
             let v_new = &v + (&a * (1.0 - gamma) + &a_new * gamma) * dt;
             (q, v, a) = (q_new, v_new, a_new);
             if !q.iter().all(|x| x.is_finite()) {
-                return Err(err("transient", format!("the simulation diverged at t = {t} s")));
+                return Err(Errors::numerical(format!("the simulation diverged at t = {t} s")));
             }
             observe(State { step, time_s: t, displacement: &q, velocity: &v, acceleration: &a });
         }
@@ -122,11 +122,11 @@ pub fn harmonic_response(
     k: &DMatrix<f64>,
     w: f64,
     f: &DVector<nalgebra::Complex<f64>>,
-) -> Result<DVector<nalgebra::Complex<f64>>, InputErrors> {
+) -> Result<DVector<nalgebra::Complex<f64>>, Errors> {
     use nalgebra::Complex;
     let n = m.nrows();
     let z = DMatrix::from_fn(n, n, |i, j| Complex::new(k[(i, j)] - w * w * m[(i, j)], w * d[(i, j)]));
-    z.lu().solve(f).ok_or_else(|| err("harmonic", format!("the system is singular at {w} rad/s (undamped resonance)")))
+    z.lu().solve(f).ok_or_else(|| Errors::numerical(format!("the system is singular at {w} rad/s (undamped resonance)")))
 }
 
 #[cfg(test)]

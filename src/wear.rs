@@ -21,7 +21,7 @@ use std::f64::consts::PI;
 use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 use crate::profile::{OrderAnalyser, OrderLevel};
 use crate::rotor::RotorModel;
 use crate::wheel_rail::{ContactSample, Roughness, SimulationInput, Start, WheelProfile, WheelTrack};
@@ -130,7 +130,7 @@ impl WearLaw {
         )
     }
 
-    fn check(&self) -> Result<(), InputErrors> {
+    fn check(&self) -> Result<(), Errors> {
         let ok = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
         if !ok(self.coefficient_kg_per_n_m, 0.0, 1e-3) {
             return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", self.coefficient_kg_per_n_m)));
@@ -232,7 +232,7 @@ impl WearInput {
         }
     }
 
-    fn check(&self) -> Result<(), InputErrors> {
+    fn check(&self) -> Result<(), Errors> {
         self.law.check()?;
         crate::wheel_rail::check_input(&SimulationInput { duration_s: 1.0, ..self.simulation.clone() })?;
         if !(16..=MAX_BINS).contains(&self.bins) {
@@ -255,7 +255,7 @@ impl WearInput {
             }
             let steps = (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil();
             if steps > MAX_STEPS as f64 {
-                return Err(bad("step_km", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")));
+                return Err(Error::limit("step_km", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")).into());
             }
             if self.engine == Engine::Frequency && self.simulation.traction_creepage == 0.0 {
                 return Err(bad("traction_creepage", "the frequency-domain growth needs a mean traction creepage: with none, wear is quadratic in the vibration (use the time domain)"));
@@ -276,8 +276,8 @@ impl WearInput {
     }
 }
 
-fn bad(field: &str, msg: impl Into<String>) -> InputErrors {
-    InputError::new(field, msg).into()
+fn bad(field: &str, msg: impl Into<String>) -> Errors {
+    Error::new(field, msg).into()
 }
 
 /// One wheel's predicted profile.
@@ -376,11 +376,11 @@ fn initial_profiles(input: &WearInput, wheels: usize) -> Vec<WheelProfile> {
 pub type Progress<'a> = &'a mut dyn FnMut(f64) -> bool;
 
 /// Predicts the wheels' profiles at one speed.
-pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, InputErrors> {
+pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, Errors> {
     predict_with_progress(model, input, &mut |_| true)
 }
 
-pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, InputErrors> {
+pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, Errors> {
     input.check()?;
     let track = WheelTrack::new(model, &input.simulation)?;
     let nodes = track.wheel_nodes();
@@ -575,8 +575,8 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
     })
 }
 
-fn cancelled() -> InputErrors {
-    bad("cancelled", "the computation was cancelled")
+fn cancelled() -> Errors {
+    Error::cancelled().into()
 }
 
 /// Complex Fourier coefficients R_n of r(θ) = Σ Re(R_n e^(i n θ)), n = 1 … max_order.
@@ -622,7 +622,7 @@ pub struct Growth {
 }
 
 impl Growth {
-    pub fn new(track: &WheelTrack, law: &WearLaw, max_order: u32) -> Result<Self, InputErrors> {
+    pub fn new(track: &WheelTrack, law: &WearLaw, max_order: u32) -> Result<Self, Errors> {
         let input = track.input();
         let c = input.creep.stiffness_n();
         let xi0 = input.traction_creepage;
@@ -739,7 +739,7 @@ pub struct SweepReport {
 }
 
 /// Speeds from "START:STOP:COUNT" (km/h).
-pub fn parse_speed_range(text: &str) -> Result<Vec<f64>, InputErrors> {
+pub fn parse_speed_range(text: &str) -> Result<Vec<f64>, Errors> {
     let parts: Vec<&str> = text.split(':').collect();
     let err = || bad("speeds_kmh", format!("speeds must be START:STOP:COUNT in km/h, for example 240:350:111, got '{}'", crate::limits::clip(text)));
     if parts.len() != 3 {
@@ -758,7 +758,7 @@ pub fn parse_speed_range(text: &str) -> Result<Vec<f64>, InputErrors> {
 }
 
 /// Speeds from `from_kmh` to `to_kmh` every `step_kmh` (the last one included when it lands on `to_kmh`).
-pub fn speeds_by_step(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f64>, InputErrors> {
+pub fn speeds_by_step(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f64>, Errors> {
     crate::limits::SPEED_KMH.check("sweep_from_kmh", from_kmh)?;
     crate::limits::SPEED_KMH.check("sweep_to_kmh", to_kmh)?;
     if to_kmh <= from_kmh {
@@ -775,7 +775,7 @@ pub fn speeds_by_step(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f
 }
 
 /// Predicted profiles side by side: `angle_deg`, then one column per prediction.
-pub fn profiles_csv(reports: &[WearReport]) -> Result<String, InputErrors> {
+pub fn profiles_csv(reports: &[WearReport]) -> Result<String, Errors> {
     let Some(first) = reports.first() else { return Err(bad("reports", "no predictions to export")) };
     let m = first.profile_um.len();
     if reports.iter().any(|r| r.profile_um.len() != m) {
@@ -823,7 +823,7 @@ pub struct Sweep {
 }
 
 impl Sweep {
-    pub fn new(model: &RotorModel, input: &SweepInput) -> Result<Self, InputErrors> {
+    pub fn new(model: &RotorModel, input: &SweepInput) -> Result<Self, Errors> {
         let n = input.speeds_kmh.len();
         if n == 0 || n > MAX_SWEEP_SPEEDS {
             return Err(bad("speeds_kmh", format!("a sweep has 1 to {MAX_SWEEP_SPEEDS} speeds, got {n}")));
@@ -867,7 +867,7 @@ impl Sweep {
     }
 
     /// Computes the next speed; false once every speed is done.
-    pub fn step(&mut self) -> Result<bool, InputErrors> {
+    pub fn step(&mut self) -> Result<bool, Errors> {
         let Some(&v) = self.input.speeds_kmh.get(self.next) else { return Ok(false) };
         let mut w = self.input.wear.clone();
         w.simulation.speed_kmh = v;
@@ -894,7 +894,7 @@ impl Sweep {
 }
 
 /// Runs a whole sweep.
-pub fn sweep(model: &RotorModel, input: &SweepInput) -> Result<SweepReport, InputErrors> {
+pub fn sweep(model: &RotorModel, input: &SweepInput) -> Result<SweepReport, Errors> {
     let mut s = Sweep::new(model, input)?;
     while s.step()? {}
     Ok(s.report.clone())

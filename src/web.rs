@@ -4,8 +4,9 @@
 //! input: a panic would trap the module and leave the page dead.
 //!
 //! Errors thrown to JavaScript are `Error` objects with an extra `errors`
-//! property: an array of `{field, message}`, one per bad field, so a form can
-//! mark each of them.
+//! property: an array of `{kind, field, message}`, one per problem, so a form can
+//! mark each bad field, and a `kind` (`bad_input`, `limit_exceeded`, `numerical`,
+//! `cancelled`).
 
 use std::collections::BTreeMap;
 
@@ -14,7 +15,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::calculator::{self, CalculatorInput};
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 use crate::plot::danger_map;
 use crate::records::RecordInput;
 
@@ -23,10 +24,13 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
-fn js_error(e: &InputErrors) -> JsValue {
+fn js_error(e: &Errors) -> JsValue {
     let err = js_sys::Error::new(&e.to_string());
     if let Ok(list) = to_js(&e.0) {
         let _ = js_sys::Reflect::set(&err, &JsValue::from_str("errors"), &list);
+    }
+    if let Ok(kind) = to_js(&e.kind()) {
+        let _ = js_sys::Reflect::set(&err, &JsValue::from_str("kind"), &kind);
     }
     err.into()
 }
@@ -44,7 +48,7 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
 
 fn from_js<T: DeserializeOwned>(field: &str, what: &str, value: JsValue) -> Result<T, JsValue> {
     serde_wasm_bindgen::from_value(value)
-        .map_err(|e| js_error(&InputError::new(field, format!("{what} is not valid: {e}")).into()))
+        .map_err(|e| js_error(&Error::new(field, format!("{what} is not valid: {e}")).into()))
 }
 
 /// serde-wasm-bindgen reads only the fields a struct names, so `deny_unknown_fields`
@@ -59,7 +63,7 @@ fn reject_unknown_keys(value: &JsValue, allowed: &[&str], what: &str) -> Result<
         let k = k.as_string().unwrap_or_default();
         if !allowed.contains(&k.as_str()) {
             return Err(js_error(
-                &InputError::new(
+                &Error::new(
                     &k,
                     format!(
                         "{what} has an unknown field '{}' (known: {})",
@@ -78,7 +82,7 @@ fn reject_unknown_keys(value: &JsValue, allowed: &[&str], what: &str) -> Result<
 fn form_from_js(value: JsValue) -> Result<BTreeMap<String, String>, JsValue> {
     if !value.is_object() || value.is_null() || js_sys::Array::is_array(&value) {
         return Err(js_error(
-            &InputError::new("form", "the form must be an object of field names to text").into(),
+            &Error::new("form", "the form must be an object of field names to text").into(),
         ));
     }
     let mut form = BTreeMap::new();
@@ -94,12 +98,12 @@ fn form_from_js(value: JsValue) -> Result<BTreeMap<String, String>, JsValue> {
             format!("{n}")
         } else {
             return Err(js_error(
-                &InputError::new(key, format!("{key} must be text or a number")).into(),
+                &Error::new(key, format!("{key} must be text or a number")).into(),
             ));
         };
         if text.len() > 10_000 {
             return Err(js_error(
-                &InputError::new(
+                &Error::new(
                     key,
                     format!("{key} is too long ({} characters)", text.len()),
                 )
@@ -148,7 +152,7 @@ pub fn danger_map_svg(form: JsValue, width_px: f64, height_px: f64) -> Result<St
             Ok(v as u32)
         } else {
             Err(js_error(
-                &InputError::new(
+                &Error::new(
                     field,
                     format!("chart size must be a whole number of pixels, got {v}"),
                 )
@@ -200,7 +204,7 @@ pub fn estimate_frequency(records: JsValue) -> Result<JsValue, JsValue> {
         let arr = js_sys::Array::from(&records);
         if arr.length() as usize > crate::table::MAX_ROWS {
             return Err(js_error(
-                &InputError::new(
+                &Error::new(
                     "records",
                     format!(
                         "at most {} field records at once, got {}",
@@ -231,12 +235,12 @@ use crate::rotor::RotorModel;
 /// on non-strings (it can corrupt the module's heap), so text arrives as a JsValue.
 fn text_arg(field: &str, value: JsValue) -> Result<String, JsValue> {
     let what = if field == "text" { "the file's text".to_string() } else { field.replace('_', " ") };
-    value.as_string().ok_or_else(|| js_error(&InputError::new(field, format!("{what} must be text (a string)")).into()))
+    value.as_string().ok_or_else(|| js_error(&Error::new(field, format!("{what} must be text (a string)")).into()))
 }
 
 /// A list of numbers from JavaScript (an Array or Float64Array), at most `max` long.
 fn numbers_arg(field: &str, value: JsValue, max: usize) -> Result<Vec<f64>, JsValue> {
-    let bad = |m: String| js_error(&InputError::new(field, m).into());
+    let bad = |m: String| js_error(&Error::new(field, m).into());
     let len = js_sys::Reflect::get(&value, &JsValue::from_str("length")).ok().and_then(|l| l.as_f64());
     match len {
         Some(n) if value.is_object() && n <= max as f64 => {}
@@ -246,7 +250,7 @@ fn numbers_arg(field: &str, value: JsValue, max: usize) -> Result<Vec<f64>, JsVa
     from_js(field, &field.replace('_', " "), value)
 }
 
-fn errs(e: InputErrors) -> JsValue {
+fn errs(e: Errors) -> JsValue {
     js_error(&e)
 }
 
@@ -367,7 +371,7 @@ pub fn measured_profile(text: JsValue, diameter_mm: f64, max_order: u32, alarms:
     let text = &text_arg("text", text)?;
     let alarms = &text_arg("alarms", alarms)?;
     if text.len() > crate::table::MAX_BYTES {
-        return Err(js_error(&InputError::new("profile", format!("the file is {} bytes; the limit is {}", text.len(), crate::table::MAX_BYTES)).into()));
+        return Err(js_error(&Error::new("profile", format!("the file is {} bytes; the limit is {}", text.len(), crate::table::MAX_BYTES)).into()));
     }
     crate::limits::DIAMETER_MM.check("profile_diameter_mm", diameter_mm).map_err(|e| js_error(&e.into()))?;
     let measured = profile::parse_csv(text, Some(diameter_mm)).map_err(errs)?;
@@ -464,7 +468,7 @@ pub fn wear_defaults(mode: JsValue) -> Result<JsValue, JsValue> {
     match mode.as_str() {
         "paper" => to_js(&wear::WearInput::paper()),
         "feedback" => to_js(&wear::WearInput::feedback()),
-        other => Err(js_error(&InputError::new("mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", crate::limits::clip(other))).into())),
+        other => Err(js_error(&Error::new("mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", crate::limits::clip(other))).into())),
     }
 }
 

@@ -17,7 +17,8 @@ use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use crate::contact::CreepLaw;
-use crate::limits::{InputError, InputErrors, DIAMETER_MM, SPEED_KMH};
+use crate::error::{Error, Errors};
+use crate::limits::{DIAMETER_MM, SPEED_KMH};
 use crate::rotor::{assemble, RotorModel, U, V};
 use crate::transient::{harmonic_response, Integrator, Newmark};
 use crate::units::{kmh_to_m_s, mm_to_m};
@@ -192,12 +193,12 @@ pub struct SimulationResult {
     pub coordinates: usize,
 }
 
-fn bad(field: &str, msg: String) -> InputErrors {
-    InputError::new(field, msg).into()
+fn bad(field: &str, msg: String) -> Errors {
+    Error::new(field, msg).into()
 }
 
 /// Checks the parts of the input that every run needs.
-pub fn check_input(input: &SimulationInput) -> Result<(), InputErrors> {
+pub fn check_input(input: &SimulationInput) -> Result<(), Errors> {
     SPEED_KMH.check("speed_kmh", input.speed_kmh)?;
     DIAMETER_MM.check("diameter_mm", input.diameter_mm)?;
     if !(input.duration_s.is_finite() && input.duration_s > 0.0 && input.duration_s <= 20.0) {
@@ -370,7 +371,7 @@ pub struct WheelTrack {
 }
 
 impl WheelTrack {
-    pub fn new(model: &RotorModel, input: &SimulationInput) -> Result<Self, InputErrors> {
+    pub fn new(model: &RotorModel, input: &SimulationInput) -> Result<Self, Errors> {
         check_input(input)?;
         model.validate()?;
         // Contacts: nodes with a wheel disk and a support; the support's vertical
@@ -462,7 +463,7 @@ impl WheelTrack {
             for c in &contacts {
                 f[c.node * 4 + V] = input.wheel_load_n;
             }
-            let x = on_track.stiffness.clone().lu().solve(&f).ok_or_else(|| bad("model", "the wheelset on its track is not held: check the supports".into()))?;
+            let x = on_track.stiffness.clone().lu().solve(&f).ok_or_else(|| Errors::numerical("the wheelset on its track is not held: check the supports"))?;
             let mp = &asm.mass * &basis;
             let gram = (basis.transpose() * &mp).lu();
             gram.solve(&(mp.transpose() * x)).unwrap_or_else(|| DVector::zeros(r))
@@ -483,7 +484,7 @@ impl WheelTrack {
     /// longitudinal displacement of wheel i per newton of vertical force at wheel j
     /// (complex amplitudes of e^(i w t)), and the longitudinal displacement of each
     /// wheel under the rotating unbalance when `w` is the spin speed.
-    pub fn longitudinal_response(&self, w: f64) -> Result<(Vec<Vec<Complex<f64>>>, Vec<Complex<f64>>), InputErrors> {
+    pub fn longitudinal_response(&self, w: f64) -> Result<(Vec<Vec<Complex<f64>>>, Vec<Complex<f64>>), Errors> {
         let (m, d, k) = &self.reduced;
         let r = m.nrows();
         let creep_damper = self.input.creep.stiffness_n() / self.speed_m_s;
@@ -497,7 +498,7 @@ impl WheelTrack {
         }
         let lu = z.lu();
         let solve = |rhs: DVector<Complex<f64>>| {
-            lu.solve(&rhs).ok_or_else(|| bad("frequency", format!("the wheelset on its track is singular at {:.1} Hz", w / (2.0 * PI))))
+            lu.solve(&rhs).ok_or_else(|| Errors::numerical(format!("the wheelset on its track is singular at {:.1} Hz", w / (2.0 * PI))))
         };
         let u_of = |x: &DVector<Complex<f64>>| -> Vec<Complex<f64>> {
             self.contacts.iter().map(|c| c.row_u.iter().zip(x.iter()).map(|(a, b)| b * *a).sum()).collect()
@@ -572,7 +573,7 @@ impl WheelTrack {
         profiles: Option<&[WheelProfile]>,
         steps: usize,
         mut sink: impl FnMut(&ContactSample),
-    ) -> Result<Vec<usize>, InputErrors> {
+    ) -> Result<Vec<usize>, Errors> {
         let input = &self.input;
         let omega = self.spin_rad_s;
         let v = self.speed_m_s;
@@ -662,11 +663,11 @@ impl WheelTrack {
 }
 
 /// Runs the transient simulation and records the histories at the wheels.
-pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<SimulationResult, InputErrors> {
+pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<SimulationResult, Errors> {
     check_input(input)?;
     let steps = (input.duration_s / input.time_step_s).round() as usize;
     if steps > 2_000_000 {
-        return Err(bad("duration_s", format!("{steps} time steps is more than the 2000000 allowed: shorten the run or lengthen the step")));
+        return Err(Error::limit("duration_s", format!("{steps} time steps is more than the 2000000 allowed: shorten the run or lengthen the step")).into());
     }
     let track = WheelTrack::new(model, input)?;
     let nw = track.contacts.len();
@@ -723,7 +724,7 @@ pub const SPECTRUM_MAX_HZ: f64 = 2000.0;
 /// displacement: the rotation frequency f2, and the constant frequency (the
 /// largest peak within ±10 % of the model's "vertical bending 3" mode, or the
 /// largest above 5 f2 when the model has no such mode).
-pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<TransientReport, InputErrors> {
+pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<TransientReport, Errors> {
     let r = simulate(model, input)?;
     let s = crate::spectrum::amplitude_spectrum(&r.vertical_m[0], r.time_step_s)?;
     let f2 = r.rotation_frequency_hz;

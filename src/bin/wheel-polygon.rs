@@ -12,10 +12,8 @@ use wheel_polygon::{fleet, profile, wear};
 use wheel_polygon::modes_report::{self, MAX_MODES, SPEED_RPM};
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::RotorModel;
-use wheel_polygon::limits::{
-    parse_frequencies, parse_range, InputError, InputErrors, Limit, DIAMETER_MM, FREQUENCY_HZ,
-    ORDER, SPEED_KMH, TOLERANCE_HZ,
-};
+use wheel_polygon::error::{Error, Errors};
+use wheel_polygon::limits::{parse_frequencies, parse_range, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
 
 const USAGE: &str = "\
 wheel-polygon: critical speeds and diameters of polygonal wheel wear (JSON on stdout)
@@ -50,22 +48,27 @@ Errors: one line on stderr, exit status 2.";
 /// A complaint for the user, already worded, and the exit status 2.
 struct Failure(String);
 
-impl From<InputErrors> for Failure {
-    fn from(e: InputErrors) -> Self {
+impl From<Errors> for Failure {
+    fn from(e: Errors) -> Self {
         let parts: Vec<String> = e.0.iter().map(option_message).collect();
         Failure(parts.join("; "))
     }
 }
 
-impl From<InputError> for Failure {
-    fn from(e: InputError) -> Self {
+impl From<Error> for Failure {
+    fn from(e: Error) -> Self {
         Failure(option_message(&e))
     }
 }
 
 /// "--diameter-mm: wheel diameter must be …" from a field-named error.
-fn option_message(e: &InputError) -> String {
-    format!("--{}: {}", e.field.replace('_', "-"), e.message)
+/// A failure that is not one input's (a solver, a cancelled run) names no option.
+fn option_message(e: &Error) -> String {
+    if e.field.is_empty() {
+        e.message.clone()
+    } else {
+        format!("--{}: {}", e.field.replace('_', "-"), e.message)
+    }
 }
 
 /// Options given as `--name value`, each allowed once; flags (no value) and at
@@ -324,7 +327,7 @@ fn cmd_campbell(args: &[String]) -> Result<(), Failure> {
             let kmh = modes_report::parse_sweep("speeds-kmh", t, &SPEED_KMH, max)?;
             kmh.iter()
                 .map(|&v| Ok(modes_report::spin_from_train(v, d)? * 30.0 / std::f64::consts::PI))
-                .collect::<Result<Vec<f64>, InputErrors>>()?
+                .collect::<Result<Vec<f64>, Errors>>()?
         }
         _ => return Err(Failure("give --speeds-rpm START:STOP:COUNT, or --speeds-kmh START:STOP:COUNT with --diameter-mm".into())),
     };
@@ -359,7 +362,7 @@ fn read_text(o: &Options, what: &str) -> Result<(String, String), Failure> {
     Ok((path, text))
 }
 
-fn with_path(path: &str, e: InputErrors) -> Failure {
+fn with_path(path: &str, e: Errors) -> Failure {
     let parts: Vec<String> = e.0.iter().map(|x| x.message.clone()).collect();
     Failure(format!("{path}: {}", parts.join("; ")))
 }

@@ -5,10 +5,10 @@
 use plotters::prelude::*;
 
 use super::{check_size, draw_error};
-use crate::limits::InputErrors;
+use crate::error::Errors;
 use crate::rotor::RotorModel;
 
-pub fn axle_svg(model: &RotorModel, width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+pub fn axle_svg(model: &RotorModel, width_px: u32, height_px: u32) -> Result<String, Errors> {
     model.validate()?;
     let (w, h) = check_size(width_px, height_px)?;
     let z: Vec<f64> = model.node_positions_m().iter().map(|x| x * 1e3).collect();

@@ -7,14 +7,14 @@ use std::f64::consts::PI;
 use plotters::prelude::*;
 
 use super::{check_size, draw_error, SERIES_COLOURS};
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 use crate::modes_report::TrainCampbell;
 
-pub fn campbell_svg(c: &TrainCampbell, width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+pub fn campbell_svg(c: &TrainCampbell, width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
     let (v0, v1) = match (c.speeds_kmh.first(), c.speeds_kmh.last()) {
         (Some(&a), Some(&b)) if b > a => (a, b),
-        _ => return Err(InputError::new("speeds_kmh", "the Campbell diagram needs rising speeds").into()),
+        _ => return Err(Error::new("speeds_kmh", "the Campbell diagram needs rising speeds").into()),
     };
     let fmax = c.modes.iter().flat_map(|m| m.frequencies_hz.iter().copied()).fold(0.0, f64::max) * 1.08;
     let fmax = if fmax.is_finite() && fmax > 0.0 { fmax } else { 1.0 };

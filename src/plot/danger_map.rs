@@ -11,7 +11,7 @@ use plotters::prelude::*;
 
 use super::{check_size, clip_polygon, draw_error, SERIES_COLOURS};
 use crate::calculator::CalculatorInput;
-use crate::limits::InputErrors;
+use crate::error::Errors;
 
 /// Speed in km/h on order N's line at diameter `d_mm` for frequency `f_hz`.
 fn line_kmh(d_mm: f64, f_hz: f64, n: u32) -> f64 {
@@ -67,7 +67,7 @@ pub fn danger_map_svg(
     input: &CalculatorInput,
     width_px: u32,
     height_px: u32,
-) -> Result<String, InputErrors> {
+) -> Result<String, Errors> {
     input.validate()?;
     let (w, h) = check_size(width_px, height_px)?;
     let bands = bands(input);

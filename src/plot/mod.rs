@@ -12,11 +12,11 @@ pub mod mode_shape;
 pub mod profile;
 pub mod wear;
 
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 
 /// Wraps a plotters drawing failure as an input error the page can show.
-pub(crate) fn draw_error<E: std::error::Error + Send + Sync>(e: plotters::drawing::DrawingAreaErrorKind<E>) -> InputErrors {
-    InputError::new("chart", format!("the chart could not be drawn: {e}")).into()
+pub(crate) fn draw_error<E: std::error::Error + Send + Sync>(e: plotters::drawing::DrawingAreaErrorKind<E>) -> Errors {
+    Errors::numerical(format!("the chart could not be drawn: {e}"))
 }
 
 /// Smallest and largest chart sides accepted, in pixels.
@@ -24,10 +24,10 @@ pub const MIN_SIDE_PX: u32 = 200;
 pub const MAX_SIDE_PX: u32 = 4000;
 
 /// Checks a requested chart size.
-pub fn check_size(width_px: u32, height_px: u32) -> Result<(u32, u32), InputError> {
+pub fn check_size(width_px: u32, height_px: u32) -> Result<(u32, u32), Error> {
     for (field, v) in [("width_px", width_px), ("height_px", height_px)] {
         if !(MIN_SIDE_PX..=MAX_SIDE_PX).contains(&v) {
-            return Err(InputError::new(
+            return Err(Error::new(
                 field,
                 format!(
                     "chart size must be between {MIN_SIDE_PX} and {MAX_SIDE_PX} pixels, got {v}"

@@ -3,15 +3,15 @@
 use plotters::prelude::*;
 
 use super::{check_size, draw_error};
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 use crate::modes_report::ModeRow;
 
-pub fn mode_shape_svg(mode: &ModeRow, disk_positions_m: &[f64], width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+pub fn mode_shape_svg(mode: &ModeRow, disk_positions_m: &[f64], width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
-    let shape = mode.shape.as_ref().ok_or_else(|| InputError::new("mode", "this mode was computed without its shape"))?;
+    let shape = mode.shape.as_ref().ok_or_else(|| Error::new("mode", "this mode was computed without its shape"))?;
     let z: Vec<f64> = shape.node_positions_m.iter().map(|x| x * 1e3).collect();
     if z.len() < 2 || shape.vertical.len() != z.len() || shape.longitudinal.len() != z.len() {
-        return Err(InputError::new("mode", "the mode shape does not match the model's nodes").into());
+        return Err(Error::new("mode", "the mode shape does not match the model's nodes").into());
     }
     let length = z[z.len() - 1];
     let mut svg = String::new();

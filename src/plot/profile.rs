@@ -7,31 +7,31 @@ use std::f64::consts::PI;
 use plotters::prelude::*;
 
 use super::{check_size, draw_error};
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 use crate::profile::{Alarm, OrderLevel, PredictedOrder};
 
-fn check_profile(profile_um: &[f64]) -> Result<(), InputErrors> {
+fn check_profile(profile_um: &[f64]) -> Result<(), Errors> {
     if profile_um.len() < 8 || profile_um.iter().any(|v| !v.is_finite()) {
-        return Err(InputError::new("profile", "the profile needs at least 8 finite points").into());
+        return Err(Error::new("profile", "the profile needs at least 8 finite points").into());
     }
     Ok(())
 }
 
 /// The wheel's outline, deviation × `exaggeration` on a unit circle.
 /// `exaggeration` None chooses one that makes the largest deviation 15 % of the radius.
-pub fn polar_svg(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>, width_px: u32) -> Result<(String, f64), InputErrors> {
+pub fn polar_svg(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>, width_px: u32) -> Result<(String, f64), Errors> {
     polar_svg_titled(profile_um, diameter_mm, exaggeration, "Measured profile", width_px)
 }
 
 /// As `polar_svg`, with the caption's first words given ("… , deviation × k" follows).
-pub fn polar_svg_titled(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>, title: &str, width_px: u32) -> Result<(String, f64), InputErrors> {
+pub fn polar_svg_titled(profile_um: &[f64], diameter_mm: f64, exaggeration: Option<f64>, title: &str, width_px: u32) -> Result<(String, f64), Errors> {
     check_profile(profile_um)?;
     let (w, _) = check_size(width_px, width_px)?;
     let radius_um = diameter_mm * 500.0;
     let peak = profile_um.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-9);
     let k = exaggeration.unwrap_or(0.15 * radius_um / peak);
     if !(k.is_finite() && k > 0.0) {
-        return Err(InputError::new("exaggeration", "the exaggeration factor must be a positive number").into());
+        return Err(Error::new("exaggeration", "the exaggeration factor must be a positive number").into());
     }
     let n = profile_um.len();
     let mut svg = String::new();
@@ -76,7 +76,7 @@ pub fn exaggeration_text(k: f64) -> String {
 }
 
 /// Deviation over the angle, µm.
-pub fn line_svg(profile_um: &[f64], width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+pub fn line_svg(profile_um: &[f64], width_px: u32, height_px: u32) -> Result<String, Errors> {
     check_profile(profile_um)?;
     let (w, h) = check_size(width_px, height_px)?;
     let n = profile_um.len();
@@ -111,11 +111,11 @@ pub fn line_svg(profile_um: &[f64], width_px: u32, height_px: u32) -> Result<Str
 
 /// The order spectrum as bars (dB re 1 µm, rms), predicted orders in red with a
 /// label, the operator's alarm levels as steps.
-pub fn spectrum_svg(orders: &[OrderLevel], predicted: &[PredictedOrder], alarms: &[Alarm], width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+pub fn spectrum_svg(orders: &[OrderLevel], predicted: &[PredictedOrder], alarms: &[Alarm], width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
     let top = orders.last().map(|o| o.order).unwrap_or(1);
     if orders.is_empty() {
-        return Err(InputError::new("orders", "no orders to draw").into());
+        return Err(Error::new("orders", "no orders to draw").into());
     }
     let hi = orders.iter().map(|o| o.level_db).fold(0.0f64, f64::max).max(alarms.iter().map(|a| a.level_db).fold(0.0, f64::max)) + 6.0;
     let lo = -20.0;

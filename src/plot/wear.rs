@@ -8,7 +8,7 @@ use std::f64::consts::PI;
 use plotters::prelude::*;
 
 use super::{check_size, draw_error, SERIES_COLOURS};
-use crate::limits::{InputError, InputErrors};
+use crate::error::{Error, Errors};
 use crate::profile::OrderLevel;
 use crate::wear::SweepReport;
 
@@ -33,10 +33,10 @@ fn viridis(t: f64) -> RGBColor {
 /// The order spectrum of a predicted profile: level in dB re 1 µm (rms) per
 /// order, the dominant order marked. The level axis follows the data (wear after a
 /// few revolutions is far below 1 µm).
-pub fn orders_svg(orders: &[OrderLevel], dominant_order: u32, caption: &str, width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+pub fn orders_svg(orders: &[OrderLevel], dominant_order: u32, caption: &str, width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
     if orders.is_empty() || orders.iter().any(|o| !o.level_db.is_finite()) {
-        return Err(InputError::new("orders", "no finite order levels to draw").into());
+        return Err(Error::new("orders", "no finite order levels to draw").into());
     }
     let top = orders.iter().map(|o| o.order).max().unwrap_or(1);
     let hi = orders.iter().map(|o| o.level_db).fold(f64::MIN, f64::max) + 6.0;
@@ -88,20 +88,20 @@ pub fn orders_svg(orders: &[OrderLevel], dominant_order: u32, caption: &str, wid
 /// The sweep as a heat map: speed across, order up, colour the order's level in
 /// dB re 1 µm (rms, the top DYNAMIC_RANGE_DB shown); the curve f1/f2 over speed
 /// and a circle at each critical speed v_N = π D f1 / N where it meets order N.
-pub fn sweep_map_svg(r: &SweepReport, f1_hz: f64, min_order: u32, width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+pub fn sweep_map_svg(r: &SweepReport, f1_hz: f64, min_order: u32, width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
     let n = r.speeds_kmh.len();
     if n < 2 || r.amplitudes_um.len() != n {
-        return Err(InputError::new("sweep", "the heat map needs a sweep of at least two speeds").into());
+        return Err(Error::new("sweep", "the heat map needs a sweep of at least two speeds").into());
     }
     if !(f1_hz.is_finite() && f1_hz > 0.0) {
-        return Err(InputError::new("frequency_hz", format!("f1 must be above 0 Hz, got {f1_hz}")).into());
+        return Err(Error::new("frequency_hz", format!("f1 must be above 0 Hz, got {f1_hz}")).into());
     }
     let top = r.max_order;
     let min_order = min_order.clamp(1, top);
     let (v0, v1) = (r.speeds_kmh[0], r.speeds_kmh[n - 1]);
     if !(v1 > v0) {
-        return Err(InputError::new("sweep", "the heat map needs rising speeds").into());
+        return Err(Error::new("sweep", "the heat map needs rising speeds").into());
     }
     let levels: Vec<Vec<f64>> = r.amplitudes_um.iter().map(|row| row.iter().map(|a| db(*a)).collect()).collect();
     let hi = levels.iter().flat_map(|row| row.iter().skip(min_order as usize - 1)).copied().fold(f64::MIN, f64::max);
@@ -189,17 +189,17 @@ pub struct SpectrumLine {
 
 /// Spectra of the wheel's vertical displacement at several speeds, one line
 /// each, amplitude in µm on a log axis up to `max_frequency_hz`.
-pub fn spectra_svg(lines: &[SpectrumLine], max_frequency_hz: f64, width_px: u32, height_px: u32) -> Result<String, InputErrors> {
+pub fn spectra_svg(lines: &[SpectrumLine], max_frequency_hz: f64, width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
     if lines.is_empty() || lines.len() > 12 {
-        return Err(InputError::new("spectra", "draw 1 to 12 spectra").into());
+        return Err(Error::new("spectra", "draw 1 to 12 spectra").into());
     }
     if !(max_frequency_hz.is_finite() && max_frequency_hz > 1.0) {
-        return Err(InputError::new("max_frequency_hz", "the frequency axis must reach above 1 Hz").into());
+        return Err(Error::new("max_frequency_hz", "the frequency axis must reach above 1 Hz").into());
     }
     for l in lines {
         if !(l.frequency_step_hz.is_finite() && l.frequency_step_hz > 0.0) || l.amplitude_m.iter().any(|a| !a.is_finite()) {
-            return Err(InputError::new("spectra", "a spectrum has a bad bin width or amplitude").into());
+            return Err(Error::new("spectra", "a spectrum has a bad bin width or amplitude").into());
         }
     }
     let visible = |l: &SpectrumLine| {

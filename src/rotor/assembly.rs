@@ -3,7 +3,7 @@
 use nalgebra::{DMatrix, SMatrix};
 
 use super::{RotorModel, DOF_PER_NODE};
-use crate::limits::InputErrors;
+use crate::error::Errors;
 
 /// Global matrices of M q'' + (C + Ω G) q' + K q = F, on 4 DOF per node.
 #[derive(Debug, Clone)]
@@ -35,7 +35,7 @@ fn add<const N: usize>(global: &mut DMatrix<f64>, first_dof: usize, local: &SMat
 }
 
 /// Validates the model and assembles M, C, G, K.
-pub fn assemble(model: &RotorModel) -> Result<Assembled, InputErrors> {
+pub fn assemble(model: &RotorModel) -> Result<Assembled, Errors> {
     model.validate()?;
     let n = model.node_count() * DOF_PER_NODE;
     let fx = model.effects();

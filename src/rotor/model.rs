@@ -7,7 +7,8 @@ use serde::{Deserialize, Serialize};
 
 use super::shaft::Effects;
 use super::{Disk, ShaftElement, Support};
-use crate::limits::{InputError, InputErrors, Limit};
+use crate::error::{Error, Errors};
+use crate::limits::Limit;
 
 /// Most shaft elements a model may have: 60 elements are 244 degrees of freedom,
 /// whose solve takes about 0.1 s natively (100 elements took 0.4 s), so the page
@@ -84,20 +85,20 @@ const ALPHA: Limit = Limit { what: "mass-proportional damping α", unit: "1/s", 
 const BETA: Limit = Limit { what: "stiffness-proportional damping β", unit: "s", min: 0.0, max: 1.0, min_inclusive: true };
 
 /// Checks one value; the message starts with the field's path in the file.
-fn check(errors: &mut Vec<InputError>, field: String, limit: &Limit, value: f64) {
+fn check(errors: &mut Vec<Error>, field: String, limit: &Limit, value: f64) {
     if let Err(e) = limit.check(&field, value) {
-        errors.push(InputError::new(&field, format!("{field}: {}", e.message)));
+        errors.push(Error::new(&field, format!("{field}: {}", e.message)));
     }
 }
 
 impl RotorModel {
     /// Parses a model file, reporting the first JSON problem with its line and column.
-    pub fn from_json(text: &str) -> Result<Self, InputErrors> {
+    pub fn from_json(text: &str) -> Result<Self, Errors> {
         if text.len() > 2_000_000 {
-            return Err(InputError::new("model", format!("model file is {} bytes; the limit is 2000000", text.len())).into());
+            return Err(Error::new("model", format!("model file is {} bytes; the limit is 2000000", text.len())).into());
         }
         let m: RotorModel = serde_json::from_str(text)
-            .map_err(|e| InputErrors::from(InputError::new("model", format!("model file is not valid: {e}"))))?;
+            .map_err(|e| Errors::from(Error::new("model", format!("model file is not valid: {e}"))))?;
         m.validate()?;
         Ok(m)
     }
@@ -128,17 +129,17 @@ impl RotorModel {
     }
 
     /// Checks every number and every node reference; all problems are reported.
-    pub fn validate(&self) -> Result<(), InputErrors> {
+    pub fn validate(&self) -> Result<(), Errors> {
         let mut e = Vec::new();
         let m = &self.material;
         check(&mut e, "material.density_kg_m3".into(), &DENSITY, m.density_kg_m3);
         check(&mut e, "material.youngs_modulus_pa".into(), &YOUNGS, m.youngs_modulus_pa);
         check(&mut e, "material.poisson_ratio".into(), &POISSON, m.poisson_ratio);
         if self.shaft.is_empty() {
-            e.push(InputError::new("shaft", "shaft: the model needs at least one shaft element"));
+            e.push(Error::new("shaft", "shaft: the model needs at least one shaft element"));
         }
         if self.shaft.len() > MAX_ELEMENTS {
-            e.push(InputError::new(
+            e.push(Error::new(
                 "shaft",
                 format!("shaft: at most {MAX_ELEMENTS} shaft elements, got {}", self.shaft.len()),
             ));
@@ -148,7 +149,7 @@ impl RotorModel {
             check(&mut e, format!("shaft[{i}].outer_diameter_m"), &OUTER, s.outer_diameter_m);
             check(&mut e, format!("shaft[{i}].inner_diameter_m"), &INNER, s.inner_diameter_m);
             if s.inner_diameter_m.is_finite() && s.outer_diameter_m.is_finite() && s.inner_diameter_m >= s.outer_diameter_m {
-                e.push(InputError::new(
+                e.push(Error::new(
                     &format!("shaft[{i}].inner_diameter_m"),
                     format!(
                         "shaft[{i}].inner_diameter_m: inner diameter ({} m) must be smaller than the outer diameter ({} m)",
@@ -158,9 +159,9 @@ impl RotorModel {
             }
         }
         let nodes = self.node_count();
-        let node_ok = |e: &mut Vec<InputError>, field: String, node: usize| {
+        let node_ok = |e: &mut Vec<Error>, field: String, node: usize| {
             if node >= nodes {
-                e.push(InputError::new(
+                e.push(Error::new(
                     &field,
                     format!("{field}: node must be between 0 and {} (the model has {nodes} nodes), got {node}", nodes - 1),
                 ));
@@ -193,7 +194,7 @@ impl RotorModel {
         if e.is_empty() {
             Ok(())
         } else {
-            Err(InputErrors(e))
+            Err(Errors(e))
         }
     }
 }
