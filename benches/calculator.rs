@@ -2,7 +2,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use wheel_polygon::calculator::{self, CalculatorInput};
+use wheel_polygon::app::calculator::{self, CalculatorInput};
 use wheel_polygon::critical;
 use wheel_polygon::plot::danger_map::danger_map_svg;
 

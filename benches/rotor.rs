@@ -2,7 +2,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use wheel_polygon::modal::{campbell, ModalSolver, Solver};
+use wheel_polygon::rotor::modal::{campbell, ModalSolver, Solver};
 use wheel_polygon::rotor::{assemble, wheelset::WheelsetParameters};
 
 fn bench(c: &mut Criterion) {
@@ -66,7 +66,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
     t.finish();
-    use wheel_polygon::wear::{parse_speed_range, predict, sweep, Engine, SweepInput, WearInput};
+    use wheel_polygon::app::wear::{parse_speed_range, sweep, SweepInput};
+    use wheel_polygon::wear::{predict, Engine, WearInput};
     let mut w = c.benchmark_group("wear");
     w.sample_size(10);
     let mut paper = WearInput::paper();

@@ -1,6 +1,6 @@
 //! Prints how far each wheelset choice moves the third vertical bending mode
 //! (the table in docs/wheelset.md): `cargo run --release --example sensitivity`.
-use wheel_polygon::calibration::mode_frequency;
+use wheel_polygon::rotor::calibration::mode_frequency;
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 
 fn main() {

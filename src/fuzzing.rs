@@ -10,7 +10,7 @@
 
 use std::sync::OnceLock;
 
-use crate::modal::{ModalSolver, Solver};
+use crate::rotor::modal::{ModalSolver, Solver};
 use crate::rotor::wheelset::WheelsetParameters;
 use crate::rotor::{assemble, RotorModel};
 use crate::wear::{Engine, Evolution, WearInput};
@@ -41,7 +41,7 @@ pub fn model_file(data: &[u8]) {
     let Ok(model) = RotorModel::from_json(t) else { return };
     let _ = model.validate();
     let _ = model.to_json();
-    let table = crate::model_table::ModelTable::from_model(&model);
+    let table = crate::app::model_table::ModelTable::from_model(&model);
     let _ = table.to_model();
     let Ok(asm) = assemble(&model) else { return };
     let Ok(solver) = ModalSolver::new(&asm) else { return };
@@ -51,15 +51,15 @@ pub fn model_file(data: &[u8]) {
         let _ = solver.modes(300.0, 4, Solver::Full);
     }
     if asm.dof() <= REPORT_MAX_DOF {
-        let _ = crate::modes_report::modes(&model, 0.0, 4, true, true);
-        let _ = crate::modes_report::modes(&model, 300.0, 4, true, true);
+        let _ = crate::app::wheelset::modes(&model, 0.0, 4, true, true);
+        let _ = crate::app::wheelset::modes(&model, 300.0, 4, true, true);
     }
 }
 
 /// Bytes → UTF-8 → `profile::parse_csv` (angles alone, and with a diameter for
 /// arc lengths) → `profile::spectrum` at a low and the highest order.
 pub fn profile_csv(data: &[u8]) {
-    use crate::profile::{parse_csv, spectrum, MAX_ORDER};
+    use crate::app::measured::{parse_csv, spectrum, MAX_ORDER};
     let Some(t) = text(data) else { return };
     for diameter in [None, Some(920.0)] {
         let Ok(p) = parse_csv(t, diameter) else { continue };
@@ -74,20 +74,20 @@ pub fn profile_csv(data: &[u8]) {
 /// Bytes → UTF-8 → `records::parse_csv` → each record's checks → the f1 estimate.
 pub fn records_csv(data: &[u8]) {
     let Some(t) = text(data) else { return };
-    let Ok(records) = crate::records::parse_csv("records", t) else { return };
+    let Ok(records) = crate::app::records::parse_csv("records", t) else { return };
     for (i, r) in records.iter().enumerate() {
         let _ = r.validate("records", &format!("record {}: ", i + 1));
         let _ = r.to_si();
     }
-    let _ = crate::calculator::estimate(&records);
+    let _ = crate::app::calculator::estimate(&records);
 }
 
 /// Bytes → UTF-8 → `fleet::parse_csv` → `fleet::fleet` → sorted, filtered views and the CSV.
 pub fn fleet_csv(data: &[u8]) {
     let Some(t) = text(data) else { return };
-    let Ok(wheels) = crate::fleet::parse_csv(t) else { return };
+    let Ok(wheels) = crate::app::fleet::parse_csv(t) else { return };
     for f1 in [580.0, 5000.0] {
-        let Ok(report) = crate::fleet::fleet(&wheels, f1) else { continue };
+        let Ok(report) = crate::app::fleet::fleet(&wheels, f1) else { continue };
         for key in ["risk", "wheel_id", "margin_mm", "next_critical_diameter_mm", "order"] {
             let _ = report.view(key, true, "", 50);
         }

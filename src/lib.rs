@@ -15,25 +15,16 @@
 //! assert_eq!(analyse_order(0.920, 262.0 / 3.6, 580.0).nearest_order, 23);
 //! ```
 
-pub mod calculator;
-pub mod calibration;
-pub mod contact;
+pub mod app;
 pub mod critical;
 pub mod error;
-pub mod fleet;
+pub mod limits;
+pub mod measured;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod fuzzing;
-pub mod limits;
-pub mod modal;
-pub mod model_table;
-pub mod modes_report;
 pub mod plot;
-pub mod profile;
-pub mod records;
 pub mod rotor;
 pub mod spectrum;
-pub mod table;
-pub mod transient;
 pub mod units;
 pub mod wear;
 pub mod wheel_rail;

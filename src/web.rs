@@ -14,10 +14,10 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::calculator::{self, CalculatorInput};
+use crate::app::calculator::{self, CalculatorInput};
 use crate::error::{Error, Errors};
 use crate::plot::danger_map;
-use crate::records::RecordInput;
+use crate::app::records::RecordInput;
 
 #[wasm_bindgen(start)]
 pub fn start() {
@@ -202,13 +202,13 @@ pub fn estimate_frequency_csv(text: JsValue) -> Result<JsValue, JsValue> {
 pub fn estimate_frequency(records: JsValue) -> Result<JsValue, JsValue> {
     if js_sys::Array::is_array(&records) {
         let arr = js_sys::Array::from(&records);
-        if arr.length() as usize > crate::table::MAX_ROWS {
+        if arr.length() as usize > crate::app::table::MAX_ROWS {
             return Err(js_error(
                 &Error::new(
                     "records",
                     format!(
                         "at most {} field records at once, got {}",
-                        crate::table::MAX_ROWS,
+                        crate::app::table::MAX_ROWS,
                         arr.length()
                     ),
                 )
@@ -225,8 +225,8 @@ pub fn estimate_frequency(records: JsValue) -> Result<JsValue, JsValue> {
 
 // ---- Wheelset rotor model ------------------------------------------------
 
-use crate::model_table::{self, ModelTable};
-use crate::modes_report;
+use crate::app::model_table::{self, ModelTable};
+use crate::app::wheelset as modes_report;
 use crate::plot::{axle, campbell as campbell_plot, mode_shape};
 use crate::rotor::wheelset::WheelsetParameters;
 use crate::rotor::RotorModel;
@@ -344,7 +344,7 @@ pub fn wheelset_campbell(
 ) -> Result<JsValue, JsValue> {
     let track_label = &text_arg("track_label", track_label)?;
     let m = table_from_js(table)?;
-    let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, crate::modal::MAX_CAMPBELL_SPEEDS)
+    let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, crate::rotor::modal::MAX_CAMPBELL_SPEEDS)
         .map_err(errs)?;
     let c = modes_report::train_campbell(&m, diameter_mm, &speeds, mode_count as usize, (order_min, order_max), track_label)
         .map_err(errs)?;
@@ -360,7 +360,8 @@ pub fn campbell_svg(campbell: JsValue, width_px: u32, height_px: u32) -> Result<
 
 // ---- Measured out-of-roundness and the fleet table --------------------------
 
-use crate::{fleet, profile};
+use crate::app::fleet;
+use crate::app::measured as profile;
 
 /// Reads a measured profile (CSV text, never uploaded) and returns its spectrum,
 /// the calculator's predicted orders for this wheel, the operator's alarms and
@@ -370,8 +371,8 @@ use crate::{fleet, profile};
 pub fn measured_profile(text: JsValue, diameter_mm: f64, max_order: u32, alarms: JsValue, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
     let text = &text_arg("text", text)?;
     let alarms = &text_arg("alarms", alarms)?;
-    if text.len() > crate::table::MAX_BYTES {
-        return Err(js_error(&Error::new("profile", format!("the file is {} bytes; the limit is {}", text.len(), crate::table::MAX_BYTES)).into()));
+    if text.len() > crate::app::table::MAX_BYTES {
+        return Err(js_error(&Error::new("profile", format!("the file is {} bytes; the limit is {}", text.len(), crate::app::table::MAX_BYTES)).into()));
     }
     crate::limits::DIAMETER_MM.check("profile_diameter_mm", diameter_mm).map_err(|e| js_error(&e.into()))?;
     let measured = profile::parse_csv(text, Some(diameter_mm)).map_err(errs)?;
@@ -459,6 +460,7 @@ pub fn fleet_csv(text: JsValue, frequency_hz: f64) -> Result<String, JsValue> {
 
 use crate::plot::wear as wear_plot;
 use crate::wear;
+use crate::app::wear as app_wear;
 use crate::wheel_rail;
 
 /// The defaults of a wear mode ("paper" or "feedback"), to fill the page's form.
@@ -506,14 +508,14 @@ pub fn transient_run(table: JsValue, input: JsValue) -> Result<JsValue, JsValue>
         "the simulation input",
     )?;
     let s: wheel_rail::SimulationInput = from_js("simulation", "simulation input", input)?;
-    to_js(&wheel_rail::transient_report(&m, &s).map_err(errs)?)
+    to_js(&crate::app::transient::transient_report(&m, &s).map_err(errs)?)
 }
 
 /// A speed sweep run one speed per `step()`, so the worker can report progress
 /// and the page can cancel between speeds.
 #[wasm_bindgen]
 pub struct WearSweep {
-    inner: wear::Sweep,
+    inner: app_wear::Sweep,
 }
 
 #[wasm_bindgen]
@@ -521,10 +523,10 @@ impl WearSweep {
     /// `speeds_kmh` is an array of speeds; `input` a wear input (its speed is replaced).
     #[wasm_bindgen(constructor)]
     pub fn new(table: JsValue, input: JsValue, speeds_kmh: JsValue) -> Result<WearSweep, JsValue> {
-    let speeds_kmh = numbers_arg("speeds_kmh", speeds_kmh, wear::MAX_SWEEP_SPEEDS)?;
+    let speeds_kmh = numbers_arg("speeds_kmh", speeds_kmh, app_wear::MAX_SWEEP_SPEEDS)?;
         let m = table_from_js(table)?;
         let w = wear_input_from_js(input)?;
-        let inner = wear::Sweep::new(&m, &wear::SweepInput { speeds_kmh, wear: w }).map_err(errs)?;
+        let inner = app_wear::Sweep::new(&m, &app_wear::SweepInput { speeds_kmh, wear: w }).map_err(errs)?;
         Ok(WearSweep { inner })
     }
 
@@ -549,7 +551,7 @@ impl WearSweep {
 /// Speeds from text "START:STOP:COUNT" or the page's from/to/step in km/h.
 #[wasm_bindgen(js_name = sweepSpeeds)]
 pub fn sweep_speeds(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f64>, JsValue> {
-    wear::speeds_by_step(from_kmh, to_kmh, step_kmh).map_err(errs)
+    app_wear::speeds_by_step(from_kmh, to_kmh, step_kmh).map_err(errs)
 }
 
 /// The worn wheel as a polar plot; `exaggeration` 0 chooses one. Returns
@@ -580,14 +582,14 @@ pub fn wear_orders_svg(orders: JsValue, dominant_order: u32, caption: JsValue, w
 /// The sweep's heat map with v_N = π D f1 / N drawn on it. Main thread only.
 #[wasm_bindgen(js_name = wearSweepSvg)]
 pub fn wear_sweep_svg(sweep: JsValue, f1_hz: f64, min_order: u32, width_px: u32, height_px: u32) -> Result<String, JsValue> {
-    let r: wear::SweepReport = from_js("sweep", "speed sweep", sweep)?;
+    let r: app_wear::SweepReport = from_js("sweep", "speed sweep", sweep)?;
     wear_plot::sweep_map_svg(&r, f1_hz, min_order, width_px, height_px).map_err(errs)
 }
 
 /// Displacement spectra (the `spectrum` of several `transientRun` results). Main thread only.
 #[wasm_bindgen(js_name = displacementSpectraSvg)]
 pub fn displacement_spectra_svg(lines: JsValue, max_frequency_hz: f64, width_px: u32, height_px: u32) -> Result<String, JsValue> {
-    let l: Vec<wear_plot::SpectrumLine> = from_js("spectra", "spectra", lines)?;
+    let l: Vec<crate::app::transient::SpectrumLine> = from_js("spectra", "spectra", lines)?;
     wear_plot::spectra_svg(&l, max_frequency_hz, width_px, height_px).map_err(errs)
 }
 
@@ -595,21 +597,21 @@ pub fn displacement_spectra_svg(lines: JsValue, max_frequency_hz: f64, width_px:
 #[wasm_bindgen(js_name = wearProfilesCsv)]
 pub fn wear_profiles_csv(reports: JsValue) -> Result<String, JsValue> {
     let r: Vec<wear::WearReport> = from_js("reports", "wear predictions", reports)?;
-    wear::profiles_csv(&r).map_err(errs)
+    app_wear::profiles_csv(&r).map_err(errs)
 }
 
 /// The sweep as CSV: speed, dominant order and amplitude, every order's amplitude.
 #[wasm_bindgen(js_name = wearSweepCsv)]
 pub fn wear_sweep_csv(sweep: JsValue) -> Result<String, JsValue> {
-    let r: wear::SweepReport = from_js("sweep", "speed sweep", sweep)?;
-    Ok(wear::sweep_csv(&r))
+    let r: app_wear::SweepReport = from_js("sweep", "speed sweep", sweep)?;
+    Ok(app_wear::sweep_csv(&r))
 }
 
 /// The standstill frequency of the model's mode with this label, Hz.
 #[wasm_bindgen(js_name = modelModeFrequency)]
 pub fn model_mode_frequency(table: JsValue, label: JsValue) -> Result<f64, JsValue> {
     let label = &text_arg("label", label)?;
-    crate::calibration::mode_frequency(&table_from_js(table)?, label).map_err(errs)
+    crate::rotor::calibration::mode_frequency(&table_from_js(table)?, label).map_err(errs)
 }
 
 /// Kalker creep from Hertz (equations 7–8) for the paper's wheel profile on a
@@ -618,5 +620,5 @@ pub fn model_mode_frequency(table: JsValue, label: JsValue) -> Result<f64, JsVal
 #[wasm_bindgen(js_name = hertzCreep)]
 pub fn hertz_creep(diameter_mm: f64, wheel_load_n: f64) -> Result<JsValue, JsValue> {
     crate::limits::DIAMETER_MM.check("diameter_mm", diameter_mm).map_err(|e| errs(e.into()))?;
-    to_js(&crate::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, wheel_load_n).map_err(errs)?)
+    to_js(&crate::wheel_rail::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, wheel_load_n).map_err(errs)?)
 }

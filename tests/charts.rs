@@ -2,7 +2,7 @@
 //! browser test renders them into the DOM).
 #![cfg(not(target_arch = "wasm32"))]
 
-use wheel_polygon::modes_report::{modes, sweep, train_campbell};
+use wheel_polygon::app::wheelset::{modes, sweep, train_campbell};
 use wheel_polygon::plot::{axle::axle_svg, campbell::campbell_svg, mode_shape::mode_shape_svg};
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 

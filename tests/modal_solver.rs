@@ -3,7 +3,7 @@
 //! mode tracking by shape in the Campbell diagram.
 #![cfg(not(target_arch = "wasm32"))]
 
-use wheel_polygon::modal::{campbell, mac, ModalSolver, Solver, Whirl};
+use wheel_polygon::rotor::modal::{campbell, mac, ModalSolver, Solver, Whirl};
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::{assemble, Support};
 

@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use wheel_polygon::calculator::{self, CalculatorInput, Status};
+use wheel_polygon::app::calculator::{self, CalculatorInput, Status};
 use wheel_polygon::critical::{analyse_order, critical_speed_m_s, estimate_frequency, FieldRecord};
 use wheel_polygon::units::{kmh_to_m_s, m_s_to_kmh};
 

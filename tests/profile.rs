@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use wheel_polygon::profile::{parse_csv, spectrum};
+use wheel_polygon::app::measured::{parse_csv, spectrum};
 
 /// A small deterministic generator (xorshift), so the test needs no crate.
 struct Rng(u64);

@@ -10,11 +10,11 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use proptest::prelude::*;
 use wheel_polygon::critical::critical_speed_m_s;
-use wheel_polygon::modal::{ModalSolver, Solver};
-use wheel_polygon::profile::OrderAnalyser;
+use wheel_polygon::rotor::modal::{ModalSolver, Solver};
+use wheel_polygon::measured::OrderAnalyser;
 use wheel_polygon::rotor::model::ProportionalDamping;
 use wheel_polygon::rotor::{assemble, Disk, Material, RotorModel, ShaftElement, Support};
-use wheel_polygon::transient::{Integrator, Newmark};
+use wheel_polygon::wheel_rail::newmark::{Integrator, Newmark};
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)

@@ -5,7 +5,7 @@
 //! The reference numbers are copied here with their case letter.
 #![cfg(not(target_arch = "wasm32"))]
 
-use wheel_polygon::modal::{ModalSolver, Solver, Whirl};
+use wheel_polygon::rotor::modal::{ModalSolver, Solver, Whirl};
 use wheel_polygon::rotor::shaft::{cowper_shear_coefficient, Effects};
 use wheel_polygon::rotor::{assemble, Disk, Material, RotorModel, ShaftElement, Support};
 

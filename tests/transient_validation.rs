@@ -6,7 +6,7 @@
 use nalgebra::{Complex, DVector};
 use wheel_polygon::rotor::model::ProportionalDamping;
 use wheel_polygon::rotor::{assemble, Disk, Material, RotorModel, ShaftElement, Support, U, V};
-use wheel_polygon::transient::{harmonic_response, Integrator, Newmark};
+use wheel_polygon::wheel_rail::newmark::{harmonic_response, Integrator, Newmark};
 
 fn rotor1() -> RotorModel {
     // 6 × 0.25 m, OD 0.05 m, ROSS steel, Timoshenko; shaft damping C_e = 10 M_e + 1e-4 K_e;

@@ -5,10 +5,11 @@
 
 use std::f64::consts::PI;
 
-use wheel_polygon::calibration::mode_frequency;
+use wheel_polygon::rotor::calibration::mode_frequency;
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::RotorModel;
-use wheel_polygon::wear::{parse_speed_range, predict, revolutions_in, sweep, Engine, SweepInput, SweepReport, WearInput};
+use wheel_polygon::app::wear::{parse_speed_range, sweep, SweepInput, SweepReport};
+use wheel_polygon::wear::{predict, revolutions_in, Engine, WearInput};
 
 fn model() -> RotorModel {
     WheelsetParameters::default().model()
@@ -139,7 +140,7 @@ fn worn_orders(input: &WearInput) -> Vec<f64> {
     );
     let mean = before.radius_deviation_m.iter().sum::<f64>() / input.bins as f64;
     let diff: Vec<f64> = r.profile_um.iter().zip(&before.radius_deviation_m).map(|(a, b)| a - (b - mean) * 1e6).collect();
-    let o = wheel_polygon::profile::OrderAnalyser::new(input.bins).orders(&diff, 60, 0.0, None);
+    let o = wheel_polygon::measured::OrderAnalyser::new(input.bins).orders(&diff, 60, 0.0, None);
     assert_eq!(g.len(), 2);
     o[9..].iter().map(|x| x.amplitude_um).collect()
 }

@@ -2,8 +2,8 @@
 //! and its third vertical bending mode near the paper's 581.6 Hz (section 5).
 #![cfg(not(target_arch = "wasm32"))]
 
-use wheel_polygon::calibration::{calibrate, calibrate_wheelset, mode_frequency};
-use wheel_polygon::modal::{ModalSolver, Plane, Solver};
+use wheel_polygon::rotor::calibration::{calibrate, calibrate_wheelset, mode_frequency};
+use wheel_polygon::rotor::modal::{ModalSolver, Plane, Solver};
 use wheel_polygon::rotor::wheelset::{WheelsetParameters, HUB_OUTER_DIAMETER_M};
 use wheel_polygon::rotor::{assemble, V};
 
@@ -18,7 +18,7 @@ fn third_vertical_bending_lands_near_581_6_hz_identified_by_shape() {
         modes.iter().filter(|m| m.plane == Plane::Vertical && m.label.contains("bending")).collect();
     let third = bending[2];
     assert_eq!(third.label, "vertical bending 3");
-    assert_eq!(wheel_polygon::modal::nodal_points(&third.deflection(V)), 2);
+    assert_eq!(wheel_polygon::rotor::modal::nodal_points(&third.deflection(V)), 2);
     // The window 575–590 Hz; the calibrated default is within 0.1 Hz of 581.6 Hz.
     assert!((575.0..=590.0).contains(&third.frequency_hz), "{}", third.frequency_hz);
     assert!((third.frequency_hz - 581.6).abs() < 0.1, "{}", third.frequency_hz);

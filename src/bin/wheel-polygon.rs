@@ -7,9 +7,12 @@ use std::io::Write;
 use std::process::ExitCode;
 
 use serde::Serialize;
-use wheel_polygon::calculator;
-use wheel_polygon::{fleet, profile, wear};
-use wheel_polygon::modes_report::{self, MAX_MODES, SPEED_RPM};
+use wheel_polygon::app::calculator;
+use wheel_polygon::app::fleet;
+use wheel_polygon::app::measured as profile;
+use wheel_polygon::wear;
+use wheel_polygon::app::wear as app_wear;
+use wheel_polygon::app::wheelset::{self as modes_report, MAX_MODES, SPEED_RPM};
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::RotorModel;
 use wheel_polygon::error::{Error, Errors};
@@ -319,7 +322,7 @@ fn cmd_modes(args: &[String]) -> Result<(), Failure> {
 fn cmd_campbell(args: &[String]) -> Result<(), Failure> {
     let o = Options::parse_with("campbell", &["speeds-rpm", "speeds-kmh", "diameter-mm", "count"], &[], true, args)?;
     let model = o.model()?;
-    let max = wheel_polygon::modal::MAX_CAMPBELL_SPEEDS;
+    let max = wheel_polygon::rotor::modal::MAX_CAMPBELL_SPEEDS;
     let speeds_rpm = match (o.text("speeds-rpm"), o.text("speeds-kmh")) {
         (Some(t), None) => modes_report::parse_sweep("speeds-rpm", t, &SPEED_RPM, max)?,
         (None, Some(t)) => {
@@ -350,7 +353,7 @@ fn cmd_calibrate(args: &[String]) -> Result<(), Failure> {
         .ok_or_else(|| Failure(format!("--range must be LOW:HIGH, got '{range}'")))?;
     let label = o.text("mode").unwrap_or("vertical bending 3");
     let target = o.required("target-hz", &FREQUENCY_HZ)?;
-    let cal = wheel_polygon::calibration::calibrate(&model, &pointers, label, target, lo, hi)?;
+    let cal = wheel_polygon::rotor::calibration::calibrate(&model, &pointers, label, target, lo, hi)?;
     emit(&cal)
 }
 
@@ -438,7 +441,7 @@ fn cmd_transient(args: &[String]) -> Result<(), Failure> {
     };
     let mut input = input;
     input.creep = contact_law(&o, input.diameter_mm, input.wheel_load_n, input.creep)?;
-    let report = wheel_polygon::wheel_rail::transient_report(&model, &input)?;
+    let report = wheel_polygon::app::transient::transient_report(&model, &input)?;
     if let Some(path) = o.text("csv") {
         std::fs::write(path, report.csv.as_bytes()).map_err(|e| Failure(format!("--csv: cannot write '{path}': {e}")))?;
     }
@@ -489,10 +492,10 @@ fn whole(o: &Options, name: &str) -> Result<Option<usize>, Failure> {
 }
 
 /// `--contact paper` (the paper's a, b, C11) or `hertz` (Hertz at the wheel load, following the current load).
-fn contact_law(o: &Options, diameter_mm: f64, load_n: f64, paper: wheel_polygon::contact::CreepLaw) -> Result<wheel_polygon::contact::CreepLaw, Failure> {
+fn contact_law(o: &Options, diameter_mm: f64, load_n: f64, paper: wheel_polygon::wheel_rail::contact::CreepLaw) -> Result<wheel_polygon::wheel_rail::contact::CreepLaw, Failure> {
     match o.text("contact") {
         None | Some("paper") => Ok(paper),
-        Some("hertz") => Ok(wheel_polygon::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, load_n)?),
+        Some("hertz") => Ok(wheel_polygon::wheel_rail::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, load_n)?),
         Some(other) => Err(Failure(format!("--contact must be 'paper' (a 10 mm, b 5 mm, C11 5.10) or 'hertz' (from the wheel load), got '{other}'"))),
     }
 }
@@ -569,8 +572,8 @@ fn cmd_wear_sweep(args: &[String]) -> Result<(), Failure> {
     let model = o.model()?;
     let wear = wear_input(&o)?;
     let text = o.text("speeds-kmh").ok_or_else(|| Failure("--speeds-kmh is missing: 'wear-sweep' needs START:STOP:COUNT in km/h, for example 240:350:111".into()))?;
-    let speeds_kmh = wear::parse_speed_range(text)?;
-    emit(&wear::sweep(&model, &wear::SweepInput { speeds_kmh, wear })?)
+    let speeds_kmh = app_wear::parse_speed_range(text)?;
+    emit(&app_wear::sweep(&model, &app_wear::SweepInput { speeds_kmh, wear })?)
 }
 
 fn run(args: &[String]) -> Result<(), Failure> {

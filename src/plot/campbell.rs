@@ -8,7 +8,7 @@ use plotters::prelude::*;
 
 use super::{check_size, draw_error, SERIES_COLOURS};
 use crate::error::{Error, Errors};
-use crate::modes_report::TrainCampbell;
+use crate::app::wheelset::TrainCampbell;
 
 pub fn campbell_svg(c: &TrainCampbell, width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 use plotters::prelude::*;
 
 use super::{check_size, clip_polygon, draw_error, SERIES_COLOURS};
-use crate::calculator::CalculatorInput;
+use crate::app::calculator::CalculatorInput;
 use crate::error::Errors;
 
 /// Speed in km/h on order N's line at diameter `d_mm` for frequency `f_hz`.

@@ -4,7 +4,7 @@ use plotters::prelude::*;
 
 use super::{check_size, draw_error};
 use crate::error::{Error, Errors};
-use crate::modes_report::ModeRow;
+use crate::app::wheelset::ModeRow;
 
 pub fn mode_shape_svg(mode: &ModeRow, disk_positions_m: &[f64], width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
@@ -66,8 +66,8 @@ pub fn mode_shape_svg(mode: &ModeRow, disk_positions_m: &[f64], width_px: u32, h
 
 fn whirl_word(m: &ModeRow) -> &'static str {
     match m.mode.whirl {
-        crate::modal::Whirl::Forward => "forward whirl",
-        crate::modal::Whirl::Backward => "backward whirl",
-        crate::modal::Whirl::Mixed => "mixed whirl",
+        crate::rotor::modal::Whirl::Forward => "forward whirl",
+        crate::rotor::modal::Whirl::Backward => "backward whirl",
+        crate::rotor::modal::Whirl::Mixed => "mixed whirl",
     }
 }

@@ -8,7 +8,7 @@ use plotters::prelude::*;
 
 use super::{check_size, draw_error};
 use crate::error::{Error, Errors};
-use crate::profile::{Alarm, OrderLevel, PredictedOrder};
+use crate::app::measured::{Alarm, OrderLevel, PredictedOrder};
 
 fn check_profile(profile_um: &[f64]) -> Result<(), Errors> {
     if profile_um.len() < 8 || profile_um.iter().any(|v| !v.is_finite()) {

@@ -9,14 +9,15 @@ use plotters::prelude::*;
 
 use super::{check_size, draw_error, SERIES_COLOURS};
 use crate::error::{Error, Errors};
-use crate::profile::OrderLevel;
-use crate::wear::SweepReport;
+use crate::app::transient::SpectrumLine;
+use crate::measured::OrderLevel;
+use crate::app::wear::SweepReport;
 
 /// Levels below this, relative to the chart's largest, are drawn at the floor, dB.
 pub const DYNAMIC_RANGE_DB: f64 = 60.0;
 
 fn db(amplitude_um: f64) -> f64 {
-    crate::profile::level_db(amplitude_um / std::f64::consts::SQRT_2)
+    crate::measured::level_db(amplitude_um / std::f64::consts::SQRT_2)
 }
 
 /// Viridis, five stops, t in 0 … 1.
@@ -177,14 +178,6 @@ pub fn sweep_map_svg(r: &SweepReport, f1_hz: f64, min_order: u32, width_px: u32,
         root.present().map_err(draw_error)?;
     }
     Ok(svg)
-}
-
-/// One displacement spectrum to draw: its label, bin width and amplitudes (m).
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct SpectrumLine {
-    pub label: String,
-    pub frequency_step_hz: f64,
-    pub amplitude_m: Vec<f64>,
 }
 
 /// Spectra of the wheel's vertical displacement at several speeds, one line

@@ -9,7 +9,9 @@
 //! the last node: this is ROSS's (x, y, z) with its [x, y, α, β] lateral order.
 
 pub mod assembly;
+pub mod calibration;
 pub mod disk;
+pub mod modal;
 pub mod model;
 pub mod shaft;
 pub mod support;
@@ -17,8 +19,8 @@ pub mod wheelset;
 
 pub use assembly::{assemble, Assembled};
 pub use disk::Disk;
-pub use model::{Material, RotorModel};
-pub use shaft::ShaftElement;
+pub use model::RotorModel;
+pub use shaft::{Material, ShaftElement};
 pub use support::Support;
 
 /// Degrees of freedom per node.

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::shaft::Effects;
+use super::shaft::{Effects, Material};
 use super::{Disk, ShaftElement, Support};
 use crate::error::{Error, Errors};
 use crate::limits::Limit;
@@ -14,21 +14,6 @@ use crate::limits::Limit;
 /// whose solve takes about 0.1 s natively (100 elements took 0.4 s), so the page
 /// stays responsive; the reference cases need at most 48 and the default wheelset 14.
 pub const MAX_ELEMENTS: usize = 60;
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Material {
-    pub density_kg_m3: f64,
-    pub youngs_modulus_pa: f64,
-    pub poisson_ratio: f64,
-}
-
-impl Material {
-    /// G = E / (2 (1 + ν)), Pa.
-    pub fn shear_modulus_pa(&self) -> f64 {
-        self.youngs_modulus_pa / (2.0 * (1.0 + self.poisson_ratio))
-    }
-}
 
 /// Rayleigh damping of the shaft elements: C_e = α M_e + β K_e.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]

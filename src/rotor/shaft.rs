@@ -7,9 +7,25 @@ use std::f64::consts::PI;
 use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
 
-use super::model::Material;
 
 pub type Mat8 = SMatrix<f64, 8, 8>;
+
+
+/// The shaft's material (isotropic, linear elastic).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Material {
+    pub density_kg_m3: f64,
+    pub youngs_modulus_pa: f64,
+    pub poisson_ratio: f64,
+}
+
+impl Material {
+    /// G = E / (2 (1 + ν)), Pa.
+    pub fn shear_modulus_pa(&self) -> f64 {
+        self.youngs_modulus_pa / (2.0 * (1.0 + self.poisson_ratio))
+    }
+}
 
 /// Which effects the element includes (the model file's switches).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

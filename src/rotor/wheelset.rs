@@ -3,7 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::model::{Material, RotorModel};
+use super::model::RotorModel;
+use super::shaft::Material;
 use super::{Disk, ShaftElement, Support};
 
 /// Everything that defines the default wheelset. Paper values are marked; the

@@ -4,7 +4,7 @@
 use crate::critical::FieldRecord;
 use crate::error::Error;
 use crate::limits::{DIAMETER_MM, ORDER, SPEED_KMH};
-use crate::table;
+use crate::app::table;
 use crate::units::{kmh_to_m_s, mm_to_m};
 
 /// The header a records file must have (columns in any order, extra columns ignored).

@@ -9,7 +9,7 @@
 use serde::Serialize;
 
 use crate::error::{Error, Errors};
-use crate::modal::{ModalSolver, Solver};
+use crate::rotor::modal::{ModalSolver, Solver};
 use crate::rotor::wheelset::WheelsetParameters;
 use crate::rotor::{assemble, RotorModel};
 

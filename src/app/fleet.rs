@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::critical::{analyse_order, critical_diameter_m};
 use crate::error::{Error, Errors};
 use crate::limits::{clip, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH};
-use crate::table;
+use crate::app::table;
 use crate::units::{kmh_to_m_s, m_to_mm, mm_to_m};
 
 /// Most wheels in one table.

@@ -11,16 +11,19 @@
 //! vibration velocity over the train speed plus a mean traction creepage. Each
 //! wheel disk's mass eccentricity adds the unbalance m e Ω² rotating with it.
 
+pub mod contact;
+pub mod newmark;
+
 use std::f64::consts::PI;
 
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use crate::contact::CreepLaw;
+use crate::wheel_rail::contact::CreepLaw;
 use crate::error::{Error, Errors};
 use crate::limits::{DIAMETER_MM, SPEED_KMH};
 use crate::rotor::{assemble, RotorModel, U, V};
-use crate::transient::{harmonic_response, Integrator, Newmark};
+use crate::wheel_rail::newmark::{harmonic_response, Integrator, Newmark};
 use crate::units::{kmh_to_m_s, mm_to_m};
 
 /// Everything a run needs besides the model. Defaults: docs/transient.md.
@@ -223,8 +226,8 @@ pub fn check_input(input: &SimulationInput) -> Result<(), Errors> {
             }
         }
     }
-    if input.roughness_max_order == 0 || input.roughness_max_order > crate::profile::MAX_ORDER {
-        return Err(bad("roughness_max_order", format!("roughness orders must be 1 to {}, got {}", crate::profile::MAX_ORDER, input.roughness_max_order)));
+    if input.roughness_max_order == 0 || input.roughness_max_order > crate::measured::MAX_ORDER {
+        return Err(bad("roughness_max_order", format!("roughness orders must be 1 to {}, got {}", crate::measured::MAX_ORDER, input.roughness_max_order)));
     }
     let c = &input.creep;
     if !(c.shear_modulus_pa.is_finite() && c.shear_modulus_pa > 0.0 && c.a_m > 0.0 && c.a_m < 0.1 && c.b_m > 0.0 && c.b_m < 0.1
@@ -400,7 +403,7 @@ impl WheelTrack {
             Coordinates::Full => DMatrix::identity(n, n),
             Coordinates::Modal { max_frequency_hz } => {
                 // Mass-normalised standstill modes of the wheelset on its track springs.
-                let b = crate::modal::standstill_basis(&on_track)?;
+                let b = crate::rotor::modal::standstill_basis(&on_track)?;
                 let w_max = 2.0 * PI * max_frequency_hz;
                 let keep: Vec<usize> = (0..n).filter(|&j| b.omega_sq[j] <= w_max * w_max).collect();
                 if keep.len() < 4 {
@@ -693,83 +696,6 @@ pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<Simulatio
         out.creepage[s.wheel].push(s.creepage);
     })?;
     Ok(out)
-}
-
-/// A spectral peak with its name.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct NamedPeak {
-    pub frequency_hz: f64,
-    pub amplitude_m: f64,
-    pub name: String,
-}
-
-/// The command line's `transient` answer: the named peaks of the left wheel's
-/// vertical displacement, contact losses, and the histories as CSV.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct TransientReport {
-    pub rotation_frequency_hz: f64,
-    pub time_step_s: f64,
-    pub steps: usize,
-    pub peaks: Vec<NamedPeak>,
-    pub contact_losses: usize,
-    /// The first wheel's vertical displacement spectrum up to SPECTRUM_MAX_HZ.
-    pub spectrum: crate::plot::wear::SpectrumLine,
-    pub csv: String,
-}
-
-/// Highest frequency kept in a report's spectrum, Hz.
-pub const SPECTRUM_MAX_HZ: f64 = 2000.0;
-
-/// Runs the simulation and names the peaks of the first wheel's vertical
-/// displacement: the rotation frequency f2, and the constant frequency (the
-/// largest peak within ±10 % of the model's "vertical bending 3" mode, or the
-/// largest above 5 f2 when the model has no such mode).
-pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<TransientReport, Errors> {
-    let r = simulate(model, input)?;
-    let s = crate::spectrum::amplitude_spectrum(&r.vertical_m[0], r.time_step_s)?;
-    let f2 = r.rotation_frequency_hz;
-    let mut peaks = Vec::new();
-    if let Some(p) = crate::spectrum::peak_between(&s, 0.8 * f2, 1.2 * f2) {
-        peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, name: "rotation frequency f2".into() });
-    }
-    let mode = crate::calibration::mode_frequency(model, "vertical bending 3").ok();
-    let (lo, hi, name) = match mode {
-        Some(f) => (0.9 * f, 1.1 * f, format!("constant frequency (vertical bending 3, {f:.1} Hz at standstill)")),
-        None => (5.0 * f2, 0.45 / r.time_step_s, "largest high-frequency peak".to_string()),
-    };
-    if let Some(p) = crate::spectrum::peak_between(&s, lo, hi) {
-        peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, name });
-    }
-    let mut csv = String::from("time_s");
-    for (w, node) in r.wheel_nodes.iter().enumerate() {
-        csv.push_str(&format!(",wheel{w}_node{node}_vertical_m,wheel{w}_longitudinal_m,wheel{w}_normal_force_n,wheel{w}_creep_force_n"));
-    }
-    csv.push('\n');
-    for k in 0..r.vertical_m[0].len() {
-        csv.push_str(&format!("{:.6e}", k as f64 * r.time_step_s));
-        for w in 0..r.wheel_nodes.len() {
-            csv.push_str(&format!(
-                ",{:.6e},{:.6e},{:.6e},{:.6e}",
-                r.vertical_m[w][k], r.longitudinal_m[w][k], r.normal_force_n[w][k], r.creep_force_n[w][k]
-            ));
-        }
-        csv.push('\n');
-    }
-    let keep = ((SPECTRUM_MAX_HZ / s.frequency_step_hz).ceil() as usize + 1).min(s.amplitude.len());
-    let spectrum = crate::plot::wear::SpectrumLine {
-        label: format!("{:.0} km/h", input.speed_kmh),
-        frequency_step_hz: s.frequency_step_hz,
-        amplitude_m: s.amplitude[..keep].to_vec(),
-    };
-    Ok(TransientReport {
-        spectrum,
-        rotation_frequency_hz: f2,
-        time_step_s: r.time_step_s,
-        steps: r.vertical_m[0].len() - 1,
-        peaks,
-        contact_losses: r.contact_losses.iter().sum(),
-        csv,
-    })
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
 use crate::limits::{Limit, DIAMETER_MM, SPEED_KMH};
-use crate::modal::{self, ModalSolver, Solver, Whirl};
+use crate::rotor::modal::{self, ModalSolver, Solver, Whirl};
 use crate::rotor::{assemble, RotorModel, U, V};
 use crate::units::{kmh_to_m_s, mm_to_m};
 

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::critical::{self, OrderAnalysis};
 use crate::error::{Error, Errors};
 use crate::limits::{check_frequencies, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
-use crate::records::{self, RecordInput};
+use crate::app::records::{self, RecordInput};
 use crate::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
 
 /// How many tolerances away from a critical line still counts as "near" it.
@@ -627,12 +627,12 @@ pub fn estimate(records: &[RecordInput]) -> Result<EstimateReport, Errors> {
         )
         .into());
     }
-    if records.len() > crate::table::MAX_ROWS {
+    if records.len() > crate::app::table::MAX_ROWS {
         return Err(Error::new(
             "records",
             format!(
                 "at most {} field records at once, got {}",
-                crate::table::MAX_ROWS,
+                crate::app::table::MAX_ROWS,
                 records.len()
             ),
         )

@@ -1,0 +1,174 @@
+//! The frequency engine of the feedback mode: the wear growth linearised order
+//! by order about the steady rolling state, advanced exactly over a distance
+//! step by a matrix exponential (scaling and squaring).
+
+use std::f64::consts::PI;
+
+use nalgebra::Complex;
+
+use super::{WearLaw, AMPLITUDE_BOUND_M};
+use crate::error::Errors;
+use crate::wheel_rail::WheelTrack;
+
+/// Complex Fourier coefficients R_n of r(θ) = Σ Re(R_n e^(i n θ)), n = 1 … max_order.
+pub(super) fn fourier(profile_m: &[f64], max_order: u32) -> Vec<Complex<f64>> {
+    let m = profile_m.len() as f64;
+    (1..=max_order)
+        .map(|n| {
+            let c: Complex<f64> = profile_m
+                .iter()
+                .enumerate()
+                .map(|(k, r)| Complex::from_polar(*r, -(n as f64) * 2.0 * PI * k as f64 / m))
+                .sum();
+            c * (2.0 / m)
+        })
+        .collect()
+}
+
+pub(super) fn synthesise(coeffs: &[Complex<f64>], bins: usize) -> Vec<f64> {
+    (0..bins)
+        .map(|k| {
+            let th = 2.0 * PI * k as f64 / bins as f64;
+            coeffs.iter().enumerate().map(|(i, c)| (c * Complex::from_polar(1.0, (i + 1) as f64 * th)).re).sum()
+        })
+        .collect()
+}
+
+/// The linearised wear growth of each order at one speed: the wear per passage
+/// W_i,n = Σ_j A_ij,n R_j,n (+ the unbalance's share at order 1) for profile
+/// coefficients R_j,n.
+///
+/// A profile harmonic Re(R e^(i n θ)) under a contact angle θ = −Ω t pushes the
+/// wheel with k_R Re(R̄ e^(i ω t)), ω = n Ω; the wheel's longitudinal response X
+/// gives the creepage ξ' = Re(i ω X e^(i ω t)) / v and, about the mean creepage ξ0,
+/// the wear β ξ' (β = dΔr/dξ); mapped back onto θ its coefficient is
+/// β (−i ω / v) X̄.
+pub struct Growth {
+    /// a[n-1][i][j].
+    a: Vec<Vec<Vec<Complex<f64>>>>,
+    /// Order-1 wear of each wheel from the unbalance.
+    unbalance: Vec<Complex<f64>>,
+    /// Uniform wear per passage from the mean creepage, m.
+    pub(super) mean_m: f64,
+}
+
+impl Growth {
+    pub fn new(track: &WheelTrack, law: &WearLaw, max_order: u32) -> Result<Self, Errors> {
+        let input = track.input();
+        let c = input.creep.stiffness_n();
+        let xi0 = input.traction_creepage;
+        let beta = law.slope_m(c, xi0);
+        let v = track.speed_m_s;
+        let k_r: Vec<f64> = track.contact_stiffness();
+        let mut a = Vec::with_capacity(max_order as usize);
+        let mut unbalance = Vec::new();
+        for n in 1..=max_order {
+            let w = n as f64 * track.spin_rad_s;
+            let (h, xu) = track.longitudinal_response(w)?;
+            let factor = Complex::new(0.0, -w / v) * beta;
+            a.push(h.iter().map(|row| row.iter().zip(&k_r).map(|(hij, k)| factor * hij.conj() * *k).collect()).collect());
+            if n == 1 {
+                unbalance = xu.iter().map(|x| factor * x.conj()).collect();
+            }
+        }
+        Ok(Self { a, unbalance, mean_m: law.depth_m(-c * xi0, xi0) })
+    }
+
+    /// Wear per passage for profile coefficients [wheel][order-1], and the uniform part per wheel.
+    pub fn wear_per_passage(&self, coeffs: &[Vec<Complex<f64>>]) -> (Vec<Vec<Complex<f64>>>, Vec<f64>) {
+        let nw = coeffs.len();
+        let mut out = vec![vec![Complex::new(0.0, 0.0); self.a.len()]; nw];
+        for (n, an) in self.a.iter().enumerate() {
+            for i in 0..nw {
+                out[i][n] = (0..nw).map(|j| an[i][j] * coeffs[j][n]).sum();
+                if n == 0 {
+                    out[i][0] += self.unbalance[i];
+                }
+            }
+        }
+        (out, vec![self.mean_m; nw])
+    }
+
+    /// Advances the coefficients [wheel][order-1] by `passages` passages exactly.
+    pub fn advance(&self, coeffs: &mut [Vec<Complex<f64>>], passages: f64) {
+        let nw = coeffs.len();
+        for (n, an) in self.a.iter().enumerate() {
+            let mut b = nalgebra::DMatrix::<Complex<f64>>::zeros(nw + 1, nw + 1);
+            for i in 0..nw {
+                for j in 0..nw {
+                    b[(i, j)] = -an[i][j] * passages;
+                }
+                if n == 0 {
+                    b[(i, nw)] = -self.unbalance[i] * passages;
+                }
+            }
+            // Keep the exponential finite (and nalgebra's Padé solve well posed): a
+            // growth beyond e^500 is frozen there; the report already says that
+            // anything above LINEAR_LIMIT_UM is outside the model.
+            let norm = b.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            if !norm.is_finite() {
+                continue;
+            }
+            if norm > 500.0 {
+                b *= Complex::new(500.0 / norm, 0.0);
+            }
+            let e = expm(&b);
+            let old: Vec<Complex<f64>> = (0..nw).map(|j| coeffs[j][n]).collect();
+            for i in 0..nw {
+                let c = (0..nw).map(|j| e[(i, j)] * old[j]).sum::<Complex<f64>>() + e[(i, nw)];
+                // Bounded so that numbers stay finite however far the run goes.
+                coeffs[i][n] = if c.norm() > AMPLITUDE_BOUND_M { c * (AMPLITUDE_BOUND_M / c.norm()) } else { c };
+            }
+        }
+    }
+}
+
+/// e^B by scaling and squaring with a Taylor series (‖B / 2^s‖ ≤ 1/2, 18 terms:
+/// truncation below 1e-22 relative). Small matrices only (wheels + 1 on a side).
+fn expm(b: &nalgebra::DMatrix<Complex<f64>>) -> nalgebra::DMatrix<Complex<f64>> {
+    let n = b.nrows();
+    let norm = (0..n).map(|i| b.row(i).iter().map(|z| z.norm()).sum::<f64>()).fold(0.0, f64::max);
+    let s = if norm > 0.5 { (norm / 0.5).log2().ceil() as i32 } else { 0 };
+    let a = b * Complex::new(0.5f64.powi(s), 0.0);
+    let id = nalgebra::DMatrix::<Complex<f64>>::identity(n, n);
+    let (mut term, mut sum) = (id.clone(), id);
+    for k in 1..=18 {
+        term = &term * &a * Complex::new(1.0 / k as f64, 0.0);
+        sum += &term;
+    }
+    for _ in 0..s {
+        sum = &sum * &sum;
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn matrix_exponential_of_known_cases() {
+        use nalgebra::DMatrix;
+        // Diagonal: e^(−3), e^(2i); a nilpotent block: e^[[0,1],[0,0]] = [[1,1],[0,1]].
+        let d = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![Complex::new(-3.0, 0.0), Complex::new(0.0, 2.0)]));
+        let e = expm(&d);
+        assert!((e[(0, 0)].re - (-3.0f64).exp()).abs() < 1e-15);
+        assert!((e[(1, 1)] - Complex::from_polar(1.0, 2.0)).norm() < 1e-14);
+        let nil = DMatrix::from_row_slice(2, 2, &[Complex::new(0.0, 0.0), Complex::new(1.0, 0.0), Complex::new(0.0, 0.0), Complex::new(0.0, 0.0)]);
+        let e = expm(&nil);
+        assert!((e[(0, 1)].re - 1.0).abs() < 1e-15 && (e[(0, 0)].re - 1.0).abs() < 1e-15);
+        // Large norm: e^(−400) stays finite and tiny; a rotation by 300 rad stays on the unit circle.
+        let big = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![Complex::new(-400.0, 0.0), Complex::new(0.0, 300.0)]));
+        let e = expm(&big);
+        assert!(e[(0, 0)].norm() < 1e-150 && (e[(1, 1)] - Complex::from_polar(1.0, 300.0)).norm() < 1e-9);
+    }
+
+    #[test]
+    fn fourier_round_trip() {
+        let p: Vec<f64> = (0..720).map(|k| 2e-6 * (23.0 * 2.0 * PI * k as f64 / 720.0 + 0.3).cos()).collect();
+        let c = fourier(&p, 60);
+        assert!((c[22].norm() - 2e-6).abs() < 1e-15 && (c[22].arg() - 0.3).abs() < 1e-9);
+        let back = synthesise(&c, 720);
+        assert!(back.iter().zip(&p).all(|(a, b)| (a - b).abs() < 1e-15));
+    }
+}
