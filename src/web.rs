@@ -326,6 +326,66 @@ pub fn mode_shape_svg(table: JsValue, mode: JsValue, width_px: u32, height_px: u
     mode_shape::mode_shape_svg(&row, &disks, width_px, height_px).map_err(errs)
 }
 
+/// A wheelset model held in the module: the table is parsed, validated and
+/// assembled once per edit, then its drawing, modes, mode shapes and Campbell
+/// diagram reuse it (call `free()` when replaced).
+#[wasm_bindgen(js_name = Wheelset)]
+pub struct WheelsetHandle {
+    inner: modes_report::Wheelset,
+}
+
+#[wasm_bindgen(js_class = Wheelset)]
+impl WheelsetHandle {
+    /// From the editing table; errors name the table cell (`disks[0].node`).
+    #[wasm_bindgen(constructor)]
+    pub fn new(table: JsValue) -> Result<WheelsetHandle, JsValue> {
+        Ok(WheelsetHandle { inner: modes_report::Wheelset::new(table_from_js(table)?).map_err(errs)? })
+    }
+
+    /// The axle drawn to scale, as SVG.
+    #[wasm_bindgen(js_name = axleSvg)]
+    pub fn axle_svg(&self, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+        axle::axle_svg(self.inner.model(), width_px, height_px).map_err(errs)
+    }
+
+    /// Modes at a train speed (0 for standstill) and wheel diameter, with shapes;
+    /// the constant-frequency mode has `constant_frequency: true`.
+    pub fn modes(&self, speed_kmh: f64, diameter_mm: f64, count: u32, standstill_names: bool) -> Result<JsValue, JsValue> {
+        let w = if speed_kmh == 0.0 { 0.0 } else { modes_report::spin_from_train(speed_kmh, diameter_mm).map_err(errs)? };
+        to_js(&self.inner.modes(w, count as usize, true, standstill_names).map_err(errs)?)
+    }
+
+    /// One mode's shape (a row of `modes()`) as SVG.
+    #[wasm_bindgen(js_name = modeShapeSvg)]
+    pub fn mode_shape_svg(&self, mode: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+        let row: modes_report::ModeRow = from_js("mode", "mode", mode)?;
+        mode_shape::mode_shape_svg(&row, &self.inner.disk_positions_m(), width_px, height_px).map_err(errs)
+    }
+
+    /// Campbell diagram at train speeds with the constant-frequency mode's crossings.
+    #[allow(clippy::too_many_arguments)]
+    pub fn campbell(&self, diameter_mm: f64, speed_min_kmh: f64, speed_max_kmh: f64, count_speeds: u32, mode_count: u32, order_min: u32, order_max: u32) -> Result<JsValue, JsValue> {
+        let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, crate::rotor::modal::MAX_CAMPBELL_SPEEDS).map_err(errs)?;
+        let c = self
+            .inner
+            .train_campbell(diameter_mm, &speeds, mode_count as usize, (order_min, order_max), modes_report::CONSTANT_FREQUENCY_MODE)
+            .map_err(errs)?;
+        to_js(&c)
+    }
+
+    /// The model file (JSON text, SI units) to save.
+    #[wasm_bindgen(js_name = modelJson)]
+    pub fn model_json(&self) -> String {
+        self.inner.model().to_json()
+    }
+
+    /// Standstill frequency of the constant-frequency mode, Hz.
+    #[wasm_bindgen(js_name = constantFrequencyHz)]
+    pub fn constant_frequency_hz(&self) -> Result<f64, JsValue> {
+        self.inner.constant_frequency_hz().map_err(errs)
+    }
+}
+
 /// Campbell diagram over `count_speeds` speeds from `speed_min_kmh` to
 /// `speed_max_kmh` at `diameter_mm`, with the crossings of the mode labelled
 /// `track_label` with the orders `order_min` … `order_max`.
@@ -346,7 +406,8 @@ pub fn wheelset_campbell(
     let m = table_from_js(table)?;
     let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, crate::rotor::modal::MAX_CAMPBELL_SPEEDS)
         .map_err(errs)?;
-    let c = modes_report::train_campbell(&m, diameter_mm, &speeds, mode_count as usize, (order_min, order_max), track_label)
+    let track = crate::rotor::calibration::parse_mode(track_label).map_err(|e| errs(e.at("track_label")))?;
+    let c = modes_report::train_campbell(&m, diameter_mm, &speeds, mode_count as usize, (order_min, order_max), track)
         .map_err(errs)?;
     to_js(&c)
 }

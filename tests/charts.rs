@@ -39,7 +39,7 @@ fn mode_shape_plot_is_titled_with_label_and_frequency() {
 fn campbell_marks_crossings_and_orders() {
     let m = WheelsetParameters::default().model();
     let speeds = sweep("s", 200.0, 380.0, 19, 1000).unwrap();
-    let c = train_campbell(&m, 920.0, &speeds, 8, (17, 30), "vertical bending 3").unwrap();
+    let c = train_campbell(&m, 920.0, &speeds, 8, (17, 30), wheel_polygon::app::wheelset::CONSTANT_FREQUENCY_MODE).unwrap();
     let t = texts(&campbell_svg(&c, 900, 560).unwrap());
     let n18 = c.crossings.iter().find(|x| x.order == 18).unwrap();
     assert!((330.0..345.0).contains(&n18.speed_kmh), "{n18:?}");

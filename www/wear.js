@@ -208,7 +208,8 @@ export function initWear(wp, calc) {
       const wear = readWear();
       const speeds = wp.sweepSpeeds(num('wear_sweep_from_kmh') ?? NaN, num('wear_sweep_to_kmh') ?? NaN, num('wear_sweep_step_kmh') ?? NaN);
       // v_N on the heat map at the model's own constant frequency (standstill).
-      st.sweepF1 = wp.modelModeFrequency(table(), 'vertical bending 3');
+      const model = new wp.Wheelset(table());
+      try { st.sweepF1 = model.constantFrequencyHz(); } finally { model.free(); }
       start('sweep', { table: table(), wear, speeds });
     } catch (err) {
       showError(err);
@@ -225,7 +226,7 @@ export function initWear(wp, calc) {
   }
 
   function constantPeak(run) {
-    return run.peaks.find((p) => p.name.startsWith('constant frequency')) ?? null;
+    return run.peaks.find((p) => p.kind === 'constant_frequency') ?? null;
   }
 
   function renderPolygons() {

@@ -2,7 +2,6 @@
 // diagram. Wires inputs to the wasm calls and results to the DOM; no physics here.
 
 const $ = (id) => document.getElementById(id);
-const TRACKED = 'vertical bending 3';
 const fmt = (x, d = 1) => Number(x).toFixed(d);
 
 function cell(row, text, cls) {
@@ -28,7 +27,7 @@ function widthOf(id, min = 320, max = 1200) {
 export function initWheelset(wp, calc) {
   const columns = wp.modelColumns();
   const presets = wp.wheelsetPresets();
-  const st = { table: structuredClone(presets[0].table), modes: null, selected: null, campbell: null, timer: null };
+  const st = { table: structuredClone(presets[0].table), model: null, modes: null, selected: null, campbell: null, timer: null };
   window.wheelPolygon.wheelset = st;
 
   const select = $('preset');
@@ -95,7 +94,7 @@ export function initWheelset(wp, calc) {
     body.replaceChildren();
     report.modes.forEach((m, i) => {
       const tr = body.insertRow();
-      if (m.label === TRACKED) tr.classList.add('tracked');
+      if (m.constant_frequency) tr.classList.add('tracked');
       if (i === st.selected) tr.classList.add('selected');
       cell(tr, m.label); cell(tr, fmt(m.frequency_hz, 2), 'num'); cell(tr, fmt(m.damped_frequency_hz, 2), 'num');
       cell(tr, fmt(m.log_dec, 4), 'num'); cell(tr, m.whirl); cell(tr, m.plane);
@@ -107,7 +106,7 @@ export function initWheelset(wp, calc) {
     const mode = st.modes?.modes[st.selected];
     if (!mode) return;
     const w = widthOf('mode-shape', 320, 900);
-    svgInto('mode-shape', wp.modeShapeSvg(st.table, mode, w, Math.round(w * 0.55)));
+    svgInto('mode-shape', st.model.modeShapeSvg(mode, w, Math.round(w * 0.55)));
   }
 
   function renderCrossings(c, report) {
@@ -128,14 +127,17 @@ export function initWheelset(wp, calc) {
     if (!report) return;
     const { diameter_mm, speed_kmh, speed_min_kmh, speed_max_kmh, order_min, order_max } = report.input;
     try {
-      svgInto('axle', wp.axleSvg(st.table, widthOf('axle'), 260));
-      st.modes = wp.wheelsetModes(st.table, speed_kmh, diameter_mm, 12, true);
+      // One parse and assembly per edit; every result below reuses it.
+      const model = new wp.Wheelset(st.table);
+      st.model?.free();
+      st.model = model;
+      svgInto('axle', model.axleSvg(widthOf('axle'), 260));
+      st.modes = model.modes(speed_kmh, diameter_mm, 12, true);
       if (st.selected == null || st.selected >= st.modes.modes.length) {
-        const k = st.modes.modes.findIndex((m) => m.label === TRACKED);
+        const k = st.modes.modes.findIndex((m) => m.constant_frequency);
         st.selected = k >= 0 ? k : 0;
       }
-      st.campbell = wp.wheelsetCampbell(st.table, diameter_mm, speed_min_kmh, speed_max_kmh, 37, 10,
-        order_min, order_max, TRACKED);
+      st.campbell = model.campbell(diameter_mm, speed_min_kmh, speed_max_kmh, 37, 10, order_min, order_max);
     } catch (err) {
       showModelError(err);
       $('model-status').textContent = 'Showing the last valid model results: correct the marked value.';
@@ -150,7 +152,7 @@ export function initWheelset(wp, calc) {
     const w = widthOf('campbell');
     svgInto('campbell', wp.campbellSvg(st.campbell, w, Math.round(w * 0.6)));
     renderCrossings(st.campbell, report);
-    const tracked = st.modes.modes.find((m) => m.label === TRACKED);
+    const tracked = st.modes.modes.find((m) => m.constant_frequency);
     const use = $('use-model-f1');
     use.disabled = !tracked;
     if (tracked) {
@@ -195,7 +197,7 @@ export function initWheelset(wp, calc) {
   });
   $('save-model').addEventListener('click', () => {
     try {
-      calc.download('wheelset-model.json', wp.modelJsonFromTable(st.table), 'application/json');
+      calc.download('wheelset-model.json', (st.model ?? new wp.Wheelset(st.table)).modelJson(), 'application/json');
     } catch (err) {
       showModelError(err);
     }

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
 use crate::limits::clip;
+use crate::app::wheelset::CONSTANT_FREQUENCY_MODE;
 use crate::rotor::RotorModel;
 use crate::wheel_rail::contact::CreepLaw;
 use crate::wheel_rail::{simulate, SimulationInput};
@@ -60,7 +61,21 @@ pub struct SpectrumLine {
 pub struct NamedPeak {
     pub frequency_hz: f64,
     pub amplitude_m: f64,
+    /// What the peak is, for code; `name` is for people.
+    pub kind: PeakKind,
     pub name: String,
+}
+
+/// The peaks a run names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PeakKind {
+    /// The rotation frequency f2.
+    Rotation,
+    /// Near the model's constant-frequency mode at standstill.
+    ConstantFrequency,
+    /// The largest peak above 5 f2, when the model has no constant-frequency mode.
+    HighFrequency,
 }
 
 /// The command line's `transient` answer: the named peaks of the left wheel's
@@ -82,7 +97,7 @@ pub const SPECTRUM_MAX_HZ: f64 = 2000.0;
 
 /// Runs the simulation and names the peaks of the first wheel's vertical
 /// displacement: the rotation frequency f2, and the constant frequency (the
-/// largest peak within ±10 % of the model's "vertical bending 3" mode, or the
+/// largest peak within ±10 % of the model's constant-frequency mode, or the
 /// largest above 5 f2 when the model has no such mode).
 pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<TransientReport, Errors> {
     let r = simulate(model, input)?;
@@ -90,15 +105,15 @@ pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<T
     let f2 = r.rotation_frequency_hz;
     let mut peaks = Vec::new();
     if let Some(p) = crate::spectrum::peak_between(&s, 0.8 * f2, 1.2 * f2) {
-        peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, name: "rotation frequency f2".into() });
+        peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, kind: PeakKind::Rotation, name: "rotation frequency f2".into() });
     }
-    let mode = crate::rotor::calibration::mode_frequency(model, "vertical bending 3").ok();
-    let (lo, hi, name) = match mode {
-        Some(f) => (0.9 * f, 1.1 * f, format!("constant frequency (vertical bending 3, {f:.1} Hz at standstill)")),
-        None => (5.0 * f2, 0.45 / r.time_step_s, "largest high-frequency peak".to_string()),
+    let mode = crate::rotor::calibration::key_frequency(model, CONSTANT_FREQUENCY_MODE).ok();
+    let (lo, hi, kind, name) = match mode {
+        Some(f) => (0.9 * f, 1.1 * f, PeakKind::ConstantFrequency, format!("constant frequency ({CONSTANT_FREQUENCY_MODE}, {f:.1} Hz at standstill)")),
+        None => (5.0 * f2, 0.45 / r.time_step_s, PeakKind::HighFrequency, "largest high-frequency peak".to_string()),
     };
     if let Some(p) = crate::spectrum::peak_between(&s, lo, hi) {
-        peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, name });
+        peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, kind, name });
     }
     let mut csv = String::from("time_s");
     for (w, node) in r.wheel_nodes.iter().enumerate() {

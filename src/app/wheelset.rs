@@ -6,8 +6,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
 use crate::limits::{Limit, DIAMETER_MM, SPEED_KMH};
-use crate::rotor::modal::{self, ModalSolver, Solver, Whirl};
-use crate::rotor::{assemble, RotorModel, U, V};
+use crate::rotor::modal::{self, Family, ModalSolver, ModeKey, Plane, Solver, Whirl};
+use crate::rotor::{assemble, Assembled, RotorModel, U, V};
 use crate::units::{kmh_to_m_s, mm_to_m};
 
 /// Spin speed in rpm (either sense of rotation).
@@ -24,6 +24,11 @@ pub fn spin_from_train(speed_kmh: f64, diameter_mm: f64) -> Result<f64, Errors> 
     Ok(2.0 * kmh_to_m_s(speed_kmh) / mm_to_m(diameter_mm))
 }
 
+/// The constant-frequency mode: the wheelset's third vertical bending (paper,
+/// section 3.2). The page marks it, the Campbell diagram lists its crossings and
+/// the transient run names its peak after it.
+pub const CONSTANT_FREQUENCY_MODE: ModeKey = ModeKey::new(Plane::Vertical, Family::Bending, 3);
+
 /// A mode's deflection along the axle in both planes (real, phase-aligned,
 /// largest translation 1).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -38,6 +43,9 @@ pub struct ModeShape {
 pub struct ModeRow {
     #[serde(flatten)]
     pub mode: modal::Mode,
+    /// Whether this is the constant-frequency mode ([`CONSTANT_FREQUENCY_MODE`]).
+    #[serde(default)]
+    pub constant_frequency: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shape: Option<ModeShape>,
 }
@@ -71,10 +79,45 @@ pub fn modes(
     with_shapes: bool,
     standstill_names: bool,
 ) -> Result<ModesReport, Errors> {
+    Wheelset::new(model.clone())?.modes(speed_rad_s, count, with_shapes, standstill_names)
+}
+
+/// A wheelset model checked and assembled once: its modes, Campbell diagrams and
+/// mode shapes reuse the assembly, so one edit on the page costs one parse.
+#[derive(Debug, Clone)]
+pub struct Wheelset {
+    model: RotorModel,
+    asm: Assembled,
+}
+
+impl Wheelset {
+    pub fn new(model: RotorModel) -> Result<Self, Errors> {
+        let asm = assemble(&model)?;
+        Ok(Self { model, asm })
+    }
+
+    pub fn model(&self) -> &RotorModel {
+        &self.model
+    }
+
+    /// Axial positions of the disks (wheels, brake discs), m.
+    pub fn disk_positions_m(&self) -> Vec<f64> {
+        let z = self.model.node_positions_m();
+        self.model.disks.iter().map(|d| z[d.node]).collect()
+    }
+
+    /// Standstill frequency of the constant-frequency mode, Hz.
+    pub fn constant_frequency_hz(&self) -> Result<f64, Errors> {
+        crate::rotor::calibration::key_frequency(&self.model, CONSTANT_FREQUENCY_MODE)
+    }
+
+    /// See [`modes`].
+    pub fn modes(&self, speed_rad_s: f64, count: usize, with_shapes: bool, standstill_names: bool) -> Result<ModesReport, Errors> {
+    let model = &self.model;
     let count = check_count(count)?;
     SPEED_RPM.check("speed_rpm", speed_rad_s * RPM_PER_RAD_S)?;
-    let asm = assemble(model)?;
-    let solver = ModalSolver::new(&asm)?;
+    let asm = &self.asm;
+    let solver = ModalSolver::new(asm)?;
     let basis_modes = solver.converged_basis_size(speed_rad_s, count, usize::MAX)?;
     // The basis is converged once above; solving in exactly that basis gives the
     // same modes as a second convergence would.
@@ -89,6 +132,7 @@ pub fn modes(
                 da.total_cmp(&db)
             });
             if let Some(t) = nearest.filter(|t| (t.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs() < 1e-4 * m.damped_frequency_hz) {
+                m.key = t.key;
                 m.label = t.label.clone();
             }
         }
@@ -107,14 +151,17 @@ pub fn modes(
                     longitudinal: m.deflection(U),
                     vertical: m.deflection(V),
                 }),
+                constant_frequency: m.key == CONSTANT_FREQUENCY_MODE,
                 mode: m.clone(),
             })
             .collect(),
     })
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CampbellRow {
+    pub key: ModeKey,
     pub label: String,
     pub frequencies_hz: Vec<f64>,
     pub whirl: Vec<Whirl>,
@@ -157,12 +204,17 @@ pub const LEAD_IN: usize = 8;
 /// Campbell diagram over `speeds_rpm`, modes followed by MAC and named by their
 /// standstill shape.
 pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<CampbellReport, Errors> {
+    Wheelset::new(model.clone())?.campbell(speeds_rpm, count)
+}
+
+impl Wheelset {
+    /// See [`campbell`].
+    pub fn campbell(&self, speeds_rpm: &[f64], count: usize) -> Result<CampbellReport, Errors> {
     let count = check_count(count)?;
     for &s in speeds_rpm {
         SPEED_RPM.check("speeds_rpm", s)?;
     }
-    let asm = assemble(model)?;
-    let solver = ModalSolver::new(&asm)?;
+    let solver = ModalSolver::new(&self.asm)?;
     // Modes keep their standstill names: when the diagram starts above zero, the
     // modes are followed up from standstill in LEAD_IN steps that are then dropped.
     let mut rad: Vec<f64> = Vec::new();
@@ -176,6 +228,7 @@ pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<
         modes: tracks
             .into_iter()
             .map(|t| CampbellRow {
+                key: t.key,
                 label: t.label,
                 frequencies_hz: t.frequencies_hz[lead..].to_vec(),
                 whirl: t.whirl[lead..].to_vec(),
@@ -183,6 +236,7 @@ pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<
             })
             .collect(),
     })
+    }
 }
 
 /// Where the chosen mode's line meets an excitation line N · f2 on the Campbell
@@ -208,16 +262,22 @@ pub struct TrainCampbell {
     pub crossings: Vec<Crossing>,
 }
 
-/// Campbell diagram at train speeds; crossings of the mode labelled `track_label`
-/// (at standstill) with N · v / (π D) for N in `orders`.
+/// Campbell diagram at train speeds; crossings of the mode `track` (its
+/// standstill identity) with N · v / (π D) for N in `orders`.
 pub fn train_campbell(
     model: &RotorModel,
     diameter_mm: f64,
     speeds_kmh: &[f64],
     count: usize,
     orders: (u32, u32),
-    track_label: &str,
+    track: ModeKey,
 ) -> Result<TrainCampbell, Errors> {
+    Wheelset::new(model.clone())?.train_campbell(diameter_mm, speeds_kmh, count, orders, track)
+}
+
+impl Wheelset {
+    /// See [`train_campbell`].
+    pub fn train_campbell(&self, diameter_mm: f64, speeds_kmh: &[f64], count: usize, orders: (u32, u32), track: ModeKey) -> Result<TrainCampbell, Errors> {
     DIAMETER_MM.check("diameter_mm", diameter_mm)?;
     crate::limits::ORDER.check("order_min", f64::from(orders.0))?;
     crate::limits::ORDER.check("order_max", f64::from(orders.1))?;
@@ -228,8 +288,8 @@ pub fn train_campbell(
         .iter()
         .map(|&v| Ok(spin_from_train(v, diameter_mm)? * RPM_PER_RAD_S))
         .collect::<Result<_, Errors>>()?;
-    let report = campbell(model, &rpm, count)?;
-    let tracked = report.modes.iter().position(|m| m.label == track_label);
+    let report = self.campbell(&rpm, count)?;
+    let tracked = report.modes.iter().position(|m| m.key == track);
     let mut crossings = Vec::new();
     if let Some(t) = tracked {
         let f = &report.modes[t].frequencies_hz;
@@ -256,6 +316,7 @@ pub fn train_campbell(
         orders: [orders.0, orders.1],
         crossings,
     })
+    }
 }
 
 #[cfg(test)]
@@ -283,7 +344,7 @@ mod tests {
     fn crossings_are_where_the_mode_meets_the_excitation() {
         let m = WheelsetParameters::default().model();
         let speeds = sweep("s", 200.0, 380.0, 37, 1000).unwrap();
-        let c = train_campbell(&m, 920.0, &speeds, 8, (15, 30), "vertical bending 3").unwrap();
+        let c = train_campbell(&m, 920.0, &speeds, 8, (15, 30), CONSTANT_FREQUENCY_MODE).unwrap();
         // At 920 mm the forward branch (≈ 583–585 Hz) meets orders 17 … 30 between
         // 200 and 380 km/h; orders 15 and 16 cross above 380 km/h.
         let orders: Vec<u32> = c.crossings.iter().map(|x| x.order).collect();
@@ -307,7 +368,8 @@ mod tests {
     fn default_wheelset_report() {
         let m = WheelsetParameters::default().model();
         let r = modes(&m, 0.0, 8, true, true).unwrap();
-        let v3 = r.modes.iter().find(|x| x.mode.label == "vertical bending 3").unwrap();
+        let v3 = r.modes.iter().find(|x| x.constant_frequency).unwrap();
+        assert_eq!(v3.mode.label, "vertical bending 3");
         assert!((v3.mode.frequency_hz - 581.6).abs() < 0.1);
         let shape = v3.shape.as_ref().unwrap();
         assert_eq!(shape.vertical.len(), m.node_count());

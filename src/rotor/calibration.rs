@@ -9,7 +9,7 @@
 use serde::Serialize;
 
 use crate::error::{Error, Errors};
-use crate::rotor::modal::{ModalSolver, Solver};
+use crate::rotor::modal::{ModalSolver, ModeKey, Solver};
 use crate::rotor::wheelset::WheelsetParameters;
 use crate::rotor::{assemble, RotorModel};
 
@@ -52,9 +52,29 @@ pub fn with_value(model: &RotorModel, pointers: &[String], value: f64) -> Result
 
 /// Frequency (Hz, at standstill) of the lowest mode whose label is `label`.
 pub fn mode_frequency(model: &RotorModel, label: &str) -> Result<f64, Errors> {
+    let key = parse_mode(label)?;
+    key_frequency(model, key)
+}
+
+/// A mode named as people write it ("vertical bending 3"), as its key.
+pub fn parse_mode(label: &str) -> Result<ModeKey, Errors> {
+    ModeKey::parse(label).ok_or_else(|| {
+        bad(
+            "mode",
+            format!(
+                "a mode is named by plane, family and order, for example 'vertical bending 3' or 'longitudinal disk rocking 1', got '{}'",
+                crate::limits::clip(label)
+            ),
+        )
+    })
+}
+
+/// Frequency (Hz, at standstill) of the lowest mode with this key.
+pub fn key_frequency(model: &RotorModel, key: ModeKey) -> Result<f64, Errors> {
+    let label = key.to_string();
     let asm = assemble(model)?;
     let modes = ModalSolver::new(&asm)?.modes(0.0, MODES_SEARCHED, Solver::Reduced(usize::MAX))?;
-    modes.iter().find(|m| m.label == label).map(|m| m.frequency_hz).ok_or_else(|| {
+    modes.iter().find(|m| m.key == key).map(|m| m.frequency_hz).ok_or_else(|| {
         let labels: Vec<String> = modes.iter().map(|m| format!("{} ({:.1} Hz)", m.label, m.frequency_hz)).collect();
         bad("mode", format!("no mode labelled '{label}' among the lowest {MODES_SEARCHED}: {}", labels.join(", ")))
     })

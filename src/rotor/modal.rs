@@ -41,7 +41,7 @@ pub enum Whirl {
     Mixed,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Plane {
     Vertical,
@@ -56,6 +56,63 @@ impl Plane {
             Plane::Longitudinal => "longitudinal",
             Plane::Coupled => "coupled",
         }
+    }
+}
+
+/// The kind of deflection a mode has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Family {
+    /// The shaft bends; the disks follow.
+    Bending,
+    /// Most kinetic energy in the disks' tilting.
+    DiskRocking,
+}
+
+/// A mode's identity: plane, family and order (nodal points plus one), as it is
+/// at standstill; at speed a mode keeps the key of the standstill mode it grows
+/// out of. Code compares keys, never display names; the display name
+/// ("vertical bending 3") is [`ModeKey`]'s `Display`, and `parse` reads it back.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct ModeKey {
+    pub plane: Plane,
+    pub family: Family,
+    pub order: u32,
+}
+
+impl ModeKey {
+    pub const fn new(plane: Plane, family: Family, order: u32) -> Self {
+        Self { plane, family, order }
+    }
+
+    /// Reads a display name such as "vertical bending 3" or "longitudinal disk rocking 1".
+    pub fn parse(text: &str) -> Option<Self> {
+        let words: Vec<&str> = text.split_whitespace().collect();
+        let (plane, rest) = words.split_first()?;
+        let plane = match plane.to_ascii_lowercase().as_str() {
+            "vertical" => Plane::Vertical,
+            "longitudinal" => Plane::Longitudinal,
+            "coupled" => Plane::Coupled,
+            _ => return None,
+        };
+        let (order, family) = rest.split_last()?;
+        let family = match family.join(" ").to_ascii_lowercase().as_str() {
+            "bending" => Family::Bending,
+            "disk rocking" => Family::DiskRocking,
+            _ => return None,
+        };
+        let order: u32 = order.parse().ok().filter(|n| *n >= 1)?;
+        Some(Self { plane, family, order })
+    }
+}
+
+impl std::fmt::Display for ModeKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let family = match self.family {
+            Family::Bending => "bending",
+            Family::DiskRocking => "disk rocking",
+        };
+        write!(f, "{} {family} {}", self.plane.word(), self.order)
     }
 }
 
@@ -75,6 +132,9 @@ pub struct Mode {
     pub vertical_energy_fraction: f64,
     /// Nodal points of the deflection in the dominant plane, plus one.
     pub bending_order: u32,
+    /// The mode's identity (at speed: of the standstill mode it grows out of).
+    pub key: ModeKey,
+    /// Display name of `key`, for people; never compared.
     pub label: String,
     /// Complex shape on the model's DOFs, largest component 1 with zero phase.
     #[serde(skip)]
@@ -314,6 +374,7 @@ fn describe(asm: &Assembled, lambda: C64, mut shape: Vec<C64>) -> Mode {
         plane,
         vertical_energy_fraction: frac,
         bending_order: 0,
+        key: ModeKey::new(plane, Family::Bending, 0),
         label: String::new(),
         shape,
     };
@@ -328,11 +389,9 @@ fn describe(asm: &Assembled, lambda: C64, mut shape: Vec<C64>) -> Mode {
     let rocking: f64 = asm.disk_nodes.iter().flat_map(|&i| [i * 4 + ALPHA, i * 4 + BETA]).map(|r| {
         mode.shape[r].norm_sqr() * asm.disk_tilt_inertia[r / 4]
     }).sum();
-    mode.label = if total > 0.0 && rocking / total > 0.5 {
-        format!("{} disk rocking {}", plane.word(), mode.bending_order)
-    } else {
-        format!("{} bending {}", plane.word(), mode.bending_order)
-    };
+    let family = if total > 0.0 && rocking / total > 0.5 { Family::DiskRocking } else { Family::Bending };
+    mode.key = ModeKey::new(plane, family, mode.bending_order);
+    mode.label = mode.key.to_string();
     mode
 }
 
@@ -565,7 +624,9 @@ pub fn mac(a: &[C64], b: &[C64]) -> f64 {
 /// One mode followed across the speeds of a Campbell diagram.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CampbellTrack {
-    /// The label at the first speed.
+    /// The mode's identity at the first speed.
+    pub key: ModeKey,
+    /// Its display name.
     pub label: String,
     pub frequencies_hz: Vec<f64>,
     pub whirl: Vec<Whirl>,
@@ -606,6 +667,7 @@ pub fn campbell(
     let mut tracks: Vec<CampbellTrack> = first
         .iter()
         .map(|m| CampbellTrack {
+            key: m.key,
             label: m.label.clone(),
             frequencies_hz: vec![m.damped_frequency_hz],
             whirl: vec![m.whirl],
