@@ -19,6 +19,10 @@ use crate::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
 /// Not from the paper: a product choice, documented in docs/defaults.md.
 pub const NEAR_FACTOR: f64 = 2.0;
 
+/// The paper's constant frequency f1 (the third vertical bending mode), Hz: the
+/// default wherever a user gives none (calculator, command line, fleet table).
+pub const DEFAULT_FREQUENCY_HZ: f64 = 580.0;
+
 /// Everything the calculator page asks for. Defaults are the paper's wheelset
 /// (D = 920 mm new, 830 mm limit, f1 = 580 Hz) at 300 km/h; see docs/defaults.md.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -49,7 +53,7 @@ impl Default for CalculatorInput {
         Self {
             diameter_mm: 920.0,
             speed_kmh: 300.0,
-            frequencies_hz: vec![580.0],
+            frequencies_hz: vec![DEFAULT_FREQUENCY_HZ],
             diameter_new_mm: 920.0,
             diameter_limit_mm: 830.0,
             speed_min_kmh: 200.0,
