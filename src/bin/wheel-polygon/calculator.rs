@@ -1,0 +1,154 @@
+//! The critical-speed calculator: `order`, `critical-speeds`,
+//! `critical-diameters` and `estimate-frequency`, mapped onto
+//! [`wheel_polygon::app::calculator`] with its defaults.
+
+use clap::Args;
+use serde::Serialize;
+use wheel_polygon::app::calculator::{self, CalculatorInput, DEFAULT_FREQUENCY_HZ};
+use wheel_polygon::limits::{parse_frequencies, parse_range, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
+
+use crate::common::{emit, optional, required, with_default, Failure};
+
+#[derive(Args)]
+pub struct Order {
+    /// Wheel rolling-circle diameter, mm (300 to 1500) [required]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    diameter_mm: Option<String>,
+    /// Train speed, km/h (above 0, at most 600) [required]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    speed_kmh: Option<String>,
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true,
+          help = with_default("Constant frequency f1, Hz (above 0, at most 5000)", DEFAULT_FREQUENCY_HZ))]
+    frequency_hz: Option<String>,
+}
+
+impl Order {
+    pub fn run(&self) -> Result<(), Failure> {
+        let d = required("order", "diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref())?;
+        let v = required("order", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?;
+        let f = optional("frequency-hz", &FREQUENCY_HZ, self.frequency_hz.as_deref(), DEFAULT_FREQUENCY_HZ)?;
+        emit(&calculator::order(d, v, f)?)
+    }
+}
+
+/// One or more constant frequencies, or the calculator's default.
+fn frequencies(text: Option<&str>) -> Result<Vec<f64>, Failure> {
+    match text {
+        Some(t) => Ok(parse_frequencies("frequency-hz", t)?),
+        None => Ok(CalculatorInput::default().frequencies_hz),
+    }
+}
+
+fn frequencies_help() -> String {
+    with_default("Constant frequencies f1, Hz, comma-separated (up to 8, each above 0 and at most 5000)", DEFAULT_FREQUENCY_HZ)
+}
+
+fn tolerance_help() -> String {
+    with_default(
+        "Half-width of the band around each f1 that counts as critical, Hz (0 to 200)",
+        CalculatorInput::default().tolerance_hz,
+    )
+}
+
+#[derive(Args)]
+pub struct CriticalSpeeds {
+    /// Wheel rolling-circle diameter, mm (300 to 1500) [required]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    diameter_mm: Option<String>,
+    #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
+    frequency_hz: Option<String>,
+    #[arg(long, value_name = "N-M", allow_hyphen_values = true, help = {
+        let d = CalculatorInput::default();
+        with_default("Polygon orders listed, whole numbers from-to (1 to 200)", format!("{}-{}", d.order_min, d.order_max))
+    })]
+    orders: Option<String>,
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true, help = tolerance_help())]
+    tolerance_hz: Option<String>,
+}
+
+impl CriticalSpeeds {
+    pub fn run(&self) -> Result<(), Failure> {
+        let defaults = CalculatorInput::default();
+        let d = required("critical-speeds", "diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref())?;
+        let freqs = frequencies(self.frequency_hz.as_deref())?;
+        let tol = optional("tolerance-hz", &TOLERANCE_HZ, self.tolerance_hz.as_deref(), defaults.tolerance_hz)?;
+        let orders = match self.orders.as_deref() {
+            Some(t) => {
+                let (a, b) = parse_range(&ORDER, "orders", "order range", t)?;
+                if a.fract() != 0.0 || b.fract() != 0.0 {
+                    return Err(Failure(format!("--orders: order range must be whole numbers like 15-30, got {t}")));
+                }
+                (a as u32, b as u32)
+            }
+            None => (defaults.order_min, defaults.order_max),
+        };
+        #[derive(Serialize)]
+        struct Out {
+            diameter_mm: f64,
+            tolerance_hz: f64,
+            critical_speeds: Vec<calculator::CriticalSpeedRow>,
+        }
+        let rows = calculator::critical_speeds(d, &freqs, tol, orders)?;
+        emit(&Out { diameter_mm: d, tolerance_hz: tol, critical_speeds: rows })
+    }
+}
+
+#[derive(Args)]
+pub struct CriticalDiameters {
+    /// Train speed, km/h (above 0, at most 600) [required]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    speed_kmh: Option<String>,
+    #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
+    frequency_hz: Option<String>,
+    #[arg(long, value_name = "MIN-MAX", allow_hyphen_values = true, help = {
+        let d = CalculatorInput::default();
+        with_default(
+            "Wheel diameters searched, mm, from-to (300 to 1500; the default is the paper's wheel life, scrapping limit to new)",
+            format!("{}-{}", d.diameter_limit_mm, d.diameter_new_mm),
+        )
+    })]
+    diameter_range_mm: Option<String>,
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true, help = tolerance_help())]
+    tolerance_hz: Option<String>,
+}
+
+impl CriticalDiameters {
+    pub fn run(&self) -> Result<(), Failure> {
+        let defaults = CalculatorInput::default();
+        let v = required("critical-diameters", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?;
+        let freqs = frequencies(self.frequency_hz.as_deref())?;
+        let tol = optional("tolerance-hz", &TOLERANCE_HZ, self.tolerance_hz.as_deref(), defaults.tolerance_hz)?;
+        let range = match self.diameter_range_mm.as_deref() {
+            Some(t) => parse_range(&DIAMETER_MM, "diameter-range-mm", "diameter range", t)?,
+            None => (defaults.diameter_limit_mm, defaults.diameter_new_mm),
+        };
+        #[derive(Serialize)]
+        struct Out {
+            speed_kmh: f64,
+            tolerance_hz: f64,
+            diameter_range_mm: [f64; 2],
+            critical_diameters: Vec<calculator::CriticalDiameterRow>,
+        }
+        let rows = calculator::critical_diameters(v, &freqs, tol, range)?;
+        emit(&Out { speed_kmh: v, tolerance_hz: tol, diameter_range_mm: [range.0, range.1], critical_diameters: rows })
+    }
+}
+
+#[derive(Args)]
+pub struct EstimateFrequency {
+    /// Field records: a CSV file with the header diameter_mm,speed_kmh,order (mm, km/h, lobes) [required]
+    #[arg(long, value_name = "FILE.csv", allow_hyphen_values = true)]
+    records: Option<String>,
+}
+
+impl EstimateFrequency {
+    pub fn run(&self) -> Result<(), Failure> {
+        let path = self.records.as_deref().ok_or_else(|| {
+            Failure::new("--records is missing: give a CSV file with the header diameter_mm,speed_kmh,order")
+        })?;
+        let bytes = std::fs::read(path).map_err(|e| Failure(format!("--records: cannot read '{path}': {e}")))?;
+        let text = String::from_utf8(bytes).map_err(|_| Failure(format!("--records: '{path}' is not UTF-8 text")))?;
+        let report = calculator::estimate_csv(&text).map_err(|e| Failure(format!("--records: {path}: {e}")))?;
+        emit(&report)
+    }
+}

@@ -1,0 +1,192 @@
+//! What every command shares: the failure type and its one-line message, the
+//! mapping from an error's field path to the option a user typed, JSON output,
+//! reading the files named on the command line, option values parsed by the
+//! library's validators, and clap's own errors worded as one line.
+
+use std::io::Write;
+
+use serde::Serialize;
+use wheel_polygon::error::{Error, Errors};
+use wheel_polygon::limits::Limit;
+use wheel_polygon::rotor::RotorModel;
+
+/// A complaint for the user, already worded; the tool prints it on one line of
+/// stderr after `wheel-polygon: ` and exits with status 2.
+pub struct Failure(pub String);
+
+impl Failure {
+    pub fn new(message: impl Into<String>) -> Self {
+        Failure(message.into())
+    }
+}
+
+impl From<Errors> for Failure {
+    fn from(e: Errors) -> Self {
+        let parts: Vec<String> = e.0.iter().map(option_message).collect();
+        Failure(parts.join("; "))
+    }
+}
+
+impl From<Error> for Failure {
+    fn from(e: Error) -> Self {
+        Failure(option_message(&e))
+    }
+}
+
+/// The option a field path names: `diameter_mm` → `--diameter-mm`.
+pub fn option_name(field: &str) -> String {
+    format!("--{}", field.replace('_', "-"))
+}
+
+/// "--diameter-mm: wheel diameter must be …" from a field-named error.
+/// A failure that is not one input's (a solver, a cancelled run) names no option.
+pub fn option_message(e: &Error) -> String {
+    if e.field.is_empty() {
+        e.message.clone()
+    } else {
+        format!("{}: {}", option_name(&e.field), e.message)
+    }
+}
+
+/// A file's problems prefixed with its path (the file, not an option, is at fault).
+pub fn with_path(path: &str, e: Errors) -> Failure {
+    let parts: Vec<String> = e.0.iter().map(|x| x.message.clone()).collect();
+    Failure(format!("{path}: {}", parts.join("; ")))
+}
+
+/// Pretty JSON on stdout.
+pub fn emit<T: Serialize>(value: &T) -> Result<(), Failure> {
+    let text = serde_json::to_string_pretty(value).map_err(|e| Failure(format!("cannot write JSON: {e}")))?;
+    print_line(&text);
+    Ok(())
+}
+
+/// A value as JSON, to drop fields the command line leaves out of its answer.
+pub fn to_json<T: Serialize>(value: &T) -> Result<serde_json::Value, Failure> {
+    serde_json::to_value(value).map_err(|e| Failure(format!("cannot write JSON: {e}")))
+}
+
+/// One line on stdout; a closed pipe (`| head`) is not an error worth a message.
+pub fn print_line(text: &str) {
+    let _ = writeln!(std::io::stdout().lock(), "{text}");
+}
+
+/// The text of the `what` file (profile, fleet) named as `command`'s positional argument.
+pub fn read_text(command: &str, what: &str, path: Option<&str>) -> Result<(String, String), Failure> {
+    let path = path.ok_or_else(|| Failure(format!("'{command}' needs a {what} file")))?;
+    let bytes = std::fs::read(path).map_err(|e| Failure(format!("cannot read {what} file '{path}': {e}")))?;
+    let text = String::from_utf8(bytes).map_err(|_| Failure(format!("{what} file '{path}' is not UTF-8 text")))?;
+    Ok((path.to_string(), text))
+}
+
+/// The model file named as `command`'s positional argument, read and checked.
+pub fn model(command: &str, path: Option<&str>) -> Result<RotorModel, Failure> {
+    let path = path.ok_or_else(|| {
+        Failure(format!("'{command}' needs a model file (wheel-polygon default-model > wheelset.json makes one)"))
+    })?;
+    let bytes = std::fs::read(path).map_err(|e| Failure(format!("cannot read model file '{path}': {e}")))?;
+    let text = String::from_utf8(bytes).map_err(|_| Failure(format!("model file '{path}' is not UTF-8 text")))?;
+    RotorModel::from_json(&text).map_err(|e| with_path(path, e))
+}
+
+/// A quantity `command` cannot do without, checked against its limit.
+pub fn required(command: &str, name: &str, limit: &Limit, text: Option<&str>) -> Result<f64, Failure> {
+    match text {
+        Some(t) => Ok(limit.parse(name, t)?),
+        None => Err(Failure(format!(
+            "--{name} is missing: '{command}' needs the {} ({})",
+            limit.what,
+            limit.range_text()
+        ))),
+    }
+}
+
+/// A quantity with a default, checked against its limit when given.
+pub fn optional(name: &str, limit: &Limit, text: Option<&str>, default: f64) -> Result<f64, Failure> {
+    match text {
+        Some(t) => Ok(limit.parse(name, t)?),
+        None => Ok(default),
+    }
+}
+
+/// A finite number whose range the application layer checks.
+pub fn number(name: &str, text: Option<&str>) -> Result<Option<f64>, Failure> {
+    match text {
+        Some(t) => t
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .map(Some)
+            .ok_or_else(|| Failure(format!("--{name} must be a number, got '{t}'"))),
+        None => Ok(None),
+    }
+}
+
+/// A whole number whose range the application layer checks.
+pub fn whole(name: &str, text: Option<&str>) -> Result<Option<usize>, Failure> {
+    match text {
+        Some(t) => t.trim().parse::<usize>().map(Some).map_err(|_| Failure(format!("--{name} must be a whole number, got '{t}'"))),
+        None => Ok(None),
+    }
+}
+
+/// "… (default: X)" for an option's help.
+pub fn with_default(text: &str, default: impl std::fmt::Display) -> String {
+    format!("{text} [default: {default}]")
+}
+
+/// clap's complaint about the command line as one line: an unknown option,
+/// argument or command, a missing value and an option given twice in the tool's
+/// own words, anything else as clap's first line without its "error: ", each
+/// with a pointer to the help. `command` is the command typed, if any, and
+/// `options` its long options.
+pub fn clap_failure(e: &clap::Error, command: Option<&str>, options: &[String]) -> Failure {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    let context = |kind| match e.get(kind) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        Some(ContextValue::Strings(v)) => v.first().cloned(),
+        _ => None,
+    };
+    // "--diameter-mm <MM>" → "--diameter-mm"
+    let arg = context(ContextKind::InvalidArg).map(|a| a.split_whitespace().next().unwrap_or_default().to_string());
+    let hint = match command {
+        Some(c) => format!("see wheel-polygon {c} --help"),
+        None => "see wheel-polygon --help".to_string(),
+    };
+    let message = match (e.kind(), arg) {
+        (ErrorKind::InvalidSubcommand, _) => match context(ContextKind::InvalidSubcommand) {
+            Some(name) => format!("unknown command '{name}' ({}; {hint})", super::COMMANDS.join(", ")),
+            None => first_line(e, &hint),
+        },
+        (ErrorKind::UnknownArgument, Some(a)) if a.starts_with('-') => {
+            let a = a.split_once('=').map_or(a.as_str(), |(n, _)| n);
+            match command {
+                Some(c) if !options.is_empty() => format!("unknown option {a} for '{c}' (options: {}; {hint})", options.join(", ")),
+                Some(c) => format!("unknown option {a} for '{c}' (it takes none; {hint})"),
+                None => format!("unknown option {a} ({hint})"),
+            }
+        }
+        (ErrorKind::UnknownArgument, Some(a)) => match command {
+            Some(c) => format!("unexpected argument '{a}' for '{c}' ({hint})"),
+            None => format!("unexpected argument '{a}' ({hint})"),
+        },
+        (ErrorKind::InvalidValue, Some(a)) if context(ContextKind::InvalidValue).is_none_or(|v| v.is_empty()) => {
+            format!("{a}: a value is missing ({hint})")
+        }
+        (ErrorKind::ArgumentConflict, Some(a))
+            if context(ContextKind::PriorArg).is_some_and(|p| p.split_whitespace().next() == Some(a.as_str())) =>
+        {
+            format!("{a} is given twice ({hint})")
+        }
+        _ => first_line(e, &hint),
+    };
+    Failure(message)
+}
+
+fn first_line(e: &clap::Error, hint: &str) -> String {
+    let text = e.render().to_string();
+    let line = text.lines().next().unwrap_or_default();
+    let line = line.strip_prefix("error: ").unwrap_or(line);
+    format!("{line} ({hint})")
+}

@@ -1,0 +1,85 @@
+//! Measured wheels: `spectrum` (one wheel's profile file) and `fleet` (a table
+//! of wheels), mapped onto [`wheel_polygon::app::measured`] and
+//! [`wheel_polygon::app::fleet`].
+
+use clap::Args;
+use wheel_polygon::app::calculator::DEFAULT_FREQUENCY_HZ;
+use wheel_polygon::app::fleet;
+use wheel_polygon::app::measured as profile;
+use wheel_polygon::limits::{DIAMETER_MM, FREQUENCY_HZ};
+
+use crate::common::{emit, optional, read_text, to_json, with_default, with_path, Failure};
+
+/// Highest order listed when `--max-order` is not given.
+const DEFAULT_MAX_ORDER: u32 = 60;
+
+#[derive(Args)]
+pub struct Spectrum {
+    /// The measured profile: CSV with a column angle_deg or arc_mm, then deviation_um and any further tracks, µm
+    #[arg(value_name = "PROFILE.csv")]
+    profile: Option<String>,
+    #[arg(long, value_name = "N", allow_hyphen_values = true,
+          help = with_default(&format!("Highest polygon order listed (1 to {})", profile::MAX_ORDER), DEFAULT_MAX_ORDER))]
+    max_order: Option<String>,
+    /// Wheel diameter, mm (300 to 1500): needed for arc_mm positions, and adds wavelengths and bands [default: none]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    diameter_mm: Option<String>,
+    /// Alarm levels by order band, dB re 1 µm: 'FROM-TO: LEVEL' separated by ';' (e.g. '15-25: 20; 1-5: 30') [default: none]
+    #[arg(long, value_name = "BANDS", allow_hyphen_values = true)]
+    alarms: Option<String>,
+}
+
+impl Spectrum {
+    pub fn run(&self) -> Result<(), Failure> {
+        let max_order = match self.max_order.as_deref() {
+            Some(t) => t.trim().parse::<u32>().map_err(|_| {
+                Failure(format!("--max-order must be a whole number between 1 and {}, got '{t}'", profile::MAX_ORDER))
+            })?,
+            None => DEFAULT_MAX_ORDER,
+        };
+        if !(1..=profile::MAX_ORDER).contains(&max_order) {
+            return Err(Failure(format!("--max-order must be between 1 and {}, got {max_order}", profile::MAX_ORDER)));
+        }
+        let diameter = match self.diameter_mm.as_deref() {
+            Some(t) => Some(DIAMETER_MM.parse("diameter-mm", t)?),
+            None => None,
+        };
+        let (path, text) = read_text("spectrum", "profile", self.profile.as_deref())?;
+        let measured = profile::parse_csv(&text, diameter).map_err(|e| with_path(&path, e))?;
+        let report = profile::spectrum(&measured, max_order, diameter)?;
+        let mut out = to_json(&report)?;
+        // The resampled profiles (720 points a track) stay out of the command line's answer.
+        if let Some(tracks) = out.get_mut("tracks").and_then(|t| t.as_array_mut()) {
+            for t in tracks {
+                if let Some(obj) = t.as_object_mut() {
+                    obj.remove("profile_um");
+                }
+            }
+        }
+        if let Some(a) = self.alarms.as_deref() {
+            let alarms = profile::parse_alarms(a)?;
+            out["alarms"] = serde_json::to_value(&alarms).unwrap_or_default();
+            out["exceedances"] = serde_json::to_value(profile::exceedances(&report.orders, &alarms)).unwrap_or_default();
+        }
+        emit(&out)
+    }
+}
+
+#[derive(Args)]
+pub struct Fleet {
+    /// The fleet table: CSV with the columns wheel_id,diameter_mm,speed_kmh[,measured_order,measured_level_db]
+    #[arg(value_name = "FLEET.csv")]
+    fleet: Option<String>,
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true,
+          help = with_default("Constant frequency f1, Hz (above 0, at most 5000)", DEFAULT_FREQUENCY_HZ))]
+    frequency_hz: Option<String>,
+}
+
+impl Fleet {
+    pub fn run(&self) -> Result<(), Failure> {
+        let (path, text) = read_text("fleet", "fleet", self.fleet.as_deref())?;
+        let f = optional("frequency-hz", &FREQUENCY_HZ, self.frequency_hz.as_deref(), DEFAULT_FREQUENCY_HZ)?;
+        let wheels = fleet::parse_csv(&text).map_err(|e| with_path(&path, e))?;
+        emit(&fleet::fleet(&wheels, f)?)
+    }
+}
