@@ -24,9 +24,7 @@ const CONTACT_HELP: &str =
 /// `--contact`, through the application layer's parser; paper when not given.
 fn contact(text: Option<&str>) -> Result<Contact, Failure> {
     Ok(match text {
-        Some(t) => Contact::parse("contact", t).map_err(|_| {
-            Failure(format!("--contact must be 'paper' (a 10 mm, b 5 mm, C11 5.10) or 'hertz' (from the wheel load), got '{t}'"))
-        })?,
+        Some(t) => Contact::parse("contact", t)?,
         None => Contact::Paper,
     })
 }
