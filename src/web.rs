@@ -143,7 +143,7 @@ pub fn calculate_form(form: JsValue) -> Result<JsValue, JsValue> {
     to_js(&calculator::calculate(&input).map_err(|e| js_error(&e))?)
 }
 
-/// The danger map for the page's form, as an SVG document. Main thread only.
+/// The danger map for the page's form, as an SVG document.
 #[wasm_bindgen(js_name = dangerMapSvg)]
 pub fn danger_map_svg(form: JsValue, width_px: f64, height_px: f64) -> Result<String, JsValue> {
     let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(|e| js_error(&e))?;
@@ -300,7 +300,7 @@ pub fn model_json_from_table(table: JsValue) -> Result<String, JsValue> {
     Ok(table_from_js(table)?.to_json())
 }
 
-/// The axle drawn to scale, as SVG. Main thread only.
+/// The axle drawn to scale, as SVG.
 #[wasm_bindgen(js_name = axleSvg)]
 pub fn axle_svg(table: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
     axle::axle_svg(&table_from_js(table)?, width_px, height_px).map_err(errs)
@@ -412,7 +412,7 @@ pub fn wheelset_campbell(
     to_js(&c)
 }
 
-/// The Campbell diagram (a `wheelsetCampbell` result) as SVG. Main thread only.
+/// The Campbell diagram (a `wheelsetCampbell` result) as SVG.
 #[wasm_bindgen(js_name = campbellSvg)]
 pub fn campbell_svg(campbell: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
     let c: modes_report::TrainCampbell = from_js("campbell", "Campbell diagram", campbell)?;
@@ -616,7 +616,7 @@ pub fn sweep_speeds(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f64
 }
 
 /// The worn wheel as a polar plot; `exaggeration` 0 chooses one. Returns
-/// `{svg, exaggeration}` so several wheels can share one factor. Main thread only.
+/// `{svg, exaggeration}` so several wheels can share one factor.
 #[wasm_bindgen(js_name = wearPolarSvg)]
 pub fn wear_polar_svg(profile_um: JsValue, diameter_mm: f64, exaggeration: f64, title: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
     let title = &text_arg("title", title)?;
@@ -632,7 +632,7 @@ pub fn wear_polar_svg(profile_um: JsValue, diameter_mm: f64, exaggeration: f64, 
     to_js(&Out { svg, exaggeration: k, exaggeration_text: crate::plot::profile::exaggeration_text(k) })
 }
 
-/// A prediction's order spectrum (its `orders` and `dominant_order`). Main thread only.
+/// A prediction's order spectrum (its `orders` and `dominant_order`).
 #[wasm_bindgen(js_name = wearOrdersSvg)]
 pub fn wear_orders_svg(orders: JsValue, dominant_order: u32, caption: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
     let caption = &text_arg("caption", caption)?;
@@ -640,14 +640,14 @@ pub fn wear_orders_svg(orders: JsValue, dominant_order: u32, caption: JsValue, w
     wear_plot::orders_svg(&o, dominant_order, &crate::limits::clip(caption), width_px, height_px).map_err(errs)
 }
 
-/// The sweep's heat map with v_N = π D f1 / N drawn on it. Main thread only.
+/// The sweep's heat map with v_N = π D f1 / N drawn on it.
 #[wasm_bindgen(js_name = wearSweepSvg)]
 pub fn wear_sweep_svg(sweep: JsValue, f1_hz: f64, min_order: u32, width_px: u32, height_px: u32) -> Result<String, JsValue> {
     let r: app_wear::SweepReport = from_js("sweep", "speed sweep", sweep)?;
     wear_plot::sweep_map_svg(&r, f1_hz, min_order, width_px, height_px).map_err(errs)
 }
 
-/// Displacement spectra (the `spectrum` of several `transientRun` results). Main thread only.
+/// Displacement spectra (the `spectrum` of several `transientRun` results).
 #[wasm_bindgen(js_name = displacementSpectraSvg)]
 pub fn displacement_spectra_svg(lines: JsValue, max_frequency_hz: f64, width_px: u32, height_px: u32) -> Result<String, JsValue> {
     let l: Vec<crate::app::transient::SpectrumLine> = from_js("spectra", "spectra", lines)?;
