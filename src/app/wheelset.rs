@@ -108,54 +108,54 @@ impl Wheelset {
 
     /// Standstill frequency of the constant-frequency mode, Hz.
     pub fn constant_frequency_hz(&self) -> Result<f64, Errors> {
-        crate::rotor::calibration::key_frequency(&self.model, CONSTANT_FREQUENCY_MODE)
+        crate::rotor::calibration::key_frequency_assembled(&self.asm, CONSTANT_FREQUENCY_MODE)
     }
 
     /// See [`modes`].
     pub fn modes(&self, speed_rad_s: f64, count: usize, with_shapes: bool, standstill_names: bool) -> Result<ModesReport, Errors> {
-    let model = &self.model;
-    let count = check_count(count)?;
-    SPEED_RPM.check("speed_rpm", speed_rad_s * RPM_PER_RAD_S)?;
-    let asm = &self.asm;
-    let solver = ModalSolver::new(asm)?;
-    let basis_modes = solver.converged_basis_size(speed_rad_s, count, usize::MAX)?;
-    // The basis is converged once above; solving in exactly that basis gives the
-    // same modes as a second convergence would.
-    let mut modes = solver.modes(speed_rad_s, count, Solver::Fixed(basis_modes))?;
-    if standstill_names && speed_rad_s != 0.0 {
-        let steps: Vec<f64> = (0..=LEAD_IN).map(|i| speed_rad_s * i as f64 / LEAD_IN as f64).collect();
-        let tracks = modal::campbell(&solver, &steps, count, Solver::Reduced(usize::MAX))?;
-        for m in modes.iter_mut() {
-            let nearest = tracks.iter().min_by(|a, b| {
-                let da = (a.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs();
-                let db = (b.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs();
-                da.total_cmp(&db)
-            });
-            if let Some(t) = nearest.filter(|t| (t.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs() < 1e-4 * m.damped_frequency_hz) {
-                m.key = t.key;
-                m.label = t.label.clone();
+        let model = &self.model;
+        let count = check_count(count)?;
+        SPEED_RPM.check("speed_rpm", speed_rad_s * RPM_PER_RAD_S)?;
+        let asm = &self.asm;
+        let solver = ModalSolver::new(asm)?;
+        let basis_modes = solver.converged_basis_size(speed_rad_s, count, usize::MAX)?;
+        // The basis is converged once above; solving in exactly that basis gives the
+        // same modes as a second convergence would.
+        let mut modes = solver.modes(speed_rad_s, count, Solver::Fixed(basis_modes))?;
+        if standstill_names && speed_rad_s != 0.0 {
+            let steps: Vec<f64> = (0..=LEAD_IN).map(|i| speed_rad_s * i as f64 / LEAD_IN as f64).collect();
+            let tracks = modal::campbell(&solver, &steps, count, Solver::Reduced(usize::MAX))?;
+            for m in modes.iter_mut() {
+                let nearest = tracks.iter().min_by(|a, b| {
+                    let da = (a.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs();
+                    let db = (b.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs();
+                    da.total_cmp(&db)
+                });
+                if let Some(t) = nearest.filter(|t| (t.frequencies_hz[LEAD_IN] - m.damped_frequency_hz).abs() < 1e-4 * m.damped_frequency_hz) {
+                    m.key = t.key;
+                    m.label = t.label.clone();
+                }
             }
         }
-    }
-    Ok(ModesReport {
-        model_name: model.name.clone(),
-        speed_rpm: speed_rad_s * RPM_PER_RAD_S,
-        speed_rad_s,
-        basis_modes,
-        degrees_of_freedom: asm.dof(),
-        modes: modes
-            .iter()
-            .map(|m| ModeRow {
-                shape: with_shapes.then(|| ModeShape {
-                    node_positions_m: asm.node_positions_m.clone(),
-                    longitudinal: m.deflection(U),
-                    vertical: m.deflection(V),
-                }),
-                constant_frequency: m.key == CONSTANT_FREQUENCY_MODE,
-                mode: m.clone(),
-            })
-            .collect(),
-    })
+        Ok(ModesReport {
+            model_name: model.name.clone(),
+            speed_rpm: speed_rad_s * RPM_PER_RAD_S,
+            speed_rad_s,
+            basis_modes,
+            degrees_of_freedom: asm.dof(),
+            modes: modes
+                .iter()
+                .map(|m| ModeRow {
+                    shape: with_shapes.then(|| ModeShape {
+                        node_positions_m: asm.node_positions_m.clone(),
+                        longitudinal: m.deflection(U),
+                        vertical: m.deflection(V),
+                    }),
+                    constant_frequency: m.key == CONSTANT_FREQUENCY_MODE,
+                    mode: m.clone(),
+                })
+                .collect(),
+        })
     }
 }
 
@@ -210,32 +210,32 @@ pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<
 impl Wheelset {
     /// See [`campbell`].
     pub fn campbell(&self, speeds_rpm: &[f64], count: usize) -> Result<CampbellReport, Errors> {
-    let count = check_count(count)?;
-    for &s in speeds_rpm {
-        SPEED_RPM.check("speeds_rpm", s)?;
-    }
-    let solver = ModalSolver::new(&self.asm)?;
-    // Modes keep their standstill names: when the diagram starts above zero, the
-    // modes are followed up from standstill in LEAD_IN steps that are then dropped.
-    let mut rad: Vec<f64> = Vec::new();
-    let first = speeds_rpm.first().copied().unwrap_or(0.0);
-    let lead = if first != 0.0 { LEAD_IN } else { 0 };
-    rad.extend((0..lead).map(|i| first * i as f64 / lead as f64 / RPM_PER_RAD_S));
-    rad.extend(speeds_rpm.iter().map(|r| r / RPM_PER_RAD_S));
-    let tracks = modal::campbell(&solver, &rad, count, Solver::Reduced(usize::MAX))?;
-    Ok(CampbellReport {
-        speeds_rpm: speeds_rpm.to_vec(),
-        modes: tracks
-            .into_iter()
-            .map(|t| CampbellRow {
-                key: t.key,
-                label: t.label,
-                frequencies_hz: t.frequencies_hz[lead..].to_vec(),
-                whirl: t.whirl[lead..].to_vec(),
-                log_dec: t.log_dec[lead..].to_vec(),
-            })
-            .collect(),
-    })
+        let count = check_count(count)?;
+        for &s in speeds_rpm {
+            SPEED_RPM.check("speeds_rpm", s)?;
+        }
+        let solver = ModalSolver::new(&self.asm)?;
+        // Modes keep their standstill names: when the diagram starts above zero, the
+        // modes are followed up from standstill in LEAD_IN steps that are then dropped.
+        let mut rad: Vec<f64> = Vec::new();
+        let first = speeds_rpm.first().copied().unwrap_or(0.0);
+        let lead = if first != 0.0 { LEAD_IN } else { 0 };
+        rad.extend((0..lead).map(|i| first * i as f64 / lead as f64 / RPM_PER_RAD_S));
+        rad.extend(speeds_rpm.iter().map(|r| r / RPM_PER_RAD_S));
+        let tracks = modal::campbell(&solver, &rad, count, Solver::Reduced(usize::MAX))?;
+        Ok(CampbellReport {
+            speeds_rpm: speeds_rpm.to_vec(),
+            modes: tracks
+                .into_iter()
+                .map(|t| CampbellRow {
+                    key: t.key,
+                    label: t.label,
+                    frequencies_hz: t.frequencies_hz[lead..].to_vec(),
+                    whirl: t.whirl[lead..].to_vec(),
+                    log_dec: t.log_dec[lead..].to_vec(),
+                })
+                .collect(),
+        })
     }
 }
 
@@ -278,44 +278,44 @@ pub fn train_campbell(
 impl Wheelset {
     /// See [`train_campbell`].
     pub fn train_campbell(&self, diameter_mm: f64, speeds_kmh: &[f64], count: usize, orders: (u32, u32), track: ModeKey) -> Result<TrainCampbell, Errors> {
-    DIAMETER_MM.check("diameter_mm", diameter_mm)?;
-    crate::limits::ORDER.check("order_min", f64::from(orders.0))?;
-    crate::limits::ORDER.check("order_max", f64::from(orders.1))?;
-    if speeds_kmh.len() < 2 || speeds_kmh.len() > modal::MAX_CAMPBELL_SPEEDS {
-        return Err(Error::new("speeds_kmh", format!("give 2 to {} speeds, got {}", modal::MAX_CAMPBELL_SPEEDS, speeds_kmh.len())).into());
-    }
-    let rpm: Vec<f64> = speeds_kmh
-        .iter()
-        .map(|&v| Ok(spin_from_train(v, diameter_mm)? * RPM_PER_RAD_S))
-        .collect::<Result<_, Errors>>()?;
-    let report = self.campbell(&rpm, count)?;
-    let tracked = report.modes.iter().position(|m| m.key == track);
-    let mut crossings = Vec::new();
-    if let Some(t) = tracked {
-        let f = &report.modes[t].frequencies_hz;
-        let d_m = mm_to_m(diameter_mm);
-        for n in orders.0..=orders.1 {
-            let excite = |v_kmh: f64| f64::from(n) * kmh_to_m_s(v_kmh) / (std::f64::consts::PI * d_m);
-            for i in 1..speeds_kmh.len() {
-                let (v0, v1) = (speeds_kmh[i - 1], speeds_kmh[i]);
-                let (g0, g1) = (f[i - 1] - excite(v0), f[i] - excite(v1));
-                if g0 == 0.0 || g0.signum() != g1.signum() {
-                    let t = if g1 == g0 { 0.0 } else { g0 / (g0 - g1) };
-                    let v = v0 + t * (v1 - v0);
-                    crossings.push(Crossing { order: n, speed_kmh: v, frequency_hz: excite(v) });
+        DIAMETER_MM.check("diameter_mm", diameter_mm)?;
+        crate::limits::ORDER.check("order_min", f64::from(orders.0))?;
+        crate::limits::ORDER.check("order_max", f64::from(orders.1))?;
+        if speeds_kmh.len() < 2 || speeds_kmh.len() > modal::MAX_CAMPBELL_SPEEDS {
+            return Err(Error::new("speeds_kmh", format!("give 2 to {} speeds, got {}", modal::MAX_CAMPBELL_SPEEDS, speeds_kmh.len())).into());
+        }
+        let rpm: Vec<f64> = speeds_kmh
+            .iter()
+            .map(|&v| Ok(spin_from_train(v, diameter_mm)? * RPM_PER_RAD_S))
+            .collect::<Result<_, Errors>>()?;
+        let report = self.campbell(&rpm, count)?;
+        let tracked = report.modes.iter().position(|m| m.key == track);
+        let mut crossings = Vec::new();
+        if let Some(t) = tracked {
+            let f = &report.modes[t].frequencies_hz;
+            let d_m = mm_to_m(diameter_mm);
+            for n in orders.0..=orders.1 {
+                let excite = |v_kmh: f64| f64::from(n) * kmh_to_m_s(v_kmh) / (std::f64::consts::PI * d_m);
+                for i in 1..speeds_kmh.len() {
+                    let (v0, v1) = (speeds_kmh[i - 1], speeds_kmh[i]);
+                    let (g0, g1) = (f[i - 1] - excite(v0), f[i] - excite(v1));
+                    if g0 == 0.0 || g0.signum() != g1.signum() {
+                        let t = if g1 == g0 { 0.0 } else { g0 / (g0 - g1) };
+                        let v = v0 + t * (v1 - v0);
+                        crossings.push(Crossing { order: n, speed_kmh: v, frequency_hz: excite(v) });
+                    }
                 }
             }
         }
-    }
-    Ok(TrainCampbell {
-        diameter_mm,
-        speeds_kmh: speeds_kmh.to_vec(),
-        speeds_rpm: rpm,
-        modes: report.modes,
-        tracked_mode: tracked,
-        orders: [orders.0, orders.1],
-        crossings,
-    })
+        Ok(TrainCampbell {
+            diameter_mm,
+            speeds_kmh: speeds_kmh.to_vec(),
+            speeds_rpm: rpm,
+            modes: report.modes,
+            tracked_mode: tracked,
+            orders: [orders.0, orders.1],
+            crossings,
+        })
     }
 }
 

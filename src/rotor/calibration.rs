@@ -11,7 +11,7 @@ use serde::Serialize;
 use crate::error::{Error, Errors};
 use crate::rotor::modal::{ModalSolver, ModeKey, Solver};
 use crate::rotor::wheelset::WheelsetParameters;
-use crate::rotor::{assemble, RotorModel};
+use crate::rotor::{assemble, Assembled, RotorModel};
 
 /// Bisection steps at most; each halves the bracket.
 pub const MAX_STEPS: usize = 60;
@@ -71,9 +71,13 @@ pub fn parse_mode(label: &str) -> Result<ModeKey, Errors> {
 
 /// Frequency (Hz, at standstill) of the lowest mode with this key.
 pub fn key_frequency(model: &RotorModel, key: ModeKey) -> Result<f64, Errors> {
+    key_frequency_assembled(&assemble(model)?, key)
+}
+
+/// [`key_frequency`] of a model already assembled.
+pub fn key_frequency_assembled(asm: &Assembled, key: ModeKey) -> Result<f64, Errors> {
     let label = key.to_string();
-    let asm = assemble(model)?;
-    let modes = ModalSolver::new(&asm)?.modes(0.0, MODES_SEARCHED, Solver::Reduced(usize::MAX))?;
+    let modes = ModalSolver::new(asm)?.modes(0.0, MODES_SEARCHED, Solver::Reduced(usize::MAX))?;
     modes.iter().find(|m| m.key == key).map(|m| m.frequency_hz).ok_or_else(|| {
         let labels: Vec<String> = modes.iter().map(|m| format!("{} ({:.1} Hz)", m.label, m.frequency_hz)).collect();
         bad("mode", format!("no mode labelled '{label}' among the lowest {MODES_SEARCHED}: {}", labels.join(", ")))
