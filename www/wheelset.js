@@ -1,5 +1,5 @@
 // The wheelset panel: model tables, axle drawing, modes, mode shape, Campbell
-// diagram. Wires inputs to the wasm calls and results to the DOM; no physics here.
+// diagram. Wires inputs to the wheelset worker and its results to the DOM; no physics here.
 
 const $ = (id) => document.getElementById(id);
 const fmt = (x, d = 1) => Number(x).toFixed(d);
@@ -27,7 +27,7 @@ function widthOf(id, min = 320, max = 1200) {
 export function initWheelset(wp, calc) {
   const columns = wp.modelColumns();
   const presets = wp.wheelsetPresets();
-  const st = { table: structuredClone(presets[0].table), model: null, modes: null, selected: null, campbell: null, timer: null };
+  const st = { table: structuredClone(presets[0].table), modes: null, shapeSvgs: null, selected: null, campbell: null, timer: null, pending: null, seq: 0 };
   window.wheelPolygon.wheelset = st;
 
   const select = $('preset');
@@ -103,10 +103,8 @@ export function initWheelset(wp, calc) {
   }
 
   function drawShape() {
-    const mode = st.modes?.modes[st.selected];
-    if (!mode) return;
-    const w = widthOf('mode-shape', 320, 900);
-    svgInto('mode-shape', st.model.modeShapeSvg(mode, w, Math.round(w * 0.55)));
+    const svg = st.shapeSvgs?.[st.selected];
+    if (svg) svgInto('mode-shape', svg);
   }
 
   function renderCrossings(c, report) {
@@ -121,36 +119,58 @@ export function initWheelset(wp, calc) {
     }
   }
 
-  function refresh() {
-    const t0 = performance.now();
-    const { form, report } = calc();
-    if (!report) return;
-    const { diameter_mm, speed_kmh, speed_min_kmh, speed_max_kmh, order_min, order_max } = report.input;
-    try {
-      // One parse and assembly per edit; every result below reuses it.
-      const model = new wp.Wheelset(st.table);
-      st.model?.free();
-      st.model = model;
-      svgInto('axle', model.axleSvg(widthOf('axle'), 260));
-      st.modes = model.modes(speed_kmh, diameter_mm, 12, true);
-      if (st.selected == null || st.selected >= st.modes.modes.length) {
-        const k = st.modes.modes.findIndex((m) => m.constant_frequency);
-        st.selected = k >= 0 ? k : 0;
-      }
-      st.campbell = model.campbell(diameter_mm, speed_min_kmh, speed_max_kmh, 37, 10, order_min, order_max);
-    } catch (err) {
-      showModelError(err);
+  // The model is built and solved in a Web Worker (wheelset-worker.js); only the
+  // latest request's answer is shown.
+  const worker = new Worker(new URL('./wheelset-worker.js', import.meta.url), { type: 'module' });
+  worker.onerror = (ev) => {
+    $('model-err').textContent = `The wheelset worker failed: ${ev.message || 'it could not be loaded'}. Reload the page.`;
+  };
+  worker.onmessage = (ev) => {
+    const { id, kind, result, message, errors } = ev.data;
+    const pending = st.pending;
+    if (!pending || id !== pending.id) return;
+    st.pending = null;
+    if (kind === 'error') {
+      showModelError({ message, errors });
       $('model-status').textContent = 'Showing the last valid model results: correct the marked value.';
       return;
     }
+    show(result, pending);
+  };
+
+  function refresh() {
+    const { report } = calc();
+    if (!report) return;
+    const { diameter_mm, speed_kmh, speed_min_kmh, speed_max_kmh, order_min, order_max } = report.input;
+    const id = (st.seq = (st.seq ?? 0) + 1);
+    st.pending = { id, report, t0: performance.now() };
+    worker.postMessage({
+      id,
+      table: st.table,
+      view: {
+        speed_kmh, diameter_mm, speed_min_kmh, speed_max_kmh, order_min, order_max,
+        axle_width_px: widthOf('axle'), shape_width_px: widthOf('mode-shape', 320, 900), campbell_width_px: widthOf('campbell'),
+      },
+    });
+  }
+
+  function show(result, { report, t0 }) {
+    const { diameter_mm, speed_kmh } = report.input;
+    st.modes = result.modes;
+    st.shapeSvgs = result.shapeSvgs;
+    st.campbell = result.campbell;
+    if (st.selected == null || st.selected >= st.modes.modes.length) {
+      const k = st.modes.modes.findIndex((m) => m.constant_frequency);
+      st.selected = k >= 0 ? k : 0;
+    }
     $('model-err').textContent = '';
     for (const input of document.querySelectorAll('.model-tables input')) input.removeAttribute('aria-invalid');
+    svgInto('axle', result.axleSvg);
     $('modes-speed').textContent = fmt(speed_kmh, 1);
     $('modes-diameter').textContent = fmt(diameter_mm, 1);
     renderModes(st.modes);
     drawShape();
-    const w = widthOf('campbell');
-    svgInto('campbell', wp.campbellSvg(st.campbell, w, Math.round(w * 0.6)));
+    svgInto('campbell', result.campbellSvg);
     renderCrossings(st.campbell, report);
     const tracked = st.modes.modes.find((m) => m.constant_frequency);
     const use = $('use-model-f1');
@@ -161,9 +181,8 @@ export function initWheelset(wp, calc) {
     }
     st.lastMs = performance.now() - t0;
     $('model-status').textContent = `${st.modes.degrees_of_freedom} degrees of freedom, `
-      + `${st.modes.basis_modes} basis modes; solved in ${fmt(st.lastMs, 0)} ms.`;
+      + `${st.modes.basis_modes} basis modes; solved off the page in ${fmt(result.ms, 0)} ms, shown ${fmt(st.lastMs, 0)} ms after the edit.`;
     window.wheelPolygon.wheelsetReady = true;
-    void form;
   }
 
   function schedule() {
@@ -197,7 +216,7 @@ export function initWheelset(wp, calc) {
   });
   $('save-model').addEventListener('click', () => {
     try {
-      calc.download('wheelset-model.json', (st.model ?? new wp.Wheelset(st.table)).modelJson(), 'application/json');
+      calc.download('wheelset-model.json', wp.modelJsonFromTable(st.table), 'application/json');
     } catch (err) {
       showModelError(err);
     }
