@@ -61,6 +61,77 @@ pub const ORDER: Limit = Limit {
     min_inclusive: true,
 };
 
+/// The wheel's mass eccentricity (unbalance) in a wheel–track run. The paper
+/// uses 0.1 mm; 10 mm is far beyond any balanced wheelset.
+pub const ECCENTRICITY_MM: Limit = Limit {
+    what: "mass eccentricity",
+    unit: "mm",
+    min: 0.0,
+    max: 10.0,
+    min_inclusive: true,
+};
+/// A roughness level per order (wheel or rail), dB re 1 µm.
+pub const ROUGHNESS_DB: Limit = Limit {
+    what: "roughness level",
+    unit: "dB re 1 µm",
+    min: -60.0,
+    max: 40.0,
+    min_inclusive: true,
+};
+/// The wear coefficient K_w of the paper's equation (2), kg/(N·m).
+pub const WEAR_COEFFICIENT: Limit = Limit {
+    what: "wear coefficient K_w",
+    unit: "kg/(N·m)",
+    min: 0.0,
+    max: 1e-3,
+    min_inclusive: false,
+};
+/// The wear band width b_w, mm.
+pub const BAND_WIDTH_MM: Limit = Limit {
+    what: "wear band width",
+    unit: "mm",
+    min: 0.0,
+    max: 200.0,
+    min_inclusive: false,
+};
+/// The mean traction creepage of a run (dimensionless).
+pub const TRACTION_CREEPAGE: Limit = Limit {
+    what: "traction creepage",
+    unit: "",
+    min: -0.1,
+    max: 0.1,
+    min_inclusive: true,
+};
+/// Distance run in a wear prediction, and its feedback step, km.
+pub const DISTANCE_KM: Limit = Limit {
+    what: "distance",
+    unit: "km",
+    min: 0.0,
+    max: 2.0e6,
+    min_inclusive: false,
+};
+/// Wheel revolutions simulated in one wear run (per step in feedback).
+pub const REVOLUTIONS: Limit = Limit {
+    what: "revolutions simulated",
+    unit: "",
+    min: 1.0,
+    max: 400.0,
+    min_inclusive: true,
+};
+
+/// Largest wheelset model file read (JSON), bytes: a model has tens of elements,
+/// a few kilobytes; this leaves room for comments and long names.
+pub const MAX_MODEL_FILE_BYTES: usize = 2_000_000;
+
+/// Rejects a model file larger than [`MAX_MODEL_FILE_BYTES`] before it is read.
+pub fn check_model_file_size(bytes: f64) -> Result<(), Error> {
+    if bytes.is_finite() && bytes >= 0.0 && bytes <= MAX_MODEL_FILE_BYTES as f64 {
+        Ok(())
+    } else {
+        Err(Error::new("model", format!("model file is {bytes} bytes; the limit is {MAX_MODEL_FILE_BYTES}")))
+    }
+}
+
 /// How many constant frequencies one request may carry.
 pub const MAX_FREQUENCIES: usize = 8;
 

@@ -78,15 +78,20 @@ fn reject_unknown_keys(value: &JsValue, allowed: &[&str], what: &str) -> Result<
     Ok(())
 }
 
-/// Reads a page form: an object of strings (numbers are accepted and turned to text).
+/// Reads the calculator's form: an object of strings (numbers are accepted and turned to text).
 fn form_from_js(value: JsValue) -> Result<BTreeMap<String, String>, JsValue> {
+    form_keys_from_js(value, &calculator::FORM_KEYS)
+}
+
+/// Reads a page form with these keys; other keys are ignored.
+fn form_keys_from_js(value: JsValue, keys: &[&str]) -> Result<BTreeMap<String, String>, JsValue> {
     if !value.is_object() || value.is_null() || js_sys::Array::is_array(&value) {
         return Err(js_error(
             &Error::new("form", "the form must be an object of field names to text").into(),
         ));
     }
     let mut form = BTreeMap::new();
-    for key in calculator::FORM_KEYS {
+    for &key in keys {
         let v = js_sys::Reflect::get(&value, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
         if v.is_undefined() || v.is_null() {
             continue;
@@ -129,6 +134,13 @@ pub fn default_input() -> Result<JsValue, JsValue> {
 
 /// Runs the calculator on a typed input object
 /// (`{diameter_mm, speed_kmh, frequencies_hz: [...], …}`; missing fields take defaults).
+/// The calculator form's fields: `[{key, label, hint, unit, default, min, max,
+/// range, optional, integer, choices}]`, in the form's order.
+#[wasm_bindgen(js_name = calculatorFields)]
+pub fn calculator_fields() -> Result<JsValue, JsValue> {
+    to_js(&calculator::fields())
+}
+
 #[wasm_bindgen]
 pub fn calculate(input: JsValue) -> Result<JsValue, JsValue> {
     reject_unknown_keys(&input, &calculator::FORM_KEYS, "calculator input")?;
@@ -292,6 +304,13 @@ pub fn model_table_from_json(text: JsValue) -> Result<JsValue, JsValue> {
     let text = &text_arg("text", text)?;
     let m = RotorModel::from_json(text).map_err(errs)?;
     to_js(&ModelTable::from_model(&m))
+}
+
+/// Throws the module's message when a model file of this many bytes is too large
+/// to read (the page checks before reading the file).
+#[wasm_bindgen(js_name = checkModelFileSize)]
+pub fn check_model_file_size(bytes: f64) -> Result<(), JsValue> {
+    crate::limits::check_model_file_size(bytes).map_err(|e| errs(e.into()))
 }
 
 /// The editing table as a model file (JSON text, SI units) to save.
@@ -682,4 +701,98 @@ pub fn model_mode_frequency(table: JsValue, label: JsValue) -> Result<f64, JsVal
 pub fn hertz_creep(diameter_mm: f64, wheel_load_n: f64) -> Result<JsValue, JsValue> {
     crate::limits::DIAMETER_MM.check("diameter_mm", diameter_mm).map_err(|e| errs(e.into()))?;
     to_js(&crate::wheel_rail::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, wheel_load_n).map_err(errs)?)
+}
+
+// ---- The predicted-polygons form (app::polygons) ----
+
+use crate::app::polygons;
+
+fn wear_mode_arg(mode: JsValue) -> Result<wear::Evolution, JsValue> {
+    match text_arg("mode", mode)?.as_str() {
+        "paper" => Ok(wear::Evolution::Paper),
+        "feedback" => Ok(wear::Evolution::Feedback),
+        other => Err(js_error(&Error::new("wear_mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", crate::limits::clip(other))).into())),
+    }
+}
+
+/// The predicted-polygons form's fields with this mode's (`paper` or `feedback`) defaults.
+#[wasm_bindgen(js_name = wearFields)]
+pub fn wear_fields(mode: JsValue) -> Result<JsValue, JsValue> {
+    to_js(&polygons::fields(wear_mode_arg(mode)?))
+}
+
+fn wear_form_from_js(form: JsValue, diameter_mm: f64) -> Result<(BTreeMap<String, String>, polygons::WearForm), JsValue> {
+    let map = form_keys_from_js(form, &polygons::keys())?;
+    let read = polygons::WearForm::read(&map, diameter_mm).map_err(errs)?;
+    Ok((map, read))
+}
+
+/// The polygons at the form's speeds (`form`: the predicted-polygons form's text
+/// by key) on the wheelset table's model, one speed per `step(progress)`.
+#[wasm_bindgen]
+pub struct PolygonsJob {
+    inner: polygons::Polygons,
+}
+
+#[wasm_bindgen]
+impl PolygonsJob {
+    #[wasm_bindgen(constructor)]
+    pub fn new(table: JsValue, form: JsValue, diameter_mm: f64) -> Result<PolygonsJob, JsValue> {
+        let (_, read) = wear_form_from_js(form, diameter_mm)?;
+        let m = table_from_js(table)?;
+        Ok(PolygonsJob { inner: polygons::Polygons::new(&m, read).map_err(errs)? })
+    }
+
+    /// Computes the next speed; `progress(fraction of the whole job)` is called as
+    /// it advances. False once all are done.
+    pub fn step(&mut self, progress: &js_sys::Function) -> Result<bool, JsValue> {
+        self.inner
+            .step(&mut |f| {
+                let _ = progress.call1(&JsValue::NULL, &JsValue::from_f64(f));
+                true
+            })
+            .map_err(errs)
+    }
+
+    /// The speed the next step computes, km/h (undefined when done).
+    #[wasm_bindgen(js_name = nextSpeedKmh)]
+    pub fn next_speed_kmh(&self) -> Option<f64> {
+        self.inner.next_speed_kmh()
+    }
+
+    pub fn done(&self) -> usize {
+        self.inner.done()
+    }
+
+    pub fn len(&self) -> usize {
+        self.inner.len()
+    }
+
+    /// `{reports, runs, rows, exaggeration, summary}`.
+    pub fn report(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.report().map_err(errs)?)
+    }
+}
+
+#[wasm_bindgen(js_class = WearSweep)]
+impl WearSweep {
+    /// The sweep of the predicted-polygons form (its from, to and step fields).
+    #[wasm_bindgen(js_name = fromForm)]
+    pub fn from_form(table: JsValue, form: JsValue, diameter_mm: f64) -> Result<WearSweep, JsValue> {
+        let (map, read) = wear_form_from_js(form, diameter_mm)?;
+        let input = read.sweep(&map).map_err(errs)?;
+        let m = table_from_js(table)?;
+        Ok(WearSweep { inner: app_wear::Sweep::new(&m, &input).map_err(errs)? })
+    }
+}
+
+/// Checks the predicted-polygons form without running it (the page calls this
+/// before starting a worker, so a bad field is marked at once).
+#[wasm_bindgen(js_name = checkWearForm)]
+pub fn check_wear_form(form: JsValue, diameter_mm: f64, sweep: bool) -> Result<(), JsValue> {
+    let (map, read) = wear_form_from_js(form, diameter_mm)?;
+    if sweep {
+        read.sweep(&map).map_err(errs)?;
+    }
+    Ok(())
 }

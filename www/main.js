@@ -4,10 +4,9 @@ import { initWheelset } from './wheelset.js';
 import { initMeasured, initFleet } from './measured.js';
 import { initWear } from './wear.js';
 
-const FIELDS = [
-  'diameter_mm', 'speed_kmh', 'frequencies_hz', 'tolerance_hz', 'diameter_new_mm',
-  'diameter_limit_mm', 'speed_min_kmh', 'speed_max_kmh', 'order_min', 'order_max',
-];
+// The calculator's fields (key, label, unit, default, range) come from the module.
+let FIELDS = [];
+let CATALOGUE = [];
 const SAMPLE_RECORDS = 'diameter_mm,speed_kmh,order\n915,300,20\n875,300,19\n830,300,18\n';
 
 const $ = (id) => document.getElementById(id);
@@ -221,11 +220,21 @@ function exportSvg() {
   }
 }
 
-function fillForm(defaults) {
-  for (const k of FIELDS) {
-    const v = params.get(k);
-    $(k).value = v ?? (Array.isArray(defaults[k]) ? defaults[k].join(', ') : String(defaults[k]));
+function describeFields() {
+  for (const f of CATALOGUE) {
+    const label = document.querySelector(`label[for="${f.key}"]`);
+    if (label) {
+      label.replaceChildren(f.label);
+      if (f.hint) label.append(' ', Object.assign(document.createElement('span'), { className: 'hint', textContent: `(${f.hint})` }));
+    }
+    const unit = $(f.key).parentElement.querySelector('.unit');
+    if (unit && f.unit) unit.textContent = f.unit;
+    if (f.range) $(f.key).title = `Allowed: ${f.range}`;
   }
+}
+
+function fillForm() {
+  for (const f of CATALOGUE) $(f.key).value = params.get(f.key) ?? f.default;
   $('records').value = params.get('records') ?? SAMPLE_RECORDS;
 }
 
@@ -240,13 +249,15 @@ async function main() {
       + 'opening index.html from disk does not load WebAssembly.';
     return;
   }
-  const defaults = wp.defaultInput();
+  CATALOGUE = wp.calculatorFields();
+  FIELDS = CATALOGUE.map((f) => f.key);
   $('version').textContent = wp.version();
-  fillForm(defaults);
+  describeFields();
+  fillForm();
   $('inputs').addEventListener('input', update);
   $('inputs').addEventListener('submit', (ev) => ev.preventDefault());
   $('reset').addEventListener('click', () => {
-    for (const k of FIELDS) $(k).value = Array.isArray(defaults[k]) ? defaults[k].join(', ') : String(defaults[k]);
+    for (const f of CATALOGUE) $(f.key).value = f.default;
     update();
   });
   $('copy-link').addEventListener('click', async () => {

@@ -1,7 +1,6 @@
 // The wear worker: runs the long wheel–track simulations off the page's main
-// thread and reports progress. Charts are drawn by the page (plotters measures
-// text through the DOM, which a worker does not have). The page cancels a run by
-// terminating this worker and starting a fresh one.
+// thread and reports progress. The page cancels a run by terminating this worker
+// and starting a fresh one.
 import init, * as wp from './pkg/wheel_polygon.js';
 
 const ready = init();
@@ -10,30 +9,24 @@ function fail(id, err) {
   postMessage({ id, kind: 'error', message: String(err?.message ?? err), errors: Array.isArray(err?.errors) ? err.errors : null });
 }
 
-// Polygons at a list of speeds: a wear prediction and a wheel–track run (for the
-// displacement spectrum and the time histories) per speed.
-async function polygons(id, { table, wear, simulation, speeds }) {
-  const reports = [];
-  const runs = [];
-  const n = speeds.length;
-  for (let i = 0; i < n; i++) {
-    const w = structuredClone(wear);
-    w.simulation.speed_kmh = speeds[i];
-    const r = wp.wearPredict(table, w, (f) => postMessage({ id, kind: 'progress', fraction: (i + 0.8 * f) / n, what: `${speeds[i]} km/h: wear` }));
-    reports.push(r);
-    const s = structuredClone(simulation);
-    s.speed_kmh = speeds[i];
-    const t = wp.transientRun(table, s);
-    // Histories only for the first speed: they are large (one row per time step).
-    if (i > 0) t.csv = '';
-    runs.push(t);
-    postMessage({ id, kind: 'progress', fraction: (i + 1) / n, what: `${speeds[i]} km/h done` });
+// Polygons at the form's speeds: the module's job runs a wear prediction and a
+// wheel–track run per speed, one speed per step.
+function polygons(id, { table, form, diameter_mm }) {
+  const job = new wp.PolygonsJob(table, form, diameter_mm);
+  try {
+    for (;;) {
+      const v = job.nextSpeedKmh();
+      if (v === undefined) break;
+      job.step((f) => postMessage({ id, kind: 'progress', fraction: f, what: `${v} km/h` }));
+    }
+    postMessage({ id, kind: 'done', result: { polygons: job.report() } });
+  } finally {
+    job.free();
   }
-  postMessage({ id, kind: 'done', result: { reports, runs } });
 }
 
-async function sweep(id, { table, wear, speeds }) {
-  const s = new wp.WearSweep(table, wear, speeds);
+function sweep(id, { table, form, diameter_mm }) {
+  const s = wp.WearSweep.fromForm(table, form, diameter_mm);
   try {
     const n = s.len();
     while (s.step()) {

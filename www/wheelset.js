@@ -42,13 +42,10 @@ export function initWheelset(wp, calc) {
     $('model-err').textContent = list.map((e) => e.message).join(' ');
     for (const input of document.querySelectorAll('.model-tables input')) input.removeAttribute('aria-invalid');
     for (const { field } of list) {
-      // "shaft[3].length_m" -> the input of that row and column.
+      // "shaft[3].length_mm" names the table, row and column of the cell typed.
       const m = /^(shaft|disks|supports)\[(\d+)\]\.(\w+)$/.exec(field ?? '');
       if (!m) continue;
-      const stem = m[3].replace(/_(m|n_m|n_s_m|pa)$/, '');
-      for (const input of document.querySelectorAll(`input[data-table="${m[1]}"][data-row="${m[2]}"]`)) {
-        if (input.dataset.key.startsWith(stem)) input.setAttribute('aria-invalid', 'true');
-      }
+      document.querySelector(`input[data-table="${m[1]}"][data-row="${m[2]}"][data-key="${m[3]}"]`)?.setAttribute('aria-invalid', 'true');
     }
   }
 
@@ -129,8 +126,8 @@ export function initWheelset(wp, calc) {
     const { id, kind, result, message, errors } = ev.data;
     const pending = st.pending;
     if (!pending || id !== pending.id) return;
-    st.pending = null;
     if (kind === 'error') {
+      st.pending = null;
       showModelError({ message, errors });
       $('model-status').textContent = 'Showing the last valid model results: correct the marked value.';
       return;
@@ -154,7 +151,10 @@ export function initWheelset(wp, calc) {
     });
   }
 
-  function show(result, { report, t0 }) {
+  // The answer goes on screen one piece per animation frame (numbers, axle, mode
+  // shape, Campbell diagram), so no single task re-lays out and paints all of it.
+  let frame = 0;
+  function show(result, { id, report, t0 }) {
     const { diameter_mm, speed_kmh } = report.input;
     st.modes = result.modes;
     st.shapeSvgs = result.shapeSvgs;
@@ -165,12 +165,9 @@ export function initWheelset(wp, calc) {
     }
     $('model-err').textContent = '';
     for (const input of document.querySelectorAll('.model-tables input')) input.removeAttribute('aria-invalid');
-    svgInto('axle', result.axleSvg);
     $('modes-speed').textContent = fmt(speed_kmh, 1);
     $('modes-diameter').textContent = fmt(diameter_mm, 1);
     renderModes(st.modes);
-    drawShape();
-    svgInto('campbell', result.campbellSvg);
     renderCrossings(st.campbell, report);
     const tracked = st.modes.modes.find((m) => m.constant_frequency);
     const use = $('use-model-f1');
@@ -179,10 +176,25 @@ export function initWheelset(wp, calc) {
       use.textContent = `Use ${fmt(tracked.damped_frequency_hz, 1)} Hz (${tracked.label}) as f1`;
       use.dataset.hz = fmt(tracked.damped_frequency_hz, 1);
     }
-    st.lastMs = performance.now() - t0;
-    $('model-status').textContent = `${st.modes.degrees_of_freedom} degrees of freedom, `
-      + `${st.modes.basis_modes} basis modes; solved off the page in ${fmt(result.ms, 0)} ms, shown ${fmt(st.lastMs, 0)} ms after the edit.`;
-    window.wheelPolygon.wheelsetReady = true;
+    const steps = [
+      () => svgInto('axle', result.axleSvg),
+      () => drawShape(),
+      () => svgInto('campbell', result.campbellSvg),
+      () => {
+        st.lastMs = performance.now() - t0;
+        if (st.pending?.id === id) st.pending = null;
+        $('model-status').textContent = `${st.modes.degrees_of_freedom} degrees of freedom, `
+          + `${st.modes.basis_modes} basis modes; solved off the page in ${fmt(result.ms, 0)} ms, shown ${fmt(st.lastMs, 0)} ms after the edit.`;
+        window.wheelPolygon.wheelsetReady = true;
+      },
+    ];
+    const mine = ++frame;
+    const next = () => {
+      if (mine !== frame) return; // a newer answer took over
+      steps.shift()();
+      if (steps.length) requestAnimationFrame(next);
+    };
+    requestAnimationFrame(next);
   }
 
   function schedule() {
@@ -202,7 +214,7 @@ export function initWheelset(wp, calc) {
     const file = ev.target.files?.[0];
     if (!file) return;
     try {
-      if (file.size > 2_000_000) throw new Error(`model file is ${file.size} bytes; the limit is 2000000`);
+      wp.checkModelFileSize(file.size);
       st.table = wp.modelTableFromJson(await file.text());
     } catch (err) {
       showModelError(err);

@@ -82,6 +82,26 @@ pub const FORM_KEYS: [&str; 10] = [
     "tolerance_hz",
 ];
 
+/// The calculator form's fields, in [`FORM_KEYS`]'s order, with the defaults.
+pub fn fields() -> Vec<super::fields::Field> {
+    use super::fields::Field;
+    let d = CalculatorInput::default().to_form();
+    let f = |key: &'static str, label: &'static str, limit: &Limit| Field::number(key, label, limit, d[key].clone());
+    let lobes = Limit { unit: "lobes", ..ORDER };
+    vec![
+        f("diameter_mm", "Wheel diameter", &DIAMETER_MM),
+        f("speed_kmh", "Cruise speed", &SPEED_KMH),
+        Field { default: d["frequencies_hz"].replace(',', ", "), ..f("frequencies_hz", "f1, one or more", &FREQUENCY_HZ).hint("comma-separated") },
+        f("diameter_new_mm", "New", &DIAMETER_MM),
+        f("diameter_limit_mm", "Limit", &DIAMETER_MM),
+        f("speed_min_kmh", "Speed from", &SPEED_KMH),
+        f("speed_max_kmh", "to", &SPEED_KMH),
+        f("order_min", "Orders from", &lobes).integer(),
+        f("order_max", "to", &lobes).integer(),
+        f("tolerance_hz", "Tolerance ±", &TOLERANCE_HZ),
+    ]
+}
+
 struct Collector(Vec<Error>);
 
 impl Collector {
@@ -674,6 +694,16 @@ pub fn estimate_csv(text: &str) -> Result<EstimateReport, Errors> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_fields_are_the_form_keys_and_read_back_as_the_defaults() {
+        let f = fields();
+        assert_eq!(f.iter().map(|x| x.key).collect::<Vec<_>>(), FORM_KEYS);
+        let form: BTreeMap<String, String> = f.iter().map(|x| (x.key.to_string(), x.default.clone())).collect();
+        assert_eq!(CalculatorInput::from_form(&form).unwrap(), CalculatorInput::default());
+        assert_eq!(f[0].range, "between 300 and 1500 mm");
+        assert!(f[7].integer && f[7].unit == "lobes");
+    }
 
     fn form(pairs: &[(&str, &str)]) -> BTreeMap<String, String> {
         pairs

@@ -408,3 +408,22 @@ mod tests {
         assert!(parse_alarms("25-15: 20").is_err());
     }
 }
+
+/// Polar plots draw the deviation × k on the wheel's outline; unless told, k makes
+/// the largest deviation this fraction of the radius.
+pub const POLAR_PEAK_FRACTION: f64 = 0.15;
+
+/// The exaggeration that draws a largest deviation of `peak_um` on a wheel of
+/// `diameter_mm` at [`POLAR_PEAK_FRACTION`] of the radius.
+pub fn exaggeration_for(peak_um: f64, diameter_mm: f64) -> f64 {
+    POLAR_PEAK_FRACTION * diameter_mm * 500.0 / peak_um.abs().max(1e-9)
+}
+
+/// The factor as people read it: 1500, 2.4e6.
+pub fn exaggeration_text(k: f64) -> String {
+    if k < 1e5 {
+        format!("{k:.0}")
+    } else {
+        format!("{k:.1e}")
+    }
+}

@@ -11,15 +11,18 @@
 //! | a measured wheel: profile file, order spectrum, bands, alarms | [`measured`] |
 //! | the fleet table | [`fleet`] |
 //! | the wheel–track run at one speed | [`transient`] |
-//! | predicted polygons, at one or several speeds, and speed sweeps | [`wear`] |
+//! | predicted polygons, at one or several speeds, and speed sweeps | [`wear`], the page's form [`polygons`] |
+//! | what a form's fields are (label, unit, default, range) | [`fields`] |
 //!
 //! [`crate::limits`] holds the allowed range of every quantity (one place, shared
 //! with the core's own checks) and [`table`] the CSV reader the file jobs share.
 
 pub mod calculator;
+pub mod fields;
 pub mod fleet;
 pub mod measured;
 pub mod model_table;
+pub mod polygons;
 pub mod records;
 pub mod table;
 pub mod transient;

@@ -174,9 +174,46 @@ impl ModelTable {
             proportional_damping: self.proportional_damping,
             notes: self.notes.clone(),
         };
-        m.validate()?;
+        m.validate().map_err(in_table_terms)?;
         Ok(m)
     }
+}
+
+/// The table's column key for a model file's field: `shaft[3].length_m` →
+/// `shaft[3].length_mm`, `supports[1].stiffness_vertical_n_m` → `…_mn_m`, so the
+/// page marks the cell that was typed.
+pub fn table_field(field: &str) -> String {
+    const SUFFIXES: [(&str, &str); 4] = [("_n_s_m", "_kn_s_m"), ("_n_m", "_mn_m"), ("_pa", "_gpa"), ("_m", "_mm")];
+    let (head, last) = field.rsplit_once('.').unwrap_or(("", field));
+    let renamed = match last {
+        "polar_inertia_kg_m2" | "diametral_inertia_kg_m2" | "density_kg_m3" => last.to_string(),
+        _ => SUFFIXES
+            .iter()
+            .find_map(|(from, to)| last.strip_suffix(from).map(|stem| format!("{stem}{to}")))
+            .unwrap_or_else(|| last.to_string()),
+    };
+    if head.is_empty() {
+        renamed
+    } else {
+        format!("{head}.{renamed}")
+    }
+}
+
+fn in_table_terms(e: Errors) -> Errors {
+    Errors(
+        e.0.into_iter()
+            .map(|mut x| {
+                let t = table_field(&x.field);
+                if t != x.field {
+                    if let Some(rest) = x.message.strip_prefix(&format!("{}:", x.field)) {
+                        x.message = format!("{t}:{rest}");
+                    }
+                    x.field = t;
+                }
+                x
+            })
+            .collect(),
+    )
 }
 
 #[cfg(test)]
@@ -194,6 +231,36 @@ mod tests {
         }
         assert!((back.supports[1].stiffness_vertical_n_m - 20e6).abs() < 1e-6);
         assert_eq!(back.material.youngs_modulus_pa, 2.059e11);
+    }
+
+    #[test]
+    fn errors_name_the_tables_columns() {
+        for (core, table) in [
+            ("shaft[3].length_m", "shaft[3].length_mm"),
+            ("shaft[0].inner_diameter_m", "shaft[0].inner_diameter_mm"),
+            ("disks[1].eccentricity_m", "disks[1].eccentricity_mm"),
+            ("disks[1].polar_inertia_kg_m2", "disks[1].polar_inertia_kg_m2"),
+            ("supports[0].stiffness_vertical_n_m", "supports[0].stiffness_vertical_mn_m"),
+            ("supports[0].damping_longitudinal_n_s_m", "supports[0].damping_longitudinal_kn_s_m"),
+            ("youngs_modulus_pa", "youngs_modulus_gpa"),
+            ("density_kg_m3", "density_kg_m3"),
+            ("disks[0].node", "disks[0].node"),
+        ] {
+            assert_eq!(table_field(core), table, "{core}");
+        }
+        let mut t = ModelTable::from_model(&WheelsetParameters::default().model());
+        t.shaft[2].length_mm = -1.0;
+        let e = t.to_model().unwrap_err();
+        assert_eq!(e.0[0].field, "shaft[2].length_mm");
+        assert!(e.0[0].message.starts_with("shaft[2].length_mm: "), "{}", e.0[0].message);
+        // Every column of the tables is a key the renaming can produce.
+        let cols = columns();
+        let v = serde_json::to_value(&t).unwrap();
+        for table in ["shaft", "disks", "supports"] {
+            for c in cols[table].as_array().unwrap() {
+                assert!(v[table][0].get(c[0].as_str().unwrap()).is_some(), "{table} {c}");
+            }
+        }
     }
 
     #[test]

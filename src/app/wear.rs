@@ -33,6 +33,9 @@ pub struct SweepReport {
     /// Amplitude of orders 1 … max_order at each speed (first wheel), µm: the heat map.
     pub amplitudes_um: Vec<Vec<f64>>,
     pub max_order: u32,
+    /// The dominant order is the largest of orders dominant_min_order … max_order.
+    #[serde(default)]
+    pub dominant_min_order: u32,
     pub diameter_mm: f64,
     pub mode: Evolution,
     pub engine: Engine,
@@ -147,6 +150,7 @@ impl Sweep {
                 dominant_amplitude_um: Vec::with_capacity(n),
                 amplitudes_um: Vec::with_capacity(n),
                 max_order: w.max_order,
+                dominant_min_order: w.dominant_min_order,
                 diameter_mm: w.simulation.diameter_mm,
                 mode: w.mode,
                 engine: if w.mode == Evolution::Paper { Engine::TimeDomain } else { w.engine },

@@ -9,6 +9,7 @@ use plotters::prelude::*;
 use super::{check_size, draw_error};
 use crate::error::{Error, Errors};
 use crate::app::measured::{Alarm, OrderLevel, PredictedOrder};
+pub use crate::app::measured::{exaggeration_for, exaggeration_text};
 
 fn check_profile(profile_um: &[f64]) -> Result<(), Errors> {
     if profile_um.len() < 8 || profile_um.iter().any(|v| !v.is_finite()) {
@@ -28,8 +29,8 @@ pub fn polar_svg_titled(profile_um: &[f64], diameter_mm: f64, exaggeration: Opti
     check_profile(profile_um)?;
     let (w, _) = check_size(width_px, width_px)?;
     let radius_um = diameter_mm * 500.0;
-    let peak = profile_um.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-9);
-    let k = exaggeration.unwrap_or(0.15 * radius_um / peak);
+    let peak = profile_um.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let k = exaggeration.unwrap_or_else(|| exaggeration_for(peak, diameter_mm));
     if !(k.is_finite() && k > 0.0) {
         return Err(Error::new("exaggeration", "the exaggeration factor must be a positive number").into());
     }
@@ -64,15 +65,6 @@ pub fn polar_svg_titled(profile_um: &[f64], diameter_mm: f64, exaggeration: Opti
         root.present().map_err(draw_error)?;
     }
     Ok((svg, k))
-}
-
-/// The factor as people read it: 1500, 2.4e6.
-pub fn exaggeration_text(k: f64) -> String {
-    if k < 1e5 {
-        format!("{k:.0}")
-    } else {
-        format!("{k:.1e}")
-    }
 }
 
 /// Deviation over the angle, µm.

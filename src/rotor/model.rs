@@ -79,9 +79,7 @@ fn check(errors: &mut Vec<Error>, field: String, limit: &Limit, value: f64) {
 impl RotorModel {
     /// Parses a model file, reporting the first JSON problem with its line and column.
     pub fn from_json(text: &str) -> Result<Self, Errors> {
-        if text.len() > 2_000_000 {
-            return Err(Error::new("model", format!("model file is {} bytes; the limit is 2000000", text.len())).into());
-        }
+        crate::limits::check_model_file_size(text.len() as f64)?;
         let m: RotorModel = serde_json::from_str(text)
             .map_err(|e| Errors::from(Error::new("model", format!("model file is not valid: {e}"))))?;
         m.validate()?;

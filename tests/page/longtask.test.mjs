@@ -23,12 +23,14 @@ test('no long task while typing in the calculator or editing the wheelset', asyn
   for (const d of ['915', '900', '880', '861.5']) {
     await page.fill('#diameter_mm', d);
     // The wheelset panel follows the calculator after its 200 ms pause; wait for this diameter.
-    await page.waitForFunction((x) => document.getElementById('modes-diameter').textContent === Number(x).toFixed(1), d, { timeout: 20000 });
+    await page.waitForFunction((x) => document.getElementById('modes-diameter').textContent === Number(x).toFixed(1)
+      && window.wheelPolygon.wheelset.pending === null, d, { timeout: 20000 });
     times.push(await shown());
   }
   for (const v of ['250', '300']) {
     await page.fill('#speed_kmh', v);
-    await page.waitForFunction((x) => document.getElementById('modes-speed').textContent === Number(x).toFixed(1), v, { timeout: 20000 });
+    await page.waitForFunction((x) => document.getElementById('modes-speed').textContent === Number(x).toFixed(1)
+      && window.wheelPolygon.wheelset.pending === null, v, { timeout: 20000 });
     times.push(await shown());
   }
   await page.click('#model-editor summary');
