@@ -241,6 +241,37 @@ impl Limit {
     }
 }
 
+/// Parses "START:STOP:COUNT" (a sweep of speeds, for example "240:350:111"):
+/// COUNT evenly spaced values from START up to STOP inclusive. START and STOP are
+/// each checked against `limit`, COUNT against `counts` (min, max); with COUNT 1
+/// the sweep is START alone. The one rule for every START:STOP:COUNT people type.
+pub fn parse_steps(field: &str, text: &str, limit: &Limit, counts: (usize, usize), example: &str) -> Result<Vec<f64>, Error> {
+    let parts: Vec<&str> = text.split(':').map(str::trim).collect();
+    let unit = if limit.unit.is_empty() { String::new() } else { format!(" in {}", limit.unit) };
+    if parts.len() != 3 {
+        return Err(Error::new(field, format!("give START:STOP:COUNT{unit}, for example {example}, got '{}'", clip(text))));
+    }
+    let start = limit.parse(field, parts[0])?;
+    let stop = limit.parse(field, parts[1])?;
+    let (lo, hi) = counts;
+    let n: usize = parts[2]
+        .parse()
+        .map_err(|_| Error::new(field, format!("COUNT must be a whole number from {lo} to {hi}, got '{}'", clip(parts[2]))))?;
+    if !(lo..=hi).contains(&n) {
+        return Err(Error::new(field, format!("the number of speeds must be between {lo} and {hi}, got {n}")));
+    }
+    if n == 1 {
+        return Ok(vec![start]);
+    }
+    if stop <= start {
+        return Err(Error::new(
+            field,
+            format!("the speeds must rise from START to STOP, got {} to {}{}", fmt_num(start), fmt_num(stop), if limit.unit.is_empty() { String::new() } else { format!(" {}", limit.unit) }),
+        ));
+    }
+    Ok((0..n).map(|i| start + (stop - start) * i as f64 / (n - 1) as f64).collect())
+}
+
 /// Shortens echoed user text so that a pasted megabyte does not become the message.
 pub fn clip(text: &str) -> String {
     const MAX: usize = 40;
@@ -336,6 +367,27 @@ pub fn check_frequencies(field: &str, values: &[f64]) -> Result<Vec<f64>, Error>
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn every_start_stop_count_follows_one_rule() {
+        let p = |t: &str, counts| parse_steps("speeds", t, &SPEED_KMH, counts, "240:350:111");
+        assert_eq!(p("240:350:111", (1, 400)).unwrap().len(), 111);
+        assert_eq!(p("240:350:111", (1, 400)).unwrap()[1], 241.0);
+        assert_eq!(p(" 100 : 300 : 3 ", (2, 10)).unwrap(), vec![100.0, 200.0, 300.0]);
+        assert_eq!(p("250:250:1", (1, 10)).unwrap(), vec![250.0]);
+        let msg = |t: &str, counts| p(t, counts).unwrap_err().message;
+        assert_eq!(msg("240:350", (1, 400)), "give START:STOP:COUNT in km/h, for example 240:350:111, got '240:350'");
+        assert_eq!(msg("350:240:10", (1, 400)), "the speeds must rise from START to STOP, got 350 to 240 km/h");
+        assert_eq!(msg("240:350:1", (2, 400)), "the number of speeds must be between 2 and 400, got 1");
+        assert_eq!(msg("240:350:100000", (1, 400)), "the number of speeds must be between 1 and 400, got 100000");
+        assert_eq!(msg("240:350:x", (1, 400)), "COUNT must be a whole number from 1 to 400, got 'x'");
+        // START and STOP are each checked against the quantity's range, at once.
+        assert_eq!(msg("240:700:10", (1, 400)), "speed must be above 0 and at most 600 km/h, got 700");
+        assert_eq!(msg("a:350:10", (1, 400)), "speed must be a number above 0 and at most 600 km/h, got 'a'");
+        // The field is the error's, never repeated in its message.
+        assert!(p("350:240:10", (1, 400)).unwrap_err().field == "speeds");
+    }
+
     use super::*;
 
     #[test]

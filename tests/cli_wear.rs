@@ -67,7 +67,7 @@ fn wear_errors_are_one_line_with_status_2() {
         (vec!["wear", &path, "--speed-kmh", "300", "--mode", "feedback", "--step-km", "1"], "200"),
         (vec!["wear", &path, "--speed-kmh", "300", "--time-step-s", "abc"], "number"),
         (vec!["wear", "/nonexistent.json", "--speed-kmh", "300"], "cannot read"),
-        (vec!["wear-sweep", &path, "--speeds-kmh", "350:240:3"], "lower to a higher"),
+        (vec!["wear-sweep", &path, "--speeds-kmh", "350:240:3"], "--speeds-kmh: the speeds must rise from START to STOP"),
         (vec!["wear-sweep", &path, "--speeds-kmh", "240:350:100000"], "400"),
         (vec!["wear-sweep", &path], "--speeds-kmh is missing"),
         (vec!["wear", &path, "--speed-kmh", "300", "--contact", "rigid"], "--contact"),

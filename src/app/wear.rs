@@ -44,23 +44,10 @@ pub struct SweepReport {
     pub notes: Vec<String>,
 }
 
-/// Speeds from "START:STOP:COUNT" (km/h).
+/// Speeds from "START:STOP:COUNT" (km/h), by the rule every sweep follows
+/// ([`crate::limits::parse_steps`]); COUNT 1 to [`MAX_SWEEP_SPEEDS`].
 pub fn parse_speed_range(text: &str) -> Result<Vec<f64>, Errors> {
-    let parts: Vec<&str> = text.split(':').collect();
-    let err = || bad("speeds_kmh", format!("speeds must be START:STOP:COUNT in km/h, for example 240:350:111, got '{}'", crate::limits::clip(text)));
-    if parts.len() != 3 {
-        return Err(err());
-    }
-    let a: f64 = parts[0].trim().parse().map_err(|_| err())?;
-    let b: f64 = parts[1].trim().parse().map_err(|_| err())?;
-    let n: usize = parts[2].trim().parse().map_err(|_| err())?;
-    if n == 0 || n > MAX_SWEEP_SPEEDS {
-        return Err(bad("speeds_kmh", format!("a sweep has 1 to {MAX_SWEEP_SPEEDS} speeds, got {n}")));
-    }
-    if !(a.is_finite() && b.is_finite()) || b < a {
-        return Err(bad("speeds_kmh", format!("the sweep must run from a lower to a higher speed, got {a} to {b} km/h")));
-    }
-    Ok(if n == 1 { vec![a] } else { (0..n).map(|k| a + (b - a) * k as f64 / (n - 1) as f64).collect() })
+    Ok(crate::limits::parse_steps("speeds_kmh", text, &crate::limits::SPEED_KMH, (1, MAX_SWEEP_SPEEDS), "240:350:111")?)
 }
 
 /// Speeds from `from_kmh` to `to_kmh` every `step_kmh` (the last one included when it lands on `to_kmh`).

@@ -174,17 +174,11 @@ pub struct CampbellReport {
     pub modes: Vec<CampbellRow>,
 }
 
-/// Parses "START:STOP:COUNT" into COUNT evenly spaced values (COUNT 2 … max).
+/// Parses "START:STOP:COUNT" into COUNT evenly spaced speeds (COUNT 2 … max), by
+/// the rule every sweep follows ([`crate::limits::parse_steps`]).
 pub fn parse_sweep(field: &str, text: &str, limit: &Limit, max: usize) -> Result<Vec<f64>, Errors> {
-    let parts: Vec<&str> = text.split(':').map(str::trim).collect();
-    let bad = || Errors::from(Error::new(field, format!("{field} must look like START:STOP:COUNT, got '{}'", crate::limits::clip(text))));
-    if parts.len() != 3 {
-        return Err(bad());
-    }
-    let start = limit.parse(field, parts[0])?;
-    let stop = limit.parse(field, parts[1])?;
-    let n: usize = parts[2].parse().map_err(|_| bad())?;
-    sweep(field, start, stop, n, max)
+    let example = if limit.unit == "rpm" { "0:3000:31" } else { "1:400:100" };
+    Ok(crate::limits::parse_steps(field, text, limit, (2, max), example)?)
 }
 
 /// `n` evenly spaced values from `start` to `stop` inclusive.

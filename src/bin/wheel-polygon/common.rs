@@ -33,9 +33,23 @@ impl From<Error> for Failure {
     }
 }
 
-/// The option a field path names: `diameter_mm` → `--diameter-mm`.
+/// Fields whose option carries another unit or name: the core checks the wheel's
+/// eccentricity in m and the load in N, the options take mm and kN.
+const RENAMED: [(&str, &str); 4] = [
+    ("eccentricity_m", "eccentricity-mm"),
+    ("wheel_load_n", "wheel-load-kn"),
+    ("creep", "contact"),
+    ("settle_revolutions", "revolutions"),
+];
+
+/// The option a field path names: `diameter_mm` → `--diameter-mm`,
+/// `simulation.eccentricity_m` → `--eccentricity-mm`.
 pub fn option_name(field: &str) -> String {
-    format!("--{}", field.replace('_', "-"))
+    let last = field.rsplit('.').next().unwrap_or(field);
+    match RENAMED.iter().find(|(f, _)| *f == last) {
+        Some((_, option)) => format!("--{option}"),
+        None => format!("--{}", last.replace('_', "-")),
+    }
 }
 
 /// "--diameter-mm: wheel diameter must be …" from a field-named error.
@@ -189,4 +203,17 @@ fn first_line(e: &clap::Error, hint: &str) -> String {
     let line = text.lines().next().unwrap_or_default();
     let line = line.strip_prefix("error: ").unwrap_or(line);
     format!("{line} ({hint})")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fields_name_the_options_people_type() {
+        assert_eq!(option_name("diameter_mm"), "--diameter-mm");
+        assert_eq!(option_name("eccentricity_m"), "--eccentricity-mm");
+        assert_eq!(option_name("simulation.wheel_load_n"), "--wheel-load-kn");
+        assert_eq!(option_name("creep"), "--contact");
+    }
 }
