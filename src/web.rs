@@ -721,10 +721,9 @@ pub fn wear_fields(mode: JsValue) -> Result<JsValue, JsValue> {
     to_js(&polygons::fields(wear_mode_arg(mode)?))
 }
 
-fn wear_form_from_js(form: JsValue, diameter_mm: f64) -> Result<(BTreeMap<String, String>, polygons::WearForm), JsValue> {
+fn wear_form_from_js(form: JsValue, diameter_mm: f64) -> Result<polygons::WearForm, JsValue> {
     let map = form_keys_from_js(form, &polygons::keys())?;
-    let read = polygons::WearForm::read(&map, diameter_mm).map_err(errs)?;
-    Ok((map, read))
+    polygons::WearForm::read(&map, diameter_mm).map_err(errs)
 }
 
 /// The polygons at the form's speeds (`form`: the predicted-polygons form's text
@@ -738,7 +737,7 @@ pub struct PolygonsJob {
 impl PolygonsJob {
     #[wasm_bindgen(constructor)]
     pub fn new(table: JsValue, form: JsValue, diameter_mm: f64) -> Result<PolygonsJob, JsValue> {
-        let (_, read) = wear_form_from_js(form, diameter_mm)?;
+        let read = wear_form_from_js(form, diameter_mm)?;
         let m = table_from_js(table)?;
         Ok(PolygonsJob { inner: polygons::Polygons::new(&m, read).map_err(errs)? })
     }
@@ -779,8 +778,8 @@ impl WearSweep {
     /// The sweep of the predicted-polygons form (its from, to and step fields).
     #[wasm_bindgen(js_name = fromForm)]
     pub fn from_form(table: JsValue, form: JsValue, diameter_mm: f64) -> Result<WearSweep, JsValue> {
-        let (map, read) = wear_form_from_js(form, diameter_mm)?;
-        let input = read.sweep(&map).map_err(errs)?;
+        let map = form_keys_from_js(form, &polygons::keys())?;
+        let input = polygons::sweep_input(&map, diameter_mm).map_err(errs)?;
         let m = table_from_js(table)?;
         Ok(WearSweep { inner: app_wear::Sweep::new(&m, &input).map_err(errs)? })
     }
@@ -790,9 +789,11 @@ impl WearSweep {
 /// before starting a worker, so a bad field is marked at once).
 #[wasm_bindgen(js_name = checkWearForm)]
 pub fn check_wear_form(form: JsValue, diameter_mm: f64, sweep: bool) -> Result<(), JsValue> {
-    let (map, read) = wear_form_from_js(form, diameter_mm)?;
     if sweep {
-        read.sweep(&map).map_err(errs)?;
+        let map = form_keys_from_js(form, &polygons::keys())?;
+        polygons::sweep_input(&map, diameter_mm).map_err(errs)?;
+    } else {
+        wear_form_from_js(form, diameter_mm)?;
     }
     Ok(())
 }

@@ -14,7 +14,7 @@ const params = new URLSearchParams(location.search);
 const embed = params.get('embed') === '1';
 
 // Exposed for the page test and the benchmark script.
-const state = { ready: false, lastUpdateMs: NaN, updates: 0, report: null, estimate: null, wasm: wp };
+const state = { ready: false, lastUpdateMs: NaN, lastChartMs: NaN, updates: 0, chartDrawn: -1, report: null, estimate: null, wasm: wp };
 window.wheelPolygon = state;
 
 function readForm() {
@@ -136,15 +136,32 @@ function scheduleUrl(report) {
   urlTimer = setTimeout(() => writeUrl(report), 150);
 }
 
+// The danger map is drawn in the next animation frame, after the verdicts and
+// tables are on screen, so one input never costs one long task for both.
+let chartFrame = 0;
+function scheduleChart(form) {
+  cancelAnimationFrame(chartFrame);
+  const n = state.updates;
+  chartFrame = requestAnimationFrame(() => {
+    const t0 = performance.now();
+    try {
+      const [w, h] = chartSize();
+      renderChart(wp.dangerMapSvg(form, w, h));
+    } catch (err) {
+      showErrors(err, 'diameter_mm');
+    }
+    state.lastChartMs = performance.now() - t0;
+    state.chartDrawn = n;
+  });
+}
+
 function update() {
   const t0 = performance.now();
   const form = readForm();
   clearErrors(FIELDS);
-  let report, svg;
+  let report;
   try {
     report = wp.calculateForm(form);
-    const [w, h] = chartSize();
-    svg = wp.dangerMapSvg(form, w, h);
   } catch (err) {
     showErrors(err, 'diameter_mm');
     $('stale').hidden = state.report == null;
@@ -153,11 +170,11 @@ function update() {
   }
   renderVerdicts(report);
   renderTables(report);
-  renderChart(svg);
   scheduleUrl(report);
   $('stale').hidden = true;
   state.report = report;
   state.updates += 1;
+  scheduleChart(form);
   state.lastUpdateMs = performance.now() - t0;
   wheelset?.schedule();
 }

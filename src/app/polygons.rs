@@ -109,8 +109,6 @@ pub struct WearForm {
     pub contact: Contact,
     /// The polygons' speeds, km/h.
     pub speeds_kmh: Vec<f64>,
-    /// The sweep's from, to and step, km/h (checked when a sweep is asked for).
-    pub sweep_kmh: (f64, f64, f64),
 }
 
 /// Collects every field's error instead of stopping at the first.
@@ -249,12 +247,7 @@ impl WearForm {
         wear.law.coefficient_kg_per_n_m = r.number("wear_coefficient", &WEAR_COEFFICIENT);
         wear.law.band_width_m = r.number("wear_band_mm", &BAND_WIDTH_MM) * 1e-3;
         wear.simulation.traction_creepage = r.number("wear_traction", &TRACTION_CREEPAGE);
-        // The sweep's fields are read when a sweep is asked for ([`WearForm::sweep`]).
-        let sweep_kmh = (
-            r.raw("wear_sweep_from_kmh").parse().unwrap_or(f64::NAN),
-            r.raw("wear_sweep_to_kmh").parse().unwrap_or(f64::NAN),
-            r.raw("wear_sweep_step_kmh").parse().unwrap_or(f64::NAN),
-        );
+        // The sweep's fields are read when a sweep is asked for ([`sweep_input`]).
         if !r.errors.is_empty() {
             return Err(Errors(r.errors));
         }
@@ -262,20 +255,7 @@ impl WearForm {
         let mut probe = wear.clone();
         probe.simulation.speed_kmh = speeds_kmh[0];
         probe.check().map_err(in_form_terms)?;
-        Ok(Self { wear, contact, speeds_kmh, sweep_kmh })
-    }
-
-    /// The speed sweep's input: the from/to/step fields and this prediction.
-    pub fn sweep(&self, form: &BTreeMap<String, String>) -> Result<SweepInput, Errors> {
-        let mut r = Reader { form, errors: Vec::new() };
-        let from = r.number("wear_sweep_from_kmh", &SPEED_KMH);
-        let to = r.number("wear_sweep_to_kmh", &SPEED_KMH);
-        let step = r.number("wear_sweep_step_kmh", &SPEED_STEP_KMH);
-        if !r.errors.is_empty() {
-            return Err(Errors(r.errors));
-        }
-        let speeds_kmh = speeds_by_step(from, to, step).map_err(in_form_terms)?;
-        Ok(SweepInput { speeds_kmh, wear: self.wear.clone() })
+        Ok(Self { wear, contact, speeds_kmh })
     }
 
     /// The wheel–track run beside the polygon at `speed_kmh`.
@@ -286,6 +266,31 @@ impl WearForm {
         s.duration_s = SPECTRUM_RUN_S;
         s.rail_roughness_db = Some(s.rail_roughness_db.unwrap_or(SPECTRUM_RAIL_ROUGHNESS_DB));
         s
+    }
+}
+
+/// The sweep's speeds from the form's from, to and step fields, km/h.
+pub fn sweep_speeds(form: &BTreeMap<String, String>) -> Result<Vec<f64>, Errors> {
+    let mut r = Reader { form, errors: Vec::new() };
+    let from = r.number("wear_sweep_from_kmh", &SPEED_KMH);
+    let to = r.number("wear_sweep_to_kmh", &SPEED_KMH);
+    let step = r.number("wear_sweep_step_kmh", &SPEED_STEP_KMH);
+    if !r.errors.is_empty() {
+        return Err(Errors(r.errors));
+    }
+    speeds_by_step(from, to, step).map_err(in_form_terms)
+}
+
+/// The speed sweep of the form for a wheel of `diameter_mm`: the sweep's fields'
+/// errors and the prediction's, all at once.
+pub fn sweep_input(form: &BTreeMap<String, String>, diameter_mm: f64) -> Result<SweepInput, Errors> {
+    match (sweep_speeds(form), WearForm::read(form, diameter_mm)) {
+        (Ok(speeds_kmh), Ok(w)) => Ok(SweepInput { speeds_kmh, wear: w.wear }),
+        (Err(mut a), Err(b)) => {
+            a.0.extend(b.0);
+            Err(a)
+        }
+        (Err(e), _) | (_, Err(e)) => Err(e),
     }
 }
 
@@ -467,7 +472,7 @@ mod tests {
             want.simulation.diameter_mm = 920.0;
             assert_eq!(f.wear, want, "{mode:?}");
             assert_eq!(f.speeds_kmh, vec![240.0, 260.0, 262.0, 335.0]);
-            assert_eq!(f.sweep(&form(mode)).unwrap().speeds_kmh.len(), 111);
+            assert_eq!(sweep_input(&form(mode), 920.0).unwrap().speeds_kmh.len(), 111);
         }
     }
 
@@ -495,9 +500,16 @@ mod tests {
     fn errors_from_the_core_and_the_sweep_name_the_form_keys() {
         let mut f = form(Evolution::Paper);
         f.insert("wear_sweep_to_kmh".into(), "200".into());
-        let w = WearForm::read(&f, 920.0).unwrap();
-        let e = w.sweep(&f).unwrap_err();
+        let e = sweep_input(&f, 920.0).unwrap_err();
         assert_eq!(e.0[0].field, "wear_sweep_to_kmh", "{e:?}");
+        // A bad sweep step and a bad prediction field are both reported.
+        f.insert("wear_sweep_to_kmh".into(), "350".into());
+        f.insert("wear_sweep_step_kmh".into(), "0".into());
+        f.insert("wear_band_mm".into(), "0".into());
+        let e = sweep_input(&f, 920.0).unwrap_err();
+        let keys: Vec<&str> = e.0.iter().map(|x| x.field.as_str()).collect();
+        assert_eq!(keys, ["wear_sweep_step_kmh", "wear_band_mm"], "{e:?}");
+        assert!(e.0[0].message.contains("speed step"), "{}", e.0[0].message);
         let mut f = form(Evolution::Feedback);
         f.insert("wear_engine".into(), "frequency".into());
         f.insert("wear_traction".into(), "0".into());

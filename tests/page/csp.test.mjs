@@ -30,7 +30,8 @@ async function openAt1366(query = '') {
   await opened.page.addInitScript(recordViolations);
   await opened.page.setViewportSize({ width: 1366, height: 900 });
   await opened.page.reload();
-  await opened.page.waitForFunction(() => window.wheelPolygon?.ready === true, null, { timeout: 15000 });
+  await opened.page.waitForFunction(() => window.wheelPolygon?.ready === true
+    && window.wheelPolygon.chartDrawn === window.wheelPolygon.updates, null, { timeout: 15000 });
   return opened;
 }
 

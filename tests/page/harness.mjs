@@ -54,6 +54,8 @@ export async function openPage({ base, browser }, query = '') {
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
   await page.goto(`${base}/index.html${query}`);
   await page.waitForFunction(() => window.wheelPolygon?.ready === true, null, { timeout: 15000 });
+  // The danger map is drawn in the frame after the verdicts and tables.
+  await page.waitForFunction(() => window.wheelPolygon.updates === 0 || window.wheelPolygon.chartDrawn === window.wheelPolygon.updates);
   return { page, context, problems };
 }
 

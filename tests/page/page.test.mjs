@@ -25,6 +25,8 @@ async function urlMatches(page, re) {
 
 async function typeInto(page, id, text) {
   await page.fill(`#${id}`, text); // fires an input event, like typing
+  // The danger map follows the tables in the next frame.
+  await page.waitForFunction(() => window.wheelPolygon.chartDrawn === window.wheelPolygon.updates);
 }
 
 test('default view: verdict, tables, danger map labels', async () => {
@@ -153,16 +155,18 @@ test('measured: release wasm size and full page update time', async () => {
       input.value = String(830 + (i * 1.5));
       const t0 = performance.now();
       input.dispatchEvent(new Event('input', { bubbles: true }));
-      await new Promise((r) => requestAnimationFrame(() => r()));
-      out.push({ update: window.wheelPolygon.lastUpdateMs, frame: performance.now() - t0 });
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
+      out.push({ update: window.wheelPolygon.lastUpdateMs, chart: window.wheelPolygon.lastChartMs, frame: performance.now() - t0 });
     }
     return out;
   });
   const med = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
   const upd = times.map((t) => t.update);
-  console.log(`# full page update (calculate + danger map + DOM): median ${med(upd).toFixed(2)} ms, `
-    + `max ${Math.max(...upd).toFixed(2)} ms over ${upd.length} input changes (target < 16 ms)`);
-  assert.ok(upd.every(Number.isFinite));
+  const chart = times.map((t) => t.chart);
+  console.log(`# page update on input (calculate + verdicts + tables): median ${med(upd).toFixed(2)} ms, `
+    + `max ${Math.max(...upd).toFixed(2)} ms; danger map in the next frame: median ${med(chart).toFixed(2)} ms, `
+    + `max ${Math.max(...chart).toFixed(2)} ms; over ${upd.length} input changes (target < 16 ms each)`);
+  assert.ok(upd.every(Number.isFinite) && chart.every(Number.isFinite));
   assert.deepEqual(problems, []);
   await context.close();
 });
