@@ -26,7 +26,7 @@ test('every export survives hostile values', async () => {
       const m = wp.wheelsetModes(table, 0, 920, 4, false);
       if (m.modes.length !== 4) throw new Error('wheelsetModes no longer answers');
     };
-    const skip = new Set(['default', 'initSync', 'start', 'FleetTable', 'WearSweep']);
+    const skip = new Set(['default', 'initSync', 'start', 'FleetTable', 'WearSweep', 'PolygonsJob', 'Wheelset']);
     const report = { calls: 0, threw: 0, answered: 0, bad: [], functions: [] };
     const judge = (name, args, fn) => {
       report.calls += 1;
@@ -62,6 +62,21 @@ test('every export survives hostile values', async () => {
       judge('new WearSweep', label(v), () => new wp.WearSweep(v, v, v).free());
       judge('new WearSweep', `speeds ${label(v)}`, () => new wp.WearSweep(table, wp.wearDefaults('paper'), v).free());
     }
+    // The predicted-polygons form: hostile arguments, then each field hostile in a valid form.
+    const form = Object.fromEntries(wp.wearFields('feedback').map((f) => [f.key, f.default]));
+    for (const v of hostile) {
+      judge('new PolygonsJob', label(v), () => new wp.PolygonsJob(v, v, v).free());
+      judge('new PolygonsJob', `diameter ${label(v)}`, () => new wp.PolygonsJob(table, form, v).free());
+      judge('WearSweep.fromForm', label(v), () => wp.WearSweep.fromForm(v, v, v).free());
+      judge('new Wheelset', label(v), () => new wp.Wheelset(v).free());
+      for (const key of Object.keys(form)) {
+        for (const text of [v, 'NaN', '1e999', '-0', '', ' 5 ', 'x'.repeat(20000), '240,' .repeat(50)]) {
+          const f = { ...form, [key]: text };
+          judge('new PolygonsJob', `${key} = ${label(text).slice(0, 40)}`, () => new wp.PolygonsJob(table, f, 920).free());
+          judge('WearSweep.fromForm', `${key} = ${label(text).slice(0, 40)}`, () => wp.WearSweep.fromForm(table, f, 920).free());
+        }
+      }
+    }
     // Hostile fields inside otherwise valid inputs.
     for (const [path, v] of [['revolutions', 1e9], ['bins', -1], ['bins', 1e9], ['max_order', 0], ['distance_km', NaN], ['step_km', 0],
       ['simulation.time_step_s', 0], ['simulation.duration_s', Infinity], ['simulation.eccentricity_m', -1], ['simulation.creep', null],
@@ -76,7 +91,7 @@ test('every export survives hostile values', async () => {
     }
     return report;
   });
-  console.log(`# hostile calls: ${result.calls} (${result.threw} threw a readable Error, ${result.answered} answered) over ${result.functions.length} functions and 2 classes`);
+  console.log(`# hostile calls: ${result.calls} (${result.threw} threw a readable Error, ${result.answered} answered) over ${result.functions.length} functions and 4 classes`);
   assert.deepEqual(result.bad, []);
   assert.ok(result.functions.length >= 30, `${result.functions}`);
   assert.deepEqual(problems.filter((p) => !p.startsWith('console warning')), []);
