@@ -313,6 +313,13 @@ pub fn check_model_file_size(bytes: f64) -> Result<(), JsValue> {
     crate::limits::check_model_file_size(bytes).map_err(|e| errs(e.into()))
 }
 
+/// Throws the module's message when a profile or fleet file (CSV) of this many
+/// bytes is too large to read.
+#[wasm_bindgen(js_name = checkTableFileSize)]
+pub fn check_table_file_size(bytes: f64) -> Result<(), JsValue> {
+    crate::app::table::check_size("profile", "the profile", bytes).map_err(|e| errs(e.into()))
+}
+
 /// The editing table as a model file (JSON text, SI units) to save.
 #[wasm_bindgen(js_name = modelJsonFromTable)]
 pub fn model_json_from_table(table: JsValue) -> Result<String, JsValue> {

@@ -80,8 +80,10 @@ export function initMeasured(wp, calc) {
   async function load(file) {
     if (!file) return;
     $('profile-err').textContent = '';
-    if (file.size > 10 * 1024 * 1024) {
-      $('profile-err').textContent = `${file.name} is ${file.size} bytes; the limit is 10485760 bytes`;
+    try {
+      wp.checkTableFileSize(file.size);
+    } catch (err) {
+      $('profile-err').textContent = `${file.name}: ${err.message}`;
       return;
     }
     st.text = await file.text();

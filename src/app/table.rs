@@ -40,20 +40,21 @@ impl Table {
     }
 }
 
+/// Rejects a table file of `bytes` before it is read: `what` names the file.
+pub fn check_size(field: &str, what: &str, bytes: f64) -> Result<(), Error> {
+    if bytes.is_finite() && bytes >= 0.0 && bytes <= MAX_BYTES as f64 {
+        Ok(())
+    } else {
+        Err(Error::new(field, format!("{what} file is {bytes} bytes; the limit is {MAX_BYTES} bytes")))
+    }
+}
+
 /// Parses CSV text. `what` names the file in messages ("field records").
 ///
 /// The delimiter is a comma, or a semicolon when the header line has semicolons
 /// and no commas. Cells are trimmed and may be wrapped in double quotes.
 pub fn parse(field: &str, what: &str, text: &str) -> Result<Table, Error> {
-    if text.len() > MAX_BYTES {
-        return Err(Error::new(
-            field,
-            format!(
-                "{what} file is {} bytes; the limit is {MAX_BYTES} bytes",
-                text.len()
-            ),
-        ));
-    }
+    check_size(field, what, text.len() as f64)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut columns: Option<Vec<String>> = None;
     let mut delimiter = ',';
