@@ -6,12 +6,56 @@ use std::f64::consts::PI;
 
 use nalgebra::Complex;
 
-use super::{WearLaw, AMPLITUDE_BOUND_M};
+use super::{feedback_steps, revolutions_in, Context, Evolved, GrowthStep, WearLaw, AMPLITUDE_BOUND_M};
 use crate::error::Errors;
-use crate::wheel_rail::WheelTrack;
+use crate::wheel_rail::{WheelProfile, WheelTrack};
+
+/// The feedback loop through the linearised growth: every order of every
+/// wheel's profile advanced exactly over each distance step, the uniform wear
+/// from the mean creepage added; no time steps.
+pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile]) -> Result<Evolved, Errors> {
+    let input = cx.input;
+    let (total_km, steps) = feedback_steps(input);
+    let mut growth = vec![cx.step_record(0.0, &profiles[0].radius_deviation_m)];
+    let g = Growth::new(cx.track, &input.law, input.max_order)?;
+    let mut coeffs: Vec<Vec<Complex<f64>>> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.max_order)).collect();
+    let mut mean_wear = vec![0.0; profiles.len()];
+    let mut km = 0.0;
+    // Each distance step advances every order exactly: the linear law
+    // dR/dP = −A R − u over P passages is R ← e^(−A P) R − (…) u,
+    // the exponential of the augmented matrix [[−A P, −u P], [0, 0]].
+    for _ in 0..steps {
+        let step = input.step_km.min(total_km - km);
+        let passages = revolutions_in(step, cx.diameter_m);
+        g.advance(&mut coeffs, passages);
+        for m in mean_wear.iter_mut() {
+            *m += g.mean_m * passages;
+        }
+        km += step;
+        // The orders' amplitudes are the coefficients' magnitudes.
+        let amplitudes_um: Vec<f64> = coeffs[0].iter().map(|c| c.norm() * 1e6).collect();
+        let (n, a) = amplitudes_um
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| *i as u32 + 1 >= input.dominant_min_order)
+            .max_by(|x, y| x.1.total_cmp(y.1))
+            .map(|(i, a)| (i as u32 + 1, *a))
+            .unwrap_or((0, 0.0));
+        growth.push(GrowthStep { distance_km: km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um });
+    }
+    for (p, c) in profiles.iter_mut().zip(&coeffs) {
+        p.radius_deviation_m = synthesise(c, input.bins);
+    }
+    for (p, m) in profiles.iter_mut().zip(&mean_wear) {
+        for r in p.radius_deviation_m.iter_mut() {
+            *r -= m;
+        }
+    }
+    Ok(Evolved { growth, distance_km: km, revolutions_simulated: 0, contact_losses: 0, repeated: 1.0 })
+}
 
 /// Complex Fourier coefficients R_n of r(θ) = Σ Re(R_n e^(i n θ)), n = 1 … max_order.
-pub(super) fn fourier(profile_m: &[f64], max_order: u32) -> Vec<Complex<f64>> {
+fn fourier(profile_m: &[f64], max_order: u32) -> Vec<Complex<f64>> {
     let m = profile_m.len() as f64;
     (1..=max_order)
         .map(|n| {
@@ -25,7 +69,7 @@ pub(super) fn fourier(profile_m: &[f64], max_order: u32) -> Vec<Complex<f64>> {
         .collect()
 }
 
-pub(super) fn synthesise(coeffs: &[Complex<f64>], bins: usize) -> Vec<f64> {
+fn synthesise(coeffs: &[Complex<f64>], bins: usize) -> Vec<f64> {
     (0..bins)
         .map(|k| {
             let th = 2.0 * PI * k as f64 / bins as f64;

@@ -15,20 +15,29 @@
 //!   take it off the profile, which then excites the next step. The loop runs in
 //!   the time domain, or through the linearised order-by-order growth (the fast
 //!   path, `Engine::Frequency`), tested against the time domain in tests/wear.rs.
+//!
+//! One file per evolution engine: `paper.rs` (the paper's mode), `time_domain.rs`
+//! and `frequency.rs` (the feedback loop's two engines); `law.rs` is the wear
+//! law. This file holds the input and its checks, what the engines share (the
+//! mapping of each time step's wear onto the bins, the order analysis of a
+//! profile, the distance steps) and the prediction they add up to.
 
 use std::f64::consts::PI;
 
-use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
 use crate::measured::{OrderAnalyser, OrderLevel};
 use crate::rotor::RotorModel;
-mod frequency;
-pub use frequency::Growth;
-use frequency::{fourier, synthesise};
-
 use crate::wheel_rail::{ContactSample, Roughness, SimulationInput, Start, WheelProfile, WheelTrack};
+
+mod frequency;
+mod law;
+mod paper;
+mod time_domain;
+
+pub use frequency::Growth;
+pub use law::{WearForm, WearLaw};
 
 /// Angular bins around the circumference by default (0.5°).
 pub const DEFAULT_BINS: usize = 720;
@@ -48,17 +57,6 @@ pub const LINEAR_LIMIT_UM: f64 = 100.0;
 pub const AMPLITUDE_BOUND_M: f64 = 1e-3;
 /// Highest order reported.
 pub const MAX_ORDER: u32 = 120;
-
-/// Which form of equation (2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum WearForm {
-    /// Δr = K_w F_x ξ / (ρ b_w): the friction work per metre rolled (domain.md).
-    #[default]
-    Consistent,
-    /// Δr = K_w F_x / (ρ b_w), as equation (2) is printed.
-    PaperLiteral,
-}
 
 /// How the profile evolves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -81,72 +79,6 @@ pub enum Engine {
     /// The linearised steady response order by order (small profile, unsaturated
     /// creep, no loss of contact): fast, for sweeps.
     Frequency,
-}
-
-/// The wear law's constants. Defaults: docs/wear.md.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct WearLaw {
-    pub form: WearForm,
-    /// K_w, kg/(N·m).
-    pub coefficient_kg_per_n_m: f64,
-    /// b_w, m.
-    pub band_width_m: f64,
-    /// ρ, kg/m³.
-    pub density_kg_m3: f64,
-}
-
-impl Default for WearLaw {
-    fn default() -> Self {
-        Self { form: WearForm::Consistent, coefficient_kg_per_n_m: 5.3e-9, band_width_m: 0.020, density_kg_m3: 7860.0 }
-    }
-}
-
-impl WearLaw {
-    /// Depth worn per passage for creep force F_x and creepage ξ, m.
-    pub fn depth_m(&self, creep_force_n: f64, creepage: f64) -> f64 {
-        let k = self.coefficient_kg_per_n_m / (self.density_kg_m3 * self.band_width_m);
-        match self.form {
-            WearForm::Consistent => k * (creep_force_n * creepage).abs(),
-            WearForm::PaperLiteral => k * creep_force_n.abs(),
-        }
-    }
-
-    /// d(depth)/dξ about a mean creepage ξ0 in the linear creep range (creep stiffness C = G a b C11).
-    fn slope_m(&self, creep_stiffness_n: f64, xi0: f64) -> f64 {
-        let k = self.coefficient_kg_per_n_m / (self.density_kg_m3 * self.band_width_m);
-        match self.form {
-            WearForm::Consistent => 2.0 * k * creep_stiffness_n * xi0,
-            WearForm::PaperLiteral => k * creep_stiffness_n * xi0.signum(),
-        }
-    }
-
-    pub fn describe(&self) -> String {
-        let f = match self.form {
-            WearForm::Consistent => "Δr = K_w F_x ξ / (ρ b_w) (friction work per metre rolled)",
-            WearForm::PaperLiteral => "Δr = K_w F_x / (ρ b_w) (equation 2 as printed)",
-        };
-        format!(
-            "{f}, K_w = {:.3e} kg/(N·m), b_w = {} mm, ρ = {} kg/m³",
-            self.coefficient_kg_per_n_m,
-            self.band_width_m * 1e3,
-            self.density_kg_m3
-        )
-    }
-
-    fn check(&self) -> Result<(), Errors> {
-        let ok = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
-        if !ok(self.coefficient_kg_per_n_m, 0.0, 1e-3) {
-            return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", self.coefficient_kg_per_n_m)));
-        }
-        if !ok(self.band_width_m, 0.0, 0.2) {
-            return Err(bad("band_width_mm", format!("wear band width must be above 0 and at most 200 mm, got {} mm", self.band_width_m * 1e3)));
-        }
-        if !ok(self.density_kg_m3, 100.0, 30000.0) {
-            return Err(bad("density", format!("density must be between 100 and 30000 kg/m³, got {}", self.density_kg_m3)));
-        }
-        Ok(())
-    }
 }
 
 /// A wear prediction's inputs. `WearInput::paper()` and `WearInput::feedback()`
@@ -384,158 +316,101 @@ pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, Erro
     predict_with_progress(model, input, &mut |_| true)
 }
 
+/// What an evolution engine shares with the others: the input, the prepared
+/// wheel–track run and the order analysis of a profile.
+struct Context<'a> {
+    input: &'a WearInput,
+    track: &'a WheelTrack,
+    /// Wheel rolling-circle diameter, m.
+    diameter_m: f64,
+    /// Time steps in one revolution.
+    per_rev: usize,
+    analyser: OrderAnalyser,
+}
+
+impl Context<'_> {
+    /// A profile (m) without its mean, µm; its mean, µm; its orders.
+    fn orders_of(&self, profile_m: &[f64]) -> (Vec<f64>, f64, Vec<OrderLevel>) {
+        let (p_um, mean_um) = mean_free_um(profile_m);
+        let o = self.analyser.orders(&p_um, self.input.max_order, 0.0, Some(self.input.simulation.diameter_mm));
+        (p_um, mean_um, o)
+    }
+
+    /// The growth record of the first wheel's profile after `distance_km`.
+    fn step_record(&self, distance_km: f64, profile_m: &[f64]) -> GrowthStep {
+        let (_, _, o) = self.orders_of(profile_m);
+        let (n, a) = dominant(&o, self.input.dominant_min_order);
+        GrowthStep { distance_km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um: o.iter().map(|x| x.amplitude_um).collect() }
+    }
+
+    /// Wear of one time step at one wheel, m per passage.
+    fn depth_m(&self, s: &ContactSample) -> f64 {
+        self.input.law.depth_m(s.creep_force_n, s.creepage)
+    }
+}
+
+/// What an evolution engine hands back, besides the profiles it wore.
+struct Evolved {
+    growth: Vec<GrowthStep>,
+    distance_km: f64,
+    revolutions_simulated: usize,
+    contact_losses: usize,
+    /// Paper mode: how many times the simulated revolutions' wear was taken off
+    /// to reach the distance (1: once, as simulated).
+    repeated: f64,
+}
+
+/// The feedback loop's distance steps: the distance to run, km, and how many steps.
+fn feedback_steps(input: &WearInput) -> (f64, usize) {
+    let total_km = input.distance_km.unwrap_or(input.step_km);
+    (total_km, (total_km / input.step_km).ceil().max(1.0) as usize)
+}
+
+/// Takes each wheel's binned wear, `scale` times over, off its profile.
+fn take_off(profiles: &mut [WheelProfile], wear_m: &[Vec<f64>], scale: f64) {
+    for (p, w) in profiles.iter_mut().zip(wear_m) {
+        for (r, d) in p.radius_deviation_m.iter_mut().zip(w) {
+            *r -= d * scale;
+        }
+    }
+}
+
 pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, Errors> {
     input.check()?;
     let track = WheelTrack::new(model, &input.simulation)?;
     let nodes = track.wheel_nodes();
     let nw = nodes.len();
-    let diameter_m = 2.0 * track.radius_m;
-    let per_rev = track.steps_per_revolution();
-    let analyser = OrderAnalyser::new(input.bins);
-    let orders_of = |p_m: &[f64]| {
-        let (p_um, mean_um) = mean_free_um(p_m);
-        let o = analyser.orders(&p_um, input.max_order, 0.0, Some(input.simulation.diameter_mm));
-        (p_um, mean_um, o)
+    let cx = Context {
+        input,
+        track: &track,
+        diameter_m: 2.0 * track.radius_m,
+        per_rev: track.steps_per_revolution(),
+        analyser: OrderAnalyser::new(input.bins),
     };
-    let step_record = |distance_km: f64, profile_m: &[f64]| {
-        let (_, _, o) = orders_of(profile_m);
-        let (n, a) = dominant(&o, input.dominant_min_order);
-        GrowthStep { distance_km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um: o.iter().map(|x| x.amplitude_um).collect() }
-    };
-    let mut notes = vec![input.law.describe()];
-    let mut losses = 0usize;
-    let mut simulated = 0usize;
-    let mut growth = Vec::new();
     let mut profiles = initial_profiles(input, nw);
     let initial_mean: Vec<f64> = profiles.iter().map(|p| mean_free_um(&p.radius_deviation_m).1).collect();
-    let distance_km;
-    match input.mode {
-        Evolution::Paper => {
-            // One run from the input's start, its wear mapped onto the bins.
-            let mut bins = Bins::new(nw, input.bins, track.spin_rad_s, track.time_step_s());
-            let mut state = track.initial_state();
-            let chunk = per_rev;
-            let skip = per_rev * input.settle_revolutions;
-            if skip > 0 {
-                losses += track.run(&mut state, Some(&profiles), skip, |_| {})?.iter().sum::<usize>();
-            }
-            let total = per_rev * input.revolutions;
-            let mut done = 0;
-            while done < total {
-                let n = chunk.min(total - done);
-                let l = track.run(&mut state, Some(&profiles), n, |s| bins.add(s, input.law.depth_m(s.creep_force_n, s.creepage)))?;
-                losses += l.iter().sum::<usize>();
-                done += n;
-                if !progress(done as f64 / total as f64) {
-                    return Err(cancelled());
-                }
-            }
-            simulated = input.settle_revolutions + input.revolutions;
-            let scale = match input.distance_km {
-                Some(d) => revolutions_in(d, diameter_m) / input.revolutions as f64,
-                None => 1.0,
-            };
-            distance_km = input.distance_km.unwrap_or(input.revolutions as f64 * PI * diameter_m / 1e3);
-            if scale != 1.0 {
-                notes.push(format!(
-                    "paper mode: the wear of {} simulated revolutions is repeated {:.4e} times to reach {} km (no feedback)",
-                    input.revolutions, scale, distance_km
-                ));
-            }
-            for (p, w) in profiles.iter_mut().zip(&bins.wear_m) {
-                for (r, d) in p.radius_deviation_m.iter_mut().zip(w) {
-                    *r -= d * scale;
-                }
-            }
-            growth.push(step_record(distance_km, &profiles[0].radius_deviation_m));
-        }
-        Evolution::Feedback => {
-            let total_km = input.distance_km.unwrap_or(input.step_km);
-            let steps = (total_km / input.step_km).ceil().max(1.0) as usize;
-            growth.push(step_record(0.0, &profiles[0].radius_deviation_m));
-            match input.engine {
-                Engine::TimeDomain => {
-                    let mut state = track.initial_state();
-                    let settle = per_rev * input.settle_revolutions;
-                    let work = settle + steps * per_rev * input.revolutions;
-                    if settle > 0 {
-                        losses += track.run(&mut state, Some(&profiles), settle, |_| {})?.iter().sum::<usize>();
-                    }
-                    simulated += input.settle_revolutions;
-                    let mut done_steps = settle;
-                    let mut km = 0.0;
-                    for _ in 0..steps {
-                        let step = input.step_km.min(total_km - km);
-                        let mut bins = Bins::new(nw, input.bins, track.spin_rad_s, track.time_step_s());
-                        for _ in 0..input.revolutions {
-                            losses += track
-                                .run(&mut state, Some(&profiles), per_rev, |s| bins.add(s, input.law.depth_m(s.creep_force_n, s.creepage)))?
-                                .iter()
-                                .sum::<usize>();
-                            simulated += 1;
-                            done_steps += per_rev;
-                            if !progress(done_steps as f64 / work as f64) {
-                                return Err(cancelled());
-                            }
-                        }
-                        let scale = revolutions_in(step, diameter_m) / input.revolutions as f64;
-                        for (p, w) in profiles.iter_mut().zip(&bins.wear_m) {
-                            for (r, d) in p.radius_deviation_m.iter_mut().zip(w) {
-                                *r -= d * scale;
-                            }
-                        }
-                        km += step;
-                        growth.push(step_record(km, &profiles[0].radius_deviation_m));
-                    }
-                    distance_km = km;
-                }
-                Engine::Frequency => {
-                    let g = Growth::new(&track, &input.law, input.max_order)?;
-                    let mut coeffs: Vec<Vec<Complex<f64>>> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.max_order)).collect();
-                    let mut mean_wear = vec![0.0; nw];
-                    let mut km = 0.0;
-                    // Each distance step advances every order exactly: the linear law
-                    // dR/dP = −A R − u over P passages is R ← e^(−A P) R − (…) u,
-                    // the exponential of the augmented matrix [[−A P, −u P], [0, 0]].
-                    for _ in 0..steps {
-                        let step = input.step_km.min(total_km - km);
-                        let passages = revolutions_in(step, diameter_m);
-                        g.advance(&mut coeffs, passages);
-                        for m in mean_wear.iter_mut() {
-                            *m += g.mean_m * passages;
-                        }
-                        km += step;
-                        // The orders' amplitudes are the coefficients' magnitudes.
-                        let amplitudes_um: Vec<f64> = coeffs[0].iter().map(|c| c.norm() * 1e6).collect();
-                        let (n, a) = amplitudes_um
-                            .iter()
-                            .enumerate()
-                            .filter(|(i, _)| *i as u32 + 1 >= input.dominant_min_order)
-                            .max_by(|x, y| x.1.total_cmp(y.1))
-                            .map(|(i, a)| (i as u32 + 1, *a))
-                            .unwrap_or((0, 0.0));
-                        growth.push(GrowthStep { distance_km: km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um });
-                    }
-                    for (p, c) in profiles.iter_mut().zip(&coeffs) {
-                        p.radius_deviation_m = synthesise(c, input.bins);
-                    }
-                    for (p, m) in profiles.iter_mut().zip(&mean_wear) {
-                        for r in p.radius_deviation_m.iter_mut() {
-                            *r -= m;
-                        }
-                    }
-                    notes.push("frequency-domain growth: linearised about the static state (unsaturated creep, no loss of contact); orders above the highest order are not followed".into());
-                    distance_km = km;
-                }
-            }
-        }
+    let engine = if input.mode == Evolution::Paper { Engine::TimeDomain } else { input.engine };
+    let evolved = match (input.mode, engine) {
+        (Evolution::Paper, _) => paper::evolve(&cx, &mut profiles, progress)?,
+        (Evolution::Feedback, Engine::TimeDomain) => time_domain::evolve(&cx, &mut profiles, progress)?,
+        (Evolution::Feedback, Engine::Frequency) => frequency::evolve(&cx, &mut profiles)?,
+    };
+    let Evolved { growth, distance_km, revolutions_simulated, contact_losses: losses, repeated } = evolved;
+    let mut notes = vec![input.law.describe()];
+    match (input.mode, engine) {
+        (Evolution::Paper, _) if repeated != 1.0 => notes.push(format!(
+            "paper mode: the wear of {} simulated revolutions is repeated {:.4e} times to reach {} km (no feedback)",
+            input.revolutions, repeated, distance_km
+        )),
+        (Evolution::Feedback, Engine::Frequency) => notes.push("frequency-domain growth: linearised about the static state (unsaturated creep, no loss of contact); orders above the highest order are not followed".into()),
+        _ => {}
     }
     let wheels: Vec<WheelWear> = profiles
         .iter()
         .zip(&nodes)
         .zip(&initial_mean)
         .map(|((p, &node), m0)| {
-            let (p_um, mean_um, o) = orders_of(&p.radius_deviation_m);
+            let (p_um, mean_um, o) = cx.orders_of(&p.radius_deviation_m);
             let (n, a) = dominant(&o, input.dominant_min_order);
             WheelWear { node, profile_um: p_um, orders: o, dominant_order: n, dominant_amplitude_um: a, mean_wear_um: m0 - mean_um }
         })
@@ -562,7 +437,7 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
         diameter_mm: input.simulation.diameter_mm,
         rotation_frequency_hz: track.spin_rad_s / (2.0 * PI),
         mode: input.mode,
-        engine: if input.mode == Evolution::Paper { Engine::TimeDomain } else { input.engine },
+        engine,
         law: input.law.describe(),
         dominant_order: first.dominant_order,
         dominant_amplitude_um: first.dominant_amplitude_um,
@@ -571,7 +446,7 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
         wheels,
         growth,
         distance_km,
-        revolutions_simulated: simulated,
+        revolutions_simulated,
         time_step_s: track.time_step_s(),
         coordinates: track.coordinates(),
         contact_losses: losses,
@@ -581,23 +456,4 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
 
 fn cancelled() -> Errors {
     Error::cancelled().into()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_law_gives_domain_mds_wear_rate() {
-        // domain.md: F_x ξ = 0.42 N, K_w 5.3e-9, b_w 20 mm → about 0.05 mm per 10,000 km on 920 mm.
-        let law = WearLaw::default();
-        let per_passage = law.depth_m(0.42, 1.0);
-        let per_10000_km = per_passage * revolutions_in(10_000.0, 0.92);
-        assert!((per_10000_km * 1e3 - 0.05).abs() < 0.005, "{} mm", per_10000_km * 1e3);
-        // The default mean creepage makes that friction work.
-        let c = crate::wheel_rail::contact::CreepLaw::paper().stiffness_n();
-        assert!((c * WEAR_TRACTION_CREEPAGE * WEAR_TRACTION_CREEPAGE - 0.42).abs() < 0.005);
-        let literal = WearLaw { form: WearForm::PaperLiteral, ..law };
-        assert!((literal.depth_m(-100.0, 1e-4) / law.depth_m(-100.0, 1e-4) - 1e4).abs() < 1e-6);
-    }
 }
