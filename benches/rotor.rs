@@ -39,35 +39,37 @@ fn bench(c: &mut Criterion) {
     let mut t = c.benchmark_group("transient");
     t.sample_size(10);
     t.bench_function("wheel-track run, 0.1 s simulated at 2e-5 s, rail roughness", |b| {
-        let input = wheel_polygon::wheel_rail::SimulationInput {
+        let input = wheel_polygon::app::transient::SimulationInput {
             duration_s: 0.1,
             eccentricity_m: 1e-4,
             rail_roughness_db: Some(0.0),
             ..Default::default()
-        };
+        }
+        .to_core();
         b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
     t.bench_function("wheel-track run, 1 s simulated at 2e-5 s, unbalance only (modal coordinates)", |b| {
-        let input = wheel_polygon::wheel_rail::SimulationInput { duration_s: 1.0, eccentricity_m: 1e-4, ..Default::default() };
+        let input = wheel_polygon::app::transient::SimulationInput { duration_s: 1.0, eccentricity_m: 1e-4, ..Default::default() }.to_core();
         b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
     t.bench_function("wheel-track run, 1 s simulated at 2e-5 s, rail roughness (modal coordinates)", |b| {
-        let input = wheel_polygon::wheel_rail::SimulationInput { duration_s: 1.0, eccentricity_m: 1e-4, rail_roughness_db: Some(0.0), ..Default::default() };
+        let input = wheel_polygon::app::transient::SimulationInput { duration_s: 1.0, eccentricity_m: 1e-4, rail_roughness_db: Some(0.0), ..Default::default() }.to_core();
         b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
     t.bench_function("wheel-track run, 0.1 s simulated at 2e-5 s, rail roughness, full coordinates", |b| {
-        let input = wheel_polygon::wheel_rail::SimulationInput {
+        let input = wheel_polygon::app::transient::SimulationInput {
             duration_s: 0.1,
             eccentricity_m: 1e-4,
             rail_roughness_db: Some(0.0),
             coordinates: wheel_polygon::wheel_rail::Coordinates::Full,
             ..Default::default()
-        };
+        }
+        .to_core();
         b.iter(|| wheel_polygon::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
     t.finish();
-    use wheel_polygon::app::wear::{parse_speed_range, sweep, SweepInput};
-    use wheel_polygon::wear::{predict, Engine, WearInput};
+    use wheel_polygon::app::wear::{parse_speed_range, predict, sweep, SweepInput, WearInput};
+    use wheel_polygon::wear::Engine;
     let mut w = c.benchmark_group("wear");
     w.sample_size(10);
     let mut paper = WearInput::paper();

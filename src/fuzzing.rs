@@ -13,7 +13,8 @@ use std::sync::OnceLock;
 use crate::rotor::modal::{ModalSolver, Solver};
 use crate::rotor::wheelset::WheelsetParameters;
 use crate::rotor::{assemble, RotorModel};
-use crate::wear::{Engine, Evolution, WearInput};
+use crate::app::wear::WearInput;
+use crate::wear::{Engine, Evolution};
 
 /// Degrees of freedom up to which the model harness also runs the full
 /// state-space solve (its 2n × 2n Schur form is the slow path).
@@ -128,7 +129,7 @@ fn wear_steps(input: &WearInput) -> Option<f64> {
     Some(per_rev * revs)
 }
 
-/// Bytes → UTF-8 → `WearInput` (serde_json) → `wear::predict` on the default
+/// Bytes → UTF-8 → `app::wear::WearInput` (serde_json) → `app::wear::predict` on the default
 /// wheelset, with at most 2 revolutions (and 2 settling), a time step of at
 /// least 0.1 ms, and runs estimated above `WEAR_MAX_STEPS` steps skipped.
 pub fn wear_input_json(data: &[u8]) {
@@ -140,7 +141,7 @@ pub fn wear_input_json(data: &[u8]) {
     if wear_steps(&input).is_some_and(|n| n.is_nan() || n > WEAR_MAX_STEPS) {
         return;
     }
-    let _ = crate::wear::predict(default_model(), &input);
+    let _ = crate::app::wear::predict(default_model(), &input);
 }
 
 #[cfg(test)]

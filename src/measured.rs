@@ -56,6 +56,11 @@ pub fn level_db(rms_um: f64) -> f64 {
     }
 }
 
+/// Wavelength of order `order` on the tread of a wheel of this diameter, π D / n, mm.
+pub fn wavelength_mm(diameter_mm: f64, order: u32) -> f64 {
+    PI * diameter_mm / f64::from(order)
+}
+
 /// A real FFT of one grid size, planned once and reused ("plan once, run many").
 pub struct OrderAnalyser {
     fft: Arc<dyn RealToComplex<f64>>,
@@ -87,7 +92,7 @@ impl OrderAnalyser {
                     amplitude_um: a,
                     phase_rad: c.arg(),
                     level_db: level_db(a / std::f64::consts::SQRT_2),
-                    wavelength_mm: diameter_mm.map(|d| PI * d / f64::from(n)),
+                    wavelength_mm: diameter_mm.map(|d| wavelength_mm(d, n)),
                 }
             })
             .collect()

@@ -20,6 +20,14 @@ pub fn m_to_mm(length_m: f64) -> f64 {
     length_m * 1e3
 }
 
+pub fn km_to_m(length_km: f64) -> f64 {
+    length_km * 1e3
+}
+
+pub fn m_to_km(length_m: f64) -> f64 {
+    length_m / 1e3
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -29,5 +37,6 @@ mod tests {
         assert!((m_s_to_kmh(kmh_to_m_s(300.0)) - 300.0).abs() < 1e-12);
         assert!((kmh_to_m_s(300.0) - 83.333_333_333).abs() < 1e-8);
         assert_eq!(m_to_mm(mm_to_m(920.0)), 920.0);
+        assert_eq!(m_to_km(km_to_m(5000.0)), 5000.0);
     }
 }

@@ -522,20 +522,19 @@ pub fn fleet_csv(text: JsValue, frequency_hz: f64) -> Result<String, JsValue> {
 use crate::plot::wear as wear_plot;
 use crate::wear;
 use crate::app::wear as app_wear;
-use crate::wheel_rail;
 
 /// The defaults of a wear mode ("paper" or "feedback"), to fill the page's form.
 #[wasm_bindgen(js_name = wearDefaults)]
 pub fn wear_defaults(mode: JsValue) -> Result<JsValue, JsValue> {
     let mode = &text_arg("mode", mode)?;
     match mode.as_str() {
-        "paper" => to_js(&wear::WearInput::paper()),
-        "feedback" => to_js(&wear::WearInput::feedback()),
+        "paper" => to_js(&app_wear::WearInput::paper()),
+        "feedback" => to_js(&app_wear::WearInput::feedback()),
         other => Err(js_error(&Error::new("mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", crate::limits::clip(other))).into())),
     }
 }
 
-fn wear_input_from_js(input: JsValue) -> Result<wear::WearInput, JsValue> {
+fn wear_input_from_js(input: JsValue) -> Result<app_wear::WearInput, JsValue> {
     reject_unknown_keys(
         &input,
         &["mode", "engine", "law", "simulation", "bins", "distance_km", "revolutions", "step_km", "settle_revolutions", "initial_roughness_db", "max_order", "dominant_min_order"],
@@ -550,7 +549,7 @@ fn wear_input_from_js(input: JsValue) -> Result<wear::WearInput, JsValue> {
 pub fn wear_predict(table: JsValue, input: JsValue, progress: &js_sys::Function) -> Result<JsValue, JsValue> {
     let m = table_from_js(table)?;
     let w = wear_input_from_js(input)?;
-    let r = wear::predict_with_progress(&m, &w, &mut |f| {
+    let r = app_wear::predict_with_progress(&m, &w, &mut |f| {
         let _ = progress.call1(&JsValue::NULL, &JsValue::from_f64(f));
         true
     })
@@ -568,7 +567,7 @@ pub fn transient_run(table: JsValue, input: JsValue) -> Result<JsValue, JsValue>
         &["speed_kmh", "diameter_mm", "duration_s", "time_step_s", "eccentricity_m", "wheel_load_n", "traction_creepage", "roughness_level_db", "roughness_max_order", "rail_roughness_db", "seed", "creep", "start", "coordinates"],
         "the simulation input",
     )?;
-    let s: wheel_rail::SimulationInput = from_js("simulation", "simulation input", input)?;
+    let s: crate::app::transient::SimulationInput = from_js("simulation", "simulation input", input)?;
     to_js(&crate::app::transient::transient_report(&m, &s).map_err(errs)?)
 }
 
@@ -657,7 +656,7 @@ pub fn displacement_spectra_svg(lines: JsValue, max_frequency_hz: f64, width_px:
 /// Predicted profiles as CSV: angle and each prediction's deviation in µm.
 #[wasm_bindgen(js_name = wearProfilesCsv)]
 pub fn wear_profiles_csv(reports: JsValue) -> Result<String, JsValue> {
-    let r: Vec<wear::WearReport> = from_js("reports", "wear predictions", reports)?;
+    let r: Vec<app_wear::WearReport> = from_js("reports", "wear predictions", reports)?;
     app_wear::profiles_csv(&r).map_err(errs)
 }
 

@@ -8,7 +8,8 @@ use std::f64::consts::PI;
 
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::spectrum::{amplitude_spectrum, peak_between};
-use wheel_polygon::wheel_rail::{simulate, SimulationInput};
+use wheel_polygon::app::transient::SimulationInput;
+use wheel_polygon::wheel_rail::simulate;
 
 #[test]
 fn figures_5_and_6_unbalance_and_constant_frequency() {
@@ -27,7 +28,7 @@ fn figures_5_and_6_unbalance_and_constant_frequency() {
             rail_roughness_db: Some(0.0),
             ..Default::default()
         };
-        let r = simulate(&model, &input).unwrap();
+        let r = simulate(&model, &input.to_core()).unwrap();
         assert!((r.rotation_frequency_hz - 30.0).abs() < 1e-9);
         let s = amplitude_spectrum(&r.vertical_m[0], r.time_step_s).unwrap();
         let p2 = peak_between(&s, 25.0, 35.0).unwrap();

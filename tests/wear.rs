@@ -8,8 +8,9 @@ use std::f64::consts::PI;
 use wheel_polygon::rotor::calibration::mode_frequency;
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::RotorModel;
-use wheel_polygon::app::wear::{parse_speed_range, sweep, SweepInput, SweepReport};
-use wheel_polygon::wear::{predict, revolutions_in, Engine, WearInput};
+use wheel_polygon::app::transient::SimulationInput;
+use wheel_polygon::app::wear::{parse_speed_range, predict, sweep, SweepInput, SweepReport, WearInput};
+use wheel_polygon::wear::{revolutions_in, Engine};
 
 fn model() -> RotorModel {
     WheelsetParameters::default().model()
@@ -176,13 +177,13 @@ fn frequency_domain_growth_matches_the_time_domain() {
 fn paper_mode_distance_scales_the_simulated_wear() {
     let m = model();
     let base = WearInput {
-        simulation: wheel_polygon::wheel_rail::SimulationInput { speed_kmh: 263.0, ..WearInput::paper().simulation },
+        simulation: SimulationInput { speed_kmh: 263.0, ..WearInput::paper().simulation },
         distance_km: None,
         ..WearInput::paper()
     };
     let run = predict(&m, &base).unwrap();
     let far = predict(&m, &WearInput { distance_km: Some(10_000.0), ..base.clone() }).unwrap();
-    let scale = revolutions_in(10_000.0, 0.92) / base.revolutions as f64;
+    let scale = revolutions_in(10_000e3, 0.92) / base.revolutions as f64;
     assert_eq!(run.dominant_order, 23);
     assert!((far.dominant_amplitude_um / run.dominant_amplitude_um / scale - 1.0).abs() < 1e-9);
     // Mean wear over 10,000 km: domain.md's 0.05 mm (the mean creepage is set for it).

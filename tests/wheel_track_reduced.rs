@@ -4,7 +4,8 @@
 
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::spectrum::{amplitude_spectrum, peak_between};
-use wheel_polygon::wheel_rail::{simulate, Coordinates, SimulationInput, Start};
+use wheel_polygon::app::transient::SimulationInput;
+use wheel_polygon::wheel_rail::{simulate, Coordinates, Start};
 
 #[test]
 fn modal_coordinates_reproduce_the_full_model() {
@@ -19,8 +20,9 @@ fn modal_coordinates_reproduce_the_full_model() {
         traction_creepage: 1.444e-4,
         start: Start::Rest,
         ..Default::default()
-    };
-    let full = simulate(&model, &SimulationInput { coordinates: Coordinates::Full, ..input.clone() }).unwrap();
+    }
+    .to_core();
+    let full = simulate(&model, &wheel_polygon::wheel_rail::SimulationInput { coordinates: Coordinates::Full, ..input.clone() }).unwrap();
     let fast = simulate(&model, &input).unwrap();
     assert_eq!(full.coordinates, 60);
     assert!(fast.coordinates < 24, "{} modes kept", fast.coordinates);

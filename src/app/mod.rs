@@ -11,7 +11,7 @@
 //! | a measured wheel: profile file, order spectrum, bands, alarms | [`measured`] |
 //! | the fleet table | [`fleet`] |
 //! | the wheel–track run at one speed | [`transient`] |
-//! | predicted polygons, at one or several speeds, and speed sweeps | [`wear`] |
+//! | predicted polygons, at one or several speeds, and speed sweeps | [`wear`], [`prediction`] (one prediction: input, defaults, report) |
 //!
 //! [`crate::limits`] holds the allowed range of every quantity (one place, shared
 //! with the core's own checks) and [`table`] the CSV reader the file jobs share.
@@ -20,6 +20,7 @@ pub mod calculator;
 pub mod fleet;
 pub mod measured;
 pub mod model_table;
+pub mod prediction;
 pub mod records;
 pub mod table;
 pub mod transient;

@@ -2,15 +2,100 @@
 //! predicted-polygons panel report it: the named peaks of the first wheel's
 //! vertical displacement, its spectrum, contact losses and the time histories as
 //! CSV. The contact choice (`paper` or `hertz`) is made here for every edge.
+//! Its input, [`SimulationInput`], is the run in km/h and mm with its defaults;
+//! the wear input's `simulation` is the same type.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
-use crate::limits::clip;
+use crate::limits::{clip, DIAMETER_MM, SPEED_KMH};
 use crate::app::wheelset::CONSTANT_FREQUENCY_MODE;
 use crate::rotor::RotorModel;
+use crate::units::{kmh_to_m_s, mm_to_m};
 use crate::wheel_rail::contact::CreepLaw;
-use crate::wheel_rail::{simulate, SimulationInput};
+use crate::wheel_rail::{self, simulate, Coordinates, Start};
+
+/// The wheel–track run as people give it: speed in km/h and diameter in mm (the
+/// rest in SI, as the core takes it), with the defaults of docs/transient.md.
+/// This is the JSON the page, the CLI and the wear input's `simulation` carry;
+/// [`SimulationInput::to_core`] gives the core's [`wheel_rail::SimulationInput`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimulationInput {
+    pub speed_kmh: f64,
+    pub diameter_mm: f64,
+    pub duration_s: f64,
+    pub time_step_s: f64,
+    /// Mass eccentricity of every wheel disk, m (replaces the model's values).
+    pub eccentricity_m: f64,
+    /// Static load on each wheel, N.
+    pub wheel_load_n: f64,
+    /// Mean traction creepage (0 for coasting).
+    pub traction_creepage: f64,
+    /// Level of the wheels' initial roughness per order, dB re 1 µm (rms); None: smooth.
+    pub roughness_level_db: Option<f64>,
+    /// Highest order of that roughness.
+    pub roughness_max_order: u32,
+    /// Rms of the rails' random roughness, dB re 1 µm; None: smooth rails
+    /// (see [`wheel_rail::RAIL_WAVELENGTHS_M`]).
+    pub rail_roughness_db: Option<f64>,
+    pub seed: u64,
+    pub creep: CreepLaw,
+    pub start: Start,
+    pub coordinates: Coordinates,
+}
+
+impl Default for SimulationInput {
+    fn default() -> Self {
+        Self {
+            speed_kmh: 300.0,
+            diameter_mm: 920.0,
+            duration_s: 0.5,
+            time_step_s: 2e-5,
+            eccentricity_m: 0.0,
+            wheel_load_n: 70e3,
+            traction_creepage: 0.0,
+            roughness_level_db: None,
+            roughness_max_order: 60,
+            rail_roughness_db: None,
+            seed: 1,
+            creep: CreepLaw::paper(),
+            start: Start::SteadyUnbalance,
+            coordinates: Coordinates::default(),
+        }
+    }
+}
+
+impl SimulationInput {
+    /// The same run in SI for the core: km/h → m/s, mm → m.
+    pub fn to_core(&self) -> wheel_rail::SimulationInput {
+        wheel_rail::SimulationInput {
+            speed_m_s: kmh_to_m_s(self.speed_kmh),
+            diameter_m: mm_to_m(self.diameter_mm),
+            duration_s: self.duration_s,
+            time_step_s: self.time_step_s,
+            eccentricity_m: self.eccentricity_m,
+            wheel_load_n: self.wheel_load_n,
+            traction_creepage: self.traction_creepage,
+            roughness_level_db: self.roughness_level_db,
+            roughness_max_order: self.roughness_max_order,
+            rail_roughness_db: self.rail_roughness_db,
+            seed: self.seed,
+            creep: self.creep,
+            start: self.start,
+            coordinates: self.coordinates,
+        }
+    }
+
+    /// Checks the run: the speed and the diameter in km/h and mm ([`SPEED_KMH`],
+    /// [`DIAMETER_MM`], fields `speed_kmh` and `diameter_mm`), then the rest as
+    /// the core checks it. The core accepts whatever passes here.
+    pub fn check(&self) -> Result<(), Errors> {
+        SPEED_KMH.check("speed_kmh", self.speed_kmh)?;
+        DIAMETER_MM.check("diameter_mm", self.diameter_mm)?;
+        wheel_rail::check_run(&self.to_core())
+    }
+}
 
 /// How the contact patch is sized.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -100,7 +185,8 @@ pub const SPECTRUM_MAX_HZ: f64 = 2000.0;
 /// largest peak within ±10 % of the model's constant-frequency mode, or the
 /// largest above 5 f2 when the model has no such mode).
 pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<TransientReport, Errors> {
-    let r = simulate(model, input)?;
+    input.check()?;
+    let r = simulate(model, &input.to_core())?;
     let s = crate::spectrum::amplitude_spectrum(&r.vertical_m[0], r.time_step_s)?;
     let f2 = r.rotation_frequency_hz;
     let mut peaks = Vec::new();
@@ -147,3 +233,27 @@ pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<T
     })
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_run_converts_to_si_and_checks_in_user_units() {
+        let s = SimulationInput::default();
+        let c = s.to_core();
+        assert_eq!((c.speed_m_s, c.diameter_m), (kmh_to_m_s(300.0), 0.92));
+        assert!(s.check().is_ok() && wheel_rail::check_input(&c).is_ok());
+        let field = |s: SimulationInput| s.check().unwrap_err().0[0].field.clone();
+        assert_eq!(field(SimulationInput { speed_kmh: 601.0, ..s.clone() }), "speed_kmh");
+        assert_eq!(field(SimulationInput { diameter_mm: 0.92, ..s.clone() }), "diameter_mm");
+        assert_eq!(field(SimulationInput { time_step_s: 0.0, ..s.clone() }), "time_step_s");
+        // The bounds in km/h and mm pass the core's own check once converted.
+        for (v, d) in [(600.0, 300.0), (1e-3, 1500.0)] {
+            let at = SimulationInput { speed_kmh: v, diameter_mm: d, ..s.clone() };
+            assert!(at.check().is_ok() && wheel_rail::check_input(&at.to_core()).is_ok(), "{v} km/h, {d} mm");
+        }
+        let e = SimulationInput { speed_kmh: 700.0, ..s }.check().unwrap_err();
+        assert_eq!(e.0[0].message, "speed must be above 0 and at most 600 km/h, got 700");
+    }
+}

@@ -8,7 +8,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
 use crate::rotor::RotorModel;
-use crate::wear::{predict, Engine, Evolution, WearInput, WearReport};
+use crate::wear::{Engine, Evolution};
+
+pub use crate::app::prediction::{describe_law, predict, predict_with_progress, GrowthStep, WearInput, WearReport};
 
 fn bad(field: &str, msg: impl Into<String>) -> Errors {
     Error::new(field, msg).into()
@@ -150,7 +152,7 @@ impl Sweep {
                 diameter_mm: w.simulation.diameter_mm,
                 mode: w.mode,
                 engine: if w.mode == Evolution::Paper { Engine::TimeDomain } else { w.engine },
-                law: w.law.describe(),
+                law: describe_law(&w.law),
                 distance_km: 0.0,
                 notes: Vec::new(),
             },

@@ -15,23 +15,23 @@ use crate::wheel_rail::{WheelProfile, WheelTrack};
 /// from the mean creepage added; no time steps.
 pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile]) -> Result<Evolved, Errors> {
     let input = cx.input;
-    let (total_km, steps) = feedback_steps(input);
+    let (total_m, steps) = feedback_steps(input);
     let mut growth = vec![cx.step_record(0.0, &profiles[0].radius_deviation_m)];
     let g = Growth::new(cx.track, &input.law, input.max_order)?;
     let mut coeffs: Vec<Vec<Complex<f64>>> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.max_order)).collect();
     let mut mean_wear = vec![0.0; profiles.len()];
-    let mut km = 0.0;
+    let mut run_m = 0.0;
     // Each distance step advances every order exactly: the linear law
     // dR/dP = −A R − u over P passages is R ← e^(−A P) R − (…) u,
     // the exponential of the augmented matrix [[−A P, −u P], [0, 0]].
     for _ in 0..steps {
-        let step = input.step_km.min(total_km - km);
+        let step = input.step_m.min(total_m - run_m);
         let passages = revolutions_in(step, cx.diameter_m);
         g.advance(&mut coeffs, passages);
         for m in mean_wear.iter_mut() {
             *m += g.mean_m * passages;
         }
-        km += step;
+        run_m += step;
         // The orders' amplitudes are the coefficients' magnitudes.
         let amplitudes_um: Vec<f64> = coeffs[0].iter().map(|c| c.norm() * 1e6).collect();
         let (n, a) = amplitudes_um
@@ -41,7 +41,7 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile]) -> Result<Evol
             .max_by(|x, y| x.1.total_cmp(y.1))
             .map(|(i, a)| (i as u32 + 1, *a))
             .unwrap_or((0, 0.0));
-        growth.push(GrowthStep { distance_km: km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um });
+        growth.push(GrowthStep { distance_m: run_m, dominant_order: n, dominant_amplitude_um: a, amplitudes_um });
     }
     for (p, c) in profiles.iter_mut().zip(&coeffs) {
         p.radius_deviation_m = synthesise(c, input.bins);
@@ -51,7 +51,7 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile]) -> Result<Evol
             *r -= m;
         }
     }
-    Ok(Evolved { growth, distance_km: km, revolutions_simulated: 0, contact_losses: 0, repeated: 1.0 })
+    Ok(Evolved { growth, distance_m: run_m, revolutions_simulated: 0, contact_losses: 0, repeated: 1.0 })
 }
 
 /// Complex Fourier coefficients R_n of r(θ) = Σ Re(R_n e^(i n θ)), n = 1 … max_order.

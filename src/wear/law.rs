@@ -57,29 +57,18 @@ impl WearLaw {
         }
     }
 
-    pub fn describe(&self) -> String {
-        let f = match self.form {
-            WearForm::Consistent => "Δr = K_w F_x ξ / (ρ b_w) (friction work per metre rolled)",
-            WearForm::PaperLiteral => "Δr = K_w F_x / (ρ b_w) (equation 2 as printed)",
-        };
-        format!(
-            "{f}, K_w = {:.3e} kg/(N·m), b_w = {} mm, ρ = {} kg/m³",
-            self.coefficient_kg_per_n_m,
-            self.band_width_m * 1e3,
-            self.density_kg_m3
-        )
-    }
-
-    pub(super) fn check(&self) -> Result<(), Errors> {
+    /// Checks the constants in SI (fields named as in this type); the
+    /// application checks them first with the page's field names.
+    pub fn check(&self) -> Result<(), Errors> {
         let ok = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
         if !ok(self.coefficient_kg_per_n_m, 0.0, 1e-3) {
-            return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", self.coefficient_kg_per_n_m)));
+            return Err(bad("coefficient_kg_per_n_m", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", self.coefficient_kg_per_n_m)));
         }
         if !ok(self.band_width_m, 0.0, 0.2) {
-            return Err(bad("band_width_mm", format!("wear band width must be above 0 and at most 200 mm, got {} mm", self.band_width_m * 1e3)));
+            return Err(bad("band_width_m", format!("wear band width must be above 0 and at most 0.2 m, got {} m", self.band_width_m)));
         }
         if !ok(self.density_kg_m3, 100.0, 30000.0) {
-            return Err(bad("density", format!("density must be between 100 and 30000 kg/m³, got {}", self.density_kg_m3)));
+            return Err(bad("density_kg_m3", format!("density must be between 100 and 30000 kg/m³, got {}", self.density_kg_m3)));
         }
         Ok(())
     }
@@ -95,7 +84,7 @@ mod tests {
         // domain.md: F_x ξ = 0.42 N, K_w 5.3e-9, b_w 20 mm → about 0.05 mm per 10,000 km on 920 mm.
         let law = WearLaw::default();
         let per_passage = law.depth_m(0.42, 1.0);
-        let per_10000_km = per_passage * revolutions_in(10_000.0, 0.92);
+        let per_10000_km = per_passage * revolutions_in(10_000e3, 0.92);
         assert!((per_10000_km * 1e3 - 0.05).abs() < 0.005, "{} mm", per_10000_km * 1e3);
         // The default mean creepage makes that friction work.
         let c = crate::wheel_rail::contact::CreepLaw::paper().stiffness_n();

@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Errors};
 use crate::measured::{OrderAnalyser, OrderLevel};
 use crate::rotor::RotorModel;
-use crate::wheel_rail::{ContactSample, Roughness, SimulationInput, Start, WheelProfile, WheelTrack};
+use crate::wheel_rail::{ContactSample, Roughness, SimulationInput, WheelProfile, WheelTrack};
 
 mod frequency;
 mod law;
@@ -39,18 +39,14 @@ mod time_domain;
 pub use frequency::Growth;
 pub use law::{WearForm, WearLaw};
 
-/// Angular bins around the circumference by default (0.5°).
-pub const DEFAULT_BINS: usize = 720;
 /// Most bins.
 pub const MAX_BINS: usize = 4096;
 /// Most revolutions simulated in one run.
 pub const MAX_SIMULATED_REVOLUTIONS: usize = 400;
 /// Most distance steps of the feedback loop.
 pub const MAX_STEPS: usize = 200;
-/// Longest distance, km (about 6 reprofiling intervals of a high-speed wheel).
-pub const MAX_DISTANCE_KM: f64 = 2.0e6;
-/// Above this amplitude (µm) the report says that the linear model no longer holds.
-pub const LINEAR_LIMIT_UM: f64 = 100.0;
+/// Longest distance, m (2 million km: about 6 reprofiling intervals of a high-speed wheel).
+pub const MAX_DISTANCE_M: f64 = 2.0e9;
 /// The frequency engine holds an order's amplitude at this bound, m: the wheel
 /// would leave the rail near the static contact deflection (3.5 mm under 70 kN
 /// on 20 MN/m), long before; the linear growth means nothing there.
@@ -81,10 +77,10 @@ pub enum Engine {
     Frequency,
 }
 
-/// A wear prediction's inputs. `WearInput::paper()` and `WearInput::feedback()`
-/// give each mode's defaults (docs/wear.md).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+/// A wear prediction's inputs, in SI. The application's `app::wear::WearInput`
+/// is the same in the units people type (km/h, mm, km), with each mode's
+/// defaults, and converts to this.
+#[derive(Debug, Clone, PartialEq)]
 pub struct WearInput {
     pub mode: Evolution,
     pub engine: Engine,
@@ -92,13 +88,13 @@ pub struct WearInput {
     /// The wheel–track run: speed, diameter, time step, excitation, contact.
     pub simulation: SimulationInput,
     pub bins: usize,
-    /// Distance run, km. Paper mode: the simulated revolutions' wear is repeated
+    /// Distance run, m. Paper mode: the simulated revolutions' wear is repeated
     /// to this distance; None there means the simulated revolutions alone.
-    pub distance_km: Option<f64>,
+    pub distance_m: Option<f64>,
     /// Revolutions simulated and mapped (paper mode), or simulated per distance step (feedback).
     pub revolutions: usize,
-    /// Feedback: the distance step, km.
-    pub step_km: f64,
+    /// Feedback: the distance step, m.
+    pub step_m: f64,
     /// Feedback (time domain): revolutions run before wear is counted, to let the
     /// response to the profile settle.
     pub settle_revolutions: usize,
@@ -112,65 +108,25 @@ pub struct WearInput {
     pub dominant_min_order: u32,
 }
 
-impl Default for WearInput {
-    fn default() -> Self {
-        Self::paper()
-    }
-}
-
 /// Mean traction creepage of the wear runs: makes the mean friction work F_x ξ
 /// = G a b C11 ξ0² = 0.42 N that domain.md's 0.05 mm per 10,000 km rests on.
 pub const WEAR_TRACTION_CREEPAGE: f64 = 1.444e-4;
 
 impl WearInput {
-    /// The paper's procedure: a transient run from zero initial conditions — the
-    /// wheelset undeflected, the wheel load and the unbalance (0.1 mm on each
-    /// wheel) switched on at t = 0 — on smooth wheels and rails. The start rings
-    /// every mode; the first revolution, in which most of them die out, is not
-    /// mapped; the next 20 are. The lightly damped third vertical bending mode
-    /// keeps ringing through them: that is the constant-frequency vibration whose
-    /// wear lands on the same places every revolution only when f1/f2 is whole.
-    /// Their wear is repeated to 10,000 km (no feedback).
-    pub fn paper() -> Self {
-        Self {
-            mode: Evolution::Paper,
-            engine: Engine::TimeDomain,
-            law: WearLaw::default(),
-            simulation: SimulationInput {
-                eccentricity_m: 1e-4,
-                traction_creepage: WEAR_TRACTION_CREEPAGE,
-                start: Start::Rest,
-                ..SimulationInput::default()
-            },
-            bins: DEFAULT_BINS,
-            distance_km: Some(10_000.0),
-            revolutions: 20,
-            step_km: 5000.0,
-            settle_revolutions: 1,
-            initial_roughness_db: None,
-            max_order: 60,
-            dominant_min_order: 10,
-        }
-    }
-
-    /// The long-term loop: wheels with a seeded 0 dB re 1 µm roughness per order
-    /// (orders 1 … 60), 50,000 km in steps of 5,000 km, 8 revolutions counted per
-    /// step after 10 to settle, starting from the steady unbalance response.
-    pub fn feedback() -> Self {
-        Self {
-            mode: Evolution::Feedback,
-            distance_km: Some(50_000.0),
-            revolutions: 8,
-            settle_revolutions: 10,
-            initial_roughness_db: Some(0.0),
-            simulation: SimulationInput { start: Start::SteadyUnbalance, ..Self::paper().simulation },
-            ..Self::paper()
-        }
-    }
-
+    /// Checks the whole input in SI (fields named as in this type). The
+    /// application checks the quantities it takes in other units first, in its
+    /// units, and calls the unit-free parts below in the same order.
     pub fn check(&self) -> Result<(), Errors> {
         self.law.check()?;
         crate::wheel_rail::check_input(&SimulationInput { duration_s: 1.0, ..self.simulation.clone() })?;
+        self.check_runs()?;
+        self.check_distance()?;
+        self.check_engine()?;
+        self.check_orders()
+    }
+
+    /// Bins, revolutions simulated and settling revolutions.
+    pub fn check_runs(&self) -> Result<(), Errors> {
         if !(16..=MAX_BINS).contains(&self.bins) {
             return Err(bad("bins", format!("angular bins must be 16 to {MAX_BINS}, got {}", self.bins)));
         }
@@ -180,23 +136,38 @@ impl WearInput {
         if self.settle_revolutions > MAX_SIMULATED_REVOLUTIONS {
             return Err(bad("settle_revolutions", format!("settling revolutions must be at most {MAX_SIMULATED_REVOLUTIONS}, got {}", self.settle_revolutions)));
         }
-        if let Some(d) = self.distance_km {
-            if !(d.is_finite() && d > 0.0 && d <= MAX_DISTANCE_KM) {
-                return Err(bad("distance_km", format!("distance must be above 0 and at most {MAX_DISTANCE_KM} km, got {d}")));
+        Ok(())
+    }
+
+    /// The distance, m, and in feedback the distance step, m, and the number of steps.
+    pub fn check_distance(&self) -> Result<(), Errors> {
+        if let Some(d) = self.distance_m {
+            if !(d.is_finite() && d > 0.0 && d <= MAX_DISTANCE_M) {
+                return Err(bad("distance_m", format!("distance must be above 0 and at most {MAX_DISTANCE_M} m, got {d}")));
             }
         }
         if self.mode == Evolution::Feedback {
-            if !(self.step_km.is_finite() && self.step_km > 0.0) {
-                return Err(bad("step_km", format!("distance step must be above 0 km, got {}", self.step_km)));
+            if !(self.step_m.is_finite() && self.step_m > 0.0) {
+                return Err(bad("step_m", format!("distance step must be above 0 m, got {}", self.step_m)));
             }
-            let steps = (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil();
+            let steps = (self.distance_m.unwrap_or(self.step_m) / self.step_m).ceil();
             if steps > MAX_STEPS as f64 {
-                return Err(Error::limit("step_km", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")).into());
-            }
-            if self.engine == Engine::Frequency && self.simulation.traction_creepage == 0.0 {
-                return Err(bad("traction_creepage", "the frequency-domain growth needs a mean traction creepage: with none, wear is quadratic in the vibration (use the time domain)"));
+                return Err(Error::limit("step_m", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")).into());
             }
         }
+        Ok(())
+    }
+
+    /// The frequency engine needs a mean traction creepage.
+    pub fn check_engine(&self) -> Result<(), Errors> {
+        if self.mode == Evolution::Feedback && self.engine == Engine::Frequency && self.simulation.traction_creepage == 0.0 {
+            return Err(bad("traction_creepage", "the frequency-domain growth needs a mean traction creepage: with none, wear is quadratic in the vibration (use the time domain)"));
+        }
+        Ok(())
+    }
+
+    /// The initial roughness and the orders analysed.
+    pub fn check_orders(&self) -> Result<(), Errors> {
         if let Some(l) = self.initial_roughness_db {
             if !(l.is_finite() && (-60.0..=40.0).contains(&l)) {
                 return Err(bad("initial_roughness_db", format!("initial roughness must be between -60 and 40 dB re 1 µm, got {l}")));
@@ -222,6 +193,7 @@ pub struct WheelWear {
     pub node: usize,
     /// Radius deviation on the bins, mean removed, µm (worn places negative).
     pub profile_um: Vec<f64>,
+    /// Orders 1 … max_order (without wavelengths: the application adds them in its unit).
     pub orders: Vec<OrderLevel>,
     pub dominant_order: u32,
     pub dominant_amplitude_um: f64,
@@ -229,42 +201,43 @@ pub struct WheelWear {
     pub mean_wear_um: f64,
 }
 
-/// The profile after each distance step (feedback), or after the run (paper).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// The first wheel's profile after each distance step (feedback), or after the run (paper).
+#[derive(Debug, Clone, PartialEq)]
 pub struct GrowthStep {
-    pub distance_km: f64,
+    /// Distance run, m.
+    pub distance_m: f64,
     pub dominant_order: u32,
     pub dominant_amplitude_um: f64,
     /// Amplitude of orders 1 … max_order of the first wheel, µm.
     pub amplitudes_um: Vec<f64>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct WearReport {
-    pub speed_kmh: f64,
-    pub diameter_mm: f64,
+/// A prediction at one speed: the worn wheels, the growth, and what the run
+/// did. The application's report adds its units and notes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prediction {
     pub rotation_frequency_hz: f64,
     pub mode: Evolution,
+    /// The engine that ran (the time domain in paper mode).
     pub engine: Engine,
-    pub law: String,
-    /// First wheel (the command line's contract).
-    pub dominant_order: u32,
-    pub dominant_amplitude_um: f64,
-    pub orders: Vec<OrderLevel>,
-    pub profile_um: Vec<f64>,
     pub wheels: Vec<WheelWear>,
     pub growth: Vec<GrowthStep>,
-    pub distance_km: f64,
+    /// Distance run, m.
+    pub distance_m: f64,
     pub revolutions_simulated: usize,
     pub time_step_s: f64,
+    /// Degrees of freedom integrated.
     pub coordinates: usize,
+    /// Time steps in which a wheel left the rail, all wheels.
     pub contact_losses: usize,
-    pub notes: Vec<String>,
+    /// Paper mode: how many times the simulated revolutions' wear was taken off
+    /// to reach the distance (1: once, as simulated; always 1 in feedback).
+    pub repeated: f64,
 }
 
-/// Revolutions of the wheel in `distance_km`.
-pub fn revolutions_in(distance_km: f64, diameter_m: f64) -> f64 {
-    distance_km * 1e3 / (PI * diameter_m)
+/// Revolutions of a wheel of diameter `diameter_m` in `distance_m`.
+pub fn revolutions_in(distance_m: f64, diameter_m: f64) -> f64 {
+    distance_m / (PI * diameter_m)
 }
 
 /// Adds one step's wear to the bin under the contact: the step rolls over the
@@ -312,7 +285,7 @@ fn initial_profiles(input: &WearInput, wheels: usize) -> Vec<WheelProfile> {
 pub type Progress<'a> = &'a mut dyn FnMut(f64) -> bool;
 
 /// Predicts the wheels' profiles at one speed.
-pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, Errors> {
+pub fn predict(model: &RotorModel, input: &WearInput) -> Result<Prediction, Errors> {
     predict_with_progress(model, input, &mut |_| true)
 }
 
@@ -332,15 +305,15 @@ impl Context<'_> {
     /// A profile (m) without its mean, µm; its mean, µm; its orders.
     fn orders_of(&self, profile_m: &[f64]) -> (Vec<f64>, f64, Vec<OrderLevel>) {
         let (p_um, mean_um) = mean_free_um(profile_m);
-        let o = self.analyser.orders(&p_um, self.input.max_order, 0.0, Some(self.input.simulation.diameter_mm));
+        let o = self.analyser.orders(&p_um, self.input.max_order, 0.0, None);
         (p_um, mean_um, o)
     }
 
-    /// The growth record of the first wheel's profile after `distance_km`.
-    fn step_record(&self, distance_km: f64, profile_m: &[f64]) -> GrowthStep {
+    /// The growth record of the first wheel's profile after `distance_m`.
+    fn step_record(&self, distance_m: f64, profile_m: &[f64]) -> GrowthStep {
         let (_, _, o) = self.orders_of(profile_m);
         let (n, a) = dominant(&o, self.input.dominant_min_order);
-        GrowthStep { distance_km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um: o.iter().map(|x| x.amplitude_um).collect() }
+        GrowthStep { distance_m, dominant_order: n, dominant_amplitude_um: a, amplitudes_um: o.iter().map(|x| x.amplitude_um).collect() }
     }
 
     /// Wear of one time step at one wheel, m per passage.
@@ -352,18 +325,17 @@ impl Context<'_> {
 /// What an evolution engine hands back, besides the profiles it wore.
 struct Evolved {
     growth: Vec<GrowthStep>,
-    distance_km: f64,
+    distance_m: f64,
     revolutions_simulated: usize,
     contact_losses: usize,
-    /// Paper mode: how many times the simulated revolutions' wear was taken off
-    /// to reach the distance (1: once, as simulated).
+    /// See [`Prediction::repeated`].
     repeated: f64,
 }
 
-/// The feedback loop's distance steps: the distance to run, km, and how many steps.
+/// The feedback loop's distance steps: the distance to run, m, and how many steps.
 fn feedback_steps(input: &WearInput) -> (f64, usize) {
-    let total_km = input.distance_km.unwrap_or(input.step_km);
-    (total_km, (total_km / input.step_km).ceil().max(1.0) as usize)
+    let total_m = input.distance_m.unwrap_or(input.step_m);
+    (total_m, (total_m / input.step_m).ceil().max(1.0) as usize)
 }
 
 /// Takes each wheel's binned wear, `scale` times over, off its profile.
@@ -375,11 +347,11 @@ fn take_off(profiles: &mut [WheelProfile], wear_m: &[Vec<f64>], scale: f64) {
     }
 }
 
-pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, Errors> {
+/// As [`predict`], calling `progress` with the fraction done (false cancels).
+pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<Prediction, Errors> {
     input.check()?;
     let track = WheelTrack::new(model, &input.simulation)?;
     let nodes = track.wheel_nodes();
-    let nw = nodes.len();
     let cx = Context {
         input,
         track: &track,
@@ -387,7 +359,7 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
         per_rev: track.steps_per_revolution(),
         analyser: OrderAnalyser::new(input.bins),
     };
-    let mut profiles = initial_profiles(input, nw);
+    let mut profiles = initial_profiles(input, nodes.len());
     let initial_mean: Vec<f64> = profiles.iter().map(|p| mean_free_um(&p.radius_deviation_m).1).collect();
     let engine = if input.mode == Evolution::Paper { Engine::TimeDomain } else { input.engine };
     let evolved = match (input.mode, engine) {
@@ -395,16 +367,6 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
         (Evolution::Feedback, Engine::TimeDomain) => time_domain::evolve(&cx, &mut profiles, progress)?,
         (Evolution::Feedback, Engine::Frequency) => frequency::evolve(&cx, &mut profiles)?,
     };
-    let Evolved { growth, distance_km, revolutions_simulated, contact_losses: losses, repeated } = evolved;
-    let mut notes = vec![input.law.describe()];
-    match (input.mode, engine) {
-        (Evolution::Paper, _) if repeated != 1.0 => notes.push(format!(
-            "paper mode: the wear of {} simulated revolutions is repeated {:.4e} times to reach {} km (no feedback)",
-            input.revolutions, repeated, distance_km
-        )),
-        (Evolution::Feedback, Engine::Frequency) => notes.push("frequency-domain growth: linearised about the static state (unsaturated creep, no loss of contact); orders above the highest order are not followed".into()),
-        _ => {}
-    }
     let wheels: Vec<WheelWear> = profiles
         .iter()
         .zip(&nodes)
@@ -415,42 +377,18 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
             WheelWear { node, profile_um: p_um, orders: o, dominant_order: n, dominant_amplitude_um: a, mean_wear_um: m0 - mean_um }
         })
         .collect();
-    if input.mode == Evolution::Feedback && input.engine == Engine::TimeDomain {
-        if let Some(w) = growth.windows(2).map(|w| (w[1].dominant_amplitude_um - w[0].dominant_amplitude_um).abs() / w[0].dominant_amplitude_um.max(1e-12)).reduce(f64::max) {
-            if w > 0.5 {
-                notes.push(format!("the dominant order changed by up to {:.0} % in one distance step: shorten the step for an accurate growth", w * 100.0));
-            }
-        }
-    }
-    if let Some(top) = growth.last().filter(|g| g.dominant_amplitude_um > LINEAR_LIMIT_UM) {
-        notes.push(format!(
-            "order {} has grown to {:.3e} µm: beyond about {LINEAR_LIMIT_UM} µm the linear contact and creep of this model no longer hold, read the growth as a warning, not an amplitude",
-            top.dominant_order, top.dominant_amplitude_um
-        ));
-    }
-    if losses > 0 {
-        notes.push(format!("the wheels left the rail in {losses} time steps (contact force clipped to zero)"));
-    }
-    let first = wheels[0].clone();
-    Ok(WearReport {
-        speed_kmh: input.simulation.speed_kmh,
-        diameter_mm: input.simulation.diameter_mm,
+    Ok(Prediction {
         rotation_frequency_hz: track.spin_rad_s / (2.0 * PI),
         mode: input.mode,
         engine,
-        law: input.law.describe(),
-        dominant_order: first.dominant_order,
-        dominant_amplitude_um: first.dominant_amplitude_um,
-        orders: first.orders,
-        profile_um: first.profile_um,
         wheels,
-        growth,
-        distance_km,
-        revolutions_simulated,
+        growth: evolved.growth,
+        distance_m: evolved.distance_m,
+        revolutions_simulated: evolved.revolutions_simulated,
         time_step_s: track.time_step_s(),
         coordinates: track.coordinates(),
-        contact_losses: losses,
-        notes,
+        contact_losses: evolved.contact_losses,
+        repeated: evolved.repeated,
     })
 }
 

@@ -30,15 +30,15 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Prog
             return Err(cancelled());
         }
     }
-    let scale = match input.distance_km {
+    let scale = match input.distance_m {
         Some(d) => revolutions_in(d, cx.diameter_m) / input.revolutions as f64,
         None => 1.0,
     };
-    let distance_km = input.distance_km.unwrap_or(input.revolutions as f64 * PI * cx.diameter_m / 1e3);
+    let distance_m = input.distance_m.unwrap_or(input.revolutions as f64 * PI * cx.diameter_m);
     take_off(profiles, &bins.wear_m, scale);
     Ok(Evolved {
-        growth: vec![cx.step_record(distance_km, &profiles[0].radius_deviation_m)],
-        distance_km,
+        growth: vec![cx.step_record(distance_m, &profiles[0].radius_deviation_m)],
+        distance_m,
         revolutions_simulated: input.settle_revolutions + input.revolutions,
         contact_losses: losses,
         repeated: scale,

@@ -9,7 +9,7 @@ use crate::wheel_rail::WheelProfile;
 
 pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Progress) -> Result<Evolved, Errors> {
     let (input, track, per_rev) = (cx.input, cx.track, cx.per_rev);
-    let (total_km, steps) = feedback_steps(input);
+    let (total_m, steps) = feedback_steps(input);
     let mut growth = vec![cx.step_record(0.0, &profiles[0].radius_deviation_m)];
     let mut losses = 0usize;
     let mut simulated = 0usize;
@@ -21,9 +21,9 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Prog
     }
     simulated += input.settle_revolutions;
     let mut done_steps = settle;
-    let mut km = 0.0;
+    let mut run_m = 0.0;
     for _ in 0..steps {
-        let step = input.step_km.min(total_km - km);
+        let step = input.step_m.min(total_m - run_m);
         let mut bins = Bins::new(profiles.len(), input.bins, track.spin_rad_s, track.time_step_s());
         for _ in 0..input.revolutions {
             losses += track.run(&mut state, Some(&*profiles), per_rev, |s| bins.add(s, cx.depth_m(s)))?.iter().sum::<usize>();
@@ -35,8 +35,8 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Prog
         }
         let scale = revolutions_in(step, cx.diameter_m) / input.revolutions as f64;
         take_off(profiles, &bins.wear_m, scale);
-        km += step;
-        growth.push(cx.step_record(km, &profiles[0].radius_deviation_m));
+        run_m += step;
+        growth.push(cx.step_record(run_m, &profiles[0].radius_deviation_m));
     }
-    Ok(Evolved { growth, distance_km: km, revolutions_simulated: simulated, contact_losses: losses, repeated: 1.0 })
+    Ok(Evolved { growth, distance_m: run_m, revolutions_simulated: simulated, contact_losses: losses, repeated: 1.0 })
 }

@@ -26,12 +26,15 @@ use crate::rotor::{assemble, RotorModel, U, V};
 use crate::wheel_rail::newmark::{harmonic_response, Integrator, Newmark};
 use crate::units::{kmh_to_m_s, mm_to_m};
 
-/// Everything a run needs besides the model. Defaults: docs/transient.md.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+/// Everything a run needs besides the model, in SI. The application's
+/// `app::transient::SimulationInput` is the same run in the units people type
+/// (km/h, mm), with the defaults of docs/transient.md, and converts to this.
+#[derive(Debug, Clone, PartialEq)]
 pub struct SimulationInput {
-    pub speed_kmh: f64,
-    pub diameter_mm: f64,
+    /// Train speed, m/s.
+    pub speed_m_s: f64,
+    /// Wheel rolling-circle diameter, m.
+    pub diameter_m: f64,
     pub duration_s: f64,
     pub time_step_s: f64,
     /// Mass eccentricity of every wheel disk, m (replaces the model's values).
@@ -52,27 +55,6 @@ pub struct SimulationInput {
     pub creep: CreepLaw,
     pub start: Start,
     pub coordinates: Coordinates,
-}
-
-impl Default for SimulationInput {
-    fn default() -> Self {
-        Self {
-            speed_kmh: 300.0,
-            diameter_mm: 920.0,
-            duration_s: 0.5,
-            time_step_s: 2e-5,
-            eccentricity_m: 0.0,
-            wheel_load_n: 70e3,
-            traction_creepage: 0.0,
-            roughness_level_db: None,
-            roughness_max_order: 60,
-            rail_roughness_db: None,
-            seed: 1,
-            creep: CreepLaw::paper(),
-            start: Start::SteadyUnbalance,
-            coordinates: Coordinates::default(),
-        }
-    }
 }
 
 /// A wheel's radius deviation around its circumference: Σ A_n cos(n θ + φ_n).
@@ -202,8 +184,30 @@ fn bad(field: &str, msg: String) -> Errors {
 
 /// Checks the parts of the input that every run needs.
 pub fn check_input(input: &SimulationInput) -> Result<(), Errors> {
-    SPEED_KMH.check("speed_kmh", input.speed_kmh)?;
-    DIAMETER_MM.check("diameter_mm", input.diameter_mm)?;
+    check_rolling(input)?;
+    check_run(input)
+}
+
+/// Checks the speed and the diameter, in SI, against the application's limits
+/// converted (so whatever passes those in km/h and mm passes here). The
+/// application checks them first, in its units and with its field names.
+pub fn check_rolling(input: &SimulationInput) -> Result<(), Errors> {
+    let v_max = kmh_to_m_s(SPEED_KMH.max);
+    let v = input.speed_m_s;
+    if !(v.is_finite() && v > 0.0 && v <= v_max) {
+        return Err(bad("speed_m_s", format!("speed must be above 0 and at most {v_max:.2} m/s, got {v}")));
+    }
+    let (d_min, d_max) = (mm_to_m(DIAMETER_MM.min), mm_to_m(DIAMETER_MM.max));
+    let d = input.diameter_m;
+    if !(d.is_finite() && d >= d_min && d <= d_max) {
+        return Err(bad("diameter_m", format!("wheel diameter must be between {d_min:.2} and {d_max:.2} m, got {d}")));
+    }
+    Ok(())
+}
+
+/// Checks everything but the speed and the diameter: duration, time step,
+/// excitation, contact and coordinates (fields named as in the input).
+pub fn check_run(input: &SimulationInput) -> Result<(), Errors> {
     if !(input.duration_s.is_finite() && input.duration_s > 0.0 && input.duration_s <= 20.0) {
         return Err(bad("duration_s", format!("duration must be above 0 and at most 20 s, got {}", input.duration_s)));
     }
@@ -395,8 +399,8 @@ impl WheelTrack {
         let on_track = assemble(model)?;
         let asm = assemble(&free)?;
         let n = asm.dof();
-        let speed_m_s = kmh_to_m_s(input.speed_kmh);
-        let radius_m = 0.5 * mm_to_m(input.diameter_mm);
+        let speed_m_s = input.speed_m_s;
+        let radius_m = 0.5 * input.diameter_m;
         let omega = speed_m_s / radius_m;
         let d_full = &asm.damping + &asm.gyroscopic * omega;
         let basis = match input.coordinates {
@@ -703,11 +707,31 @@ mod tests {
     use super::*;
     use crate::rotor::wheelset::WheelsetParameters;
 
+    /// 300 km/h on 920 mm wheels, 70 kN per wheel, smooth, the paper's contact.
+    fn input(duration_s: f64) -> SimulationInput {
+        SimulationInput {
+            speed_m_s: 300.0 / 3.6,
+            diameter_m: 0.92,
+            duration_s,
+            time_step_s: 2e-5,
+            eccentricity_m: 0.0,
+            wheel_load_n: 70e3,
+            traction_creepage: 0.0,
+            roughness_level_db: None,
+            roughness_max_order: 60,
+            rail_roughness_db: None,
+            seed: 1,
+            creep: CreepLaw::paper(),
+            start: Start::SteadyUnbalance,
+            coordinates: Coordinates::default(),
+        }
+    }
+
     #[test]
     fn at_rest_on_a_smooth_track_nothing_moves() {
         // Static load balanced by the precompression: the wheels stay at 0.
         let m = WheelsetParameters::default().model();
-        let r = simulate(&m, &SimulationInput { duration_s: 0.01, ..Default::default() }).unwrap();
+        let r = simulate(&m, &input(0.01)).unwrap();
         assert!(r.vertical_m[0].iter().all(|x| x.abs() < 1e-12));
         assert!(r.normal_force_n[0].iter().all(|f| (f - 70e3).abs() < 1e-6));
         assert_eq!(r.contact_losses, vec![0, 0]);
@@ -716,14 +740,22 @@ mod tests {
     #[test]
     fn inputs_are_checked() {
         let m = WheelsetParameters::default().model();
+        let ok = input(0.5);
         for bad in [
-            SimulationInput { speed_kmh: f64::NAN, ..Default::default() },
-            SimulationInput { time_step_s: 0.0, ..Default::default() },
-            SimulationInput { duration_s: 1e9, ..Default::default() },
-            SimulationInput { eccentricity_m: -1.0, ..Default::default() },
-            SimulationInput { duration_s: 20.0, time_step_s: 1e-7, ..Default::default() },
+            SimulationInput { speed_m_s: f64::NAN, ..ok.clone() },
+            SimulationInput { speed_m_s: 200.0, ..ok.clone() },
+            SimulationInput { diameter_m: 0.2, ..ok.clone() },
+            SimulationInput { time_step_s: 0.0, ..ok.clone() },
+            SimulationInput { duration_s: 1e9, ..ok.clone() },
+            SimulationInput { eccentricity_m: -1.0, ..ok.clone() },
+            SimulationInput { duration_s: 20.0, time_step_s: 1e-7, ..ok.clone() },
         ] {
             assert!(simulate(&m, &bad).is_err());
         }
+        // The application's bounds converted pass: 600 km/h, 300 and 1500 mm.
+        for (v, d) in [(kmh_to_m_s(600.0), mm_to_m(300.0)), (1e-3, mm_to_m(1500.0))] {
+            assert!(check_input(&SimulationInput { speed_m_s: v, diameter_m: d, ..ok.clone() }).is_ok());
+        }
+        assert_eq!(check_input(&SimulationInput { speed_m_s: -1.0, ..ok }).unwrap_err().0[0].field, "speed_m_s");
     }
 }

@@ -5,11 +5,10 @@
 use std::fmt::Display;
 
 use clap::Args;
-use wheel_polygon::app::transient::{transient_report, Contact};
-use wheel_polygon::app::wear as app_wear;
+use wheel_polygon::app::transient::{transient_report, Contact, SimulationInput};
+use wheel_polygon::app::wear::{self as app_wear, WearInput};
 use wheel_polygon::limits::{DIAMETER_MM, SPEED_KMH};
-use wheel_polygon::wear::{self, WearInput};
-use wheel_polygon::wheel_rail::SimulationInput;
+use wheel_polygon::wear;
 
 use crate::common::{emit, model, number, optional, required, to_json, whole, with_default, Failure};
 
@@ -230,7 +229,7 @@ impl Wear {
         let model = model("wear", self.model.as_deref())?;
         let mut w = self.options.input()?;
         w.simulation.speed_kmh = required("wear", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?;
-        emit(&wear::predict(&model, &w)?)
+        emit(&app_wear::predict(&model, &w)?)
     }
 }
 

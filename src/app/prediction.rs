@@ -1,0 +1,362 @@
+//! One wear prediction as a user job: its input in the units people type (the
+//! run's speed in km/h and diameter in mm, distances in km), each mode's
+//! defaults, validation whose errors name the fields the page and the command
+//! line use, and the report with its notes. The physics ([`crate::wear`]) takes
+//! the same input in SI. Sweeps, speed lists and the CSV exports are in
+//! [`super::wear`], which re-exports this module's types.
+
+use serde::{Deserialize, Serialize};
+
+use crate::app::transient::SimulationInput;
+use crate::error::{Error, Errors};
+use crate::measured::{wavelength_mm, OrderLevel};
+use crate::rotor::RotorModel;
+use crate::units::{km_to_m, m_to_km};
+use crate::wear::{self, Engine, Evolution, Progress, WearForm, WearLaw, WheelWear, MAX_STEPS, WEAR_TRACTION_CREEPAGE};
+use crate::wheel_rail::Start;
+
+/// Angular bins around the circumference by default (0.5°).
+pub const DEFAULT_BINS: usize = 720;
+/// Longest distance, km (about 6 reprofiling intervals of a high-speed wheel).
+pub const MAX_DISTANCE_KM: f64 = wear::MAX_DISTANCE_M / 1e3;
+/// Above this amplitude (µm) the report says that the linear model no longer holds.
+pub const LINEAR_LIMIT_UM: f64 = 100.0;
+
+fn bad(field: &str, msg: impl Into<String>) -> Errors {
+    Error::new(field, msg).into()
+}
+
+/// A wear prediction's inputs, as the page and the command line give them.
+/// `WearInput::paper()` and `WearInput::feedback()` give each mode's defaults
+/// (docs/wear.md); [`WearInput::to_core`] the core's [`wear::WearInput`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct WearInput {
+    pub mode: Evolution,
+    pub engine: Engine,
+    pub law: WearLaw,
+    /// The wheel–track run: speed, diameter, time step, excitation, contact.
+    pub simulation: SimulationInput,
+    pub bins: usize,
+    /// Distance run, km. Paper mode: the simulated revolutions' wear is repeated
+    /// to this distance; None there means the simulated revolutions alone.
+    pub distance_km: Option<f64>,
+    /// Revolutions simulated and mapped (paper mode), or simulated per distance step (feedback).
+    pub revolutions: usize,
+    /// Feedback: the distance step, km.
+    pub step_km: f64,
+    /// Feedback (time domain): revolutions run before wear is counted, to let the
+    /// response to the profile settle.
+    pub settle_revolutions: usize,
+    /// Level of each order of the wheels' initial roughness (orders 1 … simulation's
+    /// roughness_max_order), dB re 1 µm rms; None: round wheels.
+    pub initial_roughness_db: Option<f64>,
+    pub max_order: u32,
+    /// The dominant order is the largest of orders `dominant_min_order` … max_order:
+    /// high-order polygons; the low orders (eccentricity, ovality, run-out) are
+    /// in the spectrum but not candidates.
+    pub dominant_min_order: u32,
+}
+
+impl Default for WearInput {
+    fn default() -> Self {
+        Self::paper()
+    }
+}
+
+impl WearInput {
+    /// The paper's procedure: a transient run from zero initial conditions — the
+    /// wheelset undeflected, the wheel load and the unbalance (0.1 mm on each
+    /// wheel) switched on at t = 0 — on smooth wheels and rails. The start rings
+    /// every mode; the first revolution, in which most of them die out, is not
+    /// mapped; the next 20 are. The lightly damped third vertical bending mode
+    /// keeps ringing through them: that is the constant-frequency vibration whose
+    /// wear lands on the same places every revolution only when f1/f2 is whole.
+    /// Their wear is repeated to 10,000 km (no feedback).
+    pub fn paper() -> Self {
+        Self {
+            mode: Evolution::Paper,
+            engine: Engine::TimeDomain,
+            law: WearLaw::default(),
+            simulation: SimulationInput {
+                eccentricity_m: 1e-4,
+                traction_creepage: WEAR_TRACTION_CREEPAGE,
+                start: Start::Rest,
+                ..SimulationInput::default()
+            },
+            bins: DEFAULT_BINS,
+            distance_km: Some(10_000.0),
+            revolutions: 20,
+            step_km: 5000.0,
+            settle_revolutions: 1,
+            initial_roughness_db: None,
+            max_order: 60,
+            dominant_min_order: 10,
+        }
+    }
+
+    /// The long-term loop: wheels with a seeded 0 dB re 1 µm roughness per order
+    /// (orders 1 … 60), 50,000 km in steps of 5,000 km, 8 revolutions counted per
+    /// step after 10 to settle, starting from the steady unbalance response.
+    pub fn feedback() -> Self {
+        Self {
+            mode: Evolution::Feedback,
+            distance_km: Some(50_000.0),
+            revolutions: 8,
+            settle_revolutions: 10,
+            initial_roughness_db: Some(0.0),
+            simulation: SimulationInput { start: Start::SteadyUnbalance, ..Self::paper().simulation },
+            ..Self::paper()
+        }
+    }
+
+    /// The same prediction in SI for the core: the run converted, km → m.
+    pub fn to_core(&self) -> wear::WearInput {
+        wear::WearInput {
+            mode: self.mode,
+            engine: self.engine,
+            law: self.law,
+            simulation: self.simulation.to_core(),
+            bins: self.bins,
+            distance_m: self.distance_km.map(km_to_m),
+            revolutions: self.revolutions,
+            step_m: km_to_m(self.step_km),
+            settle_revolutions: self.settle_revolutions,
+            initial_roughness_db: self.initial_roughness_db,
+            max_order: self.max_order,
+            dominant_min_order: self.dominant_min_order,
+        }
+    }
+
+    /// Checks the input in the order the fields are read, each error naming the
+    /// field as the page and the command line call it (`speed_kmh`,
+    /// `band_width_mm`, `step_km`, `bins`, …); what has no unit of its own is
+    /// checked by the core's own checks. The core accepts whatever passes here.
+    pub fn check(&self) -> Result<(), Errors> {
+        check_law(&self.law)?;
+        SimulationInput { duration_s: 1.0, ..self.simulation.clone() }.check()?;
+        let core = self.to_core();
+        core.check_runs()?;
+        if let Some(d) = self.distance_km {
+            if !(d.is_finite() && d > 0.0 && d <= MAX_DISTANCE_KM) {
+                return Err(bad("distance_km", format!("distance must be above 0 and at most {MAX_DISTANCE_KM} km, got {d}")));
+            }
+        }
+        if self.mode == Evolution::Feedback {
+            if !(self.step_km.is_finite() && self.step_km > 0.0) {
+                return Err(bad("step_km", format!("distance step must be above 0 km, got {}", self.step_km)));
+            }
+            let steps = (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil();
+            if steps > MAX_STEPS as f64 {
+                return Err(Error::limit("step_km", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")).into());
+            }
+        }
+        core.check_engine()?;
+        core.check_orders()
+    }
+
+    /// A distance from the core in km: as typed when it is the distance asked for.
+    fn km(&self, distance_m: f64) -> f64 {
+        match self.distance_km {
+            Some(d) if km_to_m(d) == distance_m => d,
+            _ => m_to_km(distance_m),
+        }
+    }
+
+    /// The report of the core's prediction for this input.
+    pub fn report(&self, p: wear::Prediction) -> WearReport {
+        let d_mm = self.simulation.diameter_mm;
+        let with_wavelengths = |mut orders: Vec<OrderLevel>| {
+            for o in orders.iter_mut() {
+                o.wavelength_mm = Some(wavelength_mm(d_mm, o.order));
+            }
+            orders
+        };
+        let wheels: Vec<WheelWear> = p.wheels.into_iter().map(|w| WheelWear { orders: with_wavelengths(w.orders), ..w }).collect();
+        let growth: Vec<GrowthStep> = p
+            .growth
+            .into_iter()
+            .map(|g| GrowthStep {
+                distance_km: self.km(g.distance_m),
+                dominant_order: g.dominant_order,
+                dominant_amplitude_um: g.dominant_amplitude_um,
+                amplitudes_um: g.amplitudes_um,
+            })
+            .collect();
+        let distance_km = self.km(p.distance_m);
+        let mut notes = vec![describe_law(&self.law)];
+        match (p.mode, p.engine) {
+            (Evolution::Paper, _) if p.repeated != 1.0 => notes.push(format!(
+                "paper mode: the wear of {} simulated revolutions is repeated {:.4e} times to reach {} km (no feedback)",
+                self.revolutions, p.repeated, distance_km
+            )),
+            (Evolution::Feedback, Engine::Frequency) => notes.push(
+                "frequency-domain growth: linearised about the static state (unsaturated creep, no loss of contact); orders above the highest order are not followed".into(),
+            ),
+            (Evolution::Feedback, Engine::TimeDomain) => {
+                let change = growth
+                    .windows(2)
+                    .map(|w| (w[1].dominant_amplitude_um - w[0].dominant_amplitude_um).abs() / w[0].dominant_amplitude_um.max(1e-12))
+                    .reduce(f64::max);
+                if let Some(w) = change.filter(|w| *w > 0.5) {
+                    notes.push(format!("the dominant order changed by up to {:.0} % in one distance step: shorten the step for an accurate growth", w * 100.0));
+                }
+            }
+            _ => {}
+        }
+        if let Some(top) = growth.last().filter(|g| g.dominant_amplitude_um > LINEAR_LIMIT_UM) {
+            notes.push(format!(
+                "order {} has grown to {:.3e} µm: beyond about {LINEAR_LIMIT_UM} µm the linear contact and creep of this model no longer hold, read the growth as a warning, not an amplitude",
+                top.dominant_order, top.dominant_amplitude_um
+            ));
+        }
+        let losses = p.contact_losses;
+        if losses > 0 {
+            notes.push(format!("the wheels left the rail in {losses} time steps (contact force clipped to zero)"));
+        }
+        let first = wheels[0].clone();
+        WearReport {
+            speed_kmh: self.simulation.speed_kmh,
+            diameter_mm: d_mm,
+            rotation_frequency_hz: p.rotation_frequency_hz,
+            mode: p.mode,
+            engine: p.engine,
+            law: describe_law(&self.law),
+            dominant_order: first.dominant_order,
+            dominant_amplitude_um: first.dominant_amplitude_um,
+            orders: first.orders,
+            profile_um: first.profile_um,
+            wheels,
+            growth,
+            distance_km,
+            revolutions_simulated: p.revolutions_simulated,
+            time_step_s: p.time_step_s,
+            coordinates: p.coordinates,
+            contact_losses: losses,
+            notes,
+        }
+    }
+}
+
+/// Checks the wear law's constants; the fields are the page's
+/// (`wear_coefficient`, `band_width_mm`, `density`).
+pub fn check_law(law: &WearLaw) -> Result<(), Errors> {
+    let ok = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
+    if !ok(law.coefficient_kg_per_n_m, 0.0, 1e-3) {
+        return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", law.coefficient_kg_per_n_m)));
+    }
+    if !ok(law.band_width_m, 0.0, 0.2) {
+        return Err(bad("band_width_mm", format!("wear band width must be above 0 and at most 200 mm, got {} mm", law.band_width_m * 1e3)));
+    }
+    if !ok(law.density_kg_m3, 100.0, 30000.0) {
+        return Err(bad("density", format!("density must be between 100 and 30000 kg/m³, got {}", law.density_kg_m3)));
+    }
+    Ok(())
+}
+
+/// The wear law in words, with its constants (K_w, b_w in mm, ρ).
+pub fn describe_law(law: &WearLaw) -> String {
+    let f = match law.form {
+        WearForm::Consistent => "Δr = K_w F_x ξ / (ρ b_w) (friction work per metre rolled)",
+        WearForm::PaperLiteral => "Δr = K_w F_x / (ρ b_w) (equation 2 as printed)",
+    };
+    format!("{f}, K_w = {:.3e} kg/(N·m), b_w = {} mm, ρ = {} kg/m³", law.coefficient_kg_per_n_m, law.band_width_m * 1e3, law.density_kg_m3)
+}
+
+/// The profile after each distance step (feedback), or after the run (paper).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GrowthStep {
+    pub distance_km: f64,
+    pub dominant_order: u32,
+    pub dominant_amplitude_um: f64,
+    /// Amplitude of orders 1 … max_order of the first wheel, µm.
+    pub amplitudes_um: Vec<f64>,
+}
+
+/// One prediction as the page and the command line show it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WearReport {
+    pub speed_kmh: f64,
+    pub diameter_mm: f64,
+    pub rotation_frequency_hz: f64,
+    pub mode: Evolution,
+    /// The engine that ran (the time domain in paper mode).
+    pub engine: Engine,
+    pub law: String,
+    /// First wheel (the command line's contract).
+    pub dominant_order: u32,
+    pub dominant_amplitude_um: f64,
+    pub orders: Vec<OrderLevel>,
+    pub profile_um: Vec<f64>,
+    pub wheels: Vec<WheelWear>,
+    pub growth: Vec<GrowthStep>,
+    pub distance_km: f64,
+    pub revolutions_simulated: usize,
+    pub time_step_s: f64,
+    pub coordinates: usize,
+    pub contact_losses: usize,
+    pub notes: Vec<String>,
+}
+
+/// Predicts the wheels' profiles at one speed.
+pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, Errors> {
+    predict_with_progress(model, input, &mut |_| true)
+}
+
+/// As [`predict`], calling `progress` with the fraction done (false cancels).
+pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, Errors> {
+    input.check()?;
+    let p = wear::predict_with_progress(model, &input.to_core(), progress)?;
+    Ok(input.report(p))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_convert_to_si() {
+        for w in [WearInput::paper(), WearInput::feedback()] {
+            let c = w.to_core();
+            assert_eq!(c.distance_m, w.distance_km.map(|d| d * 1e3));
+            assert_eq!(c.step_m, 5e6);
+            assert_eq!(c.simulation.diameter_m, 0.92);
+            assert!((c.simulation.speed_m_s - 300.0 / 3.6).abs() < 1e-12);
+            assert!(w.check().is_ok() && c.check().is_ok());
+        }
+        assert_eq!(km_to_m(MAX_DISTANCE_KM), wear::MAX_DISTANCE_M);
+    }
+
+    #[test]
+    fn the_json_is_in_the_units_people_type() {
+        let j = serde_json::to_value(WearInput::feedback()).unwrap();
+        let keys: Vec<&str> = j.as_object().unwrap().keys().map(String::as_str).collect();
+        for k in ["mode", "engine", "law", "simulation", "bins", "distance_km", "revolutions", "step_km", "settle_revolutions", "initial_roughness_db", "max_order", "dominant_min_order"] {
+            assert!(keys.contains(&k), "{k} missing from {keys:?}");
+        }
+        assert_eq!(keys.len(), 12);
+        assert_eq!((j["distance_km"].as_f64(), j["step_km"].as_f64()), (Some(50_000.0), Some(5000.0)));
+        assert_eq!((j["simulation"]["speed_kmh"].as_f64(), j["simulation"]["diameter_mm"].as_f64()), (Some(300.0), Some(920.0)));
+        assert_eq!(serde_json::from_value::<WearInput>(j).unwrap(), WearInput::feedback());
+        // Partial input takes the defaults; SI names are not the interface.
+        let w: WearInput = serde_json::from_str(r#"{"simulation": {"speed_kmh": 263}, "step_km": 100}"#).unwrap();
+        assert_eq!((w.simulation.speed_kmh, w.simulation.diameter_mm, w.step_km), (263.0, 920.0, 100.0));
+        assert!(serde_json::from_str::<WearInput>(r#"{"step_m": 100}"#).is_err());
+        assert!(serde_json::from_str::<WearInput>(r#"{"simulation": {"speed_m_s": 80}}"#).is_err());
+    }
+
+    #[test]
+    fn errors_name_the_fields_people_type() {
+        let field = |w: WearInput| w.check().unwrap_err().0[0].field.clone();
+        let p = WearInput::paper();
+        assert_eq!(field(WearInput { simulation: SimulationInput { speed_kmh: 700.0, ..p.simulation.clone() }, ..p.clone() }), "speed_kmh");
+        assert_eq!(field(WearInput { simulation: SimulationInput { diameter_mm: 9200.0, ..p.simulation.clone() }, ..p.clone() }), "diameter_mm");
+        assert_eq!(field(WearInput { distance_km: Some(-1.0), ..p.clone() }), "distance_km");
+        assert_eq!(field(WearInput { step_km: 1.0, ..WearInput::feedback() }), "step_km");
+        assert_eq!(field(WearInput { law: WearLaw { band_width_m: 1.0, ..p.law }, ..p.clone() }), "band_width_mm");
+        // The law is checked before the run, as before the core took SI.
+        let both = WearInput { law: WearLaw { density_kg_m3: 1.0, ..p.law }, simulation: SimulationInput { speed_kmh: -1.0, ..p.simulation.clone() }, ..p.clone() };
+        assert_eq!(field(both), "density");
+        assert_eq!(field(WearInput { bins: 3, ..p }), "bins");
+    }
+}
