@@ -1,0 +1,245 @@
+//! The physics core knows nothing of the layers above it (docs/architecture.md):
+//! it names no application, chart or web module, reads no JSON or CSV text, and
+//! its names carry SI units, not the ones people type (km/h, mm, km). This test
+//! reads the core's source files and fails on any of that, but for the
+//! exceptions listed below with their reasons; an exception that no longer
+//! matches anything fails too, so the list stays honest.
+//!
+//! What is read: each file up to its `#[cfg(test)]` module (tests may use
+//! anything). Module paths are looked for everywhere, doc comments included
+//! (an intra-doc link is a dependency too); text formats and unit names in the
+//! code only (comments stripped, string literals kept: messages and field
+//! names count). Unit names are matched in lower case, as fields and variables
+//! are spelled; SCREAMING constants such as `limits::SPEED_KMH` are not
+//! matched (limits.rs is shared by all layers by design).
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::path::{Path, PathBuf};
+
+/// The physics core and what it shares with every layer.
+const CORE: &[&str] = &[
+    "src/critical.rs",
+    "src/measured.rs",
+    "src/spectrum.rs",
+    "src/units.rs",
+    "src/limits.rs",
+    "src/error.rs",
+    "src/rotor",
+    "src/wheel_rail",
+    "src/wear",
+];
+
+/// Paths of the layers above the core.
+const MODULES: &[&str] = &["crate::app", "crate::plot", "crate::web", "wheel_polygon::app", "wheel_polygon::plot", "wheel_polygon::web"];
+
+/// Text formats the core must not read or write (matched case-insensitively).
+const FORMATS: &[&str] = &["serde_json", "csv"];
+
+/// Names in the units people type: `km/h`, and `_kmh`, `_mm`, `_km` at the end
+/// of a name (`speed_kmh`, `diameter_mm`, `distance_km`).
+const UNITS: &[&str] = &["km/h", "_kmh", "_mm", "_km"];
+
+/// (file, what it may mention, why).
+const EXCEPTIONS: &[(&str, &str, &str)] = &[
+    ("src/units.rs", "_kmh", "the conversions between the units people type and SI name their arguments in those units"),
+    ("src/units.rs", "_mm", "as above"),
+    ("src/units.rs", "_km", "as above"),
+    ("src/limits.rs", "km/h", "the allowed ranges in the units people type, shared by the application and the core's own checks (by design)"),
+    (
+        "src/measured.rs",
+        "_mm",
+        "OrderLevel::wavelength_mm and BandLevel::{centre,low,high}_mm are fields of the measured-profile spectrum report \
+         (JSON of the page and the CLI), and orders()/bands() take the diameter in mm; moving them into app::measured is open work",
+    ),
+    ("src/rotor/model.rs", "serde_json", "the model file (RotorModel::from_json/to_json) is the core's own data format, in SI"),
+    (
+        "src/rotor/calibration.rs",
+        "serde_json",
+        "a calibration parameter is a JSON pointer into the model or the wheelset parameters (/disks/0/mass_kg), edited as a serde_json::Value",
+    ),
+];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn rust_files(path: &Path, out: &mut Vec<PathBuf>) {
+    if path.is_dir() {
+        let mut entries: Vec<PathBuf> = std::fs::read_dir(path).unwrap().map(|e| e.unwrap().path()).collect();
+        entries.sort();
+        for p in entries {
+            rust_files(&p, out);
+        }
+    } else if path.extension().is_some_and(|e| e == "rs") {
+        out.push(path.to_path_buf());
+    }
+}
+
+/// The file above its test module.
+fn without_tests(text: &str) -> String {
+    let mut out = String::new();
+    for line in text.lines() {
+        if line.trim() == "#[cfg(test)]" {
+            break;
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    out
+}
+
+/// The code without its comments (line, doc and block comments); string and
+/// character literals are kept, so `"//"` inside a string is not a comment.
+fn code_only(text: &str) -> String {
+    let c: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < c.len() {
+        let next = c.get(i + 1).copied();
+        if c[i] == '/' && next == Some('/') {
+            while i < c.len() && c[i] != '\n' {
+                i += 1;
+            }
+        } else if c[i] == '/' && next == Some('*') {
+            let mut depth = 0;
+            while i < c.len() {
+                if c[i] == '/' && c.get(i + 1) == Some(&'*') {
+                    depth += 1;
+                    i += 2;
+                } else if c[i] == '*' && c.get(i + 1) == Some(&'/') {
+                    depth -= 1;
+                    i += 2;
+                    if depth == 0 {
+                        break;
+                    }
+                } else {
+                    i += 1;
+                }
+            }
+        } else if c[i] == 'r' && (next == Some('"') || next == Some('#')) && (i == 0 || !(c[i - 1].is_alphanumeric() || c[i - 1] == '_')) {
+            // A raw string r"…", r#"…"#.
+            let mut j = i + 1;
+            let mut hashes = 0;
+            while c.get(j) == Some(&'#') {
+                hashes += 1;
+                j += 1;
+            }
+            if c.get(j) != Some(&'"') {
+                out.push(c[i]);
+                i += 1;
+                continue;
+            }
+            let start = i;
+            j += 1;
+            while j < c.len() && !(c[j] == '"' && (0..hashes).all(|h| c.get(j + 1 + h) == Some(&'#'))) {
+                j += 1;
+            }
+            let end = (j + 1 + hashes).min(c.len());
+            out.extend(&c[start..end]);
+            i = end;
+        } else if c[i] == '"' {
+            let start = i;
+            i += 1;
+            while i < c.len() && c[i] != '"' {
+                i += if c[i] == '\\' { 2 } else { 1 };
+            }
+            i = (i + 1).min(c.len());
+            out.extend(&c[start..i]);
+        } else if c[i] == '\'' {
+            // A character literal ('x', '\n', '"'), or a lifetime ('a), which is code.
+            let len = if next == Some('\\') {
+                c[i + 2..].iter().position(|&x| x == '\'').map(|p| p + 3)
+            } else if c.get(i + 2) == Some(&'\'') {
+                Some(3)
+            } else {
+                None
+            };
+            match len {
+                Some(n) => {
+                    let end = (i + n).min(c.len());
+                    out.extend(&c[i..end]);
+                    i = end;
+                }
+                None => {
+                    out.push(c[i]);
+                    i += 1;
+                }
+            }
+        } else {
+            out.push(c[i]);
+            i += 1;
+        }
+    }
+    out
+}
+
+/// Lines of `text` containing `needle`; a unit suffix counts only at the end of
+/// a name (`_km` in `distance_km`, not in `_kmh`).
+fn hits(text: &str, needle: &str, ignore_case: bool) -> Vec<(usize, String)> {
+    let suffix = needle.starts_with('_');
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let hay = if ignore_case { line.to_lowercase() } else { line.to_string() };
+        let found = hay.match_indices(needle).any(|(at, _)| {
+            !suffix || !hay[at + needle.len()..].chars().next().is_some_and(|ch| ch.is_alphanumeric() || ch == '_')
+        });
+        if found {
+            out.push((n + 1, line.trim().to_string()));
+        }
+    }
+    out
+}
+
+#[test]
+fn the_core_knows_nothing_above_it() {
+    let mut files = Vec::new();
+    for p in CORE {
+        let path = root().join(p);
+        assert!(path.exists(), "{p} is listed as core but does not exist");
+        rust_files(&path, &mut files);
+    }
+    assert!(files.len() > 20, "only {} core files found", files.len());
+    let mut used = vec![false; EXCEPTIONS.len()];
+    let mut problems = Vec::new();
+    for file in &files {
+        let rel = file.strip_prefix(root()).unwrap().to_string_lossy().replace('\\', "/");
+        let text = without_tests(&std::fs::read_to_string(file).unwrap());
+        let code = code_only(&text);
+        let checks = MODULES
+            .iter()
+            .map(|m| (m, &text, false))
+            .chain(FORMATS.iter().map(|f| (f, &code, true)))
+            .chain(UNITS.iter().map(|u| (u, &code, false)));
+        for (needle, hay, ignore_case) in checks {
+            let found = hits(hay, needle, ignore_case);
+            if found.is_empty() {
+                continue;
+            }
+            if let Some(k) = EXCEPTIONS.iter().position(|(f, n, _)| *f == rel && n == needle) {
+                used[k] = true;
+                continue;
+            }
+            for (line, src) in found {
+                problems.push(format!("{rel}:{line}: `{needle}` in the physics core: {src}"));
+            }
+        }
+    }
+    for (k, (f, n, why)) in EXCEPTIONS.iter().enumerate() {
+        if !used[k] {
+            problems.push(format!("exception ({f}, `{n}`: {why}) no longer matches anything: remove it"));
+        }
+    }
+    assert!(problems.is_empty(), "the physics core reaches above itself:\n{}", problems.join("\n"));
+}
+
+#[test]
+fn comments_are_stripped_and_strings_kept() {
+    let code = code_only("let a = \"x // y_mm\"; // diameter_mm\n/* speed_kmh */ let c = '\"'; let l: &'a str = r#\"csv\"#;\n");
+    assert!(code.contains("x // y_mm"), "{code}");
+    assert!(!code.contains("diameter_mm") && !code.contains("speed_kmh"), "{code}");
+    assert!(code.contains("r#\"csv\"#") && code.contains("&'a str"), "{code}");
+    assert_eq!(hits("distance_km, speed_kmh", "_km", false).len(), 1);
+    assert!(hits("speed_kmh_x", "_kmh", false).is_empty());
+    assert_eq!(hits("Read CSV", "csv", true).len(), 1);
+    assert_eq!(without_tests("a\n#[cfg(test)]\nmod tests { crate::app }\n"), "a\n");
+}
