@@ -11,7 +11,7 @@
 //! | a measured wheel: profile file, order spectrum, bands, alarms | [`measured`] |
 //! | the fleet table | [`fleet`] |
 //! | the wheel–track run at one speed | [`transient`] |
-//! | predicted polygons, at one or several speeds, and speed sweeps | [`wear`], the page's form [`polygons`] |
+//! | predicted polygons, at one or several speeds, and speed sweeps | [`wear`], [`prediction`] (one prediction: input, defaults, report), the page's form [`polygons`] |
 //! | what a form's fields are (label, unit, default, range) | [`fields`] |
 //!
 //! [`crate::limits`] holds the allowed range of every quantity (one place, shared
@@ -23,6 +23,7 @@ pub mod fleet;
 pub mod measured;
 pub mod model_table;
 pub mod polygons;
+pub mod prediction;
 pub mod records;
 pub mod table;
 pub mod transient;

@@ -20,7 +20,8 @@ use crate::limits::{
     TRACTION_CREEPAGE, WEAR_COEFFICIENT,
 };
 use crate::rotor::RotorModel;
-use crate::wear::{predict_with_progress, Engine, Evolution, WearForm as LawForm, WearInput, WearReport};
+use super::prediction::{predict_with_progress, WearInput, WearReport};
+use crate::wear::{Engine, Evolution, WearForm as LawForm};
 use crate::wheel_rail::Start;
 
 /// Most speeds drawn as polygons side by side.
@@ -259,7 +260,7 @@ impl WearForm {
     }
 
     /// The wheel–track run beside the polygon at `speed_kmh`.
-    fn spectrum_run(&self, speed_kmh: f64) -> crate::wheel_rail::SimulationInput {
+    fn spectrum_run(&self, speed_kmh: f64) -> super::transient::SimulationInput {
         let mut s = self.wear.simulation.clone();
         s.speed_kmh = speed_kmh;
         s.start = Start::SteadyUnbalance;
@@ -532,7 +533,7 @@ mod tests {
     #[test]
     fn the_limits_match_the_cores_caps() {
         assert_eq!(REVOLUTIONS.max as usize, crate::wear::MAX_SIMULATED_REVOLUTIONS);
-        assert_eq!(DISTANCE_KM.max, crate::wear::MAX_DISTANCE_KM);
+        assert_eq!(DISTANCE_KM.max, super::super::prediction::MAX_DISTANCE_KM);
     }
 
     #[test]
@@ -553,7 +554,7 @@ mod tests {
         // Each speed is the same prediction as the core's own at that speed.
         let mut w = read.wear.clone();
         w.simulation.speed_kmh = 300.0;
-        let direct = crate::wear::predict(&model, &w).unwrap();
+        let direct = super::super::prediction::predict(&model, &w).unwrap();
         assert_eq!(r.reports[1], direct);
         assert_eq!(r.rows[1].dominant_order, direct.dominant_order);
         // One exaggeration for both wheels: the larger deviation at 15 % of the radius.

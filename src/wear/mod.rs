@@ -15,50 +15,44 @@
 //!   take it off the profile, which then excites the next step. The loop runs in
 //!   the time domain, or through the linearised order-by-order growth (the fast
 //!   path, `Engine::Frequency`), tested against the time domain in tests/wear.rs.
+//!
+//! One file per evolution engine: `paper.rs` (the paper's mode), `time_domain.rs`
+//! and `frequency.rs` (the feedback loop's two engines); `law.rs` is the wear
+//! law. This file holds the input and its checks, what the engines share (the
+//! mapping of each time step's wear onto the bins, the order analysis of a
+//! profile, the distance steps) and the prediction they add up to.
 
 use std::f64::consts::PI;
 
-use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
 use crate::measured::{OrderAnalyser, OrderLevel};
 use crate::rotor::RotorModel;
+use crate::wheel_rail::{ContactSample, Roughness, SimulationInput, WheelProfile, WheelTrack};
+
 mod frequency;
+mod law;
+mod paper;
+mod time_domain;
+
 pub use frequency::Growth;
-use frequency::{fourier, synthesise};
+pub use law::{WearForm, WearLaw};
 
-use crate::wheel_rail::{ContactSample, Roughness, SimulationInput, Start, WheelProfile, WheelTrack};
-
-/// Angular bins around the circumference by default (0.5°).
-pub const DEFAULT_BINS: usize = 720;
 /// Most bins.
 pub const MAX_BINS: usize = 4096;
 /// Most revolutions simulated in one run.
 pub const MAX_SIMULATED_REVOLUTIONS: usize = 400;
 /// Most distance steps of the feedback loop.
 pub const MAX_STEPS: usize = 200;
-/// Longest distance, km (about 6 reprofiling intervals of a high-speed wheel).
-pub const MAX_DISTANCE_KM: f64 = 2.0e6;
-/// Above this amplitude (µm) the report says that the linear model no longer holds.
-pub const LINEAR_LIMIT_UM: f64 = 100.0;
+/// Longest distance, m (2 million km: about 6 reprofiling intervals of a high-speed wheel).
+pub const MAX_DISTANCE_M: f64 = 2.0e9;
 /// The frequency engine holds an order's amplitude at this bound, m: the wheel
 /// would leave the rail near the static contact deflection (3.5 mm under 70 kN
 /// on 20 MN/m), long before; the linear growth means nothing there.
 pub const AMPLITUDE_BOUND_M: f64 = 1e-3;
 /// Highest order reported.
 pub const MAX_ORDER: u32 = 120;
-
-/// Which form of equation (2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum WearForm {
-    /// Δr = K_w F_x ξ / (ρ b_w): the friction work per metre rolled (domain.md).
-    #[default]
-    Consistent,
-    /// Δr = K_w F_x / (ρ b_w), as equation (2) is printed.
-    PaperLiteral,
-}
 
 /// How the profile evolves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -83,76 +77,10 @@ pub enum Engine {
     Frequency,
 }
 
-/// The wear law's constants. Defaults: docs/wear.md.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct WearLaw {
-    pub form: WearForm,
-    /// K_w, kg/(N·m).
-    pub coefficient_kg_per_n_m: f64,
-    /// b_w, m.
-    pub band_width_m: f64,
-    /// ρ, kg/m³.
-    pub density_kg_m3: f64,
-}
-
-impl Default for WearLaw {
-    fn default() -> Self {
-        Self { form: WearForm::Consistent, coefficient_kg_per_n_m: 5.3e-9, band_width_m: 0.020, density_kg_m3: 7860.0 }
-    }
-}
-
-impl WearLaw {
-    /// Depth worn per passage for creep force F_x and creepage ξ, m.
-    pub fn depth_m(&self, creep_force_n: f64, creepage: f64) -> f64 {
-        let k = self.coefficient_kg_per_n_m / (self.density_kg_m3 * self.band_width_m);
-        match self.form {
-            WearForm::Consistent => k * (creep_force_n * creepage).abs(),
-            WearForm::PaperLiteral => k * creep_force_n.abs(),
-        }
-    }
-
-    /// d(depth)/dξ about a mean creepage ξ0 in the linear creep range (creep stiffness C = G a b C11).
-    fn slope_m(&self, creep_stiffness_n: f64, xi0: f64) -> f64 {
-        let k = self.coefficient_kg_per_n_m / (self.density_kg_m3 * self.band_width_m);
-        match self.form {
-            WearForm::Consistent => 2.0 * k * creep_stiffness_n * xi0,
-            WearForm::PaperLiteral => k * creep_stiffness_n * xi0.signum(),
-        }
-    }
-
-    pub fn describe(&self) -> String {
-        let f = match self.form {
-            WearForm::Consistent => "Δr = K_w F_x ξ / (ρ b_w) (friction work per metre rolled)",
-            WearForm::PaperLiteral => "Δr = K_w F_x / (ρ b_w) (equation 2 as printed)",
-        };
-        format!(
-            "{f}, K_w = {:.3e} kg/(N·m), b_w = {} mm, ρ = {} kg/m³",
-            self.coefficient_kg_per_n_m,
-            self.band_width_m * 1e3,
-            self.density_kg_m3
-        )
-    }
-
-    fn check(&self) -> Result<(), Errors> {
-        let ok = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
-        if !ok(self.coefficient_kg_per_n_m, 0.0, 1e-3) {
-            return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", self.coefficient_kg_per_n_m)));
-        }
-        if !ok(self.band_width_m, 0.0, 0.2) {
-            return Err(bad("band_width_mm", format!("wear band width must be above 0 and at most 200 mm, got {} mm", self.band_width_m * 1e3)));
-        }
-        if !ok(self.density_kg_m3, 100.0, 30000.0) {
-            return Err(bad("density", format!("density must be between 100 and 30000 kg/m³, got {}", self.density_kg_m3)));
-        }
-        Ok(())
-    }
-}
-
-/// A wear prediction's inputs. `WearInput::paper()` and `WearInput::feedback()`
-/// give each mode's defaults (docs/wear.md).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+/// A wear prediction's inputs, in SI. The application's `app::wear::WearInput`
+/// is the same in the units people type (km/h, mm, km), with each mode's
+/// defaults, and converts to this.
+#[derive(Debug, Clone, PartialEq)]
 pub struct WearInput {
     pub mode: Evolution,
     pub engine: Engine,
@@ -160,13 +88,13 @@ pub struct WearInput {
     /// The wheel–track run: speed, diameter, time step, excitation, contact.
     pub simulation: SimulationInput,
     pub bins: usize,
-    /// Distance run, km. Paper mode: the simulated revolutions' wear is repeated
+    /// Distance run, m. Paper mode: the simulated revolutions' wear is repeated
     /// to this distance; None there means the simulated revolutions alone.
-    pub distance_km: Option<f64>,
+    pub distance_m: Option<f64>,
     /// Revolutions simulated and mapped (paper mode), or simulated per distance step (feedback).
     pub revolutions: usize,
-    /// Feedback: the distance step, km.
-    pub step_km: f64,
+    /// Feedback: the distance step, m.
+    pub step_m: f64,
     /// Feedback (time domain): revolutions run before wear is counted, to let the
     /// response to the profile settle.
     pub settle_revolutions: usize,
@@ -180,65 +108,25 @@ pub struct WearInput {
     pub dominant_min_order: u32,
 }
 
-impl Default for WearInput {
-    fn default() -> Self {
-        Self::paper()
-    }
-}
-
 /// Mean traction creepage of the wear runs: makes the mean friction work F_x ξ
 /// = G a b C11 ξ0² = 0.42 N that domain.md's 0.05 mm per 10,000 km rests on.
 pub const WEAR_TRACTION_CREEPAGE: f64 = 1.444e-4;
 
 impl WearInput {
-    /// The paper's procedure: a transient run from zero initial conditions — the
-    /// wheelset undeflected, the wheel load and the unbalance (0.1 mm on each
-    /// wheel) switched on at t = 0 — on smooth wheels and rails. The start rings
-    /// every mode; the first revolution, in which most of them die out, is not
-    /// mapped; the next 20 are. The lightly damped third vertical bending mode
-    /// keeps ringing through them: that is the constant-frequency vibration whose
-    /// wear lands on the same places every revolution only when f1/f2 is whole.
-    /// Their wear is repeated to 10,000 km (no feedback).
-    pub fn paper() -> Self {
-        Self {
-            mode: Evolution::Paper,
-            engine: Engine::TimeDomain,
-            law: WearLaw::default(),
-            simulation: SimulationInput {
-                eccentricity_m: 1e-4,
-                traction_creepage: WEAR_TRACTION_CREEPAGE,
-                start: Start::Rest,
-                ..SimulationInput::default()
-            },
-            bins: DEFAULT_BINS,
-            distance_km: Some(10_000.0),
-            revolutions: 20,
-            step_km: 5000.0,
-            settle_revolutions: 1,
-            initial_roughness_db: None,
-            max_order: 60,
-            dominant_min_order: 10,
-        }
-    }
-
-    /// The long-term loop: wheels with a seeded 0 dB re 1 µm roughness per order
-    /// (orders 1 … 60), 50,000 km in steps of 5,000 km, 8 revolutions counted per
-    /// step after 10 to settle, starting from the steady unbalance response.
-    pub fn feedback() -> Self {
-        Self {
-            mode: Evolution::Feedback,
-            distance_km: Some(50_000.0),
-            revolutions: 8,
-            settle_revolutions: 10,
-            initial_roughness_db: Some(0.0),
-            simulation: SimulationInput { start: Start::SteadyUnbalance, ..Self::paper().simulation },
-            ..Self::paper()
-        }
-    }
-
+    /// Checks the whole input in SI (fields named as in this type). The
+    /// application checks the quantities it takes in other units first, in its
+    /// units, and calls the unit-free parts below in the same order.
     pub fn check(&self) -> Result<(), Errors> {
         self.law.check()?;
         crate::wheel_rail::check_input(&SimulationInput { duration_s: 1.0, ..self.simulation.clone() })?;
+        self.check_runs()?;
+        self.check_distance()?;
+        self.check_engine()?;
+        self.check_orders()
+    }
+
+    /// Bins, revolutions simulated and settling revolutions.
+    pub fn check_runs(&self) -> Result<(), Errors> {
         if !(16..=MAX_BINS).contains(&self.bins) {
             return Err(bad("bins", format!("angular bins must be 16 to {MAX_BINS}, got {}", self.bins)));
         }
@@ -248,23 +136,38 @@ impl WearInput {
         if self.settle_revolutions > MAX_SIMULATED_REVOLUTIONS {
             return Err(bad("settle_revolutions", format!("settling revolutions must be at most {MAX_SIMULATED_REVOLUTIONS}, got {}", self.settle_revolutions)));
         }
-        if let Some(d) = self.distance_km {
-            if !(d.is_finite() && d > 0.0 && d <= MAX_DISTANCE_KM) {
-                return Err(bad("distance_km", format!("distance must be above 0 and at most {MAX_DISTANCE_KM} km, got {d}")));
+        Ok(())
+    }
+
+    /// The distance, m, and in feedback the distance step, m, and the number of steps.
+    pub fn check_distance(&self) -> Result<(), Errors> {
+        if let Some(d) = self.distance_m {
+            if !(d.is_finite() && d > 0.0 && d <= MAX_DISTANCE_M) {
+                return Err(bad("distance_m", format!("distance must be above 0 and at most {MAX_DISTANCE_M} m, got {d}")));
             }
         }
         if self.mode == Evolution::Feedback {
-            if !(self.step_km.is_finite() && self.step_km > 0.0) {
-                return Err(bad("step_km", format!("distance step must be above 0 km, got {}", self.step_km)));
+            if !(self.step_m.is_finite() && self.step_m > 0.0) {
+                return Err(bad("step_m", format!("distance step must be above 0 m, got {}", self.step_m)));
             }
-            let steps = (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil();
+            let steps = (self.distance_m.unwrap_or(self.step_m) / self.step_m).ceil();
             if steps > MAX_STEPS as f64 {
-                return Err(Error::limit("step_km", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")).into());
-            }
-            if self.engine == Engine::Frequency && self.simulation.traction_creepage == 0.0 {
-                return Err(bad("traction_creepage", "the frequency-domain growth needs a mean traction creepage: with none, wear is quadratic in the vibration (use the time domain)"));
+                return Err(Error::limit("step_m", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")).into());
             }
         }
+        Ok(())
+    }
+
+    /// The frequency engine needs a mean traction creepage.
+    pub fn check_engine(&self) -> Result<(), Errors> {
+        if self.mode == Evolution::Feedback && self.engine == Engine::Frequency && self.simulation.traction_creepage == 0.0 {
+            return Err(bad("traction_creepage", "the frequency-domain growth needs a mean traction creepage: with none, wear is quadratic in the vibration (use the time domain)"));
+        }
+        Ok(())
+    }
+
+    /// The initial roughness and the orders analysed.
+    pub fn check_orders(&self) -> Result<(), Errors> {
         if let Some(l) = self.initial_roughness_db {
             if !(l.is_finite() && (-60.0..=40.0).contains(&l)) {
                 return Err(bad("initial_roughness_db", format!("initial roughness must be between -60 and 40 dB re 1 µm, got {l}")));
@@ -290,6 +193,7 @@ pub struct WheelWear {
     pub node: usize,
     /// Radius deviation on the bins, mean removed, µm (worn places negative).
     pub profile_um: Vec<f64>,
+    /// Orders 1 … max_order (without wavelengths: the application adds them in its unit).
     pub orders: Vec<OrderLevel>,
     pub dominant_order: u32,
     pub dominant_amplitude_um: f64,
@@ -297,42 +201,43 @@ pub struct WheelWear {
     pub mean_wear_um: f64,
 }
 
-/// The profile after each distance step (feedback), or after the run (paper).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// The first wheel's profile after each distance step (feedback), or after the run (paper).
+#[derive(Debug, Clone, PartialEq)]
 pub struct GrowthStep {
-    pub distance_km: f64,
+    /// Distance run, m.
+    pub distance_m: f64,
     pub dominant_order: u32,
     pub dominant_amplitude_um: f64,
     /// Amplitude of orders 1 … max_order of the first wheel, µm.
     pub amplitudes_um: Vec<f64>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct WearReport {
-    pub speed_kmh: f64,
-    pub diameter_mm: f64,
+/// A prediction at one speed: the worn wheels, the growth, and what the run
+/// did. The application's report adds its units and notes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prediction {
     pub rotation_frequency_hz: f64,
     pub mode: Evolution,
+    /// The engine that ran (the time domain in paper mode).
     pub engine: Engine,
-    pub law: String,
-    /// First wheel (the command line's contract).
-    pub dominant_order: u32,
-    pub dominant_amplitude_um: f64,
-    pub orders: Vec<OrderLevel>,
-    pub profile_um: Vec<f64>,
     pub wheels: Vec<WheelWear>,
     pub growth: Vec<GrowthStep>,
-    pub distance_km: f64,
+    /// Distance run, m.
+    pub distance_m: f64,
     pub revolutions_simulated: usize,
     pub time_step_s: f64,
+    /// Degrees of freedom integrated.
     pub coordinates: usize,
+    /// Time steps in which a wheel left the rail, all wheels.
     pub contact_losses: usize,
-    pub notes: Vec<String>,
+    /// Paper mode: how many times the simulated revolutions' wear was taken off
+    /// to reach the distance (1: once, as simulated; always 1 in feedback).
+    pub repeated: f64,
 }
 
-/// Revolutions of the wheel in `distance_km`.
-pub fn revolutions_in(distance_km: f64, diameter_m: f64) -> f64 {
-    distance_km * 1e3 / (PI * diameter_m)
+/// Revolutions of a wheel of diameter `diameter_m` in `distance_m`.
+pub fn revolutions_in(distance_m: f64, diameter_m: f64) -> f64 {
+    distance_m / (PI * diameter_m)
 }
 
 /// Adds one step's wear to the bin under the contact: the step rolls over the
@@ -380,224 +285,113 @@ fn initial_profiles(input: &WearInput, wheels: usize) -> Vec<WheelProfile> {
 pub type Progress<'a> = &'a mut dyn FnMut(f64) -> bool;
 
 /// Predicts the wheels' profiles at one speed.
-pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, Errors> {
+pub fn predict(model: &RotorModel, input: &WearInput) -> Result<Prediction, Errors> {
     predict_with_progress(model, input, &mut |_| true)
 }
 
-pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, Errors> {
+/// What an evolution engine shares with the others: the input, the prepared
+/// wheel–track run and the order analysis of a profile.
+struct Context<'a> {
+    input: &'a WearInput,
+    track: &'a WheelTrack,
+    /// Wheel rolling-circle diameter, m.
+    diameter_m: f64,
+    /// Time steps in one revolution.
+    per_rev: usize,
+    analyser: OrderAnalyser,
+}
+
+impl Context<'_> {
+    /// A profile (m) without its mean, µm; its mean, µm; its orders.
+    fn orders_of(&self, profile_m: &[f64]) -> (Vec<f64>, f64, Vec<OrderLevel>) {
+        let (p_um, mean_um) = mean_free_um(profile_m);
+        let o = self.analyser.orders(&p_um, self.input.max_order, 0.0, None);
+        (p_um, mean_um, o)
+    }
+
+    /// The growth record of the first wheel's profile after `distance_m`.
+    fn step_record(&self, distance_m: f64, profile_m: &[f64]) -> GrowthStep {
+        let (_, _, o) = self.orders_of(profile_m);
+        let (n, a) = dominant(&o, self.input.dominant_min_order);
+        GrowthStep { distance_m, dominant_order: n, dominant_amplitude_um: a, amplitudes_um: o.iter().map(|x| x.amplitude_um).collect() }
+    }
+
+    /// Wear of one time step at one wheel, m per passage.
+    fn depth_m(&self, s: &ContactSample) -> f64 {
+        self.input.law.depth_m(s.creep_force_n, s.creepage)
+    }
+}
+
+/// What an evolution engine hands back, besides the profiles it wore.
+struct Evolved {
+    growth: Vec<GrowthStep>,
+    distance_m: f64,
+    revolutions_simulated: usize,
+    contact_losses: usize,
+    /// See [`Prediction::repeated`].
+    repeated: f64,
+}
+
+/// The feedback loop's distance steps: the distance to run, m, and how many steps.
+fn feedback_steps(input: &WearInput) -> (f64, usize) {
+    let total_m = input.distance_m.unwrap_or(input.step_m);
+    (total_m, (total_m / input.step_m).ceil().max(1.0) as usize)
+}
+
+/// Takes each wheel's binned wear, `scale` times over, off its profile.
+fn take_off(profiles: &mut [WheelProfile], wear_m: &[Vec<f64>], scale: f64) {
+    for (p, w) in profiles.iter_mut().zip(wear_m) {
+        for (r, d) in p.radius_deviation_m.iter_mut().zip(w) {
+            *r -= d * scale;
+        }
+    }
+}
+
+/// As [`predict`], calling `progress` with the fraction done (false cancels).
+pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<Prediction, Errors> {
     input.check()?;
     let track = WheelTrack::new(model, &input.simulation)?;
     let nodes = track.wheel_nodes();
-    let nw = nodes.len();
-    let diameter_m = 2.0 * track.radius_m;
-    let per_rev = track.steps_per_revolution();
-    let analyser = OrderAnalyser::new(input.bins);
-    let orders_of = |p_m: &[f64]| {
-        let (p_um, mean_um) = mean_free_um(p_m);
-        let o = analyser.orders(&p_um, input.max_order, 0.0, Some(input.simulation.diameter_mm));
-        (p_um, mean_um, o)
+    let cx = Context {
+        input,
+        track: &track,
+        diameter_m: 2.0 * track.radius_m,
+        per_rev: track.steps_per_revolution(),
+        analyser: OrderAnalyser::new(input.bins),
     };
-    let step_record = |distance_km: f64, profile_m: &[f64]| {
-        let (_, _, o) = orders_of(profile_m);
-        let (n, a) = dominant(&o, input.dominant_min_order);
-        GrowthStep { distance_km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um: o.iter().map(|x| x.amplitude_um).collect() }
-    };
-    let mut notes = vec![input.law.describe()];
-    let mut losses = 0usize;
-    let mut simulated = 0usize;
-    let mut growth = Vec::new();
-    let mut profiles = initial_profiles(input, nw);
+    let mut profiles = initial_profiles(input, nodes.len());
     let initial_mean: Vec<f64> = profiles.iter().map(|p| mean_free_um(&p.radius_deviation_m).1).collect();
-    let distance_km;
-    match input.mode {
-        Evolution::Paper => {
-            // One run from the input's start, its wear mapped onto the bins.
-            let mut bins = Bins::new(nw, input.bins, track.spin_rad_s, track.time_step_s());
-            let mut state = track.initial_state();
-            let chunk = per_rev;
-            let skip = per_rev * input.settle_revolutions;
-            if skip > 0 {
-                losses += track.run(&mut state, Some(&profiles), skip, |_| {})?.iter().sum::<usize>();
-            }
-            let total = per_rev * input.revolutions;
-            let mut done = 0;
-            while done < total {
-                let n = chunk.min(total - done);
-                let l = track.run(&mut state, Some(&profiles), n, |s| bins.add(s, input.law.depth_m(s.creep_force_n, s.creepage)))?;
-                losses += l.iter().sum::<usize>();
-                done += n;
-                if !progress(done as f64 / total as f64) {
-                    return Err(cancelled());
-                }
-            }
-            simulated = input.settle_revolutions + input.revolutions;
-            let scale = match input.distance_km {
-                Some(d) => revolutions_in(d, diameter_m) / input.revolutions as f64,
-                None => 1.0,
-            };
-            distance_km = input.distance_km.unwrap_or(input.revolutions as f64 * PI * diameter_m / 1e3);
-            if scale != 1.0 {
-                notes.push(format!(
-                    "paper mode: the wear of {} simulated revolutions is repeated {:.4e} times to reach {} km (no feedback)",
-                    input.revolutions, scale, distance_km
-                ));
-            }
-            for (p, w) in profiles.iter_mut().zip(&bins.wear_m) {
-                for (r, d) in p.radius_deviation_m.iter_mut().zip(w) {
-                    *r -= d * scale;
-                }
-            }
-            growth.push(step_record(distance_km, &profiles[0].radius_deviation_m));
-        }
-        Evolution::Feedback => {
-            let total_km = input.distance_km.unwrap_or(input.step_km);
-            let steps = (total_km / input.step_km).ceil().max(1.0) as usize;
-            growth.push(step_record(0.0, &profiles[0].radius_deviation_m));
-            match input.engine {
-                Engine::TimeDomain => {
-                    let mut state = track.initial_state();
-                    let settle = per_rev * input.settle_revolutions;
-                    let work = settle + steps * per_rev * input.revolutions;
-                    if settle > 0 {
-                        losses += track.run(&mut state, Some(&profiles), settle, |_| {})?.iter().sum::<usize>();
-                    }
-                    simulated += input.settle_revolutions;
-                    let mut done_steps = settle;
-                    let mut km = 0.0;
-                    for _ in 0..steps {
-                        let step = input.step_km.min(total_km - km);
-                        let mut bins = Bins::new(nw, input.bins, track.spin_rad_s, track.time_step_s());
-                        for _ in 0..input.revolutions {
-                            losses += track
-                                .run(&mut state, Some(&profiles), per_rev, |s| bins.add(s, input.law.depth_m(s.creep_force_n, s.creepage)))?
-                                .iter()
-                                .sum::<usize>();
-                            simulated += 1;
-                            done_steps += per_rev;
-                            if !progress(done_steps as f64 / work as f64) {
-                                return Err(cancelled());
-                            }
-                        }
-                        let scale = revolutions_in(step, diameter_m) / input.revolutions as f64;
-                        for (p, w) in profiles.iter_mut().zip(&bins.wear_m) {
-                            for (r, d) in p.radius_deviation_m.iter_mut().zip(w) {
-                                *r -= d * scale;
-                            }
-                        }
-                        km += step;
-                        growth.push(step_record(km, &profiles[0].radius_deviation_m));
-                    }
-                    distance_km = km;
-                }
-                Engine::Frequency => {
-                    let g = Growth::new(&track, &input.law, input.max_order)?;
-                    let mut coeffs: Vec<Vec<Complex<f64>>> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.max_order)).collect();
-                    let mut mean_wear = vec![0.0; nw];
-                    let mut km = 0.0;
-                    // Each distance step advances every order exactly: the linear law
-                    // dR/dP = −A R − u over P passages is R ← e^(−A P) R − (…) u,
-                    // the exponential of the augmented matrix [[−A P, −u P], [0, 0]].
-                    for _ in 0..steps {
-                        let step = input.step_km.min(total_km - km);
-                        let passages = revolutions_in(step, diameter_m);
-                        g.advance(&mut coeffs, passages);
-                        for m in mean_wear.iter_mut() {
-                            *m += g.mean_m * passages;
-                        }
-                        km += step;
-                        // The orders' amplitudes are the coefficients' magnitudes.
-                        let amplitudes_um: Vec<f64> = coeffs[0].iter().map(|c| c.norm() * 1e6).collect();
-                        let (n, a) = amplitudes_um
-                            .iter()
-                            .enumerate()
-                            .filter(|(i, _)| *i as u32 + 1 >= input.dominant_min_order)
-                            .max_by(|x, y| x.1.total_cmp(y.1))
-                            .map(|(i, a)| (i as u32 + 1, *a))
-                            .unwrap_or((0, 0.0));
-                        growth.push(GrowthStep { distance_km: km, dominant_order: n, dominant_amplitude_um: a, amplitudes_um });
-                    }
-                    for (p, c) in profiles.iter_mut().zip(&coeffs) {
-                        p.radius_deviation_m = synthesise(c, input.bins);
-                    }
-                    for (p, m) in profiles.iter_mut().zip(&mean_wear) {
-                        for r in p.radius_deviation_m.iter_mut() {
-                            *r -= m;
-                        }
-                    }
-                    notes.push("frequency-domain growth: linearised about the static state (unsaturated creep, no loss of contact); orders above the highest order are not followed".into());
-                    distance_km = km;
-                }
-            }
-        }
-    }
+    let engine = if input.mode == Evolution::Paper { Engine::TimeDomain } else { input.engine };
+    let evolved = match (input.mode, engine) {
+        (Evolution::Paper, _) => paper::evolve(&cx, &mut profiles, progress)?,
+        (Evolution::Feedback, Engine::TimeDomain) => time_domain::evolve(&cx, &mut profiles, progress)?,
+        (Evolution::Feedback, Engine::Frequency) => frequency::evolve(&cx, &mut profiles)?,
+    };
     let wheels: Vec<WheelWear> = profiles
         .iter()
         .zip(&nodes)
         .zip(&initial_mean)
         .map(|((p, &node), m0)| {
-            let (p_um, mean_um, o) = orders_of(&p.radius_deviation_m);
+            let (p_um, mean_um, o) = cx.orders_of(&p.radius_deviation_m);
             let (n, a) = dominant(&o, input.dominant_min_order);
             WheelWear { node, profile_um: p_um, orders: o, dominant_order: n, dominant_amplitude_um: a, mean_wear_um: m0 - mean_um }
         })
         .collect();
-    if input.mode == Evolution::Feedback && input.engine == Engine::TimeDomain {
-        if let Some(w) = growth.windows(2).map(|w| (w[1].dominant_amplitude_um - w[0].dominant_amplitude_um).abs() / w[0].dominant_amplitude_um.max(1e-12)).reduce(f64::max) {
-            if w > 0.5 {
-                notes.push(format!("the dominant order changed by up to {:.0} % in one distance step: shorten the step for an accurate growth", w * 100.0));
-            }
-        }
-    }
-    if let Some(top) = growth.last().filter(|g| g.dominant_amplitude_um > LINEAR_LIMIT_UM) {
-        notes.push(format!(
-            "order {} has grown to {:.3e} µm: beyond about {LINEAR_LIMIT_UM} µm the linear contact and creep of this model no longer hold, read the growth as a warning, not an amplitude",
-            top.dominant_order, top.dominant_amplitude_um
-        ));
-    }
-    if losses > 0 {
-        notes.push(format!("the wheels left the rail in {losses} time steps (contact force clipped to zero)"));
-    }
-    let first = wheels[0].clone();
-    Ok(WearReport {
-        speed_kmh: input.simulation.speed_kmh,
-        diameter_mm: input.simulation.diameter_mm,
+    Ok(Prediction {
         rotation_frequency_hz: track.spin_rad_s / (2.0 * PI),
         mode: input.mode,
-        engine: if input.mode == Evolution::Paper { Engine::TimeDomain } else { input.engine },
-        law: input.law.describe(),
-        dominant_order: first.dominant_order,
-        dominant_amplitude_um: first.dominant_amplitude_um,
-        orders: first.orders,
-        profile_um: first.profile_um,
+        engine,
         wheels,
-        growth,
-        distance_km,
-        revolutions_simulated: simulated,
+        growth: evolved.growth,
+        distance_m: evolved.distance_m,
+        revolutions_simulated: evolved.revolutions_simulated,
         time_step_s: track.time_step_s(),
         coordinates: track.coordinates(),
-        contact_losses: losses,
-        notes,
+        contact_losses: evolved.contact_losses,
+        repeated: evolved.repeated,
     })
 }
 
 fn cancelled() -> Errors {
     Error::cancelled().into()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_law_gives_domain_mds_wear_rate() {
-        // domain.md: F_x ξ = 0.42 N, K_w 5.3e-9, b_w 20 mm → about 0.05 mm per 10,000 km on 920 mm.
-        let law = WearLaw::default();
-        let per_passage = law.depth_m(0.42, 1.0);
-        let per_10000_km = per_passage * revolutions_in(10_000.0, 0.92);
-        assert!((per_10000_km * 1e3 - 0.05).abs() < 0.005, "{} mm", per_10000_km * 1e3);
-        // The default mean creepage makes that friction work.
-        let c = crate::wheel_rail::contact::CreepLaw::paper().stiffness_n();
-        assert!((c * WEAR_TRACTION_CREEPAGE * WEAR_TRACTION_CREEPAGE - 0.42).abs() < 0.005);
-        let literal = WearLaw { form: WearForm::PaperLiteral, ..law };
-        assert!((literal.depth_m(-100.0, 1e-4) / law.depth_m(-100.0, 1e-4) - 1e4).abs() < 1e-6);
-    }
 }
