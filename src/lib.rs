@@ -18,6 +18,7 @@
 pub mod app;
 pub mod critical;
 pub mod error;
+pub mod fft;
 pub mod limits;
 pub mod measured;
 #[cfg(not(target_arch = "wasm32"))]

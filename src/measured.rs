@@ -7,10 +7,11 @@
 //! published roughness and out-of-roundness level.
 
 use std::f64::consts::PI;
-use std::sync::Arc;
 
-use realfft::{RealFftPlanner, RealToComplex};
+use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
+
+use crate::fft::RealFft;
 
 /// Points per revolution of the uniform grid (0.5°) when the samples are not
 /// already uniform; uniformly spaced samples are used as they are (exact).
@@ -63,28 +64,26 @@ pub fn wavelength_mm(diameter_mm: f64, order: u32) -> f64 {
 
 /// A real FFT of one grid size, planned once and reused ("plan once, run many").
 pub struct OrderAnalyser {
-    fft: Arc<dyn RealToComplex<f64>>,
+    fft: RealFft,
     points: usize,
 }
 
 impl OrderAnalyser {
     pub fn new(points: usize) -> Self {
-        Self { fft: RealFftPlanner::<f64>::new().plan_fft_forward(points), points }
+        Self { fft: RealFft::new(points), points }
     }
 
     /// Orders 1 … max_order of a mean-free profile on a uniform grid whose first
     /// point sits at `offset_deg`.
     pub fn orders(&self, profile_um: &[f64], max_order: u32, offset_deg: f64, diameter_mm: Option<f64>) -> Vec<OrderLevel> {
-        let mut input = profile_um.to_vec();
-        let mut out = self.fft.make_output_vec();
-        // Lengths match by construction; a failure would leave zeros, never a panic.
-        let _ = self.fft.process(&mut input, &mut out);
+        // Lengths match by construction; a mismatch would give zeros, never a panic.
+        let out = self.fft.forward(profile_um);
         let m = self.points as f64;
         let top = (self.points.saturating_sub(1) / 2) as u32;
         (1..=max_order.min(top))
             .map(|n| {
                 // Samples at θ_k = θ0 + 2πk/M: c_n = e^(−i n θ0) × DFT_n / M.
-                let shift = realfft::num_complex::Complex::from_polar(1.0, -f64::from(n) * offset_deg.to_radians());
+                let shift = Complex::from_polar(1.0, -f64::from(n) * offset_deg.to_radians());
                 let c = out[n as usize] * shift / m;
                 let a = 2.0 * c.norm();
                 OrderLevel {

@@ -1,12 +1,12 @@
 //! Amplitude spectra of sampled time histories: a Hann window, a real FFT
-//! (realfft), single-sided amplitudes corrected for the window's coherent gain,
+//! ([`crate::fft`]), single-sided amplitudes corrected for the window's coherent gain,
 //! and the largest peaks with their frequencies refined by parabolic
 //! interpolation of the log amplitude.
 
-use realfft::RealFftPlanner;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
+use crate::fft::RealFft;
 
 /// Most samples in one spectrum.
 pub const MAX_SAMPLES: usize = 1 << 24;
@@ -43,10 +43,8 @@ pub fn amplitude_spectrum(signal: &[f64], dt_s: f64) -> Result<Spectrum, Errors>
     let mean = signal.iter().sum::<f64>() / n as f64;
     let w = |k: usize| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * k as f64 / n as f64).cos();
     let gain: f64 = (0..n).map(w).sum::<f64>() / n as f64; // 0.5 for Hann
-    let mut input: Vec<f64> = signal.iter().enumerate().map(|(k, x)| (x - mean) * w(k)).collect();
-    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
-    let mut out = fft.make_output_vec();
-    let _ = fft.process(&mut input, &mut out);
+    let input: Vec<f64> = signal.iter().enumerate().map(|(k, x)| (x - mean) * w(k)).collect();
+    let out = RealFft::new(n).forward(&input);
     let scale = 2.0 / (n as f64 * gain);
     Ok(Spectrum { frequency_step_hz: 1.0 / (n as f64 * dt_s), amplitude: out.iter().map(|c| c.norm() * scale).collect() })
 }
