@@ -60,3 +60,24 @@ fn build_settings_are_present() {
     assert_eq!(m["build"]["out-dir"].as_str(), Some("www/pkg"));
     assert!(tool(&m, "wasm-pack").split('.').count() == 3);
 }
+
+/// scripts/build.sh builds with wasm-pack.toml's [build] profile: a size-optimised
+/// Cargo profile of its own, whose wasm-opt arguments wasm-pack reads from
+/// `[package.metadata.wasm-pack.profile.custom]` (any `--profile NAME`), while the
+/// native release profile stays optimised for speed.
+#[test]
+fn wasm_profile_is_for_size_and_native_release_for_speed() {
+    let m = manifest();
+    let profile = m["build"]["profile"].as_str().expect("build.profile");
+    let cargo: toml::Table = read("Cargo.toml").parse().unwrap();
+    let profiles = cargo["profile"].as_table().expect("[profile] in Cargo.toml");
+    assert_eq!(profiles["release"]["opt-level"].as_integer(), Some(3));
+    assert!(!["dev", "release", "profiling"].contains(&profile), "{profile} is one of wasm-pack's own flags");
+    let p = profiles.get(profile).unwrap_or_else(|| panic!("[profile.{profile}] missing in Cargo.toml"));
+    assert_eq!(p["inherits"].as_str(), Some("release"));
+    assert_eq!(p["opt-level"].as_str(), Some("z"));
+    let args = cargo["package"]["metadata"]["wasm-pack"]["profile"]["custom"]["wasm-opt"]
+        .as_array()
+        .expect("[package.metadata.wasm-pack.profile.custom] wasm-opt");
+    assert!(args.iter().any(|a| a.as_str() == Some("-Oz")), "{args:?}");
+}
