@@ -34,6 +34,16 @@ fn bench(c: &mut Criterion) {
     g.bench_function("100 speeds 0-396 rad/s, 12 modes, reduced", |b| {
         b.iter(|| campbell(&solver, black_box(&speeds), 12, Solver::Reduced(usize::MAX)).unwrap())
     });
+    // Project issue 10's case: the `campbell` command's whole job for the default
+    // wheelset (check, assemble, basis, 100 speeds 0-7300 rpm, 12 modes, JSON text),
+    // as `wheel-polygon campbell MODEL --speeds-rpm 0:7300:100 --count 12` runs it.
+    let rpm = wheel_polygon::app::wheelset::sweep("speeds_rpm", 0.0, 7300.0, 100, 1000).unwrap();
+    g.bench_function("campbell report, default wheelset, 100 speeds 0-7300 rpm, 12 modes (app + JSON)", |b| {
+        b.iter(|| {
+            let r = wheel_polygon::app::wheelset::campbell(black_box(&model), black_box(&rpm), 12).unwrap();
+            serde_json::to_string_pretty(&r).unwrap()
+        })
+    });
     g.finish();
     let model_ref = &model;
     let mut t = c.benchmark_group("transient");
