@@ -209,7 +209,11 @@ pub fn standstill_basis(asm: &Assembled) -> Result<StandstillBasis, Errors> {
 }
 
 fn normalise(shape: &mut [C64]) {
-    let big = shape.iter().copied().fold(C64::new(0.0, 0.0), |a, z| if z.norm() > a.norm() { z } else { a });
+    // The first component of the largest modulus (|z| of the best so far kept, not recomputed).
+    let (big, _) = shape.iter().fold((C64::new(0.0, 0.0), 0.0), |(a, na), &z| {
+        let nz = z.norm();
+        if nz > na { (z, nz) } else { (a, na) }
+    });
     if big.norm() > 0.0 {
         let s = big.conj() / (big.norm() * big.norm());
         for z in shape.iter_mut() {
@@ -305,14 +309,39 @@ fn pencil_vector(m: &DMatrix<f64>, d: &DMatrix<f64>, k: &DMatrix<f64>, lam: C64)
     x
 }
 
-fn describe(asm: &Assembled, lambda: C64, mut shape: Vec<C64>) -> Mode {
-    normalise(&mut shape);
-    let wn = lambda.norm();
-    let zeta = if wn > 0.0 { -lambda.re / wn } else { 0.0 };
-    let log_dec = if zeta.abs() < 1.0 { 2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt() } else { f64::INFINITY };
-    let nodes = shape.len() / DOF_PER_NODE;
+/// What a Campbell diagram needs of a mode at every speed: its eigenvalue, its
+/// whirl and its normalised shape (for the MAC). The rest of [`Mode`] (plane,
+/// family, order, name) is only needed where a track starts.
+struct Motion {
+    lambda: C64,
+    whirl: Whirl,
+    shape: Vec<C64>,
+}
 
-    // Whirl from the orbit of each node that moves: x ẏ − y ẋ ∝ −|u||v| sin(arg v − arg u).
+impl Motion {
+    fn new(lambda: C64, mut shape: Vec<C64>) -> Self {
+        normalise(&mut shape);
+        let whirl = whirl(&shape);
+        Self { lambda, whirl, shape }
+    }
+
+    fn damped_frequency_hz(&self) -> f64 {
+        self.lambda.im / (2.0 * PI)
+    }
+
+    /// Damping ratio and logarithmic decrement 2π ζ / √(1 − ζ²).
+    fn damping(&self) -> (f64, f64) {
+        let wn = self.lambda.norm();
+        let zeta = if wn > 0.0 { -self.lambda.re / wn } else { 0.0 };
+        let log_dec = if zeta.abs() < 1.0 { 2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt() } else { f64::INFINITY };
+        (zeta, log_dec)
+    }
+}
+
+/// Whirl of a normalised shape from the orbit of each node that moves:
+/// x ẏ − y ẋ ∝ −|u||v| sin(arg v − arg u).
+fn whirl(shape: &[C64]) -> Whirl {
+    let nodes = shape.len() / DOF_PER_NODE;
     let orbit: Vec<f64> =
         (0..nodes).map(|i| (shape[i * 4 + U].norm_sqr() + shape[i * 4 + V].norm_sqr()).sqrt()).collect();
     let biggest = orbit.iter().copied().fold(0.0, f64::max);
@@ -336,11 +365,18 @@ fn describe(asm: &Assembled, lambda: C64, mut shape: Vec<C64>) -> Mode {
             fwd += 1;
         }
     }
-    let whirl = match (fwd, bwd) {
+    match (fwd, bwd) {
         (_, 0) => Whirl::Forward,
         (0, _) => Whirl::Backward,
         _ => Whirl::Mixed,
-    };
+    }
+}
+
+fn describe(asm: &Assembled, motion: Motion) -> Mode {
+    let (zeta, log_dec) = motion.damping();
+    let Motion { lambda, whirl, shape } = motion;
+    let wn = lambda.norm();
+    let nodes = shape.len() / DOF_PER_NODE;
 
     // Plane by modal energy (strain + kinetic at the natural frequency).
     let energy = |dofs: [usize; 2]| -> f64 {
@@ -507,16 +543,31 @@ impl<'a> ModalSolver<'a> {
 
     /// Eigenpairs in a basis of the lowest `r` standstill modes, vectors on the
     /// model's DOFs (from the skew solve, or by inverse iteration on the pencil).
-    fn reduced_pairs(&self, r: usize, red: Reduced) -> Vec<(C64, DVector<C64>)> {
-        let phic: DMatrix<C64> = self.basis.vectors.columns(0, r).map(|x| C64::new(x, 0.0));
+    fn reduced_pairs(&self, r: usize, red: Reduced) -> Vec<(C64, Vec<C64>)> {
         match red.vectors {
-            Some(z) => red.ev.into_iter().zip(z).map(|(l, z)| (l, &phic * z)).collect(),
+            Some(z) => red.ev.into_iter().zip(z).map(|(l, z)| (l, self.on_dofs(&z))).collect(),
             None => {
                 let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
                 let mr = DMatrix::identity(r, r);
-                red.ev.into_iter().map(|l| (l, &phic * pencil_vector(&mr, &red.cr, &kr, l))).collect()
+                red.ev.into_iter().map(|l| (l, self.on_dofs(&pencil_vector(&mr, &red.cr, &kr, l)))).collect()
             }
         }
+    }
+
+    /// Φᵣ z: basis coordinates to the model's DOFs. Φ is real, so the real and
+    /// imaginary parts are two real sums, in the order of the columns.
+    fn on_dofs(&self, z: &DVector<C64>) -> Vec<C64> {
+        let phi = &self.basis.vectors;
+        let n = phi.nrows();
+        let mut x = vec![C64::new(0.0, 0.0); n];
+        for (j, zj) in z.iter().enumerate() {
+            let col = &phi.as_slice()[j * n..(j + 1) * n];
+            for (xi, &p) in x.iter_mut().zip(col) {
+                xi.re += p * zj.re;
+                xi.im += p * zj.im;
+            }
+        }
+        x
     }
 
     /// Grows the basis from `basis_size` (by half each time) until growing it no
@@ -563,6 +614,11 @@ impl<'a> ModalSolver<'a> {
 
     /// The lowest `count` modes at spin speed `speed_rad_s`.
     pub fn modes(&self, speed_rad_s: f64, count: usize, solver: Solver) -> Result<Vec<Mode>, Errors> {
+        Ok(self.motions(speed_rad_s, count, solver)?.into_iter().map(|m| describe(self.asm, m)).collect())
+    }
+
+    /// The eigenvalues, whirl and shapes of [`ModalSolver::modes`], without naming the modes.
+    fn motions(&self, speed_rad_s: f64, count: usize, solver: Solver) -> Result<Vec<Motion>, Errors> {
         if !speed_rad_s.is_finite() || speed_rad_s.abs() > 1e5 {
             return Err(Error::new("speed", format!("spin speed must be finite and at most 1e5 rad/s, got {speed_rad_s}")).into());
         }
@@ -580,7 +636,7 @@ impl<'a> ModalSolver<'a> {
                 .take(count)
                 .map(|(j, &w2)| {
                     let shape: Vec<C64> = self.basis.vectors.column(j).iter().map(|&x| C64::new(x, 0.0)).collect();
-                    describe(asm, C64::new(0.0, w2.sqrt()), shape)
+                    Motion::new(C64::new(0.0, w2.sqrt()), shape)
                 })
                 .collect();
             return Ok(out);
@@ -592,7 +648,7 @@ impl<'a> ModalSolver<'a> {
                 let a = state_matrix(&(-&minv * &asm.stiffness), &(-&minv * &cg));
                 state_eigenvalues(&a, count)?
                     .into_iter()
-                    .map(|l| (l, pencil_vector(&asm.mass, &cg, &asm.stiffness, l)))
+                    .map(|l| (l, pencil_vector(&asm.mass, &cg, &asm.stiffness, l).iter().copied().collect()))
                     .collect::<Vec<_>>()
             }
             Solver::Reduced(max) => {
@@ -605,15 +661,23 @@ impl<'a> ModalSolver<'a> {
                 self.reduced_pairs(r, red)
             }
         };
-        Ok(pairs.into_iter().map(|(l, x)| describe(asm, l, x.iter().copied().collect())).collect())
+        Ok(pairs.into_iter().map(|(l, x)| Motion::new(l, x)).collect())
     }
 }
 
 /// Modal assurance criterion |aᴴ b|² / ((aᴴ a)(bᴴ b)) of two shapes.
 pub fn mac(a: &[C64], b: &[C64]) -> f64 {
+    mac_with_norms(a, norm_sqr(a), b, norm_sqr(b))
+}
+
+/// aᴴ a.
+fn norm_sqr(a: &[C64]) -> f64 {
+    a.iter().map(|x| x.norm_sqr()).sum()
+}
+
+/// [`mac`] with aᴴ a and bᴴ b given (a Campbell diagram compares every shape many times).
+fn mac_with_norms(a: &[C64], aa: f64, b: &[C64], bb: f64) -> f64 {
     let ab: C64 = a.iter().zip(b).map(|(x, y)| x.conj() * y).sum();
-    let aa: f64 = a.iter().map(|x| x.norm_sqr()).sum();
-    let bb: f64 = b.iter().map(|x| x.norm_sqr()).sum();
     if aa == 0.0 || bb == 0.0 {
         0.0
     } else {
@@ -675,14 +739,18 @@ pub fn campbell(
             mac: vec![1.0],
         })
         .collect();
-    let mut last: Vec<Vec<C64>> = first.into_iter().map(|m| m.shape).collect();
+    // Each track's last shape with its squared norm (the MAC's denominator).
+    let mut last: Vec<(Vec<C64>, f64)> = first.into_iter().map(|m| { let n = norm_sqr(&m.shape); (m.shape, n) }).collect();
     for &w in &speeds_rad_s[1..] {
-        let cands = solver.modes(w, spare, method)?;
+        // Past the first speed only the eigenvalue, whirl and shape are reported or
+        // compared: the candidates are not named.
+        let cands = solver.motions(w, spare, method)?;
+        let cand_norms: Vec<f64> = cands.iter().map(|m| norm_sqr(&m.shape)).collect();
         let mut taken = vec![false; cands.len()];
-        let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
-        for (t, shape) in last.iter().enumerate() {
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(last.len() * cands.len());
+        for (t, (shape, aa)) in last.iter().enumerate() {
             for (c, m) in cands.iter().enumerate() {
-                pairs.push((mac(shape, &m.shape), t, c));
+                pairs.push((mac_with_norms(shape, *aa, &m.shape, cand_norms[c]), t, c));
             }
         }
         pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
@@ -693,14 +761,15 @@ pub fn campbell(
                 taken[c] = true;
             }
         }
+        let mut cands: Vec<Option<Motion>> = cands.into_iter().map(Some).collect();
         for (t, a) in assigned.into_iter().enumerate() {
             let (c, score) = a.ok_or_else(|| err("a mode could not be followed across speeds"))?;
-            let m = &cands[c];
-            tracks[t].frequencies_hz.push(m.damped_frequency_hz);
+            let m = cands[c].take().expect("each candidate is assigned once");
+            tracks[t].frequencies_hz.push(m.damped_frequency_hz());
             tracks[t].whirl.push(m.whirl);
-            tracks[t].log_dec.push(m.log_dec);
+            tracks[t].log_dec.push(m.damping().1);
             tracks[t].mac.push(score);
-            last[t] = m.shape.clone();
+            last[t] = (m.shape, cand_norms[c]);
         }
     }
     Ok(tracks)
