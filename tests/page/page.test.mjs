@@ -145,8 +145,8 @@ test('exports: tables as CSV, chart as SVG', async () => {
 test('measured: release wasm size and full page update time', async () => {
   const wasm = readFileSync(path.join(www, 'pkg', 'wheel_polygon_bg.wasm'));
   const gz = gzipSync(wasm, { level: 9 }).length;
-  console.log(`# release wasm: ${wasm.length} bytes, ${gz} bytes gzipped (budget 409600)`);
-  assert.ok(gz < 400 * 1024, `gzipped wasm ${gz} bytes exceeds 400 KB`);
+  console.log(`# release wasm: ${wasm.length} bytes, ${gz} bytes gzipped (budget 400000)`);
+  assert.ok(gz <= 400_000, `gzipped wasm ${gz} bytes exceeds 400 KB (400,000 bytes)`);
   const { page, context, problems } = await openPage(env);
   const times = await page.evaluate(async () => {
     const input = document.getElementById('diameter_mm');
