@@ -26,17 +26,27 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
 fi
 
+# Both tools are built without TLS (--no-default-features): with --mode no-install they
+# never download, and the test runner talks to chromedriver over plain http on localhost.
+# That drops rustls and aws-lc-sys (a C build); opt-level 1 without LTO compiles in half
+# the time and is fast enough for tools that run seconds per build. Measured on 2 cores:
+# wasm-pack 2m16s, wasm-bindgen-cli 3m37s -> 2m25s. The two installs run side by side.
+quick_install() {
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_LTO=false \
+  CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_INCREMENTAL=0 \
+    cargo install --quiet --no-default-features "$@"
+}
+pids=()
 if ! command -v wasm-pack >/dev/null || [ "$(wasm-pack --version | awk '{print $2}')" != "$WASM_PACK" ]; then
-  say "installing wasm-pack $WASM_PACK (about 3 minutes)"
-  cargo install wasm-pack --version "$WASM_PACK" --locked
+  say "installing wasm-pack $WASM_PACK (about 2 minutes)"
+  quick_install wasm-pack --version "$WASM_PACK" --locked & pids+=($!)
 fi
 
 if ! command -v wasm-bindgen >/dev/null || [ "$(wasm-bindgen --version | awk '{print $2}')" != "$BINDGEN" ]; then
-  say "installing wasm-bindgen-cli $BINDGEN (about 4 minutes)"
+  say "installing wasm-bindgen-cli $BINDGEN (about 2.5 minutes)"
   # without --locked: with it, resolution fails on a dependency the registry lacks
-  cargo install wasm-bindgen-cli --version "$BINDGEN" --force
+  quick_install wasm-bindgen-cli --version "$BINDGEN" --force & pids+=($!)
 fi
-
 missing=""
 for p in $APT; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
 if [ -n "$missing" ]; then
@@ -52,4 +62,6 @@ if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ] 
   say "installing npm packages (binaryen, playwright-core)"
   npm ci --no-audit --no-fund --loglevel=error
 fi
+# the Debian and npm packages went in while the two cargo installs ran
+for p in "${pids[@]}"; do wait "$p"; done
 say "tools ready: $(wasm-pack --version), $(wasm-bindgen --version), wasm-opt $(node_modules/.bin/wasm-opt --version | awk '{print $3}'), $(chromium --version 2>/dev/null | head -1)"
