@@ -351,15 +351,10 @@ fn whirl(shape: &[C64]) -> Whirl {
             continue;
         }
         let (u, v) = (shape[i * 4 + U], shape[i * 4 + V]);
-        let mut d = v.arg() - u.arg();
-        while d > PI {
-            d -= 2.0 * PI;
-        }
-        while d <= -PI {
-            d += 2.0 * PI;
-        }
-        // ROSS's rule: 0 < d < π is backward, anything else forward.
-        if d > 0.0 && d < PI {
+        // ROSS's rule on d = arg v − arg u wrapped to (−π, π]: 0 < d < π is backward,
+        // anything else forward. sin d has the sign of Im(v ū) = |u||v| sin d, so the
+        // test needs no angles (it was two atan2 per node and candidate).
+        if (v * u.conj()).im > 0.0 {
             bwd += 1;
         } else {
             fwd += 1;
