@@ -29,8 +29,9 @@ pub const MAX_POLYGONS: usize = 8;
 /// Length of the wheel–track run beside each polygon (for its displacement
 /// spectrum and time histories), s, from the steady unbalance response.
 pub const SPECTRUM_RUN_S: f64 = 0.5;
-/// Rail roughness of that run when the form leaves it blank, dB re 1 µm.
-pub const SPECTRUM_RAIL_ROUGHNESS_DB: f64 = 0.0;
+/// Rail roughness of that run when the form leaves it blank, dB re 1 µm: a
+/// `transient` run's default.
+pub const SPECTRUM_RAIL_ROUGHNESS_DB: f64 = crate::app::transient::RUN_RAIL_ROUGHNESS_DB;
 /// The polygons' speeds the form starts with, km/h: the paper's Figure 7.
 pub const DEFAULT_SPEEDS_KMH: &str = "240, 260, 262, 335";
 /// The speed sweep the form starts with: from, to, step, km/h.

@@ -66,7 +66,25 @@ impl Default for SimulationInput {
     }
 }
 
+/// A `transient` run's wheel eccentricity when none is given, mm: the run on its own
+/// needs an excitation to show (docs/transient.md, "Defaults").
+pub const RUN_ECCENTRICITY_MM: f64 = 0.1;
+/// A `transient` run's rail roughness when none is given, dB re 1 µm (rms); also the
+/// level of the run beside each predicted polygon (docs/transient.md, "Defaults").
+pub const RUN_RAIL_ROUGHNESS_DB: f64 = 0.0;
+
 impl SimulationInput {
+    /// The defaults of a `transient` run: those of [`SimulationInput::default`] (the wear
+    /// prediction's) with the wheel [`RUN_ECCENTRICITY_MM`] eccentric on rails rough at
+    /// [`RUN_RAIL_ROUGHNESS_DB`].
+    pub fn transient_run() -> Self {
+        Self {
+            eccentricity_m: mm_to_m(RUN_ECCENTRICITY_MM),
+            rail_roughness_db: Some(RUN_RAIL_ROUGHNESS_DB),
+            ..Self::default()
+        }
+    }
+
     /// The same run in SI for the core: km/h → m/s, mm → m.
     pub fn to_core(&self) -> wheel_rail::SimulationInput {
         wheel_rail::SimulationInput {

@@ -5,17 +5,13 @@
 use std::fmt::Display;
 
 use clap::Args;
-use wheel_polygon::app::transient::{transient_report, Contact, SimulationInput};
+use wheel_polygon::app::transient::{transient_report, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB};
 use wheel_polygon::app::wear::{self as app_wear, WearInput};
 use wheel_polygon::limits::{DIAMETER_MM, SPEED_KMH};
+use wheel_polygon::units::mm_to_m;
 use wheel_polygon::wear;
 
 use crate::common::{emit, model, number, optional, required, to_json, whole, with_default, Failure};
-
-/// The wheel's eccentricity in a `transient` run when `--eccentricity-mm` is not given, mm.
-const TRANSIENT_ECCENTRICITY_MM: f64 = 0.1;
-/// The rail's roughness in a `transient` run when `--rail-roughness-db` is not given, dB re 1 µm.
-const TRANSIENT_RAIL_ROUGHNESS_DB: f64 = 0.0;
 
 const CONTACT_HELP: &str =
     "Contact patch: 'paper' (a 10 mm, b 5 mm, C11 5.10) or 'hertz' (from the wheel load) [default: paper]";
@@ -46,10 +42,10 @@ pub struct Transient {
           help = with_default("Integration time step, s (1e-7 to 1e-3)", format!("{:e}", SimulationInput::default().time_step_s)))]
     time_step_s: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", TRANSIENT_ECCENTRICITY_MM))]
+          help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", RUN_ECCENTRICITY_MM))]
     eccentricity_mm: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
-          help = with_default("Rail roughness level per order, dB re 1 µm", TRANSIENT_RAIL_ROUGHNESS_DB))]
+          help = with_default("Rail roughness level per order, dB re 1 µm", RUN_RAIL_ROUGHNESS_DB))]
     rail_roughness_db: Option<String>,
     #[arg(long, value_name = "KN", allow_hyphen_values = true,
           help = with_default("Static wheel load, kN (above 0, at most 500)", SimulationInput::default().wheel_load_n * 1e-3))]
@@ -64,15 +60,15 @@ pub struct Transient {
 impl Transient {
     pub fn run(&self) -> Result<(), Failure> {
         let model = model("transient", self.model.as_deref())?;
-        let d = SimulationInput::default();
+        let d = SimulationInput::transient_run();
         let num = |name: &str, text: &Option<String>, default: f64| Ok::<f64, Failure>(number(name, text.as_deref())?.unwrap_or(default));
         let mut input = SimulationInput {
             speed_kmh: required("transient", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?,
             diameter_mm: optional("diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref(), d.diameter_mm)?,
             duration_s: num("duration-s", &self.duration_s, d.duration_s)?,
             time_step_s: num("time-step-s", &self.time_step_s, d.time_step_s)?,
-            eccentricity_m: num("eccentricity-mm", &self.eccentricity_mm, TRANSIENT_ECCENTRICITY_MM)? * 1e-3,
-            rail_roughness_db: Some(num("rail-roughness-db", &self.rail_roughness_db, TRANSIENT_RAIL_ROUGHNESS_DB)?),
+            eccentricity_m: mm_to_m(num("eccentricity-mm", &self.eccentricity_mm, RUN_ECCENTRICITY_MM)?),
+            rail_roughness_db: Some(num("rail-roughness-db", &self.rail_roughness_db, d.rail_roughness_db.unwrap_or(RUN_RAIL_ROUGHNESS_DB))?),
             wheel_load_n: num("wheel-load-kn", &self.wheel_load_kn, d.wheel_load_n * 1e-3)? * 1e3,
             ..d
         };
