@@ -450,46 +450,70 @@ pub fn campbell_svg(campbell: JsValue, width_px: u32, height_px: u32) -> Result<
 use crate::app::fleet;
 use crate::app::measured as profile;
 
-/// Reads a measured profile (CSV text, never uploaded) and returns its spectrum,
-/// the calculator's predicted orders for this wheel, the operator's alarms and
-/// their exceedances, and the charts as SVG. `diameter_mm` is the measured
-/// wheel's; `form` is the calculator's form (speed, frequencies, tolerance).
+/// The measured-wheel form's fields (label, unit, default, range), the wheel's
+/// diameter starting at `diameter_mm` (the calculator's; when not given, its default).
+#[wasm_bindgen(js_name = measuredFields)]
+pub fn measured_fields(diameter_mm: Option<f64>) -> Result<JsValue, JsValue> {
+    let d = diameter_mm.unwrap_or(CalculatorInput::default().diameter_mm);
+    let d = crate::limits::DIAMETER_MM.check("diameter_mm", d).map_err(|e| js_error(&e.into()))?;
+    to_js(&profile::fields(d))
+}
+
+/// Reads a measured profile (CSV text, never uploaded) with the measured-wheel form
+/// (`profile_diameter_mm`, `profile_max_order`, `profile_alarms`, as typed) and
+/// returns its spectrum, the calculator's predicted orders for this wheel (`form`
+/// is the calculator's form), the alarms and their exceedances, and the charts as
+/// SVG. Errors name the form's keys.
+#[wasm_bindgen(js_name = measuredWheel)]
+pub fn measured_wheel(text: JsValue, profile_form: JsValue, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
+    let text = text_arg("text", text)?;
+    let keys = [profile::FORM_DIAMETER, profile::FORM_MAX_ORDER, profile::FORM_ALARMS];
+    let pf = profile::ProfileForm::read(&form_keys_from_js(profile_form, &keys)?).map_err(errs)?;
+    measured_out(&text, &pf, form, width_px)
+}
+
+/// [`measured_wheel`] with the diameter, highest order and alarms as separate
+/// arguments (numbers or text), as the module has always taken them.
 #[wasm_bindgen(js_name = measuredProfile)]
-pub fn measured_profile(text: JsValue, diameter_mm: f64, max_order: u32, alarms: JsValue, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
-    let text = &text_arg("text", text)?;
-    let alarms = &text_arg("alarms", alarms)?;
-    if text.len() > crate::app::table::MAX_BYTES {
-        return Err(js_error(&Error::new("profile", format!("the file is {} bytes; the limit is {}", text.len(), crate::app::table::MAX_BYTES)).into()));
+pub fn measured_profile(text: JsValue, diameter_mm: JsValue, max_order: JsValue, alarms: JsValue, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
+    let text = text_arg("text", text)?;
+    let alarms = text_arg("alarms", alarms)?;
+    let o = js_sys::Object::new();
+    for (k, v) in [(profile::FORM_DIAMETER, diameter_mm), (profile::FORM_MAX_ORDER, max_order), (profile::FORM_ALARMS, JsValue::from_str(&alarms))] {
+        js_sys::Reflect::set(&o, &JsValue::from_str(k), &v).map_err(|_| js_error(&Error::new(k, "cannot read the value").into()))?;
     }
-    crate::limits::DIAMETER_MM.check("profile_diameter_mm", diameter_mm).map_err(|e| js_error(&e.into()))?;
-    let measured = profile::parse_csv(text, Some(diameter_mm)).map_err(errs)?;
-    let report = profile::spectrum(&measured, max_order, Some(diameter_mm)).map_err(errs)?;
-    let alarms = profile::parse_alarms(alarms).map_err(errs)?;
+    let pf = profile::ProfileForm::read(&form_keys_from_js(o.into(), &[profile::FORM_DIAMETER, profile::FORM_MAX_ORDER, profile::FORM_ALARMS])?)
+        .map_err(errs)?;
+    measured_out(&text, &pf, form, width_px)
+}
+
+fn measured_out(text: &str, pf: &profile::ProfileForm, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
     let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(errs)?;
-    let predicted = profile::predicted_orders(&input, diameter_mm).map_err(errs)?;
-    let exceed = profile::exceedances(&report.orders, &alarms);
-    let p = &report.tracks[0].profile_um;
-    let (polar, exaggeration) = crate::plot::profile::polar_svg(p, diameter_mm, None, width_px.min(700)).map_err(errs)?;
+    let a = profile::analyse(text, pf, &input).map_err(errs)?;
+    let p = &a.spectrum.tracks[0].profile_um;
+    let (polar, exaggeration) = crate::plot::profile::polar_svg(p, pf.diameter_mm, None, width_px.min(700)).map_err(errs)?;
     let line = crate::plot::profile::line_svg(p, width_px, width_px / 3 + 120).map_err(errs)?;
-    let bars = crate::plot::profile::spectrum_svg(&report.orders, &predicted, &alarms, width_px, width_px / 2).map_err(errs)?;
+    let bars = crate::plot::profile::spectrum_svg(&a.spectrum.orders, &a.predicted, &a.alarms, width_px, width_px / 2).map_err(errs)?;
     #[derive(Serialize)]
     struct Out<'a> {
+        diameter_mm: f64,
         spectrum: &'a profile::SpectrumReport,
-        predicted: Vec<profile::PredictedOrder>,
-        alarms: Vec<profile::Alarm>,
-        exceedances: Vec<profile::Exceedance>,
-        orders_csv: String,
+        predicted: &'a [profile::PredictedOrder],
+        alarms: &'a [profile::Alarm],
+        exceedances: &'a [profile::Exceedance],
+        orders_csv: &'a str,
         polar_svg: String,
         exaggeration: f64,
         line_svg: String,
         spectrum_svg: String,
     }
     to_js(&Out {
-        spectrum: &report,
-        predicted,
-        alarms,
-        exceedances: exceed,
-        orders_csv: report.orders_csv(),
+        diameter_mm: pf.diameter_mm,
+        spectrum: &a.spectrum,
+        predicted: &a.predicted,
+        alarms: &a.alarms,
+        exceedances: &a.exceedances,
+        orders_csv: &a.orders_csv,
         polar_svg: polar,
         exaggeration,
         line_svg: line,
@@ -506,18 +530,20 @@ pub struct FleetTable {
 
 #[wasm_bindgen]
 impl FleetTable {
-    /// Parses and ranks a fleet CSV at constant frequency `frequency_hz`.
+    /// Parses and ranks a fleet CSV at constant frequency `frequency_hz` (when not
+    /// given, the calculator's default f1).
     #[wasm_bindgen(constructor)]
-    pub fn new(text: JsValue, frequency_hz: f64) -> Result<FleetTable, JsValue> {
-    let text = &text_arg("text", text)?;
+    pub fn new(text: JsValue, frequency_hz: Option<f64>) -> Result<FleetTable, JsValue> {
+        let text = &text_arg("text", text)?;
         let wheels = fleet::parse_csv(text).map_err(errs)?;
-        Ok(FleetTable { report: fleet::fleet(&wheels, frequency_hz).map_err(errs)? })
+        let f1 = frequency_hz.unwrap_or(crate::app::calculator::DEFAULT_FREQUENCY_HZ);
+        Ok(FleetTable { report: fleet::fleet(&wheels, f1).map_err(errs)? })
     }
 
     /// At most `limit` rows (≤ 10,000) matching `filter`, sorted by `key`.
     pub fn view(&self, key: JsValue, descending: bool, filter: JsValue, limit: u32) -> Result<JsValue, JsValue> {
-    let key = &text_arg("key", key)?;
-    let filter = &text_arg("filter", filter)?;
+        let key = &text_arg("key", key)?;
+        let filter = &text_arg("filter", filter)?;
         to_js(&self.report.view(key, descending, crate::limits::clip(filter).trim_end_matches('…'), (limit as usize).min(10_000)))
     }
 

@@ -220,7 +220,7 @@ fn measured_profile_and_fleet_in_the_browser() {
         let th = (k as f64).to_radians();
         csv.push_str(&format!("{k},{}\n", 30.0 * (18.0 * th).cos()));
     }
-    let r = web::measured_profile(t(&csv), 920.0, 40, t("15-25: 20"), form(&[]), 700).unwrap();
+    let r = web::measured_profile(t(&csv), JsValue::from_f64(920.0), JsValue::from_f64(40.0), t("15-25: 20"), form(&[]), 700).unwrap();
     let orders = Array::from(&get(&get(&r, "spectrum"), "orders"));
     assert!((num(&orders.get(17), "amplitude_um") - 30.0).abs() < 1e-6);
     assert_eq!(Array::from(&get(&r, "exceedances")).length(), 1);
@@ -229,15 +229,37 @@ fn measured_profile_and_fleet_in_the_browser() {
     holder.set_inner_html(&get(&r, "spectrum_svg").as_string().unwrap());
     assert!(holder.text_content().unwrap().contains("Order (lobes per revolution)"));
     // Hostile inputs give errors, and the module still answers.
-    assert!(error_message(&web::measured_profile(t("angle_deg,deviation_um\n0,x\n"), 920.0, 40, t(""), form(&[]), 700).unwrap_err())
+    assert!(error_message(&web::measured_profile(t("angle_deg,deviation_um\n0,x\n"), JsValue::from_f64(920.0), JsValue::from_f64(40.0), t(""), form(&[]), 700).unwrap_err())
         .contains("line 2"));
-    assert!(web::measured_profile(t(&csv), f64::NAN, 40, t(""), form(&[]), 700).is_err());
-    assert!(web::measured_profile(t(&csv), 920.0, 0, t(""), form(&[]), 700).is_err());
-    assert!(web::measured_profile(t(&csv), 920.0, 40, t("garbage"), form(&[]), 700).is_err());
-    assert!(web::measured_profile(t(&csv), 920.0, 40, t(""), JsValue::NULL, 700).is_err());
+    assert!(web::measured_profile(t(&csv), JsValue::from_f64(f64::NAN), JsValue::from_f64(40.0), t(""), form(&[]), 700).is_err());
+    assert!(web::measured_profile(t(&csv), JsValue::from_f64(920.0), JsValue::from_f64(0.0), t(""), form(&[]), 700).is_err());
+    assert!(web::measured_profile(t(&csv), JsValue::from_f64(920.0), JsValue::from_f64(40.0), t("garbage"), form(&[]), 700).is_err());
+    assert!(web::measured_profile(t(&csv), JsValue::from_f64(920.0), JsValue::from_f64(40.0), t(""), JsValue::NULL, 700).is_err());
     let f = web::fleet_table(t("wheel_id,diameter_mm,speed_kmh\nA,915,300\n"), 580.0).unwrap();
     assert_eq!(Array::from(&get(&f, "wheels")).length(), 1);
     assert!(web::fleet_table(t("wheel_id,diameter_mm,speed_kmh\nA,915,300\n"), f64::INFINITY).is_err());
     assert!(web::fleet_table(t(""), 580.0).is_err());
-    assert!(web::measured_profile(t(&csv), 920.0, 40, t(""), form(&[]), 700).is_ok());
+    assert!(web::measured_profile(t(&csv), JsValue::from_f64(920.0), JsValue::from_f64(40.0), t(""), form(&[]), 700).is_ok());
+    // The form as typed: every bad field named by its key, and the page's default alarms.
+    let pf = |pairs: &[(&str, &str)]| {
+        let o = js_sys::Object::new();
+        for (k, v) in pairs {
+            js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_str(v)).unwrap();
+        }
+        JsValue::from(o)
+    };
+    let r = web::measured_wheel(t(&csv), pf(&[("profile_diameter_mm", "920"), ("profile_max_order", "40")]), form(&[]), 700).unwrap();
+    assert_eq!(num(&r, "diameter_mm"), 920.0);
+    assert_eq!(Array::from(&get(&r, "alarms")).length(), 2, "the default alarms");
+    let e = web::measured_wheel(t(&csv), pf(&[("profile_diameter_mm", ""), ("profile_max_order", "x"), ("profile_alarms", "1-2")]), form(&[]), 700)
+        .unwrap_err();
+    let fields: Vec<String> = Array::from(&get(&e, "errors")).iter().map(|x| get(&x, "field").as_string().unwrap()).collect();
+    assert_eq!(fields, ["profile_diameter_mm", "profile_max_order", "profile_alarms"]);
+    let catalogue = Array::from(&web::measured_fields(Some(915.0)).unwrap());
+    assert_eq!(get(&catalogue.get(0), "default").as_string().unwrap(), "915");
+    assert!(web::measured_fields(Some(f64::NAN)).is_err());
+    // A fleet without a frequency is ranked at the calculator's default f1.
+    let ft = web::FleetTable::new(t("wheel_id,diameter_mm,speed_kmh\nA,915,300\n"), None).unwrap();
+    let v = ft.view(t("risk"), true, t(""), 10).unwrap();
+    assert_eq!((num(&v, "frequency_hz"), num(&v, "high_risk")), (580.0, 80.0));
 }

@@ -3,6 +3,7 @@ import init, * as wp from './pkg/wheel_polygon.js';
 import { initWheelset } from './wheelset.js';
 import { initMeasured, initFleet } from './measured.js';
 import { initWear } from './wear.js';
+import { describeFields, readFields } from './fields.js';
 
 // The calculator's fields (key, label, unit, default, range) come from the module.
 let FIELDS = [];
@@ -17,11 +18,7 @@ const embed = params.get('embed') === '1';
 const state = { ready: false, lastUpdateMs: NaN, lastChartMs: NaN, updates: 0, chartDrawn: -1, report: null, estimate: null, wasm: wp };
 window.wheelPolygon = state;
 
-function readForm() {
-  const form = {};
-  for (const k of FIELDS) form[k] = $(k).value;
-  return form;
-}
+const readForm = () => readFields(FIELDS);
 
 function fieldErrors(err) {
   return Array.isArray(err?.errors) ? err.errors : [{ field: null, message: String(err?.message ?? err) }];
@@ -237,19 +234,6 @@ function exportSvg() {
   }
 }
 
-function describeFields() {
-  for (const f of CATALOGUE) {
-    const label = document.querySelector(`label[for="${f.key}"]`);
-    if (label) {
-      label.replaceChildren(f.label);
-      if (f.hint) label.append(' ', Object.assign(document.createElement('span'), { className: 'hint', textContent: `(${f.hint})` }));
-    }
-    const unit = $(f.key).parentElement.querySelector('.unit');
-    if (unit && f.unit) unit.textContent = f.unit;
-    if (f.range) $(f.key).title = `Allowed: ${f.range}`;
-  }
-}
-
 function fillForm() {
   for (const f of CATALOGUE) $(f.key).value = params.get(f.key) ?? f.default;
   $('records').value = params.get('records') ?? SAMPLE_RECORDS;
@@ -269,7 +253,7 @@ async function main() {
   CATALOGUE = wp.calculatorFields();
   FIELDS = CATALOGUE.map((f) => f.key);
   $('version').textContent = wp.version();
-  describeFields();
+  describeFields(CATALOGUE);
   fillForm();
   $('inputs').addEventListener('input', update);
   $('inputs').addEventListener('submit', (ev) => ev.preventDefault());

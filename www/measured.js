@@ -1,5 +1,7 @@
 // The measured-wheel and fleet panels: files read in the browser, wired to the
-// wasm calls; results to the DOM. No physics here.
+// wasm calls; results to the DOM. The form's labels, defaults and ranges come from
+// the module (measuredFields), which also reads and checks what is typed. No physics here.
+import { describeFields, readFields } from './fields.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (x, d = 1) => Number(x).toFixed(d);
@@ -26,20 +28,28 @@ function errorText(err) {
 export function initMeasured(wp, calc) {
   const st = { text: null, name: null, result: null };
   window.wheelPolygon.measured = st;
-  $('profile_diameter_mm').value = calc().report?.input.diameter_mm ?? 920;
+  // The wheel's diameter starts at the calculator's.
+  const catalogue = wp.measuredFields(calc().report?.input.diameter_mm);
+  const keys = catalogue.map((f) => f.key);
+  describeFields(catalogue);
+  for (const f of catalogue) $(f.key).value = f.default;
 
   function run() {
     if (st.text == null) return;
-    for (const id of ['profile-err', 'profile_diameter_mm-err', 'profile_alarms-err']) $(id).textContent = '';
+    for (const id of ['profile-err', ...keys.map((k) => `${k}-err`)]) $(id).textContent = '';
+    for (const k of keys) $(k).removeAttribute('aria-invalid');
     const w = Math.round(Math.min(1000, Math.max(400, $('profile-bars').clientWidth || 700)));
     let r;
     try {
-      r = wp.measuredProfile(st.text, Number($('profile_diameter_mm').value), Number($('profile_max_order').value),
-        $('profile_alarms').value, calc().form, w);
+      r = wp.measuredWheel(st.text, readFields(keys), calc().form, w);
     } catch (err) {
-      const field = err?.errors?.[0]?.field;
-      const box = field === 'profile_diameter_mm' ? 'profile_diameter_mm-err' : field === 'alarms' ? 'profile_alarms-err' : 'profile-err';
-      $(box).textContent = errorText(err);
+      // Each error under the field it names (the form's keys), the rest under the file.
+      const list = Array.isArray(err?.errors) ? err.errors : [{ field: null, message: String(err?.message ?? err) }];
+      for (const { field, message } of list) {
+        const box = keys.includes(field) ? $(`${field}-err`) : $('profile-err');
+        box.textContent = box.textContent ? `${box.textContent} ${message}` : message;
+        if (keys.includes(field)) $(field).setAttribute('aria-invalid', 'true');
+      }
       return;
     }
     st.result = r;
@@ -47,7 +57,7 @@ export function initMeasured(wp, calc) {
     const predicted = r.predicted.map((p) => `N = ${p.order} (m = ${fmt(p.exact_order, 2)} at ${p.frequency_hz} Hz, ${p.status})`).join('; ');
     $('profile-summary').textContent = `${st.name}: ${s.samples} samples, ${s.revolutions} revolution${s.revolutions === 1 ? '' : 's'}, `
       + `${s.tracks.length} track${s.tracks.length === 1 ? '' : 's'} (shown: ${s.tracks[0].track}); radial run-out ${fmt(s.runout_um, 1)} µm peak-to-peak. `
-      + `Predicted by the calculator at ${$('profile_diameter_mm').value} mm: ${predicted}. ${s.notes.join('. ')}.`;
+      + `Predicted by the calculator at ${fmt(r.diameter_mm, 1)} mm: ${predicted}. ${s.notes.join('. ')}.`;
     svgInto('profile-polar', r.polar_svg);
     svgInto('profile-bars', r.spectrum_svg);
     svgInto('profile-line', r.line_svg);
@@ -121,7 +131,7 @@ export function initFleet(wp, calc) {
     const frag = document.createDocumentFragment();
     for (const w of view.rows) {
       const tr = document.createElement('tr');
-      if (w.risk >= 80) tr.className = 'hit';
+      if (w.risk >= view.high_risk) tr.className = 'hit';
       for (const [v, cls] of [[w.wheel_id], [fmt(w.diameter_mm, 1), 'num'], [fmt(w.speed_kmh, 0), 'num'], [fmt(w.order, 2), 'num'],
         [fmt(w.detuning_orders, 2), 'num'], [w.next_critical_diameter_mm == null ? '—' : fmt(w.next_critical_diameter_mm, 1), 'num'],
         [w.margin_mm == null ? '—' : fmt(w.margin_mm, 1), 'num'], [fmt(w.risk, 0), 'num']]) {
@@ -138,7 +148,8 @@ export function initFleet(wp, calc) {
 
   function run() {
     $('fleet-err').textContent = '';
-    const f1 = calc().report?.input.frequencies_hz[0] ?? 580;
+    // The calculator's first f1; without a valid calculator, the module's default.
+    const f1 = calc().report?.input.frequencies_hz[0];
     const t0 = performance.now();
     let table;
     try {

@@ -2,6 +2,7 @@
 // results to the charts. The fields' labels, units, defaults and ranges come from
 // the module (wearFields), which also reads and checks the form; no physics,
 // units or limits here.
+import { describeFields, readFields } from './fields.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (x, d = 1) => Number(x).toFixed(d);
@@ -29,18 +30,7 @@ export function initWear(wp, calc) {
   const st = { worker: null, job: 0, running: null, polygons: null, sweep: null, sweepF1: null, selected: 0, lastError: null, started: 0 };
   window.wheelPolygon.wear = st;
 
-  // Labels, hints, units and allowed ranges from the catalogue.
-  for (const f of fields.paper) {
-    const input = $(f.key);
-    const label = document.querySelector(`label[for="${f.key}"]`);
-    if (label) {
-      label.replaceChildren(f.label);
-      if (f.hint) label.append(' ', Object.assign(document.createElement('span'), { className: 'hint', textContent: `(${f.hint})` }));
-    }
-    const unit = input.parentElement.querySelector('.unit');
-    if (unit && f.unit) unit.textContent = f.unit;
-    if (f.range) input.title = `Allowed: ${f.range}${f.optional ? ', or blank' : ''}`;
-  }
+  describeFields(fields.paper);
 
   // Every field on the first load; on a mode change, the fields whose default differs.
   function fill(mode, all = false) {
@@ -51,11 +41,7 @@ export function initWear(wp, calc) {
     $('wear_step_km').disabled = mode !== 'feedback';
   }
 
-  function readForm() {
-    const form = {};
-    for (const k of keys) form[k] = $(k).value;
-    return form;
-  }
+  const readForm = () => readFields(keys);
 
   function diameter() {
     const { report } = calc();

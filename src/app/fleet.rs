@@ -1,7 +1,7 @@
 //! The fleet table: many wheels (`wheel_id,diameter_mm,speed_kmh`, optional
 //! `measured_order`, `measured_level_db`), each with its current polygon order,
 //! its detuning from the nearest whole order, the next critical diameter it will
-//! wear into at its speed, and a risk score to rank them (docs/fleet.md).
+//! wear into at its speed, and a risk score to rank them (docs/measured.md, "Fleet table").
 
 use serde::{Deserialize, Serialize};
 
@@ -44,7 +44,11 @@ pub struct WheelRow {
     pub measured_level_db: Option<f64>,
 }
 
-/// Risk score, 0 … 100 (a product choice, docs/fleet.md):
+/// Risk at and above which the page marks a wheel's row: a wheel within 0.1 order
+/// of a critical line (docs/measured.md, "Fleet table").
+pub const HIGH_RISK: f64 = 80.0;
+
+/// Risk score, 0 … 100 (a product choice, docs/measured.md, "Fleet table"):
 /// 100 × (1 − 2 |m − N|) says how close the wheel runs to a critical line (100
 /// on it, 0 half-way between two); a measured polygon of the predicted order N
 /// adds its level above 0 dB re 1 µm, two points per dB, up to 100.
@@ -149,6 +153,8 @@ pub fn fleet(wheels: &[WheelInput], frequency_hz: f64) -> Result<FleetReport, Er
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FleetView {
     pub frequency_hz: f64,
+    /// Rows at or above this risk are marked on the page ([`HIGH_RISK`]).
+    pub high_risk: f64,
     pub total: usize,
     pub matched: usize,
     pub rows: Vec<WheelRow>,
@@ -182,6 +188,7 @@ impl FleetReport {
         }
         FleetView {
             frequency_hz: self.frequency_hz,
+            high_risk: HIGH_RISK,
             total: self.wheels.len(),
             matched: rows.len(),
             rows: rows.into_iter().take(limit).cloned().collect(),
@@ -190,7 +197,7 @@ impl FleetReport {
 
     pub fn to_csv(&self) -> String {
         let mut s = format!(
-            "# fleet at f1 = {} Hz; risk 0-100 (docs/fleet.md)\nwheel_id,diameter_mm,speed_kmh,order,nearest_order,detuning_orders,next_critical_diameter_mm,next_critical_order,margin_mm,risk,measured_order,measured_level_db\n",
+            "# fleet at f1 = {} Hz; risk 0-100 (docs/measured.md)\nwheel_id,diameter_mm,speed_kmh,order,nearest_order,detuning_orders,next_critical_diameter_mm,next_critical_order,margin_mm,risk,measured_order,measured_level_db\n",
             self.frequency_hz
         );
         let o = |x: Option<f64>| x.map(|v| format!("{v:.2}")).unwrap_or_default();

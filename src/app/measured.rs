@@ -11,12 +11,15 @@
 //! an amplitude convention reads 3.01 dB higher).
 
 
+use std::collections::BTreeMap;
+
 use serde::{Deserialize, Serialize};
 
+use crate::app::fields::{text, Field};
 use crate::error::{Error, Errors};
 pub use crate::measured::{level_db, BandLevel, OrderLevel, GRID_POINTS, LEVEL_FLOOR_DB, MAX_ORDER};
 use crate::measured::{bands, resample, OrderAnalyser};
-use crate::limits::{clip, DIAMETER_MM};
+use crate::limits::{clip, Limit, DIAMETER_MM};
 use crate::app::table;
 
 pub const MAX_REVOLUTIONS: usize = 100;
@@ -371,6 +374,107 @@ pub fn predicted_orders(input: &crate::app::calculator::CalculatorInput, wheel_d
         .collect())
 }
 
+// ---- The measured-wheel job as the page's form gives it ----------------------
+
+/// Highest order listed when none is given.
+pub const DEFAULT_MAX_ORDER: u32 = 60;
+/// The alarm levels the page's form starts with: examples to edit, not a standard
+/// (docs/measured.md).
+pub const DEFAULT_ALARMS: &str = "15-30: 20; 1-5: 30";
+/// The form's keys: the inputs' ids on the page and the `field` of their errors.
+pub const FORM_DIAMETER: &str = "profile_diameter_mm";
+pub const FORM_MAX_ORDER: &str = "profile_max_order";
+pub const FORM_ALARMS: &str = "profile_alarms";
+
+/// The highest order as a limit people type against.
+pub const MAX_ORDER_LIMIT: Limit = Limit { what: "highest order", unit: "lobes", min: 1.0, max: MAX_ORDER as f64, min_inclusive: true };
+
+/// The measured-wheel form's fields; the wheel's diameter starts at `diameter_mm`
+/// (the calculator's, so the two agree until the user says otherwise).
+pub fn fields(diameter_mm: f64) -> Vec<Field> {
+    vec![
+        Field::number(FORM_DIAMETER, "This wheel's diameter", &DIAMETER_MM, text(diameter_mm)),
+        Field::number(FORM_MAX_ORDER, "Highest order", &MAX_ORDER_LIMIT, DEFAULT_MAX_ORDER.to_string()).integer(),
+        Field {
+            key: FORM_ALARMS,
+            label: "Your alarm levels",
+            hint: "",
+            unit: "",
+            default: DEFAULT_ALARMS.to_string(),
+            min: None,
+            max: None,
+            range: format!("FROM-TO: LEVEL; …, orders 1 to {MAX_ORDER}, levels −60 to 100 dB re 1 µm"),
+            optional: false,
+            integer: false,
+            choices: Vec::new(),
+        }
+        .optional("orders: dB re 1 µm; your own, not a standard; blank: none"),
+    ]
+}
+
+/// What the measured-wheel form says, read and checked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProfileForm {
+    pub diameter_mm: f64,
+    pub max_order: u32,
+    pub alarms: Vec<Alarm>,
+}
+
+impl ProfileForm {
+    /// Reads the form's text by key ([`FORM_DIAMETER`], [`FORM_MAX_ORDER`],
+    /// [`FORM_ALARMS`]; a missing key is its default, except the diameter), with
+    /// every bad field reported by its key.
+    pub fn read(form: &BTreeMap<String, String>) -> Result<Self, Errors> {
+        let get = |k: &str| form.get(k).map(|s| s.trim().to_string());
+        let mut errors = Vec::new();
+        let diameter_mm = DIAMETER_MM.parse(FORM_DIAMETER, &get(FORM_DIAMETER).unwrap_or_default()).unwrap_or_else(|e| {
+            errors.push(e);
+            f64::NAN
+        });
+        let max_order = match get(FORM_MAX_ORDER) {
+            None => DEFAULT_MAX_ORDER,
+            Some(t) => MAX_ORDER_LIMIT.parse_integer(FORM_MAX_ORDER, &t).unwrap_or_else(|e| {
+                errors.push(e);
+                DEFAULT_MAX_ORDER
+            }),
+        };
+        let alarms = match parse_alarms(&get(FORM_ALARMS).unwrap_or_else(|| DEFAULT_ALARMS.to_string())) {
+            Ok(a) => a,
+            Err(e) => {
+                errors.extend(e.0.into_iter().map(|x| Error { field: FORM_ALARMS.to_string(), ..x }));
+                Vec::new()
+            }
+        };
+        if errors.is_empty() {
+            Ok(Self { diameter_mm, max_order, alarms })
+        } else {
+            Err(Errors(errors))
+        }
+    }
+}
+
+/// One measured wheel analysed: its spectrum, the calculator's orders for it, the
+/// alarms and the orders above them (the charts are drawn from these by the edge).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ProfileAnalysis {
+    pub spectrum: SpectrumReport,
+    pub predicted: Vec<PredictedOrder>,
+    pub alarms: Vec<Alarm>,
+    pub exceedances: Vec<Exceedance>,
+    pub orders_csv: String,
+}
+
+/// The measured-wheel job: the profile file's text (at most [`table::MAX_BYTES`], checked by the reader),
+/// the form, and the calculator's input for the predicted orders.
+pub fn analyse(text: &str, form: &ProfileForm, calculator: &crate::app::calculator::CalculatorInput) -> Result<ProfileAnalysis, Errors> {
+    let measured = parse_csv(text, Some(form.diameter_mm))?;
+    let spectrum = spectrum(&measured, form.max_order, Some(form.diameter_mm))?;
+    let predicted = predicted_orders(calculator, form.diameter_mm)?;
+    let exceedances = exceedances(&spectrum.orders, &form.alarms);
+    let orders_csv = spectrum.orders_csv();
+    Ok(ProfileAnalysis { spectrum, predicted, alarms: form.alarms.clone(), exceedances, orders_csv })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -391,6 +495,62 @@ mod tests {
         let mut s = vec![(10.0, 2.0), (180.0, 0.0), (350.0, 0.0)];
         let g = resample(&mut s);
         assert!((g[0] - 1.0).abs() < 1e-12, "{}", g[0]);
+    }
+
+    fn form(pairs: &[(&str, &str)]) -> BTreeMap<String, String> {
+        pairs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect()
+    }
+
+    #[test]
+    fn the_form_reads_by_key_with_every_error_named() {
+        let f = ProfileForm::read(&form(&[(FORM_DIAMETER, " 915 "), (FORM_MAX_ORDER, "40"), (FORM_ALARMS, "15-30: 20")])).unwrap();
+        assert_eq!((f.diameter_mm, f.max_order, f.alarms.len()), (915.0, 40, 1));
+        // Missing order and alarms take the defaults; blank alarms mean none.
+        let f = ProfileForm::read(&form(&[(FORM_DIAMETER, "900")])).unwrap();
+        assert_eq!((f.max_order, f.alarms.len()), (DEFAULT_MAX_ORDER, 2));
+        assert!(ProfileForm::read(&form(&[(FORM_DIAMETER, "900"), (FORM_ALARMS, " ")])).unwrap().alarms.is_empty());
+        // Three bad fields, three errors, each by its key.
+        let e = ProfileForm::read(&form(&[(FORM_DIAMETER, "9000"), (FORM_MAX_ORDER, "40.5"), (FORM_ALARMS, "x")])).unwrap_err();
+        let keys: Vec<&str> = e.0.iter().map(|x| x.field.as_str()).collect();
+        assert_eq!(keys, [FORM_DIAMETER, FORM_MAX_ORDER, FORM_ALARMS]);
+        assert!(e.0[0].message.contains("between 300 and 1500 mm"), "{}", e.0[0].message);
+        let e = ProfileForm::read(&form(&[(FORM_DIAMETER, "900"), (FORM_MAX_ORDER, &(MAX_ORDER + 1).to_string())])).unwrap_err();
+        assert_eq!(e.0[0].field, FORM_MAX_ORDER);
+        assert!(ProfileForm::read(&form(&[(FORM_MAX_ORDER, "20")])).is_err(), "the diameter has no default");
+    }
+
+    #[test]
+    fn the_catalogue_starts_where_the_reader_does() {
+        let f = fields(915.0);
+        let map: BTreeMap<String, String> = f.iter().map(|x| (x.key.to_string(), x.default.clone())).collect();
+        let read = ProfileForm::read(&map).unwrap();
+        assert_eq!((read.diameter_mm, read.max_order), (915.0, DEFAULT_MAX_ORDER));
+        assert_eq!(read.alarms, parse_alarms(DEFAULT_ALARMS).unwrap());
+        assert_eq!(f[1].max, Some(MAX_ORDER as f64));
+        assert!(f[1].integer && f[2].optional);
+    }
+
+    #[test]
+    fn analysis_finds_a_polygon_and_its_alarm() {
+        // A 20-lobed wheel of 14.14 µm amplitude: 20 dB re 1 µm rms at order 20.
+        let rows: Vec<String> = (0..720)
+            .map(|k| {
+                let a = k as f64 * 0.5;
+                format!("{a},{}", 14.142_135_6 * (20.0 * a.to_radians()).cos())
+            })
+            .collect();
+        let text = format!("angle_deg,deviation_um\n{}\n", rows.join("\n"));
+        let pf = ProfileForm::read(&form(&[(FORM_DIAMETER, "915"), (FORM_ALARMS, "15-25: 19.5")])).unwrap();
+        let calc = crate::app::calculator::CalculatorInput::default();
+        let a = analyse(&text, &pf, &calc).unwrap();
+        let o20 = a.spectrum.orders.iter().find(|o| o.order == 20).unwrap();
+        assert!((o20.level_db - 20.0).abs() < 1e-6, "{}", o20.level_db);
+        assert_eq!(a.exceedances.len(), 1);
+        assert_eq!(a.exceedances[0].order, 20);
+        assert!((a.exceedances[0].excess_db - 0.5).abs() < 1e-6);
+        // The calculator's order for this wheel at 300 km/h and 580 Hz: π 0.915 580 / 83.33 = 20.0.
+        assert_eq!(a.predicted[0].order, 20);
+        assert!(a.orders_csv.lines().nth(21).unwrap().starts_with("20,"));
     }
 
     #[test]

@@ -33,6 +33,10 @@ test('a profile loaded through the file input shows its spectrum', async () => {
   const dir = mkdtempSync(path.join(os.tmpdir(), 'wp-profile-'));
   const file = path.join(dir, 'wheel-17.csv');
   writeFileSync(file, synthetic());
+  // The form starts from the module's catalogue, the wheel at the calculator's diameter.
+  assert.deepEqual(await page.$eval('.measured-inputs', () => ['profile_diameter_mm', 'profile_max_order', 'profile_alarms']
+    .map((k) => document.getElementById(k).value)), ['915', '60', '15-30: 20; 1-5: 30']);
+  assert.match(await page.getAttribute('#profile_max_order', 'title'), /Allowed: between 1 and 359/);
   await page.fill('#profile_diameter_mm', '915');
   await page.setInputFiles('#profile-file', file);
   await page.waitForFunction(() => window.wheelPolygon?.measuredReady === true, null, { timeout: 15000 });
@@ -52,6 +56,16 @@ test('a profile loaded through the file input shows its spectrum', async () => {
   assert.equal(await page.$eval('#exceed-table tbody tr td', (td) => td.textContent), '20');
   await page.fill('#profile_alarms', 'rubbish');
   assert.match(await page.textContent('#profile_alarms-err'), /alarm levels look like/);
+  // Each bad field under its own input, marked invalid; the rest stay clear.
+  await page.fill('#profile_max_order', '20.5');
+  assert.match(await page.textContent('#profile_max_order-err'), /highest order must be a whole number between 1 and 359 lobes/);
+  assert.equal(await page.getAttribute('#profile_max_order', 'aria-invalid'), 'true');
+  assert.match(await page.textContent('#profile_alarms-err'), /alarm levels look like/);
+  assert.equal(await page.textContent('#profile_diameter_mm-err'), '');
+  await page.fill('#profile_max_order', '60');
+  await page.fill('#profile_alarms', '15-30: 15');
+  await page.waitForFunction(() => document.getElementById('profile_max_order-err').textContent === ''
+    && document.querySelectorAll('#exceed-table tbody tr').length === 1);
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#export-spectrum')]);
   assert.equal(dl.suggestedFilename(), 'order-spectrum.csv');
   // A malformed file: a line-numbered error, and the last spectrum stays.

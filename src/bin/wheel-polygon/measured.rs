@@ -10,16 +10,13 @@ use wheel_polygon::limits::{DIAMETER_MM, FREQUENCY_HZ};
 
 use crate::common::{emit, optional, read_text, to_json, with_default, with_path, Failure};
 
-/// Highest order listed when `--max-order` is not given.
-const DEFAULT_MAX_ORDER: u32 = 60;
-
 #[derive(Args)]
 pub struct Spectrum {
     /// The measured profile: CSV with a column angle_deg or arc_mm, then deviation_um and any further tracks, µm
     #[arg(value_name = "PROFILE.csv")]
     profile: Option<String>,
     #[arg(long, value_name = "N", allow_hyphen_values = true,
-          help = with_default(&format!("Highest polygon order listed (1 to {})", profile::MAX_ORDER), DEFAULT_MAX_ORDER))]
+          help = with_default(&format!("Highest polygon order listed (1 to {})", profile::MAX_ORDER), profile::DEFAULT_MAX_ORDER))]
     max_order: Option<String>,
     /// Wheel diameter, mm (300 to 1500): needed for arc_mm positions, and adds wavelengths and bands [default: none]
     #[arg(long, value_name = "MM", allow_hyphen_values = true)]
@@ -35,7 +32,7 @@ impl Spectrum {
             Some(t) => t.trim().parse::<u32>().map_err(|_| {
                 Failure(format!("--max-order must be a whole number between 1 and {}, got '{t}'", profile::MAX_ORDER))
             })?,
-            None => DEFAULT_MAX_ORDER,
+            None => profile::DEFAULT_MAX_ORDER,
         };
         if !(1..=profile::MAX_ORDER).contains(&max_order) {
             return Err(Failure(format!("--max-order must be between 1 and {}, got {max_order}", profile::MAX_ORDER)));
