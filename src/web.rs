@@ -399,6 +399,41 @@ impl WheelsetHandle {
         to_js(&c)
     }
 
+    /// Everything the page's wheelset panel shows for `view` (the calculator's
+    /// `speed_kmh`, `diameter_mm`, `speed_min_kmh`, `speed_max_kmh`, `order_min`,
+    /// `order_max`, and each chart's width: `axle_width_px`, `shape_width_px`,
+    /// `campbell_width_px`): `{axleSvg, modes, shapeSvgs, campbell, campbellSvg}`.
+    pub fn panel(&self, view: JsValue) -> Result<JsValue, JsValue> {
+        let view: modes_report::PanelView = from_js("view", "wheelset panel view", view)?;
+        // The widths are checked before any work, each named as the view names it.
+        for (k, v) in [("axle_width_px", view.axle_width_px), ("shape_width_px", view.shape_width_px), ("campbell_width_px", view.campbell_width_px)] {
+            crate::plot::check_size(v, crate::plot::MIN_SIDE_PX).map_err(|e| js_error(&Error { field: k.to_string(), ..e }.into()))?;
+        }
+        let p = self.inner.panel(&view).map_err(errs)?;
+        let axle_svg = axle::axle_svg(self.inner.model(), view.axle_width_px, modes_report::PANEL_AXLE_HEIGHT_PX).map_err(errs)?;
+        let disks = self.inner.disk_positions_m();
+        let shape_h = (view.shape_width_px as f64 * modes_report::PANEL_SHAPE_ASPECT).round() as u32;
+        let shape_svgs = p
+            .modes
+            .modes
+            .iter()
+            .map(|m| mode_shape::mode_shape_svg(m, &disks, view.shape_width_px, shape_h))
+            .collect::<Result<Vec<String>, Errors>>()
+            .map_err(errs)?;
+        let campbell_h = (view.campbell_width_px as f64 * modes_report::PANEL_CAMPBELL_ASPECT).round() as u32;
+        let campbell_svg = campbell_plot::campbell_svg(&p.campbell, view.campbell_width_px, campbell_h).map_err(errs)?;
+        #[derive(Serialize)]
+        #[serde(rename_all = "camelCase")]
+        struct Out<'a> {
+            axle_svg: String,
+            modes: &'a modes_report::ModesReport,
+            shape_svgs: Vec<String>,
+            campbell: &'a modes_report::TrainCampbell,
+            campbell_svg: String,
+        }
+        to_js(&Out { axle_svg, modes: &p.modes, shape_svgs, campbell: &p.campbell, campbell_svg })
+    }
+
     /// The model file (JSON text, SI units) to save.
     #[wasm_bindgen(js_name = modelJson)]
     pub fn model_json(&self) -> String {

@@ -194,6 +194,31 @@ fn wheelset_modes_in_the_browser() {
 }
 
 #[wasm_bindgen_test]
+fn the_wheelset_panel_in_one_call() {
+    let w = web::WheelsetHandle::new(default_table()).unwrap();
+    let view = |axle: u32| {
+        let o = js_sys::Object::new();
+        for (k, v) in [("speed_kmh", 300.0), ("diameter_mm", 920.0), ("speed_min_kmh", 200.0), ("speed_max_kmh", 380.0),
+            ("order_min", 15.0), ("order_max", 30.0), ("axle_width_px", axle as f64), ("shape_width_px", 600.0), ("campbell_width_px", 800.0)] {
+            js_sys::Reflect::set(&o, &JsValue::from_str(k), &JsValue::from_f64(v)).unwrap();
+        }
+        JsValue::from(o)
+    };
+    let p = w.panel(view(800)).unwrap();
+    let modes = Array::from(&get(&get(&p, "modes"), "modes"));
+    assert_eq!(modes.length(), 12);
+    assert_eq!(Array::from(&get(&p, "shapeSvgs")).length(), 12);
+    assert_eq!(Array::from(&get(&get(&p, "campbell"), "speeds_kmh")).length(), 37);
+    assert!(get(&p, "campbellSvg").as_string().unwrap().starts_with("<svg"));
+    assert!(get(&p, "axleSvg").as_string().unwrap().contains("height=\"260\""));
+    // A width out of range is named as the view names it, before any work.
+    let e = w.panel(view(5)).unwrap_err();
+    let field = get(&Array::from(&get(&e, "errors")).get(0), "field").as_string().unwrap();
+    assert_eq!(field, "axle_width_px");
+    assert!(w.panel(JsValue::NULL).is_err());
+}
+
+#[wasm_bindgen_test]
 fn campbell_renders_into_the_dom_with_crossings() {
     let table = default_table();
     let c = web::wheelset_campbell(table, 920.0, 200.0, 380.0, 19, 8, 17, 30, t("vertical bending 3")).unwrap();

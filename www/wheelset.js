@@ -151,8 +151,9 @@ export function initWheelset(wp, calc) {
     });
   }
 
-  // The answer goes on screen one piece per animation frame (numbers, axle, mode
-  // shape, Campbell diagram), so no single task re-lays out and paints all of it.
+  // The answer goes on screen in two animation frames (numbers, axle and mode shape;
+  // then the Campbell diagram), so no single task re-lays out and paints all of it
+  // (each frame stays far below 50 ms; longtask.test.mjs measures it).
   let frame = 0;
   function show(result, { id, report, t0 }) {
     const { diameter_mm, speed_kmh } = report.input;
@@ -177,10 +178,9 @@ export function initWheelset(wp, calc) {
       use.dataset.hz = fmt(tracked.damped_frequency_hz, 1);
     }
     const steps = [
-      () => svgInto('axle', result.axleSvg),
-      () => drawShape(),
-      () => svgInto('campbell', result.campbellSvg),
+      () => { svgInto('axle', result.axleSvg); drawShape(); },
       () => {
+        svgInto('campbell', result.campbellSvg);
         st.lastMs = performance.now() - t0;
         if (st.pending?.id === id) st.pending = null;
         $('model-status').textContent = `${st.modes.degrees_of_freedom} degrees of freedom, `

@@ -24,6 +24,41 @@ pub fn spin_from_train(speed_kmh: f64, diameter_mm: f64) -> Result<f64, Errors> 
     Ok(2.0 * kmh_to_m_s(speed_kmh) / mm_to_m(diameter_mm))
 }
 
+/// The page's wheelset panel: the modes it lists at the calculator's speed (with
+/// their standstill names), and its Campbell diagram's speeds (evenly over the
+/// calculator's speed range) and modes (docs/wheelset.md).
+pub const PANEL_MODES: usize = 12;
+pub const PANEL_CAMPBELL_SPEEDS: usize = 37;
+pub const PANEL_CAMPBELL_MODES: usize = 10;
+/// The panel's chart heights: the axle drawing in px, the mode shape and the
+/// Campbell diagram as a fraction of their width.
+pub const PANEL_AXLE_HEIGHT_PX: u32 = 260;
+pub const PANEL_SHAPE_ASPECT: f64 = 0.55;
+pub const PANEL_CAMPBELL_ASPECT: f64 = 0.6;
+
+/// What the page's wheelset panel shows for one view: the calculator's operating
+/// point and speed and order ranges, and the width of each chart.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PanelView {
+    pub speed_kmh: f64,
+    pub diameter_mm: f64,
+    pub speed_min_kmh: f64,
+    pub speed_max_kmh: f64,
+    pub order_min: u32,
+    pub order_max: u32,
+    pub axle_width_px: u32,
+    pub shape_width_px: u32,
+    pub campbell_width_px: u32,
+}
+
+/// The panel's numbers for one view: the modes (with shapes) at the operating point
+/// and the Campbell diagram over the speed range (the edge draws the charts).
+pub struct Panel {
+    pub modes: ModesReport,
+    pub campbell: TrainCampbell,
+}
+
 /// The constant-frequency mode: the wheelset's third vertical bending (paper,
 /// section 3.2). The page marks it, the Campbell diagram lists its crossings and
 /// the transient run names its peak after it.
@@ -271,6 +306,20 @@ pub fn train_campbell(
 
 impl Wheelset {
     /// See [`train_campbell`].
+    /// The page's wheelset panel for one view: [`PANEL_MODES`] modes at the view's
+    /// speed and diameter, and the Campbell diagram of [`PANEL_CAMPBELL_MODES`] modes at
+    /// [`PANEL_CAMPBELL_SPEEDS`] speeds over its speed range.
+    pub fn panel(&self, view: &PanelView) -> Result<Panel, Errors> {
+        let w = if view.speed_kmh == 0.0 { 0.0 } else { spin_from_train(view.speed_kmh, view.diameter_mm)? };
+        let modes = self.modes(w, PANEL_MODES, true, true)?;
+        // The range's ends by the calculator's names for them.
+        SPEED_KMH.check("speed_min_kmh", view.speed_min_kmh)?;
+        SPEED_KMH.check("speed_max_kmh", view.speed_max_kmh)?;
+        let speeds = sweep("speeds_kmh", view.speed_min_kmh, view.speed_max_kmh, PANEL_CAMPBELL_SPEEDS, modal::MAX_CAMPBELL_SPEEDS)?;
+        let campbell = self.train_campbell(view.diameter_mm, &speeds, PANEL_CAMPBELL_MODES, (view.order_min, view.order_max), CONSTANT_FREQUENCY_MODE)?;
+        Ok(Panel { modes, campbell })
+    }
+
     pub fn train_campbell(&self, diameter_mm: f64, speeds_kmh: &[f64], count: usize, orders: (u32, u32), track: ModeKey) -> Result<TrainCampbell, Errors> {
         DIAMETER_MM.check("diameter_mm", diameter_mm)?;
         crate::limits::ORDER.check("order_min", f64::from(orders.0))?;
@@ -315,6 +364,34 @@ impl Wheelset {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_panel_lists_its_modes_and_campbell_diagram() {
+        let w = Wheelset::new(crate::rotor::wheelset::WheelsetParameters::default().model()).unwrap();
+        let view = PanelView {
+            speed_kmh: 300.0,
+            diameter_mm: 920.0,
+            speed_min_kmh: 200.0,
+            speed_max_kmh: 380.0,
+            order_min: 15,
+            order_max: 30,
+            axle_width_px: 800,
+            shape_width_px: 600,
+            campbell_width_px: 800,
+        };
+        let p = w.panel(&view).unwrap();
+        assert_eq!(p.modes.modes.len(), PANEL_MODES);
+        assert_eq!(p.modes.modes.iter().filter(|m| m.constant_frequency).count(), 1);
+        assert_eq!(p.campbell.speeds_kmh.len(), PANEL_CAMPBELL_SPEEDS);
+        assert_eq!((p.campbell.speeds_kmh[0], p.campbell.speeds_kmh[PANEL_CAMPBELL_SPEEDS - 1]), (200.0, 380.0));
+        assert_eq!(p.campbell.modes.len(), PANEL_CAMPBELL_MODES);
+        assert!(p.campbell.tracked_mode.is_some());
+        // The operating point at 300 km/h on 920 mm wheels: Ω = 2 v / D = 181.16 rad/s.
+        assert!((p.modes.speed_rad_s - 2.0 * 300.0 / 3.6 / 0.92).abs() < 1e-9);
+        let e = w.panel(&PanelView { speed_max_kmh: 700.0, ..view.clone() }).err().unwrap();
+        assert_eq!(e.0[0].field, "speed_max_kmh", "{e:?}");
+        assert!(e.0[0].message.ends_with("at most 600 km/h, got 700"), "{e:?}");
+    }
+
     use super::*;
     use crate::rotor::wheelset::WheelsetParameters;
 

@@ -59,7 +59,10 @@ test('every chart draws under the CSP without a violation', async () => {
   await page.waitForFunction(() => [...document.querySelectorAll('#chart svg text')].some((t) => t.textContent.includes('915 mm')));
 
   // Wheelset: axle, modes, mode shape, Campbell diagram; another mode's shape on click.
-  await page.waitForFunction(() => window.wheelPolygon?.wheelsetReady === true, null, { timeout: 30000 });
+  // (The diameter typed above asked for a new panel: wait until it is all on screen.)
+  await page.waitForFunction(() => window.wheelPolygon?.wheelsetReady === true
+    && window.wheelPolygon.wheelset.pending === null
+    && document.getElementById('modes-diameter').textContent === '915.0', null, { timeout: 30000 });
   assert.ok((await svgLabels(page, '#axle')).includes('20 MN/m'));
   assert.ok((await svgLabels(page, '#campbell')).includes('vertical bending 3'));
   await page.click('#modes-table tbody tr:nth-child(1)');
