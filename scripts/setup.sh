@@ -30,23 +30,29 @@ fi
 # never download, and the test runner talks to chromedriver over plain http on localhost.
 # That drops rustls and aws-lc-sys (a C build); opt-level 1 without LTO compiles in half
 # the time and is fast enough for tools that run seconds per build. Measured on 2 cores:
-# wasm-pack 2m16s, wasm-bindgen-cli 3m37s -> 2m25s. The two installs run side by side.
+# wasm-pack 2m16s, wasm-bindgen-cli 3m37s -> 2m25s.
 quick_install() {
   CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_LTO=false \
   CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_INCREMENTAL=0 \
     cargo install --quiet --no-default-features "$@"
 }
-pids=()
+# The two installs one after the other (side by side they took longer here: 7.5 min against
+# 4.7), in the background while the Debian and npm packages install.
+need_pack=""; need_bindgen=""
 if ! command -v wasm-pack >/dev/null || [ "$(wasm-pack --version | awk '{print $2}')" != "$WASM_PACK" ]; then
-  say "installing wasm-pack $WASM_PACK (about 2 minutes)"
-  quick_install wasm-pack --version "$WASM_PACK" --locked & pids+=($!)
+  need_pack=1; say "installing wasm-pack $WASM_PACK (about 2.5 minutes)"
 fi
-
 if ! command -v wasm-bindgen >/dev/null || [ "$(wasm-bindgen --version | awk '{print $2}')" != "$BINDGEN" ]; then
-  say "installing wasm-bindgen-cli $BINDGEN (about 2.5 minutes)"
-  # without --locked: with it, resolution fails on a dependency the registry lacks
-  quick_install wasm-bindgen-cli --version "$BINDGEN" --force & pids+=($!)
+  need_bindgen=1; say "installing wasm-bindgen-cli $BINDGEN (about 2.5 minutes)"
 fi
+(
+  set -e
+  [ -z "$need_pack" ] || quick_install wasm-pack --version "$WASM_PACK" --locked
+  # without --locked: with it, resolution fails on a dependency the registry lacks
+  [ -z "$need_bindgen" ] || quick_install wasm-bindgen-cli --version "$BINDGEN" --force
+) &
+tools_pid=$!
+
 missing=""
 for p in $APT; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
 if [ -n "$missing" ]; then
@@ -62,6 +68,6 @@ if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ] 
   say "installing npm packages (binaryen, playwright-core)"
   npm ci --no-audit --no-fund --loglevel=error
 fi
-# the Debian and npm packages went in while the two cargo installs ran
-for p in "${pids[@]}"; do wait "$p"; done
+# the Debian and npm packages went in while the cargo installs ran
+wait "$tools_pid"
 say "tools ready: $(wasm-pack --version), $(wasm-bindgen --version), wasm-opt $(node_modules/.bin/wasm-opt --version | awk '{print $3}'), $(chromium --version 2>/dev/null | head -1)"
