@@ -155,6 +155,14 @@ pub fn calculate_form(form: JsValue) -> Result<JsValue, JsValue> {
     to_js(&calculator::calculate(&input).map_err(|e| js_error(&e))?)
 }
 
+/// The size `[width_px, height_px]` to draw a chart at in a box `available_px` wide,
+/// its height `aspect` × its width: always a size the charts accept.
+#[wasm_bindgen(js_name = chartBox)]
+pub fn chart_box(available_px: f64, aspect: f64) -> Vec<u32> {
+    let (w, h) = crate::plot::chart_box(available_px, aspect);
+    vec![w, h]
+}
+
 /// The danger map for the page's form, as an SVG document.
 #[wasm_bindgen(js_name = dangerMapSvg)]
 pub fn danger_map_svg(form: JsValue, width_px: f64, height_px: f64) -> Result<String, JsValue> {
@@ -412,7 +420,7 @@ impl WheelsetHandle {
         let p = self.inner.panel(&view).map_err(errs)?;
         let axle_svg = axle::axle_svg(self.inner.model(), view.axle_width_px, modes_report::PANEL_AXLE_HEIGHT_PX).map_err(errs)?;
         let disks = self.inner.disk_positions_m();
-        let shape_h = (view.shape_width_px as f64 * modes_report::PANEL_SHAPE_ASPECT).round() as u32;
+        let shape_h = crate::plot::chart_box(view.shape_width_px as f64, modes_report::PANEL_SHAPE_ASPECT).1;
         let shape_svgs = p
             .modes
             .modes
@@ -420,7 +428,7 @@ impl WheelsetHandle {
             .map(|m| mode_shape::mode_shape_svg(m, &disks, view.shape_width_px, shape_h))
             .collect::<Result<Vec<String>, Errors>>()
             .map_err(errs)?;
-        let campbell_h = (view.campbell_width_px as f64 * modes_report::PANEL_CAMPBELL_ASPECT).round() as u32;
+        let campbell_h = crate::plot::chart_box(view.campbell_width_px as f64, modes_report::PANEL_CAMPBELL_ASPECT).1;
         let campbell_svg = campbell_plot::campbell_svg(&p.campbell, view.campbell_width_px, campbell_h).map_err(errs)?;
         #[derive(Serialize)]
         #[serde(rename_all = "camelCase")]

@@ -112,9 +112,17 @@ function renderChart(svgText) {
   $('chart').replaceChildren(svg);
 }
 
+// The danger map's size for its box, from the module (always one the chart accepts).
 function chartSize() {
-  const w = Math.round(Math.min(1200, Math.max(320, $('chart').clientWidth || 800)));
-  return [w, Math.round(w * 0.6)];
+  return wp.chartBox($('chart').clientWidth || 800, 0.6);
+}
+
+// A chart that cannot be drawn says so in its own box; it never blocks the answer
+// or blames a field.
+function chartFailed(box, what, err) {
+  const p = Object.assign(document.createElement('p'), { className: 'chart-error', role: 'status' });
+  p.textContent = `${what} could not be drawn: ${err?.message ?? err}`;
+  box.replaceChildren(p);
 }
 
 function writeUrl(report) {
@@ -143,9 +151,10 @@ function scheduleChart(form) {
     const t0 = performance.now();
     try {
       const [w, h] = chartSize();
-      renderChart(wp.dangerMapSvg(form, w, h));
+      // state.chartOverride: the page test's way to make the chart fail.
+      renderChart(state.chartOverride ? state.chartOverride() : wp.dangerMapSvg(form, w, h));
     } catch (err) {
-      showErrors(err, 'diameter_mm');
+      chartFailed($('chart'), 'The danger map', err);
     }
     state.lastChartMs = performance.now() - t0;
     state.chartDrawn = n;

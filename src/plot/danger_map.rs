@@ -80,7 +80,8 @@ pub fn danger_map_svg(
         // x is −D so that the axis runs from the new wheel (left) to the limit (right).
         let mut chart = ChartBuilder::on(&root)
             .caption(
-                "Danger map: critical speed bands by wheel diameter",
+                // The long title needs about 480 px at 20 px type (bundled metrics).
+                if w >= 520 { "Danger map: critical speed bands by wheel diameter" } else { "Critical speed bands" },
                 ("sans-serif", 20),
             )
             .margin(12)

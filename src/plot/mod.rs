@@ -23,6 +23,24 @@ pub(crate) fn draw_error<E: std::error::Error + Send + Sync>(e: plotters::drawin
 pub const MIN_SIDE_PX: u32 = 200;
 pub const MAX_SIDE_PX: u32 = 4000;
 
+/// Widest chart the page draws, px (wider screens get it centred at this size).
+pub const PAGE_MAX_WIDTH_PX: u32 = 1200;
+/// Narrowest chart the page draws, px: a narrower box (a phone, a slim embed) shows it
+/// scaled down, its text still laid out for 360 px.
+pub const PAGE_MIN_WIDTH_PX: u32 = 360;
+
+/// The size to draw a chart at in a box `available_px` wide with height `aspect` ×
+/// width: the width within [`PAGE_MIN_WIDTH_PX`] … [`PAGE_MAX_WIDTH_PX`], the height within
+/// the accepted sides, so a narrow phone or embed still gets a chart the charts accept
+/// (the SVG is then scaled to its box). Bad numbers give the smallest chart.
+pub fn chart_box(available_px: f64, aspect: f64) -> (u32, u32) {
+    let (lo, hi) = (PAGE_MIN_WIDTH_PX as f64, PAGE_MAX_WIDTH_PX as f64);
+    let w = if available_px.is_finite() { available_px.round().clamp(lo, hi) } else { lo };
+    let a = if aspect.is_finite() && aspect > 0.0 { aspect } else { 1.0 };
+    let h = (w * a).round().clamp(MIN_SIDE_PX as f64, MAX_SIDE_PX as f64);
+    (w as u32, h as u32)
+}
+
 /// Checks a requested chart size.
 pub fn check_size(width_px: u32, height_px: u32) -> Result<(u32, u32), Error> {
     for (field, v) in [("width_px", width_px), ("height_px", height_px)] {

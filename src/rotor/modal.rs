@@ -769,3 +769,45 @@ pub fn campbell(
     }
     Ok(tracks)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A shape of `nodes` nodes with each node's (u, v); the rotations are zero.
+    fn shape(uv: &[(C64, C64)]) -> Vec<C64> {
+        let mut s = vec![C64::new(0.0, 0.0); uv.len() * DOF_PER_NODE];
+        for (i, &(u, v)) in uv.iter().enumerate() {
+            s[i * DOF_PER_NODE + U] = u;
+            s[i * DOF_PER_NODE + V] = v;
+        }
+        s
+    }
+
+    /// ROSS's rule: with d = arg v − arg u, 0 < d < π is backward, anything else forward.
+    #[test]
+    fn whirl_follows_the_phase_of_v_behind_u() {
+        let one = C64::new(1.0, 0.0);
+        let (lag, lead) = (C64::new(0.0, -1.0), C64::new(0.0, 1.0));
+        assert_eq!(whirl(&shape(&[(one, lag), (one * 2.0, lag * 2.0)])), Whirl::Forward);
+        assert_eq!(whirl(&shape(&[(one, lead), (one * 2.0, lead * 2.0)])), Whirl::Backward);
+        assert_eq!(whirl(&shape(&[(one, lag), (one, lead)])), Whirl::Mixed);
+        // d = 0 and d = π (a planar orbit, in phase or in antiphase) count as forward.
+        assert_eq!(whirl(&shape(&[(one, one), (one, -one)])), Whirl::Forward);
+        // One plane only (u = 0): no orbit area, forward as in ROSS.
+        assert_eq!(whirl(&shape(&[(C64::new(0.0, 0.0), one)])), Whirl::Forward);
+        // d just above 0 and just below π are backward; just below 0 forward.
+        let at = |d: f64| C64::from_polar(1.0, d);
+        assert_eq!(whirl(&shape(&[(one, at(1e-6))])), Whirl::Backward);
+        assert_eq!(whirl(&shape(&[(one, at(PI - 1e-6))])), Whirl::Backward);
+        assert_eq!(whirl(&shape(&[(one, at(-1e-6))])), Whirl::Forward);
+        // A rotated u with the same lag: the rule reads the difference of phases.
+        assert_eq!(whirl(&shape(&[(at(2.0), at(2.0 - 0.5))])), Whirl::Forward);
+        assert_eq!(whirl(&shape(&[(at(-3.0), at(-3.0 + 0.5))])), Whirl::Backward);
+        // Each node's own u and v: two nodes of different phase, both lagging.
+        assert_eq!(whirl(&shape(&[(one, lag), (at(2.0), at(2.0 - 0.5)), (at(-2.5), at(-2.5 - 1.0))])), Whirl::Forward);
+        // A node moving less than MOVING_NODE_FRACTION of the largest orbit is not counted.
+        assert_eq!(whirl(&shape(&[(one, lag), (one * 0.01, lead * 0.01)])), Whirl::Forward);
+        assert_eq!(whirl(&shape(&[(one, lag), (one * 0.2, lead * 0.2)])), Whirl::Mixed);
+    }
+}
