@@ -41,8 +41,10 @@ export async function startServer() {
   return { base, browser, stop: async () => { await browser.close(); server.kill(); } };
 }
 
-export async function openPage({ base, browser }, query = '') {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 1100 }, acceptDownloads: true });
+// `viewport` opens the page at that size from the start (a reload to resize would abort
+// the first load's requests, the favicon's among them, and report them as failures).
+export async function openPage({ base, browser }, query = '', viewport = { width: 1280, height: 1100 }) {
+  const context = await browser.newContext({ viewport, acceptDownloads: true });
   const page = await context.newPage();
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`); });
@@ -51,7 +53,12 @@ export async function openPage({ base, browser }, query = '') {
     const u = r.url();
     if (!u.startsWith(base) && !u.startsWith('blob:') && !u.startsWith('data:')) problems.push(`off-origin request: ${u}`);
   });
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+  page.on('requestfailed', (r) => {
+    // A reload (the CSP test's, to install its listener first) aborts the browser's own
+    // favicon fetch of the first load: not a failure of the page.
+    if (r.url().endsWith('/favicon.svg') && r.failure()?.errorText === 'net::ERR_ABORTED') return;
+    problems.push(`request failed: ${r.url()} (${r.failure()?.errorText ?? '?'})`);
+  });
   await page.goto(`${base}/index.html${query}`);
   await page.waitForFunction(() => window.wheelPolygon?.ready === true, null, { timeout: 15000 });
   // The danger map is drawn in the frame after the verdicts and tables.
