@@ -20,3 +20,24 @@ WASM="$OUT_DIR/wheel_polygon_bg.wasm"
 # gzip -9 of stdin: no file name in the header. (The page test's budget check uses Node's
 # zlib at level 9, which gives about 1.5 % more for this module.)
 echo "[build] $WASM: $(stat -c %s "$WASM") bytes, $(gzip -9c < "$WASM" | wc -c) bytes gzipped"
+# The docs the page links to, served beside it (www/docs is generated, not in git).
+rm -rf www/docs && mkdir -p www/docs && cp docs/*.md www/docs/
+# The service worker's list: every file the page, its Workers and the docs viewer load,
+# and a build id from their contents, so a changed file makes a new cache (www/sw.js).
+python3 - <<'PY'
+import hashlib, json, pathlib
+www = pathlib.Path("www")
+skip = {"sw.js", "pkg/precache.js", "pkg/.gitignore"}
+files = sorted(p.relative_to(www).as_posix() for p in www.rglob("*")
+               if p.is_file() and not p.name.endswith(".d.ts"))
+files = [f for f in files if f not in skip]
+h = hashlib.sha256()
+for f in files:
+    h.update(f.encode() + b"\0" + (www / f).read_bytes() + b"\0")
+h.update((www / "sw.js").read_bytes())
+build = h.hexdigest()[:16]
+(www / "pkg" / "precache.js").write_text(
+    "// Written by scripts/build.sh: the build's id and the files the service worker keeps.\n"
+    f"self.PRECACHE = {json.dumps({'build': build, 'files': files}, indent=1)};\n")
+print(f"[build] www/pkg/precache.js: build {build}, {len(files)} files")
+PY

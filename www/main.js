@@ -4,6 +4,9 @@ import { initWheelset } from './wheelset.js';
 import { initMeasured, initFleet } from './measured.js';
 import { initWear } from './wear.js';
 import { describeFields, readFields } from './fields.js';
+import { initPanels } from './panels.js';
+import { initReports, inputsOf, tableCopy, chartCopy } from './report.js';
+import { initOffline } from './offline.js';
 
 // The calculator's fields (key, label, unit, default, range) come from the module.
 let FIELDS = [];
@@ -78,6 +81,9 @@ function renderVerdicts(report) {
     card.append(head, dl);
     box.append(card);
   }
+  // Only the verdict is announced, and only when it changes.
+  const said = report.verdicts.map((v) => v.text).join(' ');
+  if ($('verdict-live').textContent !== said) $('verdict-live').textContent = said;
 }
 
 function renderTables(report) {
@@ -129,6 +135,8 @@ function writeUrl(report) {
   let q = report.query;
   const rec = $('records').value;
   if (rec.trim() && rec !== SAMPLE_RECORDS) q += `&records=${encodeURIComponent(rec)}`;
+  const open = panels?.query();
+  if (open) q += `&${open}`;
   if (embed) q += '&embed=1';
   history.replaceState(null, '', `${location.pathname}?${q}`);
 }
@@ -182,10 +190,17 @@ function update() {
   state.updates += 1;
   scheduleChart(form);
   state.lastUpdateMs = performance.now() - t0;
-  wheelset?.schedule();
+  if (panels?.isOpen('wheelset')) wheelset?.schedule();
+  // The fleet is ranked at the calculator's first f1: a new f1 re-ranks it.
+  const f1 = report.input.frequencies_hz[0];
+  if (fleet && f1 !== state.rankedF1) { state.rankedF1 = f1; fleet.refresh(); }
 }
 
 let wheelset = null;
+let measured = null;
+let fleet = null;
+let wear = null;
+let panels = null;
 
 function estimate() {
   clearErrors(['records']);
@@ -243,6 +258,58 @@ function exportSvg() {
   }
 }
 
+// The link to this view. Inside a frame (an embed) the clipboard API needs a permission
+// the embedding page may not give, so the link is copied from a selected text field.
+async function copyLink() {
+  if (state.report) writeUrl(state.report);
+  const link = location.href;
+  const status = $('link-status');
+  if (window.top === window && navigator.clipboard?.writeText) {
+    try {
+      await navigator.clipboard.writeText(link);
+      status.textContent = 'Link copied.';
+      return;
+    } catch { /* fall back to the text field */ }
+  }
+  const box = Object.assign(document.createElement('input'), { value: link, readOnly: true, className: 'link-box' });
+  box.setAttribute('aria-label', 'Link to this view');
+  status.replaceChildren(box);
+  box.focus();
+  box.select();
+  let copied = false;
+  try { copied = document.execCommand('copy'); } catch { copied = false; }
+  status.append(copied ? ' Link copied.' : ' Press Ctrl+C (or long-press, Copy) to copy this link.');
+}
+
+// Embedded in a frame: tell the embedding page the height the content needs, so its
+// frame can fit it (docs/embedding.md has the listener).
+function reportHeight() {
+  if (window.parent === window) return;
+  let last = 0;
+  const send = () => {
+    const height = Math.ceil(document.documentElement.getBoundingClientRect().height);
+    if (height === last) return;
+    last = height;
+    window.parent.postMessage({ type: 'wheel-polygon:height', height, href: location.href }, '*');
+  };
+  new ResizeObserver(send).observe(document.documentElement);
+  send();
+}
+
+// A print report's parts for each job (report.js lays them out on one A4 page).
+function calculatorReport() {
+  return {
+    title: 'critical speeds and diameters',
+    verdicts: state.report?.verdicts.map((v) => v.text) ?? ['No valid result: correct the marked inputs.'],
+    charts: [chartCopy($('chart'))],
+    tables: [
+      { title: $('speeds-table').closest('section').querySelector('h2').textContent, table: tableCopy($('speeds-table'), 12) },
+      { title: $('diameters-table').closest('section').querySelector('h2').textContent, table: tableCopy($('diameters-table'), 12) },
+    ],
+    inputs: inputsOf(CATALOGUE),
+  };
+}
+
 function fillForm() {
   for (const f of CATALOGUE) $(f.key).value = params.get(f.key) ?? f.default;
   $('records').value = params.get('records') ?? SAMPLE_RECORDS;
@@ -250,6 +317,8 @@ function fillForm() {
 
 async function main() {
   if (embed) document.body.classList.add('embed');
+  reportHeight();
+  initOffline(state);
   try {
     await init();
   } catch (err) {
@@ -270,15 +339,7 @@ async function main() {
     for (const f of CATALOGUE) $(f.key).value = f.default;
     update();
   });
-  $('copy-link').addEventListener('click', async () => {
-    if (state.report) writeUrl(state.report);
-    try {
-      await navigator.clipboard.writeText(location.href);
-      $('link-status').textContent = 'Link copied.';
-    } catch {
-      $('link-status').textContent = `Copy this link: ${location.href}`;
-    }
-  });
+  $('copy-link').addEventListener('click', copyLink);
   $('estimate').addEventListener('click', estimate);
   $('use-estimate').addEventListener('click', () => {
     if (!state.estimate) return;
@@ -290,6 +351,15 @@ async function main() {
   $('export-svg').addEventListener('click', exportSvg);
   let resizeTimer;
   window.addEventListener('resize', () => { clearTimeout(resizeTimer); resizeTimer = setTimeout(update, 150); });
+  panels = initPanels(params, {
+    onShown: (name) => {
+      // A panel drawn while closed had no width: draw it again now it shows.
+      if (name === 'wheelset') wheelset?.refresh();
+      else if (name === 'measured') measured?.refresh();
+      else if (name === 'wear') wear?.redraw();
+    },
+    onChange: () => { if (state.report) writeUrl(state.report); },
+  });
   const calc = () => ({ form: readForm(), report: state.report });
   calc.download = download;
   calc.setFrequency = (hz) => { $('frequencies_hz').value = hz; update(); };
@@ -300,17 +370,25 @@ async function main() {
   }
   update();
   try {
-    initMeasured(wp, calc);
-    initFleet(wp, calc);
+    measured = initMeasured(wp, calc);
+    fleet = initFleet(wp, calc);
+    state.rankedF1 = state.report?.input.frequencies_hz[0];
   } catch (err) {
     $('profile-err').textContent = `The measured-wheel panels could not start: ${err?.message ?? err}`;
   }
   try {
-    initWear(wp, calc);
+    wear = initWear(wp, calc);
   } catch (err) {
     $('wear-err').textContent = `The predicted-polygons panel could not start: ${err?.message ?? err}`;
   }
   if (params.has('records')) estimate();
+  initReports({
+    calculator: calculatorReport,
+    wheelset: () => wheelset.report(),
+    wear: () => wear.report(),
+    measured: () => measured.report(),
+    fleet: () => fleet.report(),
+  }, wp.version());
   state.ready = true;
 }
 

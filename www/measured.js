@@ -2,6 +2,7 @@
 // wasm calls; results to the DOM. The form's labels, defaults and ranges come from
 // the module (measuredFields), which also reads and checks what is typed. No physics here.
 import { describeFields, readFields } from './fields.js';
+import { inputsOf, tableCopy, chartCopy } from './report.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (x, d = 1) => Number(x).toFixed(d);
@@ -20,9 +21,18 @@ function svgInto(id, svgText) {
   $(id).replaceChildren(svg);
 }
 
-function errorText(err) {
+function messages(err) {
   const list = Array.isArray(err?.errors) ? err.errors : [{ message: String(err?.message ?? err) }];
-  return list.map((e) => e.message).join(' ');
+  return list.map((e) => e.message);
+}
+
+// A file's problems as the module words them (at most five line errors, the count of
+// the rest and the likely cause), one per line under a heading.
+function showFileErrors(box, heading, list) {
+  const ul = document.createElement('ul');
+  ul.className = 'file-errors';
+  for (const m of list) ul.append(Object.assign(document.createElement('li'), { textContent: m }));
+  box.replaceChildren(heading, ul);
 }
 
 export function initMeasured(wp, calc) {
@@ -45,13 +55,23 @@ export function initMeasured(wp, calc) {
     } catch (err) {
       // Each error under the field it names (the form's keys), the rest under the file.
       const list = Array.isArray(err?.errors) ? err.errors : [{ field: null, message: String(err?.message ?? err) }];
+      const fileErrors = [];
       for (const { field, message } of list) {
-        const box = keys.includes(field) ? $(`${field}-err`) : $('profile-err');
-        box.textContent = box.textContent ? `${box.textContent} ${message}` : message;
-        if (keys.includes(field)) $(field).setAttribute('aria-invalid', 'true');
+        if (keys.includes(field)) {
+          const box = $(`${field}-err`);
+          box.textContent = box.textContent ? `${box.textContent} ${message}` : message;
+          $(field).setAttribute('aria-invalid', 'true');
+        } else {
+          fileErrors.push(message);
+        }
       }
+      if (fileErrors.length) showFileErrors($('profile-err'), `${st.name}: not read.`, fileErrors);
+      clearResult(fileErrors.length
+        ? `${st.name} could not be read: the results of the previous file were cleared.`
+        : 'Not updated: correct the marked field. The results below are from the last valid input.');
       return;
     }
+    $('measured-panel').classList.remove('stale-result');
     st.result = r;
     const s = r.spectrum;
     const predicted = r.predicted.map((p) => `N = ${p.order} (m = ${fmt(p.exact_order, 2)} at ${p.frequency_hz} Hz, ${p.status})`).join('; ');
@@ -87,6 +107,33 @@ export function initMeasured(wp, calc) {
     window.wheelPolygon.measuredReady = true;
   }
 
+  // After a failure: a file that cannot be read clears the last file's results (they
+  // would pass for this file's); a bad field only marks them as not updated.
+  function clearResult(why) {
+    const cleared = why.includes('cleared');
+    if (cleared) {
+      st.result = null;
+      for (const id of ['profile-polar', 'profile-bars', 'profile-line']) $(id).replaceChildren();
+      for (const id of ['orders-table', 'bands-table', 'exceed-table']) $(id).tBodies[0].replaceChildren();
+      $('exceed-none').hidden = true;
+      for (const id of ['export-spectrum', 'export-polar', 'export-bars', 'print-report']) $(id).disabled = true;
+    }
+    $('profile-summary').textContent = why;
+  }
+
+  function report() {
+    return {
+      title: 'measured wheel out-of-roundness',
+      verdicts: [$('profile-summary').textContent],
+      charts: [chartCopy($('profile-polar')), chartCopy($('profile-bars'))],
+      tables: [
+        { title: 'Above your alarm levels', table: tableCopy($('exceed-table'), 8) },
+        { title: 'Orders', table: tableCopy($('orders-table'), 14) },
+      ],
+      inputs: [['Profile file', st.name ?? '—'], ...inputsOf(catalogue)],
+    };
+  }
+
   async function load(file) {
     if (!file) return;
     $('profile-err').textContent = '';
@@ -94,6 +141,8 @@ export function initMeasured(wp, calc) {
       wp.checkTableFileSize(file.size);
     } catch (err) {
       $('profile-err').textContent = `${file.name}: ${err.message}`;
+      st.name = file.name;
+      clearResult(`${file.name} could not be read: the results of the previous file were cleared.`);
       return;
     }
     st.text = await file.text();
@@ -110,12 +159,7 @@ export function initMeasured(wp, calc) {
   $('export-spectrum').addEventListener('click', () => calc.download('order-spectrum.csv', st.result.orders_csv, 'text/csv'));
   $('export-polar').addEventListener('click', () => calc.download('profile-polar.svg', st.result.polar_svg, 'image/svg+xml'));
   $('export-bars').addEventListener('click', () => calc.download('order-spectrum.svg', st.result.spectrum_svg, 'image/svg+xml'));
-  $('print-report').addEventListener('click', () => {
-    document.body.classList.add('print-measured');
-    window.print();
-    document.body.classList.remove('print-measured');
-  });
-  return { refresh: run };
+  return { refresh: run, report };
 }
 
 export function initFleet(wp, calc) {
@@ -140,7 +184,10 @@ export function initFleet(wp, calc) {
       frag.append(tr);
     }
     body.replaceChildren(frag);
-    for (const th of document.querySelectorAll('#fleet-table th')) th.classList.toggle('sorted', th.dataset.key === st.sort);
+    for (const th of document.querySelectorAll('#fleet-table th[data-key]')) {
+      if (th.dataset.key === st.sort) th.setAttribute('aria-sort', st.desc ? 'descending' : 'ascending');
+      else th.removeAttribute('aria-sort');
+    }
     st.renderMs = performance.now() - t0;
     $('fleet-status').textContent = `${view.matched} of ${view.total} wheels${view.matched > MAX_ROWS ? `, first ${MAX_ROWS} shown` : ''}`
       + ` at f1 = ${view.frequency_hz} Hz; ranked in ${fmt(st.lastMs, 0)} ms.`;
@@ -155,13 +202,21 @@ export function initFleet(wp, calc) {
     try {
       table = new wp.FleetTable($('fleet-text').value, f1);
     } catch (err) {
-      $('fleet-err').textContent = errorText(err);
+      // The old ranking would pass for this file's: it goes.
+      showFileErrors($('fleet-err'), 'The fleet file was not read.', messages(err));
+      st.table?.free();
+      st.table = null;
+      $('fleet-table').tBodies[0].replaceChildren();
+      $('fleet-status').textContent = 'No ranking: correct the file above.';
+      $('fleet-export').disabled = true;
+      $('fleet-print').disabled = true;
       return;
     }
     st.table?.free();
     st.table = table;
     st.lastMs = performance.now() - t0;
     $('fleet-export').disabled = false;
+    $('fleet-print').disabled = false;
     render();
   }
 
@@ -174,12 +229,25 @@ export function initFleet(wp, calc) {
   });
   $('fleet-export').addEventListener('click', () => { if (st.table) calc.download('fleet.csv', st.table.csv(), 'text/csv'); });
   for (const th of document.querySelectorAll('#fleet-table th[data-key]')) {
-    th.addEventListener('click', () => {
+    th.querySelector('button').addEventListener('click', () => {
       st.desc = st.sort === th.dataset.key ? !st.desc : th.dataset.key !== 'wheel_id';
       st.sort = th.dataset.key;
       render();
     });
   }
+  function report() {
+    const at = st.table ? $('fleet-status').textContent : 'No ranking.';
+    return {
+      title: 'fleet ranking',
+      verdicts: [at],
+      charts: [],
+      tables: [{ title: 'Wheels by risk', table: tableCopy($('fleet-table'), 30) }],
+      inputs: [['Wheels in the file', String(Math.max(0, $('fleet-text').value.trim().split(/\r?\n/).length - 1))],
+        ['f1 (the calculator\'s first)', `${calc().report?.input.frequencies_hz[0] ?? '—'} Hz`], ['Filter', $('fleet-filter').value || 'none'],
+        ['Sorted by', `${st.sort} (${st.desc ? 'descending' : 'ascending'})`]],
+    };
+  }
+
   run();
-  return { refresh: run };
+  return { refresh: run, report };
 }

@@ -3,6 +3,7 @@
 // the module (wearFields), which also reads and checks the form; no physics,
 // units or limits here.
 import { describeFields, readFields } from './fields.js';
+import { inputsOf, tableCopy, chartCopy } from './report.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (x, d = 1) => Number(x).toFixed(d);
@@ -198,7 +199,12 @@ export function initWear(wp, calc) {
       cap.textContent = rows[i].caption;
       fig.append(chart, cap);
       fig.tabIndex = 0;
+      fig.setAttribute('role', 'button');
+      fig.setAttribute('aria-label', `Show the order spectrum at ${r.speed_kmh} km/h`);
       fig.addEventListener('click', () => { st.selected = i; renderOrders(); });
+      fig.addEventListener('keydown', (ev) => {
+        if (ev.key === 'Enter' || ev.key === ' ') { ev.preventDefault(); st.selected = i; renderOrders(); }
+      });
       box.append(fig);
     });
     renderOrders();
@@ -217,6 +223,7 @@ export function initWear(wp, calc) {
       notes.textContent = row.notes;
     }
     $('wear-export-profiles').disabled = false;
+    $('wear-print').disabled = false;
     $('wear-export-history').disabled = !runs[0].csv;
     window.wheelPolygon.wearReady = true;
   }
@@ -259,5 +266,23 @@ export function initWear(wp, calc) {
   $('wear-export-history').addEventListener('click', exporting(() => calc.download(`time-histories-${st.polygons.reports[0].speed_kmh}kmh.csv`, st.polygons.runs[0].csv, 'text/csv')));
   $('wear-export-svg').addEventListener('click', exporting(() => calc.download('wear-heat-map.svg', wp.wearSweepSvg(st.sweep, st.sweepF1, st.sweep.dominant_min_order, 1200, 660), 'image/svg+xml')));
   fill('paper', true);
-  return { runPolygons, runSweep, cancel };
+  // Drawn again at the panel's width (after it was opened).
+  function redraw() {
+    if (st.polygons) renderPolygons();
+    if (st.sweep) renderSweep();
+  }
+
+  // The print report's parts: the summary, the predicted wheels, the table, the inputs.
+  function report() {
+    const mode = $('wear_mode').value;
+    return {
+      title: 'predicted polygons',
+      verdicts: [st.polygons ? $('wear-law').textContent : 'Not run yet: press "Predict polygons".'],
+      charts: [...$('wear-polars').querySelectorAll('.chart')].slice(0, 4).map(chartCopy).concat([chartCopy($('wear-orders'))]),
+      tables: [{ title: 'Predicted polygons per speed', table: tableCopy($('wear-table'), 10) }],
+      inputs: [['Wheel diameter (the calculator\'s)', calc().report ? `${calc().report.input.diameter_mm} mm` : '—'], ...inputsOf(fields[mode])],
+    };
+  }
+
+  return { runPolygons, runSweep, cancel, redraw, report };
 }

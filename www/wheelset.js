@@ -1,6 +1,8 @@
 // The wheelset panel: model tables, axle drawing, modes, mode shape, Campbell
 // diagram. Wires inputs to the wheelset worker and its results to the DOM; no physics here.
 
+import { tableCopy, chartCopy } from './report.js';
+
 const $ = (id) => document.getElementById(id);
 const fmt = (x, d = 1) => Number(x).toFixed(d);
 
@@ -86,22 +88,70 @@ export function initWheelset(wp, calc) {
     schedule();
   }
 
+  // Each mode's name is a button (reached by Tab, pressed by Enter or Space); a click
+  // anywhere on its row does the same. The rows are the last valid model's, so choosing
+  // one while the typed model is invalid still shows that model's shape.
   function renderModes(report) {
     const body = $('modes-table').tBodies[0];
     body.replaceChildren();
     report.modes.forEach((m, i) => {
       const tr = body.insertRow();
       if (m.constant_frequency) tr.classList.add('tracked');
+      const button = Object.assign(document.createElement('button'), { type: 'button', className: 'mode', textContent: m.label });
+      button.setAttribute('aria-pressed', String(i === st.selected));
       if (i === st.selected) tr.classList.add('selected');
-      cell(tr, m.label); cell(tr, fmt(m.frequency_hz, 2), 'num'); cell(tr, fmt(m.damped_frequency_hz, 2), 'num');
+      tr.insertCell().append(button);
+      cell(tr, fmt(m.frequency_hz, 2), 'num'); cell(tr, fmt(m.damped_frequency_hz, 2), 'num');
       cell(tr, fmt(m.log_dec, 4), 'num'); cell(tr, m.whirl); cell(tr, m.plane);
-      tr.addEventListener('click', () => { st.selected = i; renderModes(report); drawShape(); });
+      tr.addEventListener('click', () => choose(i));
     });
+  }
+
+  function choose(i) {
+    if (!st.modes || i === st.selected) return;
+    st.selected = i;
+    const body = $('modes-table').tBodies[0];
+    [...body.rows].forEach((tr, k) => {
+      tr.classList.toggle('selected', k === i);
+      tr.querySelector('button.mode')?.setAttribute('aria-pressed', String(k === i));
+    });
+    drawShape();
   }
 
   function drawShape() {
     const svg = st.shapeSvgs?.[st.selected];
-    if (svg) svgInto('mode-shape', svg);
+    if (!svg) return;
+    try {
+      svgInto('mode-shape', svg);
+    } catch (err) {
+      $('mode-shape').textContent = `The mode shape could not be drawn: ${err?.message ?? err}`;
+    }
+  }
+
+  // The print report's parts: the constant-frequency mode, the Campbell diagram and the
+  // mode shape, the modes and crossings, and the model's inputs.
+  function report() {
+    const tracked = st.modes?.modes.find((m) => m.constant_frequency);
+    const { report: calcReport } = calc();
+    const counts = ['shaft', 'disks', 'supports'].map((n) => `${st.table[n].length} ${n === 'shaft' ? 'shaft sections' : n}`).join(', ');
+    return {
+      title: 'wheelset model',
+      verdicts: [tracked
+        ? `Constant-frequency mode: ${tracked.label} at ${fmt(tracked.frequency_hz, 1)} Hz (damped ${fmt(tracked.damped_frequency_hz, 1)} Hz).`
+        : 'No mode of the model was recognised as the constant-frequency mode (vertical bending 3).'],
+      charts: [chartCopy($('campbell')), chartCopy($('mode-shape'))],
+      tables: [
+        { title: 'Modes', table: tableCopy($('modes-table'), 12) },
+        { title: 'Crossings with N × f2', table: tableCopy($('crossings-table'), 10) },
+      ],
+      inputs: [
+        ['Preset', select.selectedOptions[0]?.textContent ?? ''],
+        ['Model', counts],
+        ['Speed', calcReport ? `${fmt(calcReport.input.speed_kmh, 1)} km/h` : '—'],
+        ['Wheel diameter', calcReport ? `${fmt(calcReport.input.diameter_mm, 1)} mm` : '—'],
+        ['Campbell speeds', calcReport ? `${calcReport.input.speed_min_kmh} – ${calcReport.input.speed_max_kmh} km/h` : '—'],
+      ],
+    };
   }
 
   function renderCrossings(c, report) {
@@ -236,5 +286,5 @@ export function initWheelset(wp, calc) {
   $('use-model-f1').addEventListener('click', (ev) => calc.setFrequency(ev.currentTarget.dataset.hz));
 
   renderTables();
-  return { refresh, schedule };
+  return { refresh, schedule, report };
 }

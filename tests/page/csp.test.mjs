@@ -25,7 +25,7 @@ function recordViolations() {
 }
 
 // Opens the page at 1366 px with the violation listener installed before any script runs.
-async function openAt1366(query = '') {
+async function openAt1366(query = '?open=all') {
   const opened = await openPage(env, query);
   await opened.page.addInitScript(recordViolations);
   await opened.page.setViewportSize({ width: 1366, height: 900 });

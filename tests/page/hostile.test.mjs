@@ -12,7 +12,7 @@ before(async () => { env = await startServer(); });
 after(async () => { await env?.stop(); });
 
 test('every export survives hostile values', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await page.waitForFunction(() => window.wheelPolygon?.wheelsetReady === true, null, { timeout: 30000 });
   const result = await page.evaluate(() => {
     const wp = window.wheelPolygon.wasm;

@@ -16,7 +16,7 @@ const WIDTHS = [[320, 640], [390, 844], [768, 1024], [1366, 900], [1920, 1080]];
 
 for (const [width, height] of WIDTHS) {
   test(`at ${width} px the answer shows and nothing scrolls sideways`, async () => {
-    const { page, context, problems } = await openPage(env, '', { width, height });
+    const { page, context, problems } = await openPage(env, '?open=all', { width, height });
     await page.waitForFunction(() => window.wheelPolygon?.ready === true
       && window.wheelPolygon.chartDrawn === window.wheelPolygon.updates
       && window.wheelPolygon.wheelset?.pending === null && window.wheelPolygon.wheelsetReady === true, null, { timeout: 30000 });

@@ -11,7 +11,7 @@ before(async () => { env = await startServer(); });
 after(async () => { await env?.stop(); });
 
 test('no long task while typing in the calculator or editing the wheelset', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await page.waitForFunction(() => window.wheelPolygon?.wheelsetReady === true, null, { timeout: 30000 });
   await page.evaluate(() => {
     window.longTasks = [];

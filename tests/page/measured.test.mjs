@@ -29,7 +29,7 @@ function synthetic() {
 }
 
 test('a profile loaded through the file input shows its spectrum', async () => {
-  const { page, context, problems } = await openPage(env, '?diameter_mm=915&speed_kmh=300');
+  const { page, context, problems } = await openPage(env, '?diameter_mm=915&speed_kmh=300&open=all');
   const dir = mkdtempSync(path.join(os.tmpdir(), 'wp-profile-'));
   const file = path.join(dir, 'wheel-17.csv');
   writeFileSync(file, synthetic());
@@ -68,19 +68,21 @@ test('a profile loaded through the file input shows its spectrum', async () => {
     && document.querySelectorAll('#exceed-table tbody tr').length === 1);
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#export-spectrum')]);
   assert.equal(dl.suggestedFilename(), 'order-spectrum.csv');
-  // A malformed file: a line-numbered error, and the last spectrum stays.
+  await (await page.$('#measured-panel')).screenshot({ path: path.join(shots, 'measured.png') });
+  // A malformed file: a line-numbered error, and the last file's spectrum is cleared
+  // (it would pass for this file's), saying so.
   writeFileSync(file, 'angle_deg,deviation_um\n0,1\n0.5,oops\n');
   await page.setInputFiles('#profile-file', file);
   await page.waitForFunction(() => document.getElementById('profile-err').textContent.length > 0);
-  assert.match(await page.textContent('#profile-err'), /^line 3: column 'deviation_um': 'oops' is not a number/);
-  assert.equal((await page.$$eval('#orders-table tbody tr', (rs) => rs.length)), 60);
-  await (await page.$('#measured-panel')).screenshot({ path: path.join(shots, 'measured.png') });
+  assert.match(await page.textContent('#profile-err'), /line 3: column 'deviation_um': 'oops' is not a number/);
+  assert.equal((await page.$$eval('#orders-table tbody tr', (rs) => rs.length)), 0);
+  assert.match(await page.textContent('#profile-summary'), /the results of the previous file were cleared/);
   assert.deepEqual(problems, []);
   await context.close();
 });
 
 test('the fleet table ranks, sorts, filters; 10,000 wheels are timed', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await page.waitForFunction(() => document.querySelectorAll('#fleet-table tbody tr').length === 5);
   const first = await page.$eval('#fleet-table tbody tr td', (td) => td.textContent);
   assert.match(first, /^EMU-0101-1[LR]$/); // on order 20's line at 300 km/h
@@ -91,7 +93,7 @@ test('the fleet table ranks, sorts, filters; 10,000 wheels are timed', async () 
   assert.equal(await page.$eval('#fleet-table tbody tr td:nth-child(2)', (td) => td.textContent), '915.0');
   await page.fill('#fleet-text', 'wheel_id,diameter_mm,speed_kmh\nX,9200,300\n');
   await page.click('#fleet-run');
-  assert.match(await page.textContent('#fleet-err'), /^line 2: wheel diameter must be between 300 and 1500 mm, got 9200/);
+  assert.match(await page.textContent('#fleet-err'), /line 2: wheel diameter must be between 300 and 1500 mm, got 9200/);
   const t = await page.evaluate(() => {
     const rows = ['wheel_id,diameter_mm,speed_kmh,measured_order,measured_level_db'];
     for (let i = 0; i < 10000; i += 1) rows.push(`W${i},${830 + (i % 900) / 10},${250 + (i % 11) * 10},${18 + (i % 4)},${i % 25}`);

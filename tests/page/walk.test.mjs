@@ -16,7 +16,7 @@ after(async () => { await env?.stop(); });
 const rows = (page, sel) => page.$$eval(`${sel} tbody tr`, (rs) => rs.length);
 
 test('every panel, valid then invalid inputs, nothing leaks or breaks', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await page.evaluate(() => window.addEventListener('unhandledrejection', (e) => console.error(`unhandled rejection: ${e.reason}`)));
   await page.waitForFunction(() => window.wheelPolygon?.wheelsetReady === true, null, { timeout: 30000 });
   const dir = mkdtempSync(path.join(os.tmpdir(), 'wp-walk-'));
@@ -40,6 +40,10 @@ test('every panel, valid then invalid inputs, nothing leaks or breaks', async ()
   await page.waitForFunction(() => document.getElementById('model-err').textContent !== '', null, { timeout: 10000 });
   assert.equal(await page.inputValue(cellSel), 'abc');
   assert.equal(await rows(page, '#modes-table'), modes);
+  // Choosing a mode while the typed model is invalid shows the last valid model's shape.
+  await page.click('#modes-table tbody tr:nth-child(2) button.mode');
+  assert.equal(await page.getAttribute('#modes-table tbody tr:nth-child(2) button.mode', 'aria-pressed'), 'true');
+  assert.ok(await page.$('#mode-shape svg'));
   await page.fill(cellSel, '0.1');
   await page.waitForFunction(() => document.getElementById('model-err').textContent === '', null, { timeout: 10000 });
 
@@ -55,7 +59,11 @@ test('every panel, valid then invalid inputs, nothing leaks or breaks', async ()
   await page.waitForFunction(() => document.getElementById('profile-err').textContent !== '');
   assert.ok((await page.textContent('#profile-err')).includes('line 2'));
   assert.equal(await page.$$eval('#profile-err img', (x) => x.length), 0, 'file text is never inserted as HTML');
-  assert.equal(await rows(page, '#orders-table'), orderRows);
+  // The previous file's results would pass for this file's: they are cleared, and said so.
+  assert.ok(orderRows > 0);
+  assert.equal(await rows(page, '#orders-table'), 0);
+  assert.match(await page.textContent('#profile-summary'), /could not be read: the results of the previous file were cleared/);
+  assert.equal(await page.isDisabled('#export-spectrum'), true);
 
   // Fleet: a good table, then a broken one.
   await page.click('#fleet-run');
@@ -66,7 +74,10 @@ test('every panel, valid then invalid inputs, nothing leaks or breaks', async ()
   await page.click('#fleet-run');
   await page.waitForFunction(() => document.getElementById('fleet-err').textContent !== '');
   assert.equal(await page.inputValue('#fleet-text'), broken);
-  assert.equal(await rows(page, '#fleet-table'), fleetRows);
+  assert.ok(fleetRows > 0);
+  assert.equal(await rows(page, '#fleet-table'), 0, 'the old ranking is not left as if it were this file\'s');
+  assert.match(await page.textContent('#fleet-status'), /No ranking/);
+  assert.equal(await page.isDisabled('#fleet-export'), true);
 
   // Predicted polygons: one quick run, then a bad value.
   await page.fill('#wear_speeds_kmh', '300');

@@ -16,7 +16,7 @@ async function ready(page) {
 }
 
 test('Figure 7 polygons in the worker, with progress, cancel and errors', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await ready(page);
   // The paper's speeds at D = 920 mm; 263 km/h is the model's own v_23.
   await page.fill('#wear_speeds_kmh', '240, 262, 263, 335');
@@ -70,7 +70,7 @@ test('Figure 7 polygons in the worker, with progress, cancel and errors', async 
 });
 
 test('speed sweep heat map in the feedback mode, and the in-browser timings', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await ready(page);
   await page.selectOption('#wear_mode', 'feedback');
   await page.selectOption('#wear_engine', 'frequency');

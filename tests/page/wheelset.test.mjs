@@ -16,7 +16,7 @@ async function ready(page) {
 }
 
 test('modes, shape and Campbell diagram of the default wheelset', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await ready(page);
   const rows = await page.$$eval('#modes-table tbody tr', (rs) => rs.map((r) => [...r.cells].map((c) => c.textContent)));
   assert.equal(rows.length, 12);
@@ -48,7 +48,7 @@ test('modes, shape and Campbell diagram of the default wheelset', async () => {
 });
 
 test("use the model's f1 in the calculator", async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await ready(page);
   const label = await page.textContent('#use-model-f1');
   assert.match(label, /^Use 58\d\.\d Hz/);
@@ -61,7 +61,7 @@ test("use the model's f1 in the calculator", async () => {
 });
 
 test('editing, presets, bad values, save and load', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await ready(page);
   await page.click('#model-editor summary');
   // A bad node number is reported and marked; the last results stay.
@@ -97,7 +97,7 @@ test('editing, presets, bad values, save and load', async () => {
 });
 
 test('measured: wheelset modes and a 100-speed Campbell diagram in Chromium', async () => {
-  const { page, context, problems } = await openPage(env);
+  const { page, context, problems } = await openPage(env, '?open=all');
   await ready(page);
   const t = await page.evaluate(() => {
     const wp = window.wheelPolygon.wasm;
