@@ -47,7 +47,7 @@ fn wasm_bindgen_cli_matches_cargo_lock() {
 fn npm_pins_match_package_json() {
     let m = manifest();
     let pkg = read("package.json");
-    for name in ["binaryen", "playwright-core"] {
+    for name in ["binaryen", "playwright-core", "axe-core"] {
         let want = format!("\"{name}\": \"{}\"", tool(&m, name));
         assert!(pkg.contains(&want), "package.json must pin {want}");
     }

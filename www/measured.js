@@ -128,7 +128,7 @@ export function initMeasured(wp, calc) {
       charts: [chartCopy($('profile-polar')), chartCopy($('profile-bars'))],
       tables: [
         { title: 'Above your alarm levels', table: tableCopy($('exceed-table'), 8) },
-        { title: 'Orders', table: tableCopy($('orders-table'), 14) },
+        { title: 'Strongest orders', table: tableCopy($('orders-table'), 14, { largestIn: 3, what: 'highest levels' }) },
       ],
       inputs: [['Profile file', st.name ?? '—'], ...inputsOf(catalogue)],
     };

@@ -18,17 +18,24 @@ export function inputsOf(catalogue) {
   });
 }
 
-// A copy of a table with at most `max` body rows and a note of the rest.
-export function tableCopy(table, max = 18) {
+// A copy of a table with at most `max` body rows and a note of the rest. With
+// `largestIn` (a column index) the rows kept are those with the largest numbers there.
+export function tableCopy(table, max = 18, { largestIn = null, what = '' } = {}) {
   const copy = table.cloneNode(true);
   copy.removeAttribute('id');
   for (const b of copy.querySelectorAll('button')) b.replaceWith(b.textContent);
   const body = copy.tBodies[0];
-  const rows = body ? [...body.rows] : [];
+  let rows = body ? [...body.rows] : [];
+  if (largestIn != null && rows.length > max) {
+    const value = (r) => Number(r.cells[largestIn]?.textContent);
+    rows.sort((a, b) => value(b) - value(a));
+    body.replaceChildren(...rows);
+  }
   let note = '';
   if (rows.length > max) {
     for (const r of rows.slice(max)) r.remove();
-    note = `First ${max} of ${rows.length} rows; the full table is in the panel's CSV export.`;
+    note = `${largestIn != null ? `The ${max} ${what || 'largest'}` : `First ${max}`} of ${rows.length} rows; `
+      + 'the full table is in the panel\'s CSV export.';
   }
   return { el: copy, note };
 }
@@ -56,14 +63,14 @@ export function fillSheet(parts, head) {
   const chartBox = charts.length > 1
     ? el('div', { className: 'sheet-charts' }, ...charts.map((c) => el('figure', { className: 'sheet-chart' }, c)))
     : charts.length ? el('figure', { className: 'sheet-chart' }, charts[0]) : null;
-  const tables = (parts.tables ?? []).flatMap(({ title, table }) => [el('h2', { textContent: title }), table.el,
-    table.note ? el('p', { className: 'sheet-foot', textContent: table.note }) : null]);
+  const tables = el('div', { className: 'sheet-tables' }, ...(parts.tables ?? []).map(({ title, table }) => el('section', {},
+    el('h2', { textContent: title }), table.el, table.note ? el('p', { className: 'sheet-foot', textContent: table.note }) : null)));
   sheet.replaceChildren(
     el('h1', { textContent: `wheel-polygon report: ${parts.title}` }),
     definitionList('sheet-meta', [['Wheel / vehicle id', head.vehicle || ' '], ['Operator', head.operator || ' '], ['Date', head.date || ' ']]),
     ...(parts.verdicts ?? []).map((t) => el('p', { className: 'sheet-verdict', textContent: t })),
-    chartBox,
-    ...tables,
+    ...[chartBox].filter(Boolean),
+    tables,
     el('h2', { textContent: 'Inputs' }),
     definitionList('sheet-inputs', parts.inputs),
     el('p', { className: 'sheet-foot', textContent: `wheel-polygon ${parts.version} · computed in the browser · ${location.href}` }),

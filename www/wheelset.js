@@ -141,7 +141,7 @@ export function initWheelset(wp, calc) {
         : 'No mode of the model was recognised as the constant-frequency mode (vertical bending 3).'],
       charts: [chartCopy($('campbell')), chartCopy($('mode-shape'))],
       tables: [
-        { title: 'Modes', table: tableCopy($('modes-table'), 12) },
+        { title: 'Modes', table: tableCopy($('modes-table'), 8) },
         { title: 'Crossings with N × f2', table: tableCopy($('crossings-table'), 10) },
       ],
       inputs: [

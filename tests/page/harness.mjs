@@ -27,18 +27,25 @@ async function waitForServer(url, ms = 10000) {
   }
 }
 
-export async function startServer() {
+// Serves `dir` (www/ by default) on a free port of 127.0.0.1.
+export async function serve(dir = www, file = 'index.html') {
   const port = await freePort();
   const base = `http://127.0.0.1:${port}`;
-  const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', www],
+  const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dir],
     { stdio: 'ignore' });
-  await waitForServer(`${base}/index.html`);
+  await waitForServer(`${base}/${file}`);
+  const exited = new Promise((r) => server.once('exit', r));
+  return { base, stop: async () => { server.kill(); await exited; } };
+}
+
+export async function startServer(dir = www) {
+  const { base, stop: stopServer } = await serve(dir);
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
       '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
   });
-  return { base, browser, stop: async () => { await browser.close(); server.kill(); } };
+  return { base, browser, stopServer, stop: async () => { await browser.close(); await stopServer(); } };
 }
 
 // `viewport` opens the page at that size from the start (a reload to resize would abort
