@@ -7,6 +7,7 @@ import { describeFields, readFields } from './fields.js';
 import { initPanels } from './panels.js';
 import { initReports, inputsOf, tableCopy, chartCopy } from './report.js';
 import { initOffline } from './offline.js';
+import { watchScrollers } from './scrollers.js';
 
 // The calculator's fields (key, label, unit, default, range) come from the module.
 let FIELDS = [];
@@ -319,6 +320,7 @@ async function main() {
   if (embed) document.body.classList.add('embed');
   reportHeight();
   initOffline(state);
+  watchScrollers();
   try {
     await init();
   } catch (err) {
