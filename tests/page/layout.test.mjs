@@ -82,3 +82,21 @@ test('a chart that cannot be drawn says so in its own box and the answer stays',
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the answer comes first and the engineering panels wait to be opened', async () => {
+  for (const [width, height] of [[390, 844], [1366, 900]]) {
+    const { page, context, problems } = await openPage(env, '', { width, height });
+    const seen = await page.evaluate(() => ({
+      verdictTop: document.getElementById('verdicts').getBoundingClientRect().top,
+      formTop: document.getElementById('inputs').getBoundingClientRect().top,
+      shown: [...document.querySelectorAll('#wheelset-panel, #wear-panel, #measured-panel, #fleet-panel')].filter((p) => !p.hidden).length,
+      length: document.documentElement.scrollHeight,
+    }));
+    console.log(`# page length at ${width} px with the panels closed: ${seen.length} px`);
+    assert.equal(seen.shown, 0);
+    assert.ok(seen.verdictTop < height, `at ${width} px the verdict starts ${seen.verdictTop} px down, below the first screen`);
+    if (width < 760) assert.ok(seen.verdictTop < seen.formTop, 'on a phone the verdict comes before the form');
+    await context.close();
+    assert.deepEqual(problems, []);
+  }
+});

@@ -91,6 +91,12 @@ test('the fleet table ranks, sorts, filters; 10,000 wheels are timed', async () 
   await page.fill('#fleet-filter', '');
   await page.click('#fleet-table th[data-key="diameter_mm"]');
   assert.equal(await page.$eval('#fleet-table tbody tr td:nth-child(2)', (td) => td.textContent), '915.0');
+  // A new f1 in the calculator re-ranks the fleet at it.
+  assert.match(await page.textContent('#fleet-status'), /at f1 = 580 Hz/);
+  await page.fill('#frequencies_hz', '570');
+  await page.waitForFunction(() => /at f1 = 570 Hz/.test(document.getElementById('fleet-status').textContent));
+  await page.fill('#frequencies_hz', '580');
+  await page.waitForFunction(() => /at f1 = 580 Hz/.test(document.getElementById('fleet-status').textContent));
   await page.fill('#fleet-text', 'wheel_id,diameter_mm,speed_kmh\nX,9200,300\n');
   await page.click('#fleet-run');
   assert.match(await page.textContent('#fleet-err'), /line 2: wheel diameter must be between 300 and 1500 mm, got 9200/);
