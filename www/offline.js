@@ -23,7 +23,10 @@ export function initOffline(state) {
       const w = reg.installing;
       w?.addEventListener('statechange', () => { if (w.state === 'installed') offer(w); });
     });
-    navigator.serviceWorker.ready.then(() => { state.offlineReady = true; });
+    navigator.serviceWorker.ready.then(() => {
+      state.offlineReady = true;
+      $('offline-ready').textContent = ' · kept in this browser for offline use';
+    });
   }).catch((err) => {
     // A frame or browser that refuses service workers: the page still works online.
     const box = $('offline-status');

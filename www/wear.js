@@ -85,13 +85,21 @@ export function initWear(wp, calc) {
     $('wear-cancel').disabled = !on;
     $('wear-progress').hidden = !on;
     $('wear-progress').value = 0;
+    $('wear-progress-text').textContent = '';
     if (on) $('wear-status').textContent = label;
   }
 
   function worker() {
     if (!st.worker) {
       st.worker = new Worker(new URL('./wear-worker.js', import.meta.url), { type: 'module' });
-      st.worker.onerror = (ev) => finish({ kind: 'error', message: `the wear worker failed: ${ev.message ?? 'unknown error'}` });
+      // A worker script that cannot load (no network before the page was kept offline)
+      // gives an error event without a message.
+      st.worker.onerror = (ev) => {
+        st.worker = null;
+        finish({ kind: 'error', message: ev.message
+          ? `The wear worker failed: ${ev.message}.`
+          : 'The wear worker could not be loaded: the page has no network and was not kept for offline use yet. Reload it once online.' });
+      };
     }
     return st.worker;
   }
@@ -130,7 +138,9 @@ export function initWear(wp, calc) {
         $('wear-progress').value = m.fraction;
         const elapsed = (performance.now() - st.started) / 1000;
         const left = m.fraction > 0.02 ? elapsed * (1 - m.fraction) / m.fraction : NaN;
-        $('wear-status').textContent = `${m.what} · ${fmt(100 * m.fraction, 0)} % · `
+        // Progress goes beside the bar, not into the announced status: a screen reader
+        // hears "Starting…" and "Done", not every step.
+        $('wear-progress-text').textContent = `${m.what} · ${fmt(100 * m.fraction, 0)} % · `
           + (Number.isFinite(left) ? `about ${fmt(left, 0)} s left` : 'estimating the time left…');
       } else {
         finish(m);

@@ -59,8 +59,9 @@ test('Figure 7 polygons in the worker, with progress, cancel and errors', async 
   await page.fill('#wear_speeds_kmh', '240, 250, 260, 270, 280, 290, 300, 310');
   await page.click('#wear-run');
   await page.waitForFunction(() => Number(document.getElementById('wear-progress').value) > 0, null, { timeout: 30000 });
-  const status = await page.textContent('#wear-status');
+  const status = await page.textContent('#wear-progress-text');
   assert.ok(/%/.test(status), status);
+  assert.equal(await page.textContent('#wear-status'), 'Starting…', 'progress steps are not announced');
   await page.click('#wear-cancel');
   assert.ok((await page.textContent('#wear-status')).startsWith('Cancelled'));
   assert.equal(await page.isDisabled('#wear-run'), false);
