@@ -12,3 +12,8 @@ if (!/^[a-z-]+$/.test(name)) {
     .then((t) => { text.textContent = t; })
     .catch((err) => { text.textContent = `docs/${name}.md could not be loaded (${err.message}).`; });
 }
+// Back to the view the reader came from (its link holds the inputs), when it was this page's.
+try {
+  const from = new URL(document.referrer);
+  if (from.origin === location.origin && from.pathname.endsWith('/index.html')) document.getElementById('doc-back').href = from.href;
+} catch { /* no referrer */ }
