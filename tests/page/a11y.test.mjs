@@ -3,11 +3,9 @@
 // at a phone's and a desk's width. No serious or critical violation may remain.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import os from 'node:os';
-import path from 'node:path';
-import { startServer, openPage } from './harness.mjs';
+import { startServer, openPage, fillPanels } from './harness.mjs';
 
 const axeSource = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
@@ -37,18 +35,7 @@ for (const [width, height] of [[390, 844], [1366, 900]]) {
 
     // Every panel open, with results.
     for (const b of await page.$$('.panel-toggles button')) await b.click();
-    await page.waitForFunction(() => window.wheelPolygon.wheelsetReady === true, null, { timeout: 30000 });
-    const dir = mkdtempSync(path.join(os.tmpdir(), 'wp-a11y-'));
-    let csv = 'angle_deg,deviation_um\n';
-    for (let k = 0; k < 360; k += 1) csv += `${k},${(20 * Math.cos((20 * k * Math.PI) / 180)).toFixed(4)}\n`;
-    writeFileSync(path.join(dir, 'w.csv'), csv);
-    await page.setInputFiles('#profile-file', path.join(dir, 'w.csv'));
-    await page.waitForFunction(() => window.wheelPolygon.measuredReady === true);
-    await page.fill('#wear_speeds_kmh', '300');
-    await page.fill('#wear_revolutions', '4');
-    await page.click('#wear-run');
-    await page.waitForFunction(() => window.wheelPolygon.wearReady === true, null, { timeout: 60000 });
-    await page.click('#model-editor summary');
+    await fillPanels(page, '300');
     await page.evaluate(() => {
       for (const e of document.querySelectorAll('body *')) if (getComputedStyle(e).contentVisibility === 'auto') e.style.contentVisibility = 'visible';
     });

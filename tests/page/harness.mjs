@@ -1,6 +1,8 @@
 // Shared by the page tests: serves www/ on 127.0.0.1 and opens pages in Debian's
 // Chromium that record console errors, uncaught exceptions and off-origin requests.
 import { spawn } from 'node:child_process';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import os from 'node:os';
 import net from 'node:net';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -73,3 +75,20 @@ export async function openPage({ base, browser }, query = '', viewport = { width
   return { page, context, problems };
 }
 
+
+// With the panels open: a measured profile loaded (a 20-lobe wheel), a quick polygon
+// prediction at `speeds` and the model editor open, so every panel shows results.
+export async function fillPanels(page, speeds = '300') {
+  await page.waitForFunction(() => window.wheelPolygon.wheelsetReady === true, null, { timeout: 30000 });
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'wp-panels-'));
+  let csv = 'angle_deg,deviation_um\n';
+  for (let k = 0; k < 360; k += 1) csv += `${k},${(20 * Math.cos((20 * k * Math.PI) / 180)).toFixed(4)}\n`;
+  writeFileSync(path.join(dir, 'wheel.csv'), csv);
+  await page.setInputFiles('#profile-file', path.join(dir, 'wheel.csv'));
+  await page.waitForFunction(() => window.wheelPolygon.measuredReady === true);
+  await page.fill('#wear_speeds_kmh', speeds);
+  await page.fill('#wear_revolutions', '4');
+  await page.click('#wear-run');
+  await page.waitForFunction(() => window.wheelPolygon.wearReady === true, null, { timeout: 60000 });
+  await page.click('#model-editor summary');
+}

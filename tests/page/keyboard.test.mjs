@@ -5,10 +5,7 @@
 // the print dialog and gives the focus back.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import os from 'node:os';
-import path from 'node:path';
-import { startServer, openPage } from './harness.mjs';
+import { startServer, openPage, fillPanels } from './harness.mjs';
 
 let env;
 before(async () => { env = await startServer(); });
@@ -39,17 +36,7 @@ test('Tab reaches and shows every control; the keys operate them', async () => {
   await page.waitForFunction(() => /open=wheelset,wear,measured,fleet/.test(location.search), null, { timeout: 5000 });
   await page.waitForFunction(() => window.wheelPolygon.wheelsetReady === true
     && document.querySelectorAll('#fleet-table tbody tr').length > 0, null, { timeout: 30000 });
-  const dir = mkdtempSync(path.join(os.tmpdir(), 'wp-keys-'));
-  let csv = 'angle_deg,deviation_um\n';
-  for (let k = 0; k < 360; k += 1) csv += `${k},${(20 * Math.cos((20 * k * Math.PI) / 180)).toFixed(4)}\n`;
-  writeFileSync(path.join(dir, 'w.csv'), csv);
-  await page.setInputFiles('#profile-file', path.join(dir, 'w.csv'));
-  await page.waitForFunction(() => window.wheelPolygon.measuredReady === true);
-  await page.fill('#wear_speeds_kmh', '300, 320');
-  await page.fill('#wear_revolutions', '4');
-  await page.click('#wear-run');
-  await page.waitForFunction(() => window.wheelPolygon.wearReady === true, null, { timeout: 60000 });
-  await page.click('#model-editor summary');
+  await fillPanels(page, '300, 320');
   await page.mouse.click(5, 5);
 
   // Every control that is shown and enabled, tagged so the walk can name it.
