@@ -3,7 +3,7 @@ import init, * as wp from './pkg/wheel_polygon.js';
 import { initWheelset } from './wheelset.js';
 import { initMeasured, initFleet } from './measured.js';
 import { initWear } from './wear.js';
-import { describeFields, readFields } from './fields.js';
+import { describeFields, readFields, clearFieldErrors, showFieldErrors } from './fields.js';
 import { initPanels } from './panels.js';
 import { initReports, inputsOf, tableCopy, chartCopy } from './report.js';
 import { initOffline } from './offline.js';
@@ -24,24 +24,12 @@ window.wheelPolygon = state;
 
 const readForm = () => readFields(FIELDS);
 
-function fieldErrors(err) {
-  return Array.isArray(err?.errors) ? err.errors : [{ field: null, message: String(err?.message ?? err) }];
-}
+const clearErrors = clearFieldErrors;
 
-function clearErrors(ids) {
-  for (const k of ids) {
-    $(`${k}-err`).textContent = '';
-    $(k).removeAttribute('aria-invalid');
-  }
-}
-
+// Each error under its field; one that names no field goes under `fallbackId`.
 function showErrors(err, fallbackId) {
-  for (const { field, message } of fieldErrors(err)) {
-    const id = field && $(`${field}-err`) ? field : fallbackId;
-    const box = $(`${id}-err`);
-    box.textContent = box.textContent ? `${box.textContent} ${message}` : message;
-    $(id).setAttribute('aria-invalid', 'true');
-  }
+  const rest = showFieldErrors(err, [...FIELDS, 'records']);
+  if (rest.length) showFieldErrors({ errors: rest.map((message) => ({ field: fallbackId, message })) }, [fallbackId]);
 }
 
 const fmt = (x, digits = 1) => Number(x).toFixed(digits);

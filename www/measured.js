@@ -1,7 +1,7 @@
 // The measured-wheel and fleet panels: files read in the browser, wired to the
 // wasm calls; results to the DOM. The form's labels, defaults and ranges come from
 // the module (measuredFields), which also reads and checks what is typed. No physics here.
-import { describeFields, readFields } from './fields.js';
+import { describeFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
 import { inputsOf, tableCopy, chartCopy } from './report.js';
 
 const $ = (id) => document.getElementById(id);
@@ -21,10 +21,7 @@ function svgInto(id, svgText) {
   $(id).replaceChildren(svg);
 }
 
-function messages(err) {
-  const list = Array.isArray(err?.errors) ? err.errors : [{ message: String(err?.message ?? err) }];
-  return list.map((e) => e.message);
-}
+const messages = (err) => errorList(err).map((e) => e.message);
 
 // A file's problems as the module words them (at most five line errors, the count of
 // the rest and the likely cause), one per line under a heading.
@@ -46,25 +43,15 @@ export function initMeasured(wp, calc) {
 
   function run() {
     if (st.text == null) return;
-    for (const id of ['profile-err', ...keys.map((k) => `${k}-err`)]) $(id).textContent = '';
-    for (const k of keys) $(k).removeAttribute('aria-invalid');
+    $('profile-err').textContent = '';
+    clearFieldErrors(keys);
     const w = Math.round(Math.min(1000, Math.max(400, $('profile-bars').clientWidth || 700)));
     let r;
     try {
       r = wp.measuredWheel(st.text, readFields(keys), calc().form, w);
     } catch (err) {
       // Each error under the field it names (the form's keys), the rest under the file.
-      const list = Array.isArray(err?.errors) ? err.errors : [{ field: null, message: String(err?.message ?? err) }];
-      const fileErrors = [];
-      for (const { field, message } of list) {
-        if (keys.includes(field)) {
-          const box = $(`${field}-err`);
-          box.textContent = box.textContent ? `${box.textContent} ${message}` : message;
-          $(field).setAttribute('aria-invalid', 'true');
-        } else {
-          fileErrors.push(message);
-        }
-      }
+      const fileErrors = showFieldErrors(err, keys);
       if (fileErrors.length) showFileErrors($('profile-err'), `${st.name}: not read.`, fileErrors);
       clearResult(fileErrors.length
         ? `${st.name} could not be read: the results of the previous file were cleared.`

@@ -2,7 +2,7 @@
 // results to the charts. The fields' labels, units, defaults and ranges come from
 // the module (wearFields), which also reads and checks the form; no physics,
 // units or limits here.
-import { describeFields, readFields } from './fields.js';
+import { describeFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
 import { inputsOf, tableCopy, chartCopy } from './report.js';
 
 const $ = (id) => document.getElementById(id);
@@ -50,32 +50,15 @@ export function initWear(wp, calc) {
     return report.input.diameter_mm;
   }
 
-  function errorBox(input) {
-    return $(input.getAttribute('aria-describedby') ?? `${input.id}-err`);
-  }
-
   function clearErrors() {
     $('wear-err').textContent = '';
-    for (const k of keys) {
-      const box = errorBox($(k));
-      if (box) box.textContent = '';
-      $(k).removeAttribute('aria-invalid');
-    }
+    clearFieldErrors(keys);
   }
 
   function showError(err) {
-    const list = Array.isArray(err?.errors) ? err.errors : [{ field: null, message: String(err?.message ?? err) }];
-    for (const { field, message } of list) {
-      const input = field && keys.includes(field) ? $(field) : null;
-      const box = input && errorBox(input);
-      if (box) {
-        box.textContent = box.textContent ? `${box.textContent} ${message}` : message;
-        input.setAttribute('aria-invalid', 'true');
-      } else {
-        $('wear-err').textContent = `${$('wear-err').textContent} ${message}`.trim();
-      }
-    }
-    st.lastError = list.map((e) => e.message).join(' ');
+    const rest = showFieldErrors(err, keys);
+    if (rest.length) $('wear-err').textContent = `${$('wear-err').textContent} ${rest.join(' ')}`.trim();
+    st.lastError = errorList(err).map((e) => e.message).join(' ');
     $('wear-status').textContent = (st.polygons || st.sweep) ? 'Not run: the last results are still shown.' : 'Not run.';
   }
 
