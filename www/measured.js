@@ -45,7 +45,8 @@ export function initMeasured(wp, calc) {
     if (st.text == null) return;
     $('profile-err').textContent = '';
     clearFieldErrors(keys);
-    const w = Math.round(Math.min(1000, Math.max(400, $('profile-bars').clientWidth || 700)));
+    // The charts' width for their box, from the module (360-1200 px; at most 1000 here).
+    const w = Math.min(1000, wp.chartBox($('profile-bars').clientWidth || 700, 0.5)[0]);
     let r;
     try {
       r = wp.measuredWheel(st.text, readFields(keys), calc().form, w);
