@@ -196,7 +196,8 @@ impl Limit {
         }
     }
 
-    /// Parses text typed by a user, then checks it.
+    /// Parses text typed by a user ([`parse_number`]: a decimal point or one
+    /// decimal comma, "880,5"), then checks it.
     pub fn parse(&self, field: &str, text: &str) -> Result<f64, Error> {
         let t = text.trim();
         if t.is_empty() {
@@ -209,7 +210,7 @@ impl Limit {
                 ),
             ));
         }
-        let value: f64 = t.parse().map_err(|_| {
+        let value: f64 = parse_number(t).ok_or_else(|| {
             Error::new(
                 field,
                 format!(
@@ -272,6 +273,146 @@ pub fn parse_steps(field: &str, text: &str, limit: &Limit, counts: (usize, usize
     Ok((0..n).map(|i| start + (stop - start) * i as f64 / (n - 1) as f64).collect())
 }
 
+/// Reads a number as people type it: Rust's float syntax ("880.5", "1e-4", "-3")
+/// or the same with one decimal comma instead of the point ("880,5", "-0,25",
+/// "1,5e-3"): one comma, no point, a digit after the comma, only digits and a
+/// sign before it; the numeric keypads of German and French phones and their
+/// spreadsheets write numbers so. None for anything else, a thousands separator
+/// included ("1.234,5", "1,234.5"). Infinities and NaN are read; a [`Limit`]
+/// rejects them.
+pub fn parse_number(text: &str) -> Option<f64> {
+    let t = text.trim();
+    if let Ok(v) = t.parse::<f64>() {
+        return Some(v);
+    }
+    let (int, frac) = t.split_once(',')?;
+    let digits = int.strip_prefix(['+', '-']).unwrap_or(int);
+    if t.contains('.') || frac.contains(',') || !digits.bytes().all(|b| b.is_ascii_digit()) || !frac.starts_with(|c: char| c.is_ascii_digit()) {
+        return None;
+    }
+    format!("{int}.{frac}").parse().ok()
+}
+
+/// A list as typed, split by the one rule for every list field (frequencies,
+/// speeds, alarm levels): when the text holds a semicolon, semicolons separate the
+/// items and a comma is a decimal comma ("580,5; 300"); otherwise commas separate
+/// them ("580, 300", "580,300"). Line breaks always separate; items are trimmed
+/// and empty ones dropped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ListText<'a> {
+    pub items: Vec<&'a str>,
+    /// Whether semicolons separate (and commas are decimal commas).
+    pub by_semicolon: bool,
+    text: &'a str,
+}
+
+/// Splits a typed list by the rule of [`ListText`].
+pub fn split_list(text: &str) -> ListText<'_> {
+    let by_semicolon = text.contains(';');
+    let sep: &[char] = if by_semicolon { &[';', '\n', '\r'] } else { &[',', '\n', '\r'] };
+    let items = text.split(sep).map(str::trim).filter(|p| !p.is_empty()).collect();
+    ListText { items, by_semicolon, text }
+}
+
+impl ListText<'_> {
+    /// The first comma between two digits when commas separate ("580,5"): the digits
+    /// either side.
+    fn glued(&self) -> Option<(&str, &str)> {
+        if self.by_semicolon {
+            return None;
+        }
+        let b = self.text.as_bytes();
+        let i = (1..b.len().saturating_sub(1)).find(|&i| b[i] == b',' && b[i - 1].is_ascii_digit() && b[i + 1].is_ascii_digit())?;
+        let start = self.text[..i].rfind(|c: char| !c.is_ascii_digit()).map_or(0, |k| k + 1);
+        let end = self.text[i + 1..].find(|c: char| !c.is_ascii_digit()).map_or(self.text.len(), |k| i + 1 + k);
+        Some((&self.text[start..i], &self.text[i + 1..end]))
+    }
+
+    /// The list as it reads with a decimal comma at every comma between two digits
+    /// and ';' between the items: "580,5; 300".
+    fn with_semicolons(&self) -> String {
+        let mut items: Vec<String> = Vec::new();
+        // Whether the last item ends in a digit right before a comma, with no decimal comma yet.
+        let mut open = false;
+        for p in self.text.split(',') {
+            match items.last_mut() {
+                Some(last) if open && p.starts_with(|c: char| c.is_ascii_digit()) => {
+                    last.push(',');
+                    last.push_str(p.trim_end());
+                    open = false;
+                }
+                _ => {
+                    items.push(p.trim().to_string());
+                    open = p.ends_with(|c: char| c.is_ascii_digit());
+                }
+            }
+        }
+        items.retain(|s| !s.is_empty());
+        if items.len() == 1 {
+            format!("{};", items[0])
+        } else {
+            items.join("; ")
+        }
+    }
+
+    /// When commas separate and one sits between two digits ("580,5"), the advice
+    /// for a decimal comma, to end an error about this list with.
+    pub fn decimal_comma_advice(&self) -> Option<String> {
+        let (a, b) = self.glued()?;
+        Some(format!("for a decimal comma, separate values with ';' ({}) or type {a}.{b}", clip(&self.with_semicolons())))
+    }
+
+    /// A list that mixes ", " between items with a comma between two digits
+    /// ("240, 262,5, 335") cannot be read either way without guessing: the error
+    /// that says both readings.
+    pub fn ambiguity(&self, field: &str) -> Option<Error> {
+        let (a, b) = self.glued()?;
+        let spaced = self.text.as_bytes().windows(2).any(|w| w[0] == b',' && (w[1] as char).is_whitespace());
+        spaced.then(|| {
+            Error::new(
+                field,
+                format!(
+                    "'{a},{b}' could be one value or two: {}; for two values, write {a}, {b}",
+                    self.decimal_comma_advice().unwrap_or_default()
+                ),
+            )
+        })
+    }
+
+    /// `e` with the decimal-comma advice added when the list, read with decimal
+    /// commas ("580,5; 300" for "580,5,300"), is one `reads` accepts: an error that
+    /// a decimal comma may have caused.
+    pub fn advise(&self, mut e: Error, reads: impl Fn(&str) -> bool) -> Error {
+        if let Some(a) = self.decimal_comma_advice().filter(|_| reads(&self.with_semicolons())) {
+            e.message = format!("{}; {a}", e.message);
+        }
+        e
+    }
+}
+
+/// Parses a list of numbers of one quantity, 1 to `max` of them, by the rule of
+/// [`split_list`] (spaces also separate numbers), each checked against `limit`;
+/// `plural` names them ("constant frequencies"). An error on a list whose commas
+/// could be decimal commas ends with how to type those ([`ListText::advise`]).
+pub fn parse_numbers(field: &str, text: &str, limit: &Limit, max: usize, plural: &str) -> Result<Vec<f64>, Error> {
+    let list = split_list(text);
+    if let Some(e) = list.ambiguity(field) {
+        return Err(e);
+    }
+    let parts: Vec<&str> = list.items.iter().flat_map(|p| p.split_whitespace()).collect();
+    if parts.is_empty() {
+        return Err(Error::new(
+            field,
+            format!("{} is missing: enter one or more values {}", limit.what, limit.range_text()),
+        ));
+    }
+    let reads = |t: &str| parse_numbers(field, t, limit, max, plural).is_ok();
+    if parts.len() > max {
+        return Err(list.advise(Error::new(field, format!("give 1 to {max} {plural}, got {}", parts.len())), reads));
+    }
+    parts.iter().map(|p| limit.parse(field, p).map_err(|e| list.advise(e, reads))).collect()
+}
+
 /// Shortens echoed user text so that a pasted megabyte does not become the message.
 pub fn clip(text: &str) -> String {
     const MAX: usize = 40;
@@ -320,32 +461,10 @@ pub fn parse_range(
     Ok((lo, hi))
 }
 
-/// Parses a list of constant frequencies such as "580, 300" (commas, semicolons or spaces).
+/// Parses a list of constant frequencies such as "580, 300" or "580,5; 300" (the
+/// rule of [`split_list`]; spaces also separate), at most [`MAX_FREQUENCIES`].
 pub fn parse_frequencies(field: &str, text: &str) -> Result<Vec<f64>, Error> {
-    let parts: Vec<&str> = text
-        .split([',', ';', ' ', '\t', '\n'])
-        .map(str::trim)
-        .filter(|p| !p.is_empty())
-        .collect();
-    if parts.is_empty() {
-        return Err(Error::new(
-            field,
-            format!(
-                "constant frequency is missing: enter one or more values {}",
-                FREQUENCY_HZ.range_text()
-            ),
-        ));
-    }
-    if parts.len() > MAX_FREQUENCIES {
-        return Err(Error::new(
-            field,
-            format!(
-                "at most {MAX_FREQUENCIES} constant frequencies at once, got {}",
-                parts.len()
-            ),
-        ));
-    }
-    parts.iter().map(|p| FREQUENCY_HZ.parse(field, p)).collect()
+    parse_numbers(field, text, &FREQUENCY_HZ, MAX_FREQUENCIES, "constant frequencies")
 }
 
 /// Checks a list of frequencies given as numbers (the JSON interface).
@@ -441,6 +560,62 @@ mod tests {
         assert!(parse_frequencies("f", "").is_err());
         assert!(parse_frequencies("f", "580, x").is_err());
         assert!(parse_frequencies("f", &"1 ".repeat(9)).is_err());
+    }
+
+    #[test]
+    fn typed_numbers_take_a_decimal_point_or_one_decimal_comma() {
+        for (t, v) in [("880.5", 880.5), ("880,5", 880.5), (" 880,5 ", 880.5), ("-0,25", -0.25), ("+3,0", 3.0), (",5", 0.5), ("1,5e-3", 1.5e-3), ("920", 920.0)] {
+            assert_eq!(parse_number(t), Some(v), "{t}");
+        }
+        for t in ["1.234,5", "1,234.5", "1,2,3", "5,", "a,5", "5,x", "", "1 234"] {
+            assert_eq!(parse_number(t), None, "{t}");
+        }
+        assert_eq!(DIAMETER_MM.parse("diameter_mm", "880,5").unwrap(), 880.5);
+        assert_eq!(ORDER.parse_integer("n", "20,0").unwrap(), 20);
+        assert_eq!(
+            DIAMETER_MM.parse("diameter_mm", "1.234,5").unwrap_err().message,
+            "wheel diameter must be a number between 300 and 1500 mm, got '1.234,5'"
+        );
+        // The rules built on Limit::parse take it too.
+        assert_eq!(parse_range(&DIAMETER_MM, "d", "diameter range", "830,5-920").unwrap(), (830.5, 920.0));
+        assert_eq!(parse_steps("s", "240,5:250,5:2", &SPEED_KMH, (1, 10), "240:350:111").unwrap(), vec![240.5, 250.5]);
+    }
+
+    #[test]
+    fn lists_split_by_semicolons_when_there_is_one() {
+        let l = split_list("580,5; 300\n 250");
+        assert_eq!((l.items.clone(), l.by_semicolon), (vec!["580,5", "300", "250"], true));
+        let l = split_list("580, 300,250");
+        assert_eq!((l.items.clone(), l.by_semicolon), (vec!["580", "300", "250"], false));
+        assert_eq!(parse_frequencies("f", "580,5; 300").unwrap(), vec![580.5, 300.0]);
+        assert_eq!(parse_frequencies("f", "580,5;").unwrap(), vec![580.5]);
+        assert_eq!(parse_frequencies("f", "580,300").unwrap(), vec![580.0, 300.0], "a URL's list");
+        assert_eq!(parse_frequencies("f", "580 300").unwrap(), vec![580.0, 300.0]);
+        assert_eq!(parse_frequencies("f", "580.5, 300").unwrap(), vec![580.5, 300.0]);
+        // A comma list that fails where a decimal comma may be meant says how to type one.
+        let e = parse_frequencies("f", "300,0").unwrap_err();
+        assert_eq!(
+            e.message,
+            "constant frequency must be above 0 and at most 5000 Hz, got 0; for a decimal comma, separate values with ';' (300,0;) or type 300.0"
+        );
+        let e = parse_frequencies("f", "580,5,300,0").unwrap_err();
+        assert!(e.message.ends_with("for a decimal comma, separate values with ';' (580,5; 300,0) or type 580.5"), "{}", e.message);
+        let e = parse_frequencies("f", &"580,5,".repeat(5)).unwrap_err();
+        assert!(e.message.starts_with("give 1 to 8 constant frequencies, got 10; for a decimal comma"), "{}", e.message);
+        // Only where the decimal reading would be accepted: not for nine whole values.
+        let speeds = |t: &str| parse_numbers("v", t, &SPEED_KMH, 8, "speeds");
+        assert_eq!(speeds("100,200,300,400,500,600,700,800,900").unwrap_err().message, "give 1 to 8 speeds, got 9");
+        assert!(speeds("262,5,335,0").unwrap_err().message.ends_with("(262,5; 335,0) or type 262.5"), "{}", speeds("262,5,335,0").unwrap_err().message);
+        assert_eq!(parse_frequencies("f", "0,0").unwrap_err().message, "constant frequency must be above 0 and at most 5000 Hz, got 0");
+        // No advice where no comma sits between digits.
+        assert_eq!(parse_frequencies("f", "580, x").unwrap_err().message, "constant frequency must be a number above 0 and at most 5000 Hz, got 'x'");
+        // Commas both ways in one list: neither reading is guessed.
+        let e = parse_frequencies("f", "580, 300,5").unwrap_err();
+        assert_eq!(
+            e.message,
+            "'300,5' could be one value or two: for a decimal comma, separate values with ';' (580; 300,5) or type 300.5; for two values, write 300, 5"
+        );
+        assert_eq!(e.field, "f");
     }
 
     #[test]

@@ -19,7 +19,7 @@ use crate::app::fields::{text, Field};
 use crate::error::{Error, Errors};
 pub use crate::measured::{level_db, BandLevel, OrderLevel, GRID_POINTS, LEVEL_FLOOR_DB, MAX_ORDER};
 use crate::measured::{bands, resample, OrderAnalyser};
-use crate::limits::{clip, Limit, DIAMETER_MM};
+use crate::limits::{clip, parse_number, split_list, Limit, DIAMETER_MM};
 use crate::app::table;
 
 pub const MAX_REVOLUTIONS: usize = 100;
@@ -300,24 +300,33 @@ pub struct Exceedance {
     pub excess_db: f64,
 }
 
-/// Parses alarm levels like "15-25: 20; 1-5: 30" (orders: dB re 1 µm).
+/// Parses alarm levels like "15-25: 20; 1-5: 30" (orders: dB re 1 µm), the items
+/// separated by the rule of every list ([`split_list`]): with a semicolon in the
+/// text, semicolons separate and a level may have a decimal comma ("15-25: 20,5;
+/// 1-5: 30"); without one, commas separate ("15-25: 20, 1-5: 30").
 pub fn parse_alarms(text: &str) -> Result<Vec<Alarm>, Errors> {
+    let list = split_list(text);
     let mut out = Vec::new();
-    for part in text.split([';', '\n']).map(str::trim).filter(|p| !p.is_empty()) {
-        let bad = || Errors::from(Error::new("alarms", format!("alarm levels look like '15-25: 20' (orders: dB), got '{}'", clip(part))));
+    for part in list.items.iter().copied() {
+        let reads = |t: &str| parse_alarms(t).is_ok();
+        let bad = || Errors::from(list.advise(Error::new("alarms", format!("alarm levels look like '15-25: 20' (orders: dB), got '{}'", clip(part))), reads));
         let (orders, level) = part.split_once(':').ok_or_else(bad)?;
         let (a, b) = match orders.trim().split_once('-') {
             Some((a, b)) => (a.trim(), b.trim()),
             None => (orders.trim(), orders.trim()),
         };
         let (a, b): (u32, u32) = (a.parse().map_err(|_| bad())?, b.parse().map_err(|_| bad())?);
-        let level: f64 = level.trim().parse().map_err(|_| bad())?;
+        let level = parse_number(level).ok_or_else(bad)?;
         if a == 0 || b < a || b > MAX_ORDER || !level.is_finite() || !(-60.0..=100.0).contains(&level) {
-            return Err(Error::new(
-                "alarms",
-                format!("alarm '{}': orders must run 1 … {MAX_ORDER} upwards and the level lie between −60 and 100 dB", clip(part)),
-            )
-            .into());
+            return Err(list
+                .advise(
+                    Error::new(
+                        "alarms",
+                        format!("alarm '{}': orders must run 1 … {MAX_ORDER} upwards and the level lie between −60 and 100 dB", clip(part)),
+                    ),
+                    reads,
+                )
+                .into());
         }
         out.push(Alarm { order_min: a, order_max: b, level_db: level });
     }
@@ -403,12 +412,12 @@ pub fn fields(diameter_mm: f64) -> Vec<Field> {
             default: DEFAULT_ALARMS.to_string(),
             min: None,
             max: None,
-            range: format!("FROM-TO: LEVEL; …, orders 1 to {MAX_ORDER}, levels −60 to 100 dB re 1 µm"),
+            range: format!("FROM-TO: LEVEL; …, orders 1 to {MAX_ORDER}, levels −60 to 100 dB re 1 µm (with ';' between alarms a level may have a decimal comma: 15-30: 20,5)"),
             optional: false,
             integer: false,
             choices: Vec::new(),
         }
-        .optional("orders: dB re 1 µm; your own, not a standard; blank: none"),
+        .optional("orders: dB re 1 µm, alarms separated by ';' (a level may have a decimal comma); your own, not a standard; blank: none"),
     ]
 }
 
@@ -566,6 +575,24 @@ mod tests {
         assert_eq!(e[0].order, 3);
         assert!(parse_alarms("x").is_err());
         assert!(parse_alarms("25-15: 20").is_err());
+    }
+
+    #[test]
+    fn alarms_and_the_form_take_decimal_commas_by_the_list_rule() {
+        // ';' separates: a level may have a decimal comma.
+        assert_eq!(parse_alarms("15-25: 20,5; 3: 30").unwrap()[0].level_db, 20.5);
+        // No ';': commas separate alarms.
+        let a = parse_alarms("15-25: 20, 3: 30").unwrap();
+        assert_eq!((a.len(), a[1].order_min, a[1].level_db), (2, 3, 30.0));
+        let e = parse_alarms("15-25: 20,5").unwrap_err();
+        assert_eq!(
+            e.0[0].message,
+            "alarm levels look like '15-25: 20' (orders: dB), got '5'; for a decimal comma, separate values with ';' (15-25: 20,5;) or type 20.5"
+        );
+        let f = ProfileForm::read(&form(&[(FORM_DIAMETER, "915,5"), (FORM_ALARMS, "15-30: 19,5;")])).unwrap();
+        assert_eq!((f.diameter_mm, f.alarms[0].level_db), (915.5, 19.5));
+        let hint = fields(915.0)[2].hint;
+        assert!(hint.contains("separated by ';'") && hint.contains("decimal comma"), "{hint}");
     }
 }
 

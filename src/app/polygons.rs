@@ -37,6 +37,9 @@ pub const DEFAULT_SPEEDS_KMH: &str = "240, 260, 262, 335";
 /// The speed sweep the form starts with: from, to, step, km/h.
 pub const DEFAULT_SWEEP_KMH: (f64, f64, f64) = (240.0, 350.0, 1.0);
 
+/// The hint beside the polygons' speeds: the list rule of [`crate::limits::split_list`].
+pub const SPEEDS_HINT: &str = "separated by commas; by ';' when a speed has a decimal comma (262,5; 300)";
+
 const SPEED_STEP_KMH: Limit = Limit { what: "speed step", unit: "km/h", min: 0.0, max: 600.0, min_inclusive: false };
 
 fn mode_name(m: Evolution) -> &'static str {
@@ -70,7 +73,7 @@ pub fn fields(mode: Evolution) -> Vec<Field> {
             Choice { value: "time_domain", label: "Time domain (Newmark)" },
             Choice { value: "frequency", label: "Frequency domain (fast, linear)" },
         ]),
-        Field::number("wear_speeds_kmh", "Speeds for the polygons", &SPEED_KMH, DEFAULT_SPEEDS_KMH.into()).hint("comma separated"),
+        Field::number("wear_speeds_kmh", "Speeds for the polygons", &SPEED_KMH, DEFAULT_SPEEDS_KMH.into()).hint(SPEEDS_HINT),
         Field::number("wear_eccentricity_mm", "Mass eccentricity per wheel", &ECCENTRICITY_MM, text(s.eccentricity_m * 1e3)),
         Field::number("wear_revolutions", "Revolutions simulated", &REVOLUTIONS, d.revolutions.to_string())
             .hint("per step in feedback")
@@ -221,19 +224,10 @@ impl WearForm {
         wear.simulation.diameter_mm = diameter_mm;
         let engine = r.choice("wear_engine", "the feedback engine", &[("time_domain", Engine::TimeDomain), ("frequency", Engine::Frequency)]);
         wear.engine = if wear.mode == Evolution::Feedback { engine.unwrap_or(Engine::TimeDomain) } else { Engine::TimeDomain };
-        let speeds_text = r.raw("wear_speeds_kmh").to_string();
-        let parts: Vec<&str> = speeds_text.split(',').map(str::trim).filter(|p| !p.is_empty()).collect();
-        let mut speeds_kmh = Vec::new();
-        if parts.is_empty() || parts.len() > MAX_POLYGONS {
-            r.errors.push(Error::new("wear_speeds_kmh", format!("give 1 to {MAX_POLYGONS} speeds separated by commas, got {}", parts.len())));
-        } else {
-            for p in parts {
-                match SPEED_KMH.parse("wear_speeds_kmh", p) {
-                    Ok(v) => speeds_kmh.push(v),
-                    Err(e) => r.errors.push(e),
-                }
-            }
-        }
+        let speeds_kmh = match crate::limits::parse_numbers("wear_speeds_kmh", r.raw("wear_speeds_kmh"), &SPEED_KMH, MAX_POLYGONS, "speeds") {
+            Ok(v) => v,
+            Err(e) => r.fail(e, Vec::new()),
+        };
         wear.simulation.eccentricity_m = r.number("wear_eccentricity_mm", &ECCENTRICITY_MM) * 1e-3;
         wear.revolutions = r.whole("wear_revolutions", &REVOLUTIONS);
         wear.distance_km = r.optional("wear_distance_km", &DISTANCE_KM);
@@ -496,6 +490,34 @@ mod tests {
         let too_many = BTreeMap::from([("wear_speeds_kmh".to_string(), "1,2,3,4,5,6,7,8,9".to_string())]);
         let e = WearForm::read(&too_many, 920.0).unwrap_err();
         assert!(e.0.iter().any(|x| x.field == "wear_speeds_kmh" && x.message.contains("1 to 8 speeds")), "{e:?}");
+    }
+
+    #[test]
+    fn typed_decimal_commas_are_read() {
+        let mut f = form(Evolution::Paper);
+        f.insert("wear_speeds_kmh".into(), "262,5; 300".into());
+        f.insert("wear_eccentricity_mm".into(), "0,2".into());
+        f.insert("wear_band_mm".into(), "12,5".into());
+        f.insert("wear_sweep_from_kmh".into(), "240,5".into());
+        let w = WearForm::read(&f, 920.0).unwrap();
+        assert_eq!(w.speeds_kmh, vec![262.5, 300.0]);
+        assert!((w.wear.simulation.eccentricity_m - 2e-4).abs() < 1e-15);
+        assert!((w.wear.law.band_width_m - 0.0125).abs() < 1e-15);
+        assert_eq!(sweep_speeds(&f).unwrap()[0], 240.5);
+        // Commas separate when there is no ';': 262,5 is two speeds, and 5 km/h... is a speed.
+        f.insert("wear_speeds_kmh".into(), "262,5".into());
+        assert_eq!(WearForm::read(&f, 920.0).unwrap().speeds_kmh, vec![262.0, 5.0]);
+        // A comma list that fails where a decimal comma may be meant says how to type one.
+        f.insert("wear_speeds_kmh".into(), "300,0".into());
+        let e = WearForm::read(&f, 920.0).unwrap_err();
+        assert_eq!(e.0[0].field, "wear_speeds_kmh");
+        assert!(e.0[0].message.ends_with("for a decimal comma, separate values with ';' (300,0;) or type 300.0"), "{}", e.0[0].message);
+        f.insert("wear_speeds_kmh".into(), "240, 262,5, 335".into());
+        let e = WearForm::read(&f, 920.0).unwrap_err();
+        assert!(e.0[0].message.starts_with("'262,5' could be one value or two"), "{}", e.0[0].message);
+        let hint = fields(Evolution::Paper).into_iter().find(|x| x.key == "wear_speeds_kmh").unwrap().hint;
+        assert_eq!(hint, SPEEDS_HINT);
+        assert!(hint.contains("';'"));
     }
 
     #[test]

@@ -40,7 +40,7 @@ fn frequencies(text: Option<&str>) -> Result<Vec<f64>, Failure> {
 }
 
 fn frequencies_help() -> String {
-    with_default("Constant frequencies f1, Hz, comma-separated (up to 8, each above 0 and at most 5000)", DEFAULT_FREQUENCY_HZ)
+    with_default("Constant frequencies f1, Hz, comma-separated, or separated by ';' when they have decimal commas (up to 8, each above 0 and at most 5000)", DEFAULT_FREQUENCY_HZ)
 }
 
 fn tolerance_help() -> String {

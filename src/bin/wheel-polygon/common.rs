@@ -123,13 +123,11 @@ pub fn optional(name: &str, limit: &Limit, text: Option<&str>, default: f64) -> 
     }
 }
 
-/// A finite number whose range the application layer checks.
+/// A finite number whose range the application layer checks (a decimal point or
+/// comma, [`wheel_polygon::limits::parse_number`]).
 pub fn number(name: &str, text: Option<&str>) -> Result<Option<f64>, Failure> {
     match text {
-        Some(t) => t
-            .trim()
-            .parse::<f64>()
-            .ok()
+        Some(t) => wheel_polygon::limits::parse_number(t)
             .filter(|x| x.is_finite())
             .map(Some)
             .ok_or_else(|| Failure(format!("--{name} must be a number, got '{t}'"))),

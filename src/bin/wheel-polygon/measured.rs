@@ -21,7 +21,7 @@ pub struct Spectrum {
     /// Wheel diameter, mm (300 to 1500): needed for arc_mm positions, and adds wavelengths and bands [default: none]
     #[arg(long, value_name = "MM", allow_hyphen_values = true)]
     diameter_mm: Option<String>,
-    /// Alarm levels by order band, dB re 1 µm: 'FROM-TO: LEVEL' separated by ';' (e.g. '15-25: 20; 1-5: 30') [default: none]
+    /// Alarm levels by order band, dB re 1 µm: 'FROM-TO: LEVEL' separated by ';' (e.g. '15-25: 20,5; 1-5: 30') or by ',' [default: none]
     #[arg(long, value_name = "BANDS", allow_hyphen_values = true)]
     alarms: Option<String>,
 }

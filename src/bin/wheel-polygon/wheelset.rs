@@ -153,7 +153,7 @@ impl Calibrate {
         let range = self.range.as_deref().ok_or_else(|| Failure::new("--range is missing: give LOW:HIGH for the tuned value"))?;
         let (lo, hi) = range
             .split_once(':')
-            .and_then(|(a, b)| Some((a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?)))
+            .and_then(|(a, b)| Some((wheel_polygon::limits::parse_number(a)?, wheel_polygon::limits::parse_number(b)?)))
             .ok_or_else(|| Failure(format!("--range must be LOW:HIGH, got '{range}'")))?;
         let label = self.mode.as_deref().unwrap_or(DEFAULT_CALIBRATION_MODE);
         let target = required("calibrate", "target-hz", &FREQUENCY_HZ, self.target_hz.as_deref())?;
