@@ -310,7 +310,7 @@ pub fn model_columns() -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = modelTableFromJson)]
 pub fn model_table_from_json(text: JsValue) -> Result<JsValue, JsValue> {
     let text = &text_arg("text", text)?;
-    let m = RotorModel::from_json(text).map_err(errs)?;
+    let m = model_table::read_model_file(text).map_err(errs)?;
     to_js(&ModelTable::from_model(&m))
 }
 
@@ -321,11 +321,23 @@ pub fn check_model_file_size(bytes: f64) -> Result<(), JsValue> {
     crate::limits::check_model_file_size(bytes).map_err(|e| errs(e.into()))
 }
 
-/// Throws the module's message when a profile or fleet file (CSV) of this many
-/// bytes is too large to read.
+/// Throws the module's message when a profile, fleet or field-records file (CSV)
+/// of this many bytes is too large to read. `kind` is `"profile"` (when not
+/// given), `"fleet"` or `"records"`: the file's field, which the error carries.
 #[wasm_bindgen(js_name = checkTableFileSize)]
-pub fn check_table_file_size(bytes: f64) -> Result<(), JsValue> {
-    crate::app::table::check_size("profile", "the profile", bytes).map_err(|e| errs(e.into()))
+pub fn check_table_file_size(bytes: f64, kind: JsValue) -> Result<(), JsValue> {
+    let kind = if kind.is_undefined() || kind.is_null() { "profile".to_string() } else { text_arg("kind", kind)? };
+    let what = match kind.as_str() {
+        "profile" => "the profile",
+        "fleet" => "the fleet",
+        "records" => "the field records",
+        other => {
+            return Err(js_error(
+                &Error::new("kind", format!("the file kind must be 'profile', 'fleet' or 'records', got '{}'", crate::limits::clip(other))).into(),
+            ))
+        }
+    };
+    crate::app::table::check_size(&kind, what, bytes).map_err(|e| errs(e.into()))
 }
 
 /// The editing table as a model file (JSON text, SI units) to save.

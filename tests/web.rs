@@ -288,3 +288,32 @@ fn measured_profile_and_fleet_in_the_browser() {
     let v = ft.view(t("risk"), true, t(""), 10).unwrap();
     assert_eq!((num(&v, "frequency_hz"), num(&v, "high_risk")), (580.0, 80.0));
 }
+
+#[wasm_bindgen_test]
+fn files_that_fail_tell_the_page() {
+    // A fleet file with no wheel is an error under `fleet`, not an empty table.
+    let e = web::FleetTable::new(t("wheel_id,diameter_mm,speed_kmh\n"), Some(580.0)).err().unwrap();
+    let errors = Array::from(&get(&e, "errors"));
+    assert_eq!(get(&errors.get(0), "field").as_string().unwrap(), "fleet");
+    assert!(error_message(&e).contains("no wheels"));
+    // A German export reads; a broken 720-line file gives the short answer.
+    let ft = web::FleetTable::new(t("wheel_id;diameter_mm;speed_kmh\nA;915,5;300\n"), Some(580.0)).unwrap();
+    assert_eq!(num(&Array::from(&get(&ft.view(t("risk"), true, t(""), 10).unwrap(), "rows")).get(0), "diameter_mm"), 915.5);
+    let rows: String = (0..720).map(|k| format!("W{k},{},5,300\n", 830 + k % 90)).collect();
+    let e = web::FleetTable::new(t(&format!("wheel_id,diameter_mm,speed_kmh\n{rows}")), Some(580.0)).err().unwrap();
+    let errors = Array::from(&get(&e, "errors"));
+    assert_eq!(errors.length(), 7);
+    assert!(errors.iter().all(|x| get(&x, "field").as_string().unwrap() == "fleet"));
+    assert_eq!(get(&errors.get(5), "message").as_string().unwrap(), "… and 715 more lines with errors");
+    assert!(error_message(&e).len() < 1000);
+    // The size check names the file's field.
+    let e = web::check_table_file_size(1e9, t("fleet")).unwrap_err();
+    assert_eq!(get(&Array::from(&get(&e, "errors")).get(0), "field").as_string().unwrap(), "fleet");
+    assert!(error_message(&e).starts_with("the fleet file is 1000000000 bytes"));
+    assert!(web::check_table_file_size(1e9, JsValue::UNDEFINED).is_err());
+    assert!(web::check_table_file_size(10.0, JsValue::UNDEFINED).is_ok());
+    assert!(web::check_table_file_size(10.0, t("x")).is_err());
+    // A model file with a decimal comma names it.
+    let json = web::model_json_from_table(default_table()).unwrap().replacen("\"poisson_ratio\": 0.3", "\"poisson_ratio\": 0,3", 1);
+    assert!(error_message(&web::model_table_from_json(t(&json)).unwrap_err()).contains("decimal comma"));
+}

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::critical::{analyse_order, critical_diameter_m};
 use crate::error::{Error, Errors};
-use crate::limits::{clip, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH};
+use crate::limits::{clip, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH};
 use crate::app::table;
 use crate::units::{kmh_to_m_s, m_to_mm, mm_to_m};
 
@@ -85,49 +85,50 @@ pub fn evaluate(w: &WheelInput, frequency_hz: f64) -> WheelRow {
     }
 }
 
-/// Parses a fleet CSV; errors carry line numbers.
+/// The header a fleet file is asked for in messages.
+pub const HEADER: &str = "wheel_id,diameter_mm,speed_kmh (optional: measured_order,measured_level_db)";
+
+/// The measured level a fleet file may give, dB re 1 µm.
+const MEASURED_LEVEL_DB: Limit = Limit { what: "measured level", unit: "dB", min: -60.0, max: 100.0, min_inclusive: true };
+
+/// Parses a fleet CSV (a spreadsheet's export too: [`table`]). A file that fails,
+/// or holds no wheel, is an error under the field `fleet`: at most
+/// [`table::MAX_LINE_ERRORS`] line errors, the count of the rest and the likely cause.
 pub fn parse_csv(text: &str) -> Result<Vec<WheelInput>, Errors> {
     let field = "fleet";
-    let t = table::parse(field, "fleet", text)?;
-    let need = |name: &str| t.column(field, name).map_err(|e| Error::new(field, format!("{}; expected wheel_id,diameter_mm,speed_kmh", e.message)));
-    let (iid, idm, iv) = (need("wheel_id")?, need("diameter_mm")?, need("speed_kmh")?);
-    let io = t.columns.iter().position(|c| c == "measured_order");
-    let il = t.columns.iter().position(|c| c == "measured_level_db");
+    let (t, mut problems) = table::parse(field, "fleet", text)?;
+    let cols = t.require(&["wheel_id", "diameter_mm", "speed_kmh"], HEADER)?;
+    let (iid, idm, iv) = (cols[0], cols[1], cols[2]);
+    let io = t.find("measured_order");
+    let il = t.find("measured_level_db");
     if t.rows.len() > MAX_WHEELS {
-        return Err(Error::new(field, format!("at most {MAX_WHEELS} wheels at once, got {}", t.rows.len())).into());
+        return Err(Error::limit(field, format!("at most {MAX_WHEELS} wheels at once, got {}", t.rows.len())).into());
     }
     let mut out = Vec::with_capacity(t.rows.len());
-    let mut errors = Vec::new();
     for row in &t.rows {
-        let at = |e: Error| Error::new(field, format!("line {}: {}", row.line, e.message));
-        let parsed = (|| -> Result<WheelInput, Error> {
-            let id = row.cells[iid].trim();
-            if id.is_empty() {
-                return Err(Error::new(field, "wheel_id is empty".to_string()));
-            }
-            let opt = |i: Option<usize>| i.map(|i| row.cells[i].trim()).filter(|c| !c.is_empty());
+        let id = row.cells[iid].trim();
+        if id.is_empty() {
+            problems.line(row.line, "wheel_id is empty");
+            continue;
+        }
+        let opt = |i: Option<usize>| i.filter(|&i| !row.cells[i].is_empty());
+        let read = || -> Result<WheelInput, (usize, Error)> {
             Ok(WheelInput {
                 wheel_id: clip(id),
-                diameter_mm: DIAMETER_MM.parse(field, &row.cells[idm])?,
-                speed_kmh: SPEED_KMH.parse(field, &row.cells[iv])?,
-                measured_order: opt(io).map(|c| ORDER.parse_integer(field, c)).transpose()?,
-                measured_level_db: opt(il)
-                    .map(|c| crate::limits::Limit { what: "measured level", unit: "dB", min: -60.0, max: 100.0, min_inclusive: true }.parse(field, c))
-                    .transpose()?,
+                diameter_mm: DIAMETER_MM.parse(field, &row.cells[idm]).map_err(|e| (idm, e))?,
+                speed_kmh: SPEED_KMH.parse(field, &row.cells[iv]).map_err(|e| (iv, e))?,
+                measured_order: opt(io).map(|i| ORDER.parse_integer(field, &row.cells[i]).map_err(|e| (i, e))).transpose()?,
+                measured_level_db: opt(il).map(|i| MEASURED_LEVEL_DB.parse(field, &row.cells[i]).map_err(|e| (i, e))).transpose()?,
             })
-        })();
-        match parsed {
+        };
+        match read() {
             Ok(w) => out.push(w),
-            Err(e) => {
-                errors.push(at(e));
-                if errors.len() >= 20 {
-                    break;
-                }
-            }
+            Err((i, e)) => problems.cell(row.line, &t.columns[i], &row.cells[i], e.message),
         }
     }
-    if !errors.is_empty() {
-        return Err(Errors(errors));
+    problems.finish(&t)?;
+    if out.is_empty() {
+        return Err(Error::new(field, format!("the fleet file has a header but no wheels: give one row per wheel under {HEADER}")).into());
     }
     Ok(out)
 }
@@ -263,6 +264,17 @@ mod tests {
 #[cfg(test)]
 mod view_tests {
     use super::*;
+
+    #[test]
+    fn a_fleet_file_that_fails_or_is_empty_is_an_error() {
+        let e = parse_csv("wheel_id,diameter_mm,speed_kmh\n# none yet\n").unwrap_err();
+        assert_eq!(e.0[0].field, "fleet");
+        assert!(e.0[0].message.contains("header but no wheels"), "{e}");
+        let e = parse_csv("wheel_id,diameter_mm,speed_kmh\n,915,300\n").unwrap_err();
+        assert_eq!(e.0[0].message, "line 2: wheel_id is empty");
+        let e = parse_csv("Wheel;Diameter [mm];Speed [km/h]\nA;915;300\n").unwrap_err();
+        assert!(e.0[0].message.starts_with("line 1: the header has no column 'wheel_id' (found: wheel;diameter [mm];speed [km/h])"), "{e}");
+    }
 
     #[test]
     fn views_sort_filter_and_limit() {

@@ -50,22 +50,26 @@ fn bad(msg: String) -> Errors {
     Error::new(FIELD, msg).into()
 }
 
+/// The header a profile file is asked for in messages.
+const PROFILE_HEADER: &str = "angle_deg,deviation_um (or arc_mm,deviation_um; further columns are further tracks)";
+
 /// Parses a profile CSV. `diameter_mm` is needed when positions are arc lengths.
+/// Spreadsheet exports are read as [`table`] describes (semicolons or tabs with
+/// decimal commas, quotes, a units row); a file that fails gives at most
+/// [`table::MAX_LINE_ERRORS`] line errors, the count of the rest and the likely
+/// cause, all under the field `profile`.
 pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile, Errors> {
-    let t = table::parse(FIELD, "profile", text)?;
-    let (position, pos_col) = if let Some(i) = t.columns.iter().position(|c| c == "angle_deg") {
+    let (t, mut problems) = table::parse(FIELD, "profile", text)?;
+    let (position, pos_col) = if let Some(i) = t.find("angle_deg") {
         (Position::AngleDeg, i)
-    } else if let Some(i) = t.columns.iter().position(|c| c == "arc_mm") {
+    } else if let Some(i) = t.find("arc_mm") {
         (Position::ArcMm, i)
     } else {
-        return Err(bad(format!(
-            "line 1: the header needs a position column 'angle_deg' or 'arc_mm' and at least one deviation column such as 'deviation_um' (found: {})",
-            clip(&t.columns.join(","))
-        )));
+        return Err(t.missing("position column 'angle_deg' or 'arc_mm'", &["angle_deg", "arc_mm", "deviation_um"], PROFILE_HEADER));
     };
     let track_cols: Vec<usize> = (0..t.columns.len()).filter(|&i| i != pos_col).collect();
     if track_cols.is_empty() {
-        return Err(bad("line 1: the header has no deviation column (for example 'deviation_um')".into()));
+        return Err(bad(format!("line {}: the header has no deviation column (for example 'deviation_um')", t.header_line)));
     }
     let circumference_mm = match (position, diameter_mm) {
         (Position::ArcMm, None) => {
@@ -74,77 +78,60 @@ pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile
         (_, Some(d)) => Some(std::f64::consts::PI * DIAMETER_MM.check("diameter_mm", d)?),
         _ => None,
     };
-    if t.rows.is_empty() {
+    if t.rows.is_empty() && problems.is_empty() {
         return Err(bad("the profile has a header but no rows".into()));
     }
     let mut angles = Vec::with_capacity(t.rows.len());
     let mut devs = vec![Vec::with_capacity(t.rows.len()); track_cols.len()];
-    let mut errors = Vec::new();
     let mut seen: std::collections::HashMap<u64, u64> = std::collections::HashMap::new();
-    for row in &t.rows {
-        let num = |i: usize| -> Result<f64, String> {
-            let c = row.cells[i].trim();
-            match c.parse::<f64>() {
-                Ok(v) if v.is_finite() => Ok(v),
-                _ if c.is_empty() => Err(format!("line {}: column '{}' is empty", row.line, t.columns[i])),
-                _ => Err(format!("line {}: column '{}': '{}' is not a number", row.line, t.columns[i], clip(c))),
+    'rows: for row in &t.rows {
+        let mut num = |i: usize| -> Option<f64> {
+            let c = row.cells[i].as_str();
+            match parse_number(c) {
+                Some(v) if v.is_finite() => Some(v),
+                _ => {
+                    let m = if c.is_empty() {
+                        format!("column '{}' is empty", t.columns[i])
+                    } else {
+                        format!("column '{}': '{}' is not a number", t.columns[i], clip(c))
+                    };
+                    problems.cell(row.line, &t.columns[i], c, m);
+                    None
+                }
             }
         };
-        let pos = match num(pos_col) {
-            Ok(p) => p,
-            Err(e) => {
-                errors.push(Error::new(FIELD, e));
-                continue;
+        let Some(pos) = num(pos_col) else { continue };
+        let mut vals = Vec::with_capacity(track_cols.len());
+        for &c in &track_cols {
+            match num(c) {
+                Some(v) => vals.push(v),
+                None => continue 'rows,
             }
-        };
+        }
         let angle = match circumference_mm {
             Some(c) if position == Position::ArcMm => pos / c * 360.0,
             _ => pos,
         };
         if angle < 0.0 {
-            errors.push(Error::new(FIELD, format!("line {}: the position must be 0 or more, got {pos}", row.line)));
-            continue;
-        }
-        if angle >= 360.0 * MAX_REVOLUTIONS as f64 + 1e-9 {
-            errors.push(Error::new(
-                FIELD,
-                format!("line {}: position {pos} is beyond {MAX_REVOLUTIONS} revolutions, the limit", row.line),
-            ));
-            continue;
-        }
-        if let Some(first) = seen.insert(angle.to_bits(), row.line) {
-            errors.push(Error::new(FIELD, format!("line {}: position {pos} repeats line {first}", row.line)));
-            continue;
-        }
-        let mut vals = Vec::with_capacity(track_cols.len());
-        for &c in &track_cols {
-            match num(c) {
-                Ok(v) => vals.push(v),
-                Err(e) => {
-                    errors.push(Error::new(FIELD, e));
-                    break;
-                }
-            }
-        }
-        if vals.len() == track_cols.len() {
+            problems.line(row.line, format!("the position must be 0 or more, got {pos}"));
+        } else if angle >= 360.0 * MAX_REVOLUTIONS as f64 + 1e-9 {
+            problems.line(row.line, format!("position {pos} is beyond {MAX_REVOLUTIONS} revolutions, the limit"));
+        } else if let Some(first) = seen.insert(angle.to_bits(), row.line) {
+            problems.line(row.line, format!("position {pos} repeats line {first}"));
+        } else {
             angles.push(angle);
             for (k, v) in vals.into_iter().enumerate() {
                 devs[k].push(v);
             }
         }
-        if errors.len() >= 20 {
-            break;
-        }
     }
-    if !errors.is_empty() {
-        return Err(Errors(errors));
-    }
+    problems.finish(&t)?;
     Ok(MeasuredProfile {
         position,
         tracks: track_cols.iter().map(|&i| t.columns[i].clone()).collect(),
         angles_deg: angles,
         deviations_um: devs,
-        notes: Vec::new(),
+        notes: t.notes.clone(),
     })
 }
 

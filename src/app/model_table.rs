@@ -4,7 +4,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::Errors;
+use crate::app::table;
+use crate::error::{Error, Errors};
+use crate::limits::clip;
 use crate::rotor::model::ProportionalDamping;
 use crate::rotor::{Disk, Material, RotorModel, ShaftElement, Support};
 
@@ -179,6 +181,34 @@ impl ModelTable {
     }
 }
 
+/// Reads a wheelset model file (JSON, SI units; [`RotorModel::from_json`]) with
+/// the short answer of a failed file ([`table::capped`]): at most
+/// [`table::MAX_LINE_ERRORS`] problems and the count of the rest, and, when the
+/// JSON does not parse on a line with a number written with a decimal comma
+/// (`"length_m": 0,5`), that cause. Every error's field is the model's path
+/// (`shaft[3].length_m`) or `model`.
+pub fn read_model_file(text: &str) -> Result<RotorModel, Errors> {
+    RotorModel::from_json(text).map_err(|e| {
+        let mut e = table::capped("model", "model", e);
+        if let Err(json) = serde_json::from_str::<serde_json::Value>(text) {
+            let line = text.lines().nth(json.line().saturating_sub(1)).unwrap_or("");
+            // The line without its quoted names and text.
+            let bare: String = line.split('"').step_by(2).collect::<Vec<_>>().join(" ");
+            if table::has_digit_comma_digit(&bare) {
+                e.0.push(Error::new(
+                    "model",
+                    format!(
+                        "Likely cause: a number with a decimal comma on line {} ('{}'): numbers in a model file take a decimal point (0.5, not 0,5).",
+                        json.line(),
+                        clip(line.trim())
+                    ),
+                ));
+            }
+        }
+        e
+    })
+}
+
 /// The table's column key for a model file's field: `shaft[3].length_m` →
 /// `shaft[3].length_mm`, `supports[1].stiffness_vertical_n_m` → `…_mn_m`, so the
 /// page marks the cell that was typed.
@@ -261,6 +291,26 @@ mod tests {
                 assert!(v[table][0].get(c[0].as_str().unwrap()).is_some(), "{table} {c}");
             }
         }
+    }
+
+    #[test]
+    fn a_model_file_that_fails_gives_a_short_answer() {
+        let mut m = WheelsetParameters::default().model();
+        for s in m.shaft.iter_mut() {
+            s.length_m = -1.0;
+        }
+        let e = read_model_file(&m.to_json()).unwrap_err();
+        assert_eq!(e.0.len(), table::MAX_LINE_ERRORS + 1, "{e}");
+        assert_eq!(e.0[0].field, "shaft[0].length_m");
+        assert_eq!(e.0[5].message, format!("… and {} more problems in the model file", m.shaft.len() - 5));
+        // A decimal comma in the JSON: the parser's position and the cause.
+        let text = WheelsetParameters::default().model().to_json().replacen("\"poisson_ratio\": 0.3", "\"poisson_ratio\": 0,3", 1);
+        assert!(text.contains("0,3"));
+        let e = read_model_file(&text).unwrap_err();
+        assert!(e.0[0].message.starts_with("model file is not valid"), "{e}");
+        assert!(e.0[1].message.starts_with("Likely cause: a number with a decimal comma on line "), "{e}");
+        assert!(e.0.iter().all(|x| x.field == "model"));
+        assert!(read_model_file(&WheelsetParameters::default().model().to_json()).is_ok());
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! page or read from a CSV file with the header `diameter_mm,speed_kmh,order`.
 
 use crate::critical::FieldRecord;
-use crate::error::Error;
+use crate::error::{Error, Errors};
 use crate::limits::{DIAMETER_MM, ORDER, SPEED_KMH};
 use crate::app::table;
 use crate::units::{kmh_to_m_s, mm_to_m};
@@ -37,36 +37,32 @@ impl RecordInput {
     }
 }
 
-/// Parses a records CSV. Errors name the line and the column.
-pub fn parse_csv(field: &str, text: &str) -> Result<Vec<RecordInput>, Error> {
-    let t = table::parse(field, "field records", text)?;
-    let col = |name: &str| {
-        t.column(field, name).map_err(|e| {
-            Error::new(
-                field,
-                format!("{}; expected the header {HEADER}", e.message),
-            )
-        })
-    };
-    let (id, iv, io) = (col("diameter_mm")?, col("speed_kmh")?, col("order")?);
-    if t.rows.is_empty() {
-        return Err(Error::new(
-            field,
-            "field records have a header but no records",
-        ));
+/// Parses a records CSV (a spreadsheet's export too: [`table`]). A file that
+/// fails gives at most [`table::MAX_LINE_ERRORS`] line errors, the count of the
+/// rest and the likely cause, each under `field`.
+pub fn parse_csv(field: &str, text: &str) -> Result<Vec<RecordInput>, Errors> {
+    let (t, mut problems) = table::parse(field, "field records", text)?;
+    let cols = t.require(&["diameter_mm", "speed_kmh", "order"], HEADER)?;
+    let (id, iv, io) = (cols[0], cols[1], cols[2]);
+    if t.rows.is_empty() && problems.is_empty() {
+        return Err(Error::new(field, "field records have a header but no records").into());
     }
-    t.rows
-        .iter()
-        .map(|row| {
-            let place = format!("line {}: ", row.line);
-            let at = |e: Error| Error::new(field, format!("{place}{}", e.message));
+    let mut out = Vec::with_capacity(t.rows.len());
+    for row in &t.rows {
+        let read = || -> Result<RecordInput, (usize, Error)> {
             Ok(RecordInput {
-                diameter_mm: DIAMETER_MM.parse(field, &row.cells[id]).map_err(at)?,
-                speed_kmh: SPEED_KMH.parse(field, &row.cells[iv]).map_err(at)?,
-                order: ORDER.parse_integer(field, &row.cells[io]).map_err(at)?,
+                diameter_mm: DIAMETER_MM.parse(field, &row.cells[id]).map_err(|e| (id, e))?,
+                speed_kmh: SPEED_KMH.parse(field, &row.cells[iv]).map_err(|e| (iv, e))?,
+                order: ORDER.parse_integer(field, &row.cells[io]).map_err(|e| (io, e))?,
             })
-        })
-        .collect()
+        };
+        match read() {
+            Ok(r) => out.push(r),
+            Err((i, e)) => problems.cell(row.line, &t.columns[i], &row.cells[i], e.message),
+        }
+    }
+    problems.finish(&t)?;
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -89,31 +85,31 @@ mod tests {
     #[test]
     fn errors_carry_line_numbers() {
         let e =
-            parse_csv("r", "diameter_mm,speed_kmh,order\n915,300,20\n875,abc,19\n").unwrap_err();
+            parse_csv("r", "diameter_mm,speed_kmh,order\n915,300,20\n875,abc,19\n").unwrap_err().0.remove(0);
         assert!(
             e.message.starts_with("line 3: speed must be a number"),
             "{}",
             e.message
         );
-        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n9200,300,20\n").unwrap_err();
+        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n9200,300,20\n").unwrap_err().0.remove(0);
         assert_eq!(
             e.message,
             "line 2: wheel diameter must be between 300 and 1500 mm, got 9200"
         );
-        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n915,300,20.5\n").unwrap_err();
+        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n915,300,20.5\n").unwrap_err().0.remove(0);
         assert!(
             e.message
                 .starts_with("line 2: polygon order must be a whole number"),
             "{}",
             e.message
         );
-        let e = parse_csv("r", "diameter,speed_kmh,order\n915,300,20\n").unwrap_err();
+        let e = parse_csv("r", "diameter,speed_kmh,order\n915,300,20\n").unwrap_err().0.remove(0);
         assert!(
             e.message.contains("no column 'diameter_mm'"),
             "{}",
             e.message
         );
-        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n").unwrap_err();
+        let e = parse_csv("r", "diameter_mm,speed_kmh,order\n").unwrap_err().0.remove(0);
         assert!(e.message.contains("no records"), "{}", e.message);
     }
 }

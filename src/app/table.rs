@@ -1,15 +1,40 @@
-//! Reading the small numeric CSV files people bring: a header line naming the
-//! columns, then rows. Blank lines and lines starting with '#' are skipped, a
-//! UTF-8 byte-order mark and CRLF line ends are accepted, and every complaint
-//! carries the 1-based line number of the file as the user sees it.
+//! Reading the small numeric CSV files people bring (profiles, fleets, field
+//! records), and the one way a file that fails is reported.
+//!
+//! **What is read.** A header line naming the columns, then rows. The columns
+//! are separated by commas, semicolons or tabs: the one of the three the header
+//! holds most often (ties: tab, then semicolon), or the one an Excel `sep=;`
+//! first line names. Cells may be wrapped in double quotes (`""` is a quote; a
+//! delimiter inside quotes belongs to the cell). A number may have a decimal
+//! comma instead of a point (`0,5`, [`crate::limits::parse_number`]): in a
+//! semicolon or tab file, and in a quoted cell of a comma file; an unquoted
+//! `0,5` in a comma file is two cells, and the report says so. Accepted as a
+//! spreadsheet writes them: a UTF-8 byte-order mark, CRLF or CR line ends,
+//! blank lines and lines of empty cells (`;;`), lines starting with `#`,
+//! trailing empty columns (`;;` at the end of every line), and one units row
+//! right after the header (`deg;µm`: no number in it, every cell a unit),
+//! which is skipped and noted. Column names are matched ignoring case, and
+//! spaces, hyphens and brackets around a unit: `Diameter [mm]` is `diameter_mm`,
+//! `Speed (km/h)` is `speed_kmh`, `Angle [°]` is `angle_deg`, `µm` is `um`.
+//!
+//! **What a failed file says** ([`FileErrors`]): at most [`MAX_LINE_ERRORS`]
+//! line errors (the first, with the file's own 1-based line numbers), then
+//! "… and N more lines with errors", then one sentence on the likely cause when
+//! the errors show one: decimal commas in a comma file, a thousands separator,
+//! units in the cells, text in a numeric column, empty cells, rows that do not
+//! match the header, a missing or misspelt header, columns separated by spaces,
+//! a UTF-16 file. Every error carries the reader's field (`profile`, `fleet`,
+//! `records`), so the page shows them under the file.
 
-use crate::error::Error;
-use crate::limits::clip;
+use crate::error::{Error, Errors};
+use crate::limits::{clip, parse_number};
 
 /// Largest file accepted, in bytes.
 pub const MAX_BYTES: usize = 10 * 1024 * 1024;
 /// Most data rows accepted.
 pub const MAX_ROWS: usize = 200_000;
+/// Line errors a failed file lists; the rest are counted.
+pub const MAX_LINE_ERRORS: usize = 5;
 
 /// A parsed table: the header's column names (trimmed, lower case) and the data
 /// rows, each with its line number.
@@ -17,6 +42,15 @@ pub const MAX_ROWS: usize = 200_000;
 pub struct Table {
     pub columns: Vec<String>,
     pub rows: Vec<Row>,
+    /// The column delimiter found: ',', ';' or '\t'.
+    pub delimiter: char,
+    /// The header's line in the file.
+    pub header_line: u64,
+    /// What the reader did that a user should know (a units row skipped).
+    pub notes: Vec<String>,
+    field: String,
+    /// Values in the first row that did not match the header's width, if any.
+    first_row_width: Option<usize>,
 }
 
 #[derive(Debug, Clone)]
@@ -25,18 +59,122 @@ pub struct Row {
     pub cells: Vec<String>,
 }
 
+/// A column name as compared: lower case; spaces, hyphens, dots and brackets
+/// as one '_'; '/' dropped; µ as u, ° as deg. `Diameter [mm]` is `diameter_mm`,
+/// `Speed (km/h)` is `speed_kmh`, `Angle [°]` is `angle_deg`.
+fn normalise(name: &str) -> String {
+    let mut out = String::new();
+    for c in name.chars() {
+        match c {
+            ' ' | '-' | '.' | '_' | '\u{a0}' | '[' | ']' | '(' | ')' | '{' | '}' => {
+                if !out.is_empty() && !out.ends_with('_') {
+                    out.push('_');
+                }
+            }
+            '/' => {}
+            'µ' | 'μ' => out.push('u'),
+            '°' => out.push_str("deg"),
+            c => out.extend(c.to_lowercase()),
+        }
+    }
+    out.trim_end_matches('_').to_string()
+}
+
+/// Edit distance of two short names (for a misspelt column).
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1];
+        for (j, &cb) in b.iter().enumerate() {
+            cur.push((prev[j] + usize::from(ca != cb)).min(prev[j + 1] + 1).min(cur[j] + 1));
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
 impl Table {
-    /// Index of a required column, or an error that lists what the file has.
-    pub fn column(&self, field: &str, name: &str) -> Result<usize, Error> {
-        self.columns.iter().position(|c| c == name).ok_or_else(|| {
-            Error::new(
-                field,
-                format!(
-                    "line 1: the header has no column '{name}' (found: {})",
-                    clip(&self.columns.join(","))
-                ),
-            )
-        })
+    /// Index of a column by name (see [`normalise`]), if the header has it.
+    pub fn find(&self, name: &str) -> Option<usize> {
+        let want = normalise(name);
+        self.columns.iter().position(|c| c == name).or_else(|| self.columns.iter().position(|c| normalise(c) == want))
+    }
+
+    /// Indices of required columns, or one error naming every missing one, what the
+    /// header has, `expected` (the header wanted, "wheel_id,diameter_mm,speed_kmh")
+    /// and the likely cause.
+    pub fn require(&self, names: &[&str], expected: &str) -> Result<Vec<usize>, Errors> {
+        let found: Vec<Option<usize>> = names.iter().map(|n| self.find(n)).collect();
+        if found.iter().all(Option::is_some) {
+            return Ok(found.into_iter().flatten().collect());
+        }
+        let missing: Vec<&str> = names.iter().zip(&found).filter(|(_, f)| f.is_none()).map(|(n, _)| *n).collect();
+        let list: Vec<String> = missing.iter().map(|n| format!("'{n}'")).collect();
+        let s = if missing.len() == 1 { "" } else { "s" };
+        Err(self.missing(&format!("column{s} {}", list.join(", ")), &missing, expected))
+    }
+
+    /// The error for a header without `wanted` (words: "a column 'angle_deg' or
+    /// 'arc_mm'"), whose names are `names`, with what it has and the likely cause.
+    pub fn missing(&self, wanted: &str, names: &[&str], expected: &str) -> Errors {
+        let mut e = vec![Error::new(
+            &self.field,
+            format!(
+                "line {}: the header has no {wanted} (found: {}); expected {expected}",
+                self.header_line,
+                clip(&joined(&self.columns, self.delimiter))
+            ),
+        )];
+        if let Some(cause) = self.header_cause(names) {
+            e.push(Error::new(&self.field, cause));
+        }
+        Errors(e)
+    }
+
+    /// Why the header lacks a column, when it shows.
+    fn header_cause(&self, names: &[&str]) -> Option<String> {
+        if !self.columns.is_empty() && self.columns.iter().all(|c| parse_number(c).is_some()) {
+            return Some(format!(
+                "Likely cause: the file has no header line: line {} holds numbers, but the first line must name the columns.",
+                self.header_line
+            ));
+        }
+        if self.columns.len() == 1 {
+            let h = &self.columns[0];
+            if self.first_row_width.is_some_and(|n| n > 1) {
+                return Some(format!(
+                    "Likely cause: line {} ('{}') is read as the header but names one column while the rows have more: is it a title? The header must be the first line that is not blank or a '#' comment.",
+                    self.header_line,
+                    clip(h)
+                ));
+            }
+            if h.contains('|') {
+                return Some("Likely cause: the columns are separated by '|': separate them with commas, semicolons or tabs.".into());
+            }
+            if h.split_whitespace().count() > 1 {
+                return Some("Likely cause: the columns are separated by spaces: separate them with commas, semicolons or tabs.".into());
+            }
+        }
+        for n in names {
+            let want = normalise(n);
+            if let Some(c) = self.columns.iter().find(|c| {
+                let have = normalise(c);
+                !have.is_empty() && distance(&have, &want) <= 2.max(want.chars().count() / 5)
+            }) {
+                return Some(format!("Likely cause: a misspelt column name: '{}' for '{n}'?", clip(c)));
+            }
+        }
+        None
+    }
+}
+
+/// Column names as a message shows them: joined by the file's delimiter (a tab as ", ").
+fn joined(columns: &[String], delimiter: char) -> String {
+    if delimiter == '\t' {
+        columns.join(", ")
+    } else {
+        columns.join(&delimiter.to_string())
     }
 }
 
@@ -49,104 +187,494 @@ pub fn check_size(field: &str, what: &str, bytes: f64) -> Result<(), Error> {
     }
 }
 
-/// Parses CSV text. `what` names the file in messages ("field records").
-///
-/// The delimiter is a comma, or a semicolon when the header line has semicolons
-/// and no commas. Cells are trimmed and may be wrapped in double quotes.
-pub fn parse(field: &str, what: &str, text: &str) -> Result<Table, Error> {
-    check_size(field, what, text.len() as f64)?;
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut columns: Option<Vec<String>> = None;
-    let mut delimiter = ',';
-    let mut rows = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let line = i as u64 + 1;
-        let body = raw.trim();
-        if body.is_empty() || body.starts_with('#') {
-            continue;
-        }
-        match &columns {
-            None => {
-                if body.contains(';') && !body.contains(',') {
-                    delimiter = ';';
-                }
-                columns = Some(
-                    split(body, delimiter)
-                        .map(|c| c.to_ascii_lowercase())
-                        .collect(),
-                );
-            }
-            Some(cols) => {
-                let cells: Vec<String> = split(body, delimiter).collect();
-                if cells.len() != cols.len() {
-                    return Err(Error::new(
-                        field,
-                        format!(
-                            "line {line}: expected {} values ({}), found {}",
-                            cols.len(),
-                            clip(&cols.join(",")),
-                            cells.len()
-                        ),
-                    ));
-                }
-                if rows.len() == MAX_ROWS {
-                    return Err(Error::new(
-                        field,
-                        format!("{what} has more than {MAX_ROWS} rows; the limit is {MAX_ROWS}"),
-                    ));
-                }
-                rows.push(Row { line, cells });
-            }
+/// The delimiter of a header line: the most frequent of tab, ';' and ',' outside
+/// quotes (ties: tab, then ';'); ',' when it has none.
+fn delimiter_of(header: &str) -> char {
+    let mut quoted = false;
+    let (mut tabs, mut semis, mut commas) = (0, 0, 0);
+    for c in header.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            '\t' if !quoted => tabs += 1,
+            ';' if !quoted => semis += 1,
+            ',' if !quoted => commas += 1,
+            _ => {}
         }
     }
-    let Some(columns) = columns else {
-        return Err(Error::new(
-            field,
-            format!("the {what} file is empty: expected a header line and rows"),
-        ));
-    };
-    Ok(Table { columns, rows })
+    if tabs > 0 && tabs >= semis && tabs >= commas {
+        '\t'
+    } else if semis > 0 && semis >= commas {
+        ';'
+    } else {
+        ','
+    }
 }
 
-fn split(line: &str, delimiter: char) -> impl Iterator<Item = String> + '_ {
-    line.split(delimiter).map(|c| {
-        let c = c.trim();
-        c.strip_prefix('"')
-            .and_then(|c| c.strip_suffix('"'))
-            .unwrap_or(c)
-            .trim()
-            .to_string()
-    })
+/// The cells of one line, trimmed, quotes removed.
+fn split_cells(line: &str, delimiter: char) -> Vec<String> {
+    let mut cells = Vec::new();
+    let mut cur = String::new();
+    let mut quoted = false;
+    let mut was_quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        if quoted {
+            if c == '"' {
+                if chars.peek() == Some(&'"') {
+                    chars.next();
+                    cur.push('"');
+                } else {
+                    quoted = false;
+                }
+            } else {
+                cur.push(c);
+            }
+        } else if c == delimiter {
+            cells.push(cur.trim().to_string());
+            cur.clear();
+            was_quoted = false;
+        } else if c == '"' && !was_quoted && cur.trim().is_empty() {
+            quoted = true;
+            was_quoted = true;
+            cur.clear();
+        } else {
+            cur.push(c);
+        }
+    }
+    cells.push(cur.trim().to_string());
+    cells
+}
+
+/// Whether a cell reads as a unit: `mm`, `[deg]`, `(µm)`, `km/h`, `°`, `dB`, `m/s²`.
+fn looks_like_unit(cell: &str) -> bool {
+    let c = cell.trim().trim_start_matches(['[', '(']).trim_end_matches([']', ')']).trim();
+    !c.is_empty()
+        && c.chars().count() <= 12
+        && parse_number(c).is_none()
+        && c.chars().next().is_some_and(|f| !f.is_ascii_digit())
+        && c.chars().all(|x| x.is_alphabetic() || "°%/·*^²³-_ .123".contains(x))
+}
+
+/// Parses CSV text (see the module's notes). `what` names the file in messages
+/// ("field records"). Rows whose width does not match the header are left out of
+/// the table and reported in the returned [`FileErrors`], where the reader adds
+/// its own complaints before [`FileErrors::finish`]. A file that cannot be read at
+/// all (empty, too large, UTF-16) is an error at once.
+pub fn parse(field: &str, what: &str, text: &str) -> Result<(Table, FileErrors), Errors> {
+    check_size(field, what, text.len() as f64)?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    if text.starts_with("\u{fffd}\u{fffd}") || text.chars().take(200).filter(|&c| c == '\0').count() > 2 {
+        return Err(Error::new(
+            field,
+            format!("the {what} file is UTF-16 text (Excel's 'Unicode text'): save it as 'CSV UTF-8' or 'CSV (semicolon separated)'"),
+        )
+        .into());
+    }
+    let mut problems = FileErrors::new(field, what);
+    let mut table: Option<Table> = None;
+    let mut forced: Option<char> = None;
+    let mut units_checked = false;
+    let lines: Box<dyn Iterator<Item = &str>> =
+        if text.contains('\n') { Box::new(text.split('\n')) } else { Box::new(text.split('\r')) };
+    for (i, raw) in lines.enumerate() {
+        let line = i as u64 + 1;
+        let body = raw.trim_matches(|c: char| c == '\r' || c.is_whitespace() && c != '\t');
+        if body.trim().is_empty() || body.starts_with('#') {
+            continue;
+        }
+        let Some(t) = table.as_mut() else {
+            if forced.is_none() {
+                if let Some(d) = body.strip_prefix("sep=").and_then(|d| d.chars().next()) {
+                    forced = Some(d);
+                    continue;
+                }
+            }
+            let delimiter = forced.unwrap_or_else(|| delimiter_of(body));
+            let mut columns: Vec<String> = split_cells(body, delimiter).into_iter().map(|c| c.to_lowercase()).collect();
+            while columns.len() > 1 && columns.last().is_some_and(String::is_empty) {
+                columns.pop();
+            }
+            table = Some(Table {
+                columns,
+                rows: Vec::new(),
+                delimiter,
+                header_line: line,
+                notes: Vec::new(),
+                field: field.to_string(),
+                first_row_width: None,
+            });
+            continue;
+        };
+        let mut cells = split_cells(body, t.delimiter);
+        if cells.iter().all(String::is_empty) {
+            continue;
+        }
+        let width = t.columns.len();
+        if cells.len() > width && cells[width..].iter().all(String::is_empty) {
+            cells.truncate(width);
+        }
+        if !units_checked {
+            units_checked = true;
+            if cells.len() == width && cells.iter().all(|c| c.is_empty() || looks_like_unit(c)) {
+                t.notes.push(format!("line {line} ({}) is read as a units row and skipped", clip(&cells.join(" "))));
+                continue;
+            }
+        }
+        if cells.len() != width {
+            t.first_row_width.get_or_insert(cells.len());
+            problems.width(line, &t.columns, t.delimiter, &cells, body);
+            continue;
+        }
+        if t.rows.len() == MAX_ROWS {
+            return Err(Error::limit(field, format!("{what} has more than {MAX_ROWS} rows; the limit is {MAX_ROWS}")).into());
+        }
+        t.rows.push(Row { line, cells });
+    }
+    let Some(table) = table else {
+        return Err(Error::new(field, format!("the {what} file is empty: expected a header line and rows")).into());
+    };
+    Ok((table, problems))
+}
+
+/// What a cell that failed shows about the file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// An unquoted decimal comma in a comma file: the row has more cells than the header.
+    SplitDecimal,
+    /// The row has another number of cells than the header.
+    Width,
+    /// `1.234,5`, `1,234.5`, `1 234,5`.
+    Thousands,
+    /// `915 mm`.
+    Unit,
+    /// Text where a number belongs.
+    Text,
+    Empty,
+}
+
+#[derive(Debug, Clone)]
+struct Sample {
+    line: u64,
+    column: String,
+    cell: String,
+}
+
+/// The problems found reading one file. The first [`MAX_LINE_ERRORS`] errors (by
+/// line) are kept as they are, the others counted by line, and what they show
+/// about the file is tallied, so that a file failing on every one of 200,000 lines
+/// costs a few counters and gives a short answer ([`FileErrors::finish`]).
+#[derive(Debug, Clone)]
+pub struct FileErrors {
+    field: String,
+    what: String,
+    /// (line, message), at most MAX_LINE_ERRORS, the lowest lines.
+    shown: Vec<(u64, String)>,
+    /// Lines with errors (each reader reports its lines in order).
+    lines: usize,
+    last_line: Option<u64>,
+    counts: Vec<(Kind, usize, Sample)>,
+    /// Width errors: the header's width and the widths found (one value when all agree).
+    widths: Option<(usize, Option<usize>)>,
+}
+
+impl FileErrors {
+    pub fn new(field: &str, what: &str) -> Self {
+        Self { field: field.to_string(), what: what.to_string(), shown: Vec::new(), lines: 0, last_line: None, counts: Vec::new(), widths: None }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.lines == 0
+    }
+
+    /// Lines with errors so far.
+    pub fn lines(&self) -> usize {
+        self.lines
+    }
+
+    /// A problem on `line` of the file; `message` without the "line N: " prefix.
+    pub fn line(&mut self, line: u64, message: impl Into<String>) {
+        if self.last_line != Some(line) {
+            self.lines += 1;
+            self.last_line = Some(line);
+        }
+        if self.shown.len() < MAX_LINE_ERRORS || self.shown.last().is_some_and(|(l, _)| *l > line) {
+            let at = self.shown.partition_point(|(l, _)| *l <= line);
+            self.shown.insert(at, (line, message.into()));
+            self.shown.truncate(MAX_LINE_ERRORS);
+        }
+    }
+
+    /// A cell of `column` that could not be read as `message` says; the cell's text
+    /// tells the likely cause.
+    pub fn cell(&mut self, line: u64, column: &str, cell: &str, message: impl Into<String>) {
+        let kind = classify(cell);
+        if let Some(kind) = kind {
+            self.tally(kind, line, column, cell);
+        }
+        self.line(line, message);
+    }
+
+    fn tally(&mut self, kind: Kind, line: u64, column: &str, cell: &str) {
+        match self.counts.iter_mut().find(|(k, _, s)| *k == kind && (kind != Kind::Text && kind != Kind::Empty || s.column == column)) {
+            Some((_, n, _)) => *n += 1,
+            None => self.counts.push((kind, 1, Sample { line, column: column.to_string(), cell: clip(cell) })),
+        }
+    }
+
+    /// A row of `cells` where the header names `columns`.
+    fn width(&mut self, line: u64, columns: &[String], delimiter: char, cells: &[String], body: &str) {
+        let (want, found) = (columns.len(), cells.len());
+        let split_decimal = delimiter == ',' && found > want && has_digit_comma_digit(body);
+        self.tally(if split_decimal { Kind::SplitDecimal } else { Kind::Width }, line, "", body);
+        self.widths = Some(match self.widths {
+            None => (want, Some(found)),
+            Some((w, Some(f))) if f == found => (w, Some(f)),
+            Some((w, _)) => (w, None),
+        });
+        let d = if delimiter == '\t' { "tab".to_string() } else { format!("'{delimiter}'") };
+        self.line(line, format!("expected {want} values ({}) separated by {d}, found {found}", clip(&joined(columns, delimiter))));
+    }
+
+    /// Ok when nothing was reported; otherwise the errors: the first
+    /// [`MAX_LINE_ERRORS`] line errors, "… and N more lines with errors", and the
+    /// likely cause when one shows.
+    pub fn finish(self, table: &Table) -> Result<(), Errors> {
+        if self.lines == 0 {
+            return Ok(());
+        }
+        let mut out: Vec<Error> = self.shown.iter().map(|(l, m)| Error::new(&self.field, format!("line {l}: {m}"))).collect();
+        let shown_lines = {
+            let mut l: Vec<u64> = self.shown.iter().map(|(l, _)| *l).collect();
+            l.dedup();
+            l.len()
+        };
+        let more = self.lines.saturating_sub(shown_lines);
+        if more > 0 {
+            let s = if more == 1 { "line" } else { "lines" };
+            out.push(Error::new(&self.field, format!("… and {more} more {s} with errors")));
+        }
+        if let Some(cause) = self.cause(table) {
+            out.push(Error::new(&self.field, cause));
+        }
+        Err(Errors(out))
+    }
+
+    /// The likely cause: the kind of problem on the most lines, when it explains
+    /// at least half of them. A number cut in two by a comma, a thousands separator
+    /// or a unit in a cell is the cause even on one line; text, an empty cell or a
+    /// row of another width only when it repeats (one is a typo).
+    fn cause(&self, table: &Table) -> Option<String> {
+        let (kind, n, s) = self
+            .counts
+            .iter()
+            .find(|(k, _, _)| *k == Kind::SplitDecimal)
+            .or_else(|| self.counts.iter().max_by_key(|(_, n, _)| *n))?;
+        let repeats = matches!(kind, Kind::SplitDecimal | Kind::Thousands | Kind::Unit) || *n >= 2;
+        if !repeats || *kind != Kind::SplitDecimal && 2 * n < self.lines {
+            return None;
+        }
+        let what = &self.what;
+        Some(match kind {
+            Kind::SplitDecimal => format!(
+                "Likely cause: the file has decimal commas and commas between the columns too, so each number is cut in two (line {}: '{}'). Save it with ';' between the columns (the CSV of a German or French spreadsheet) or with decimal points.",
+                s.line, s.cell
+            ),
+            Kind::Width => match self.widths {
+                Some((want, Some(found))) => format!(
+                    "Likely cause: the header names {want} columns but the rows have {found} values: check the header line (line {}) and that the columns are separated by {}.",
+                    table.header_line,
+                    if table.delimiter == '\t' { "tabs".to_string() } else { format!("'{}'", table.delimiter) }
+                ),
+                _ => return None,
+            },
+            Kind::Thousands => format!(
+                "Likely cause: numbers with a thousands separator ('{}' on line {}): save the {what} file without thousands separators.",
+                s.cell, s.line
+            ),
+            Kind::Unit => format!(
+                "Likely cause: the cells hold a unit after the number ('{}' in column '{}'): only the number belongs in the cell, the column's name gives the unit.",
+                s.cell, s.column
+            ),
+            Kind::Text => format!(
+                "Likely cause: column '{}' holds text, not numbers ('{}' on line {}): check that the header names the columns in the order of the data.",
+                s.column, s.cell, s.line
+            ),
+            Kind::Empty => format!("Likely cause: column '{}' is empty on {n} lines: fill it in or delete those rows.", s.column),
+        })
+    }
+}
+
+/// Whether a line holds a comma between two digits.
+pub(crate) fn has_digit_comma_digit(text: &str) -> bool {
+    let b = text.as_bytes();
+    (1..b.len().saturating_sub(1)).any(|i| b[i] == b',' && b[i - 1].is_ascii_digit() && b[i + 1].is_ascii_digit())
+}
+
+/// What a cell that is not an acceptable number looks like (None: it is a number,
+/// so its value was the problem).
+fn classify(cell: &str) -> Option<Kind> {
+    let c = cell.trim();
+    if c.is_empty() {
+        return Some(Kind::Empty);
+    }
+    if parse_number(c).is_some() {
+        return None;
+    }
+    let digits_and_marks = c.chars().all(|x| x.is_ascii_digit() || ".,'  \u{a0}\u{202f}+-".contains(x));
+    if digits_and_marks && c.chars().any(|x| x.is_ascii_digit()) {
+        return Some(Kind::Thousands);
+    }
+    let num_end = c.find(|x: char| !(x.is_ascii_digit() || ".,+-eE".contains(x))).unwrap_or(c.len());
+    if num_end > 0 && parse_number(&c[..num_end]).is_some() && looks_like_unit(&c[num_end..]) {
+        return Some(Kind::Unit);
+    }
+    Some(Kind::Text)
+}
+
+/// At most [`MAX_LINE_ERRORS`] of a file's `errors` (a model file's checks), then
+/// "… and N more problems in the `what` file" under `field`: the short answer of
+/// [`FileErrors`] for problems that are not by line.
+pub fn capped(field: &str, what: &str, errors: Errors) -> Errors {
+    let n = errors.0.len();
+    if n <= MAX_LINE_ERRORS + 1 {
+        return errors;
+    }
+    let mut out: Vec<Error> = errors.0.into_iter().take(MAX_LINE_ERRORS).collect();
+    let more = n - MAX_LINE_ERRORS;
+    out.push(Error::new(field, format!("… and {more} more problems in the {what} file")));
+    Errors(out)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn table(text: &str) -> Table {
+        let (t, p) = parse("f", "x", text).unwrap();
+        p.finish(&t).unwrap();
+        t
+    }
+
     #[test]
     fn reads_header_rows_and_line_numbers() {
-        let t = parse("f", "x", "\u{feff}# comment\r\na, B\r\n\r\n1,2\r\n3,4\r\n").unwrap();
+        let t = table("\u{feff}# comment\r\na, B\r\n\r\n1,2\r\n3,4\r\n");
         assert_eq!(t.columns, vec!["a", "b"]);
         assert_eq!(t.rows.len(), 2);
         assert_eq!(t.rows[0].line, 4);
         assert_eq!(t.rows[1].cells, vec!["3", "4"]);
+        assert_eq!(t.header_line, 2);
     }
 
     #[test]
     fn wrong_width_names_the_line() {
-        let e = parse("f", "x", "a,b\n1,2\n3\n").unwrap_err();
-        assert_eq!(e.message, "line 3: expected 2 values (a,b), found 1");
+        let (t, p) = parse("f", "x", "a,b\n1,2\n3\n").unwrap();
+        let e = p.finish(&t).unwrap_err();
+        assert_eq!(e.0[0].message, "line 3: expected 2 values (a,b) separated by ',', found 1");
+        assert_eq!(e.0[0].field, "f");
     }
 
     #[test]
-    fn semicolons_and_quotes() {
-        let t = parse("f", "x", "a;b\n\"1\";2\n").unwrap();
+    fn semicolons_tabs_quotes_and_spreadsheet_leftovers() {
+        let t = table("a;b\n\"1\";2\n");
         assert_eq!(t.rows[0].cells, vec!["1", "2"]);
+        // A German export: sep= line, units row, trailing empty columns, empty rows, CR ends.
+        let t = table("sep=;\r\"Angle [°]\";\"Deviation [µm]\";;\rdeg;µm;;\r0,0;1,5;;\r;;;\r\"0,5\";\"1;7\";;\r");
+        assert_eq!(t.delimiter, ';');
+        assert_eq!(t.columns, vec!["angle [°]", "deviation [µm]"]);
+        assert_eq!(t.find("angle_deg"), Some(0));
+        assert_eq!(t.find("deviation_um"), Some(1));
+        assert_eq!(t.find("deviation"), None);
+        for (name, key) in [("Diameter [mm]", "diameter_mm"), ("Speed (km/h)", "speed_kmh"), ("Wheel ID", "wheel_id"), ("measured-level dB", "measured_level_db")] {
+            assert_eq!(normalise(name), key);
+        }
+        assert_eq!(t.rows.len(), 2);
+        assert_eq!(t.rows[1].cells, vec!["0,5", "1;7"]);
+        assert!(t.notes[0].starts_with("line 3 (deg µm) is read as a units row"), "{:?}", t.notes);
+        let t = table("a\tb\n1,5\t2\n");
+        assert_eq!((t.delimiter, t.rows[0].cells.clone()), ('\t', vec!["1,5".to_string(), "2".to_string()]));
+        // A quoted decimal comma in a comma file is one cell; "" is a quote.
+        let t = table("id,b\n\"x \"\"1\"\"\",\"2,5\"\n");
+        assert_eq!(t.rows[0].cells, vec!["x \"1\"", "2,5"]);
+        // A first row with numbers is data, not units.
+        assert!(table("a;b\n1;mm\n").notes.is_empty());
     }
 
     #[test]
     fn empty_is_an_error() {
         assert!(parse("f", "x", "").is_err());
         assert!(parse("f", "x", "\n\n# only comments\n").is_err());
+        let e = parse("f", "x", "\u{fffd}\u{fffd}a\0,\0b\0").unwrap_err();
+        assert!(e.0[0].message.contains("UTF-16"), "{e}");
+    }
+
+    #[test]
+    fn many_failed_lines_give_five_a_count_and_the_cause() {
+        // Decimal commas in a comma file: every row has four cells.
+        let text = format!("a,b\n{}", (0..720).map(|k| format!("{},5,1,{}\n", k, k % 10)).collect::<String>());
+        let (t, p) = parse("profile", "profile", &text).unwrap();
+        let e = p.finish(&t).unwrap_err();
+        assert_eq!(e.0.len(), 7, "{e}");
+        assert!(e.0.iter().all(|x| x.field == "profile"));
+        assert_eq!(e.0[5].message, "… and 715 more lines with errors");
+        assert!(e.0[6].message.contains("decimal commas and commas between the columns"), "{}", e.0[6].message);
+        assert!(e.to_string().len() < 1000, "{}", e.to_string().len());
+    }
+
+    #[test]
+    fn the_first_lines_are_shown_whatever_order_they_are_reported_in() {
+        let (t, mut p) = parse("f", "x", "a,b\n1,2\n3,4\n").unwrap();
+        for l in [10, 11, 12, 13, 14, 15, 2, 3] {
+            p.line(l, "bad");
+        }
+        let e = p.finish(&t).unwrap_err();
+        let lines: Vec<&str> = e.0.iter().map(|x| x.message.as_str()).collect();
+        assert_eq!(lines, ["line 2: bad", "line 3: bad", "line 10: bad", "line 11: bad", "line 12: bad", "… and 3 more lines with errors"]);
+    }
+
+    #[test]
+    fn causes_from_the_cells() {
+        let cause = |cells: &[&str]| {
+            let (t, mut p) = parse("f", "x", "a,b\n1,2\n").unwrap();
+            for (i, c) in cells.iter().enumerate() {
+                p.cell(i as u64 + 2, "b", c, "bad");
+            }
+            p.finish(&t).unwrap_err().0.last().unwrap().message.clone()
+        };
+        assert!(cause(&["1.234,5", "2.345,0"]).contains("thousands separator ('1.234,5'"));
+        assert!(cause(&["915 mm", "916 mm"]).contains("unit after the number ('915 mm' in column 'b')"));
+        assert!(cause(&["n/a", "x"]).contains("column 'b' holds text"));
+        assert!(cause(&["", ""]).contains("column 'b' is empty on 2 lines"));
+        // One text cell is a typo, one thousands separator is a habit.
+        assert_eq!(cause(&["oops"]), "line 2: bad");
+        assert!(cause(&["1.234,5"]).starts_with("Likely cause: numbers with a thousands separator"));
+        // A value out of range shows no cause.
+        assert_eq!(cause(&["9200"]), "line 2: bad");
+    }
+
+    #[test]
+    fn header_causes() {
+        let missing = |text: &str| {
+            let (t, _) = parse("f", "x", text).unwrap();
+            let e = t.require(&["angle_deg", "deviation_um"], "angle_deg,deviation_um").unwrap_err();
+            e.to_string()
+        };
+        assert!(missing("0,1.5\n1,1.7\n").contains("no header line"), "{}", missing("0,1.5\n1,1.7\n"));
+        assert!(missing("angle_deg deviation_um\n0 1\n").contains("separated by spaces"));
+        assert!(missing("Messung Rad 3\n0,1\n").contains("is it a title?"));
+        assert!(missing("Messung\n0,1\n").contains("is it a title?"));
+        assert!(missing("angle_deg|deviation_um\n0|1\n").contains("separated by '|'"));
+        let m = missing("angel_deg,deviation_um\n0,1\n");
+        assert!(m.starts_with("line 1: the header has no column 'angle_deg' (found: angel_deg,deviation_um); expected angle_deg,deviation_um"), "{m}");
+        assert!(m.contains("misspelt column name: 'angel_deg' for 'angle_deg'?"), "{m}");
+    }
+
+    #[test]
+    fn model_style_errors_are_capped() {
+        let many = Errors((0..20).map(|i| Error::new(&format!("shaft[{i}].length_m"), "bad")).collect());
+        let c = capped("model", "model", many);
+        assert_eq!(c.0.len(), 6);
+        assert_eq!(c.0[5].message, "… and 15 more problems in the model file");
+        let few = Errors((0..6).map(|_| Error::new("x", "bad")).collect());
+        assert_eq!(capped("model", "model", few).0.len(), 6);
     }
 }

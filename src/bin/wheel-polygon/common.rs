@@ -100,7 +100,7 @@ pub fn model(command: &str, path: Option<&str>) -> Result<RotorModel, Failure> {
     })?;
     let bytes = std::fs::read(path).map_err(|e| Failure(format!("cannot read model file '{path}': {e}")))?;
     let text = String::from_utf8(bytes).map_err(|_| Failure(format!("model file '{path}' is not UTF-8 text")))?;
-    RotorModel::from_json(&text).map_err(|e| with_path(path, e))
+    wheel_polygon::app::model_table::read_model_file(&text).map_err(|e| with_path(path, e))
 }
 
 /// A quantity `command` cannot do without, checked against its limit.
