@@ -290,7 +290,7 @@ fn measured_profile_and_fleet_in_the_browser() {
 }
 
 #[wasm_bindgen_test]
-fn files_that_fail_tell_the_page() {
+fn files_that_fail_tell_the_page_and_the_fleet_has_one_order() {
     // A fleet file with no wheel is an error under `fleet`, not an empty table.
     let e = web::FleetTable::new(t("wheel_id,diameter_mm,speed_kmh\n"), Some(580.0)).err().unwrap();
     let errors = Array::from(&get(&e, "errors"));
@@ -306,6 +306,14 @@ fn files_that_fail_tell_the_page() {
     assert!(errors.iter().all(|x| get(&x, "field").as_string().unwrap() == "fleet"));
     assert_eq!(get(&errors.get(5), "message").as_string().unwrap(), "… and 715 more lines with errors");
     assert!(error_message(&e).len() < 1000);
+    // Ties at risk 100: the view the page shows and the CSV in one order, least wear left first.
+    let text = "wheel_id,diameter_mm,speed_kmh,measured_order,measured_level_db\nfar,915,300,20,60\nnear,914.8,300,20,60\nmid,914.9,300,20,60\n";
+    let ft = web::FleetTable::new(t(text), Some(580.0)).unwrap();
+    let view: Vec<String> = Array::from(&get(&ft.view(t("risk"), true, t(""), 10).unwrap(), "rows")).iter().map(|r| get(&r, "wheel_id").as_string().unwrap()).collect();
+    let csv = ft.csv();
+    let exported: Vec<&str> = csv.lines().skip(2).map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(view, exported);
+    assert_eq!(view, ["near", "mid", "far"]);
     // The size check names the file's field.
     let e = web::check_table_file_size(1e9, t("fleet")).unwrap_err();
     assert_eq!(get(&Array::from(&get(&e, "errors")).get(0), "field").as_string().unwrap(), "fleet");

@@ -133,20 +133,41 @@ pub fn parse_csv(text: &str) -> Result<Vec<WheelInput>, Errors> {
     Ok(out)
 }
 
+/// The order of the fleet everywhere (the report, the page's table, the CSV
+/// export): highest risk first, ties by least wear left (margin_mm; a wheel with
+/// no next critical diameter last), then by wheel id. Risk is compared to one
+/// decimal, as the export prints it, so that no two rows the export shows at the
+/// same risk are out of wear order.
+pub fn rank(a: &WheelRow, b: &WheelRow) -> std::cmp::Ordering {
+    risk_key(b.risk).cmp(&risk_key(a.risk)).then_with(|| by_margin(a, b)).then_with(|| a.wheel_id.cmp(&b.wheel_id))
+}
+
+fn risk_key(risk: f64) -> i64 {
+    (risk * 10.0).round() as i64
+}
+
+/// Least wear left first, no next critical diameter last.
+fn by_margin(a: &WheelRow, b: &WheelRow) -> std::cmp::Ordering {
+    match (a.margin_mm, b.margin_mm) {
+        (Some(x), Some(y)) => x.total_cmp(&y),
+        (Some(_), None) => std::cmp::Ordering::Less,
+        (None, Some(_)) => std::cmp::Ordering::Greater,
+        (None, None) => std::cmp::Ordering::Equal,
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FleetReport {
     pub frequency_hz: f64,
-    /// Highest risk first.
+    /// In the fleet's order ([`rank`]).
     pub wheels: Vec<WheelRow>,
 }
 
-/// Every wheel at one constant frequency, ranked by risk (ties: smallest margin first).
+/// Every wheel at one constant frequency, in the fleet's order ([`rank`]).
 pub fn fleet(wheels: &[WheelInput], frequency_hz: f64) -> Result<FleetReport, Errors> {
     FREQUENCY_HZ.check("frequency_hz", frequency_hz)?;
     let mut rows: Vec<WheelRow> = wheels.iter().map(|w| evaluate(w, frequency_hz)).collect();
-    rows.sort_by(|a, b| {
-        b.risk.total_cmp(&a.risk).then(a.margin_mm.unwrap_or(f64::INFINITY).total_cmp(&b.margin_mm.unwrap_or(f64::INFINITY)))
-    });
+    rows.sort_by(rank);
     Ok(FleetReport { frequency_hz, wheels: rows })
 }
 
@@ -162,30 +183,37 @@ pub struct FleetView {
 }
 
 impl FleetReport {
-    /// Rows whose id contains `filter` (case-insensitive), sorted by `key`
-    /// (a WheelRow field name; unknown keys sort by risk), at most `limit`.
+    /// Rows whose id contains `filter` (case-insensitive), sorted by `key` (a
+    /// WheelRow field name; unknown keys sort by risk), at most `limit`. Rows equal
+    /// in `key` keep the fleet's order ([`rank`]) in either direction, and a wheel
+    /// without a next critical diameter sorts last by it, so `view("risk", true,
+    /// …)` is the report's and the CSV export's order.
     pub fn view(&self, key: &str, descending: bool, filter: &str, limit: usize) -> FleetView {
         let f = filter.trim().to_lowercase();
         let mut rows: Vec<&WheelRow> =
             self.wheels.iter().filter(|w| f.is_empty() || w.wheel_id.to_lowercase().contains(&f)).collect();
-        let num = |w: &WheelRow| -> f64 {
+        let num = |w: &WheelRow| -> Option<f64> {
             match key {
-                "diameter_mm" => w.diameter_mm,
-                "speed_kmh" => w.speed_kmh,
-                "order" => w.order,
-                "detuning_orders" => w.detuning_orders,
-                "next_critical_diameter_mm" => w.next_critical_diameter_mm.unwrap_or(f64::NEG_INFINITY),
-                "margin_mm" => w.margin_mm.unwrap_or(f64::NEG_INFINITY),
-                _ => w.risk,
+                "diameter_mm" => Some(w.diameter_mm),
+                "speed_kmh" => Some(w.speed_kmh),
+                "order" => Some(w.order),
+                "detuning_orders" => Some(w.detuning_orders),
+                "next_critical_diameter_mm" => w.next_critical_diameter_mm,
+                "margin_mm" => w.margin_mm,
+                _ => Some(risk_key(w.risk) as f64),
             }
         };
+        let directed = |o: std::cmp::Ordering| if descending { o.reverse() } else { o };
+        // The rows are in the fleet's order already: a stable sort keeps it for ties.
         if key == "wheel_id" {
-            rows.sort_by(|a, b| a.wheel_id.cmp(&b.wheel_id));
+            rows.sort_by(|a, b| directed(a.wheel_id.cmp(&b.wheel_id)));
         } else {
-            rows.sort_by(|a, b| num(a).total_cmp(&num(b)));
-        }
-        if descending {
-            rows.reverse();
+            rows.sort_by(|a, b| match (num(a), num(b)) {
+                (Some(x), Some(y)) => directed(x.total_cmp(&y)),
+                (Some(_), None) => std::cmp::Ordering::Less,
+                (None, Some(_)) => std::cmp::Ordering::Greater,
+                (None, None) => std::cmp::Ordering::Equal,
+            });
         }
         FleetView {
             frequency_hz: self.frequency_hz,
@@ -196,6 +224,7 @@ impl FleetReport {
         }
     }
 
+    /// All wheels as CSV, in the fleet's order ([`rank`]).
     pub fn to_csv(&self) -> String {
         let mut s = format!(
             "# fleet at f1 = {} Hz; risk 0-100 (docs/measured.md)\nwheel_id,diameter_mm,speed_kmh,order,nearest_order,detuning_orders,next_critical_diameter_mm,next_critical_order,margin_mm,risk,measured_order,measured_level_db\n",
@@ -264,6 +293,66 @@ mod tests {
 #[cfg(test)]
 mod view_tests {
     use super::*;
+
+    /// 23 wheels at risk 100 (a measured polygon of the predicted order, 60 dB),
+    /// their wear left all different but for two equal wheels, and two others.
+    fn ties_at_100() -> FleetReport {
+        let mut wheels: Vec<WheelInput> = (0..23)
+            .map(|i| {
+                let d = 830.0 + 3.7 * ((i * 7) % 23) as f64;
+                let order = evaluate(&WheelInput { wheel_id: String::new(), diameter_mm: d, speed_kmh: 300.0, measured_order: None, measured_level_db: None }, 580.0).nearest_order;
+                WheelInput { wheel_id: format!("T{i:02}"), diameter_mm: d, speed_kmh: 300.0, measured_order: Some(order), measured_level_db: Some(60.0) }
+            })
+            .collect();
+        wheels.push(WheelInput { wheel_id: "S-b".into(), ..wheels[4].clone() });
+        wheels.push(WheelInput { wheel_id: "S-a".into(), ..wheels[4].clone() });
+        wheels.push(WheelInput { wheel_id: "low".into(), diameter_mm: 895.0, speed_kmh: 300.0, measured_order: None, measured_level_db: None });
+        fleet(&wheels, 580.0).unwrap()
+    }
+
+    #[test]
+    fn ties_at_risk_100_list_the_least_wear_left_first_in_the_view_and_the_csv() {
+        let f = ties_at_100();
+        let at_100 = f.wheels.iter().filter(|w| w.risk == 100.0).count();
+        assert_eq!(at_100, 25);
+        let v = f.view("risk", true, "", 1000);
+        let view_ids: Vec<&str> = v.rows.iter().map(|w| w.wheel_id.as_str()).collect();
+        let csv = f.to_csv();
+        let csv_ids: Vec<&str> = csv.lines().skip(2).map(|l| l.split(',').next().unwrap()).collect();
+        assert_eq!(view_ids, csv_ids, "the page's view and the export in one order");
+        let margins: Vec<f64> = v.rows[..at_100].iter().map(|w| w.margin_mm.unwrap()).collect();
+        assert!(margins.windows(2).all(|m| m[0] <= m[1]), "least wear left first: {margins:?}");
+        assert!(margins[0] < margins[at_100 - 1]);
+        // Equal wheels by id; the lower risk after every wheel at 100.
+        let i = view_ids.iter().position(|&id| id == "S-a").unwrap();
+        assert_eq!(view_ids[i + 1], "S-b");
+        assert_eq!(*view_ids.last().unwrap(), "low");
+        // Filtering and the limit keep the order.
+        let t = f.view("risk", true, "t", 5);
+        let first: Vec<&str> = view_ids.iter().copied().filter(|id| id.starts_with('T')).take(5).collect();
+        assert_eq!(t.rows.iter().map(|w| w.wheel_id.as_str()).collect::<Vec<_>>(), first);
+        // Ascending risk: the low wheel first, ties still least wear left first.
+        let up = f.view("risk", false, "", 1000);
+        assert_eq!(up.rows[0].wheel_id, "low");
+        assert_eq!(up.rows[1].wheel_id, v.rows[0].wheel_id);
+        // By wear left either way; by risk the rank compares one decimal.
+        let by_margin = f.view("margin_mm", false, "", 1000);
+        assert!(by_margin.rows.windows(2).all(|w| w[0].margin_mm <= w[1].margin_mm));
+        assert_eq!(risk_key(99.96), risk_key(100.0));
+    }
+
+    #[test]
+    fn a_wheel_without_a_next_critical_diameter_sorts_last_by_it() {
+        let mut rows = ties_at_100().wheels;
+        rows[0].margin_mm = None;
+        rows[0].next_critical_diameter_mm = None;
+        let id = rows[0].wheel_id.clone();
+        let f = FleetReport { frequency_hz: 580.0, wheels: rows };
+        for desc in [false, true] {
+            assert_eq!(f.view("margin_mm", desc, "", 1000).rows.last().unwrap().wheel_id, id);
+            assert_eq!(f.view("next_critical_diameter_mm", desc, "", 1000).rows.last().unwrap().wheel_id, id);
+        }
+    }
 
     #[test]
     fn a_fleet_file_that_fails_or_is_empty_is_an_error() {
