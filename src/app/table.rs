@@ -245,14 +245,15 @@ fn split_cells(line: &str, delimiter: char) -> Vec<String> {
     cells
 }
 
-/// Whether a cell reads as a unit: `mm`, `[deg]`, `(µm)`, `km/h`, `°`, `dB`, `m/s²`.
+/// Whether a cell reads as a unit: `mm`, `[deg]`, `(µm)`, `km/h`, `°`, `dB`, `m/s²`
+/// (ASCII letters and a few signs: no Unicode tables in the wasm module for this).
 fn looks_like_unit(cell: &str) -> bool {
     let c = cell.trim().trim_start_matches(['[', '(']).trim_end_matches([']', ')']).trim();
     !c.is_empty()
         && c.chars().count() <= 12
         && parse_number(c).is_none()
         && c.chars().next().is_some_and(|f| !f.is_ascii_digit())
-        && c.chars().all(|x| x.is_alphabetic() || "°%/·*^²³-_ .123".contains(x))
+        && c.chars().all(|x| x.is_ascii_alphabetic() || "µμΩ°%/·*^²³-_ .123".contains(x))
 }
 
 /// Parses CSV text (see the module's notes). `what` names the file in messages
