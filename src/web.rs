@@ -120,6 +120,18 @@ fn form_keys_from_js(value: JsValue, keys: &[&str]) -> Result<BTreeMap<String, S
     Ok(form)
 }
 
+/// A number as typed, by the rule of every field (`limits::parse_number`: a
+/// decimal point or one decimal comma, `0,5`), for the page's own number cells (the
+/// wheelset's editing tables); a JS number as it is; NaN for anything else, so the
+/// model's checks name the cell.
+#[wasm_bindgen(js_name = parseNumber)]
+pub fn parse_number(text: JsValue) -> f64 {
+    match text.as_string() {
+        Some(t) => crate::limits::parse_number(&t).unwrap_or(f64::NAN),
+        None => text.as_f64().unwrap_or(f64::NAN),
+    }
+}
+
 /// The library version, for the page footer and bug reports.
 #[wasm_bindgen]
 pub fn version() -> String {

@@ -321,6 +321,11 @@ fn files_that_fail_tell_the_page_and_the_fleet_has_one_order() {
     assert!(web::check_table_file_size(1e9, JsValue::UNDEFINED).is_err());
     assert!(web::check_table_file_size(10.0, JsValue::UNDEFINED).is_ok());
     assert!(web::check_table_file_size(10.0, t("x")).is_err());
+    // The editing tables' cells read by the fields' rule.
+    assert_eq!(web::parse_number(t("0,5")), 0.5);
+    assert_eq!(web::parse_number(t(" 1.25 ")), 1.25);
+    assert_eq!(web::parse_number(JsValue::from_f64(3.0)), 3.0);
+    assert!(web::parse_number(t("1.234,5")).is_nan() && web::parse_number(JsValue::NULL).is_nan());
     // A model file with a decimal comma names it.
     let json = web::model_json_from_table(default_table()).unwrap().replacen("\"poisson_ratio\": 0.3", "\"poisson_ratio\": 0,3", 1);
     assert!(error_message(&web::model_table_from_json(t(&json)).unwrap_err()).contains("decimal comma"));
