@@ -323,7 +323,7 @@ impl ListText<'_> {
         }
         let b = self.text.as_bytes();
         let i = (1..b.len().saturating_sub(1)).find(|&i| b[i] == b',' && b[i - 1].is_ascii_digit() && b[i + 1].is_ascii_digit())?;
-        let start = self.text[..i].rfind(|c: char| !c.is_ascii_digit()).map_or(0, |k| k + 1);
+        let start = self.text[..i].char_indices().rev().find(|(_, c)| !c.is_ascii_digit()).map_or(0, |(k, c)| k + c.len_utf8());
         let end = self.text[i + 1..].find(|c: char| !c.is_ascii_digit()).map_or(self.text.len(), |k| i + 1 + k);
         Some((&self.text[start..i], &self.text[i + 1..end]))
     }
@@ -616,6 +616,12 @@ mod tests {
             "'300,5' could be one value or two: for a decimal comma, separate values with ';' (580; 300,5) or type 300.5; for two values, write 300, 5"
         );
         assert_eq!(e.field, "f");
+        // Any text, none of it ASCII: an answer, never a panic.
+        for t in ["µ5,3", "5,3µ, 2", "–1,5, 2", "€,€", ",", ";", "5,", ",5, 1,2"] {
+            let _ = parse_frequencies("f", t);
+            let _ = parse_numbers("v", t, &SPEED_KMH, 8, "speeds");
+        }
+        assert!(parse_frequencies("f", "µ5,3").unwrap_err().message.starts_with("constant frequency must be a number"));
     }
 
     #[test]
