@@ -100,7 +100,7 @@ pub fn model(command: &str, path: Option<&str>) -> Result<RotorModel, Failure> {
     })?;
     let bytes = std::fs::read(path).map_err(|e| Failure(format!("cannot read model file '{path}': {e}")))?;
     let text = String::from_utf8(bytes).map_err(|_| Failure(format!("model file '{path}' is not UTF-8 text")))?;
-    RotorModel::from_json(&text).map_err(|e| with_path(path, e))
+    wheel_polygon::app::model_table::read_model_file(&text).map_err(|e| with_path(path, e))
 }
 
 /// A quantity `command` cannot do without, checked against its limit.
@@ -123,13 +123,11 @@ pub fn optional(name: &str, limit: &Limit, text: Option<&str>, default: f64) -> 
     }
 }
 
-/// A finite number whose range the application layer checks.
+/// A finite number whose range the application layer checks (a decimal point or
+/// comma, [`wheel_polygon::limits::parse_number`]).
 pub fn number(name: &str, text: Option<&str>) -> Result<Option<f64>, Failure> {
     match text {
-        Some(t) => t
-            .trim()
-            .parse::<f64>()
-            .ok()
+        Some(t) => wheel_polygon::limits::parse_number(t)
             .filter(|x| x.is_finite())
             .map(Some)
             .ok_or_else(|| Failure(format!("--{name} must be a number, got '{t}'"))),
