@@ -128,7 +128,8 @@ fn estimate_from_records() {
 
 #[wasm_bindgen_test]
 fn danger_map_renders_into_the_dom_with_order_labels() {
-    let svg = web::danger_map_svg(form(&[]), 800.0, 480.0).unwrap();
+    // 1000 px wide: room for every order's label (narrower charts leave some out).
+    let svg = web::danger_map_svg(form(&[]), 1000.0, 600.0).unwrap();
     let document = web_sys::window().unwrap().document().unwrap();
     let holder = document.create_element("div").unwrap();
     holder.set_inner_html(&svg);
@@ -155,7 +156,7 @@ fn danger_map_renders_into_the_dom_with_order_labels() {
     assert!(labels.iter().any(|l| l == "Speed (km/h)"));
     assert!(labels.iter().any(|l| l == "920 mm, 300 km/h"));
     let svg_el = holder.query_selector("svg").unwrap().unwrap();
-    assert_eq!(svg_el.get_attribute("width").as_deref(), Some("800"));
+    assert_eq!(svg_el.get_attribute("width").as_deref(), Some("1000"));
     assert!(holder.query_selector_all("svg polygon").unwrap().length() >= 16);
     holder.remove();
 }

@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, clip_polygon, draw_error, SERIES_COLOURS};
+use super::{check_size, clip_polygon, draw_error, fit_title, runs_priority, text_box, thin_labels, LabelBox, Legend, Swatch, SERIES_COLOURS};
 use crate::app::calculator::CalculatorInput;
 use crate::error::Errors;
 
@@ -62,7 +62,15 @@ pub fn bands(input: &CalculatorInput) -> Vec<Band> {
 }
 
 
-/// Draws the danger map for checked input as an SVG document.
+/// Type size of the band labels and the operating point's label, px.
+const LABEL_PX: u32 = 14;
+/// Least space between two labels, px.
+const LABEL_GAP_PX: f64 = 2.0;
+
+/// Draws the danger map for checked input as an SVG document `width_px` wide: the
+/// map `height_px` tall and its legend (one entry per f1) below it, so the document
+/// is taller than `height_px` by the legend's rows. Band labels that would overlap
+/// another label are left out (see [`super::thin_labels`]).
 pub fn danger_map_svg(
     input: &CalculatorInput,
     width_px: u32,
@@ -73,18 +81,31 @@ pub fn danger_map_svg(
     let bands = bands(input);
     let (dl, dn) = (input.diameter_limit_mm, input.diameter_new_mm);
     let (vmin, vmax) = (input.speed_min_kmh, input.speed_max_kmh);
+    let colour_of = |fi: usize| {
+        let (r, g, b) = SERIES_COLOURS[fi % SERIES_COLOURS.len()];
+        RGBColor(r, g, b)
+    };
+    let legend = Legend::new(
+        input
+            .frequencies_hz
+            .iter()
+            .enumerate()
+            .map(|(fi, f)| (format!("f1 = {f} Hz ± {} Hz", input.tolerance_hz), Swatch::Block(colour_of(fi).mix(0.5))))
+            .collect(),
+        LABEL_PX,
+        w,
+    );
+    let margin = 12;
+    let (title, title_px) = fit_title(&["Danger map: critical speed bands by wheel diameter", "Critical speed bands"], 20, w - 2 * margin);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
+        let (upper, lower) = root.split_vertically(h);
         // x is −D so that the axis runs from the new wheel (left) to the limit (right).
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                // The long title needs about 480 px at 20 px type (bundled metrics).
-                if w >= 520 { "Danger map: critical speed bands by wheel diameter" } else { "Critical speed bands" },
-                ("sans-serif", 20),
-            )
-            .margin(12)
+        let mut chart = ChartBuilder::on(&upper)
+            .caption(title, ("sans-serif", title_px))
+            .margin(margin)
             .x_label_area_size(52)
             .y_label_area_size(64)
             .build_cartesian_2d(-dn..-dl, vmin..vmax)
@@ -101,23 +122,19 @@ pub fn danger_map_svg(
             .axis_desc_style(("sans-serif", 15))
             .draw()
             .map_err(draw_error)?;
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        let plot = LabelBox { x: f64::from(xr.start), y: f64::from(yr.start), w: f64::from(xr.end - xr.start), h: f64::from(yr.end - yr.start) };
 
         for (fi, &f) in input.frequencies_hz.iter().enumerate() {
-            let (r, g, b) = SERIES_COLOURS[fi % SERIES_COLOURS.len()];
-            let colour = RGBColor(r, g, b);
-            let mine: Vec<&Band> = bands.iter().filter(|b| b.frequency_hz == f).collect();
+            let colour = colour_of(fi);
             chart
-                .draw_series(mine.iter().filter(|b| b.outline.len() >= 3).map(|b| {
+                .draw_series(bands.iter().filter(|b| b.frequency_hz == f && b.outline.len() >= 3).map(|b| {
                     let pts: Vec<(f64, f64)> = b.outline.iter().map(|&(d, v)| (-d, v)).collect();
                     let shade = if b.order % 2 == 0 { 0.30 } else { 0.20 };
                     Polygon::new(pts, colour.mix(shade).filled())
                 }))
-                .map_err(draw_error)?
-                .label(format!("f1 = {f} Hz ± {} Hz", input.tolerance_hz))
-                .legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 5), (x + 14, y + 5)], colour.mix(0.5).filled())
-                });
-            for b in &mine {
+                .map_err(draw_error)?;
+            for b in bands.iter().filter(|b| b.frequency_hz == f) {
                 let k = line_kmh(1.0, f, b.order);
                 let seg = [(dn, k * dn), (dl, k * dl)];
                 let clipped = clip_polygon(&[seg[0], seg[1], seg[1]], dl, dn, vmin, vmax);
@@ -129,19 +146,11 @@ pub fn danger_map_svg(
                         ))
                         .map_err(draw_error)?;
                 }
-                if let Some((d, v)) = b.label_at {
-                    chart
-                        .draw_series(std::iter::once(Text::new(
-                            format!("N={}", b.order),
-                            (-d, v),
-                            ("sans-serif", 14).into_font().color(&colour.mix(0.95)),
-                        )))
-                        .map_err(draw_error)?;
-                }
             }
         }
 
-        // Cruise speed across the wheel's life, and the operating point.
+        // Cruise speed across the wheel's life, and the operating point with its
+        // label beside it (to its left near the right edge, below it near the top).
         let (d, v) = (input.diameter_mm, input.speed_kmh);
         if (vmin..=vmax).contains(&v) {
             chart
@@ -151,21 +160,61 @@ pub fn danger_map_svg(
                 ))
                 .map_err(draw_error)?;
         }
+        let mut blocked = Vec::new();
         if (dl..=dn).contains(&d) && (vmin..=vmax).contains(&v) {
+            let text = format!("{d} mm, {v} km/h");
+            let (tw, th) = text_box(&text, LABEL_PX);
+            let (px, py) = chart.backend_coord(&(-d, v));
+            let (px, py) = (f64::from(px), f64::from(py));
+            let x = if px + 10.0 + tw <= plot.x + plot.w { px + 10.0 } else { (px - 10.0 - tw).max(plot.x) };
+            let y = if py - 20.0 >= plot.y { py - 20.0 } else { py + 8.0 };
+            let label = LabelBox { x, y, w: tw, h: th };
             chart
-                .draw_series([EmptyElement::at((-d, v))
-                    + Circle::new((0, 0), 6, BLACK.stroke_width(2))
-                    + Text::new(format!("{d} mm, {v} km/h"), (10, -20), ("sans-serif", 14))])
+                .draw_series([EmptyElement::at((-d, v)) + Circle::new((0, 0), 6, BLACK.stroke_width(2))])
                 .map_err(draw_error)?;
+            root.draw(&Text::new(text, (x.round() as i32, y.round() as i32), ("sans-serif", LABEL_PX))).map_err(draw_error)?;
+            // The circle too, so no band label hides the point.
+            blocked.push(LabelBox { x: px - 8.0, y: py - 8.0, w: 16.0, h: 16.0 });
+            blocked.push(label);
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .label_font(("sans-serif", 14))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
+
+        // Band labels: each where its centre line's visible part has its middle,
+        // moved inside the plot if it would stick out, and thinned so none overlaps
+        // another: per f1 the lowest and highest order and the order nearest the
+        // operating point first, then every other order, then the rest.
+        let mut boxes = Vec::new();
+        let mut runs = Vec::new();
+        for (fi, &f) in input.frequencies_hz.iter().enumerate() {
+            let m = f * std::f64::consts::PI * (d * 1e-3) / (v / 3.6);
+            let mut idx = Vec::new();
+            let mut favourite: Option<(usize, f64)> = None;
+            for b in bands.iter().filter(|b| b.frequency_hz == f) {
+                let Some((bd, bv)) = b.label_at else { continue };
+                let text = format!("N={}", b.order);
+                let (tw, th) = text_box(&text, LABEL_PX);
+                let (px, py) = chart.backend_coord(&(-bd, bv));
+                let x = f64::from(px).min(plot.x + plot.w - tw).max(plot.x);
+                let y = f64::from(py).min(plot.y + plot.h - th).max(plot.y);
+                let off = (f64::from(b.order) - m).abs();
+                if favourite.is_none_or(|(_, o)| off < o) {
+                    favourite = Some((idx.len(), off));
+                }
+                idx.push(boxes.len());
+                boxes.push((LabelBox { x, y, w: tw, h: th }, text, fi));
+            }
+            runs.push((idx, favourite.map(|(i, _)| i)));
+        }
+        let placed: Vec<LabelBox> = boxes.iter().map(|b| b.0).collect();
+        for k in thin_labels(&placed, &runs_priority(&runs), &blocked, LABEL_GAP_PX) {
+            let (b, text, fi) = &boxes[k];
+            root.draw(&Text::new(
+                text.clone(),
+                (b.x.round() as i32, b.y.round() as i32),
+                ("sans-serif", LABEL_PX).into_font().color(&colour_of(*fi).mix(0.95)),
+            ))
             .map_err(draw_error)?;
+        }
+        legend.draw(&lower, plot.x as i32)?;
         root.present().map_err(draw_error)?;
     }
     Ok(svg)
@@ -190,8 +239,9 @@ mod tests {
 
     #[test]
     fn svg_carries_labels_axes_and_point() {
-        let svg = danger_map_svg(&CalculatorInput::default(), 800, 500).unwrap();
+        let svg = danger_map_svg(&CalculatorInput::default(), 1000, 600).unwrap();
         assert!(svg.starts_with("<svg"), "{}", &svg[..60]);
+        // 1000 px wide: room for every label.
         for n in 15..=30 {
             assert!(svg.contains(&format!("\nN={n}\n")), "N={n} missing");
         }
@@ -199,6 +249,15 @@ mod tests {
         assert!(svg.contains("Wheel diameter (mm), new → limit"));
         assert!(svg.contains("920 mm, 300 km/h"));
         assert!(svg.contains("f1 = 580 Hz ± 5 Hz"));
+        assert!(svg.contains("Danger map: critical speed bands by wheel diameter"));
+        // 380 px: the lowest and highest orders and the one at the operating point
+        // (m = 20.1) stay, some others go; the short title.
+        let svg = danger_map_svg(&CalculatorInput::default(), 380, 228).unwrap();
+        for n in [15, 20, 30] {
+            assert!(svg.contains(&format!("\nN={n}\n")), "N={n} missing");
+        }
+        assert!((15..=30).any(|n| !svg.contains(&format!("\nN={n}\n"))));
+        assert!(svg.contains("\nCritical speed bands\n"));
     }
 
     #[test]

@@ -40,7 +40,16 @@ test('default view: verdict, tables, danger map labels', async () => {
   const diameters = await tableRows(page, 'diameters-table');
   assert.deepEqual(diameters.map((r) => r.cells[2]), ['914.7', '868.9']);
   const labels = await page.$$eval('#chart svg text', (ts) => ts.map((t) => t.textContent.trim()));
-  for (let n = 15; n <= 30; n += 1) assert.ok(labels.includes(`N=${n}`), `label N=${n} missing`);
+  // The lowest and highest orders and the one at the operating point are always
+  // labelled; others may be left out where labels would overlap, and none overlaps.
+  for (const n of [15, 20, 30]) assert.ok(labels.includes(`N=${n}`), `label N=${n} missing`);
+  const boxes = await page.$$eval('#chart svg text', (ts) => ts.filter((t) => t.textContent.trim().startsWith('N='))
+    .map((t) => { const b = t.getBoundingClientRect(); return { n: t.textContent.trim(), l: b.left, t: b.top, r: b.right, b: b.bottom }; }));
+  for (const [i, a] of boxes.entries()) {
+    for (const b of boxes.slice(i + 1)) {
+      assert.ok(a.r <= b.l || b.r <= a.l || a.b <= b.t || b.b <= a.t, `${a.n} overlaps ${b.n}`);
+    }
+  }
   assert.ok(labels.includes('920 mm, 300 km/h'), 'operating point label missing');
   assert.ok(labels.includes('Speed (km/h)'));
   mkdirSync(shots, { recursive: true });
