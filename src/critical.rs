@@ -106,6 +106,29 @@ pub fn critical_speeds(
         .collect()
 }
 
+/// The orders whose band of critical lines, v = π D (f1 ± tol) / N, crosses the
+/// window `diameter_m` (low, high) × `speed_m_s` (low, high): N from
+/// ⌈π D_low (f1 − tol) / v_high⌉ to ⌊π D_high (f1 + tol) / v_low⌋, at least 1 and
+/// at most `max_order`. None when no order's band reaches the window (or a
+/// number is NaN).
+pub fn orders_crossing(
+    frequency_hz: f64,
+    tolerance_hz: f64,
+    diameter_m: (f64, f64),
+    speed_m_s: (f64, f64),
+    max_order: u32,
+) -> Option<(u32, u32)> {
+    let lo = PI * diameter_m.0 * (frequency_hz - tolerance_hz).max(0.0) / speed_m_s.1;
+    let hi = PI * diameter_m.1 * (frequency_hz + tolerance_hz) / speed_m_s.0;
+    if lo.is_nan() || hi.is_nan() {
+        return None;
+    }
+    // A zero lowest speed reaches every order: hi = ∞ is cut to max_order.
+    let lo = lo.ceil().max(1.0);
+    let hi = hi.floor().min(f64::from(max_order));
+    (lo <= hi).then(|| (lo as u32, hi as u32))
+}
+
 /// A critical diameter and the band of diameters whose N-th passing frequency
 /// lies within f1 ± tolerance at the given speed.
 #[derive(Debug, Clone, Copy, PartialEq)]

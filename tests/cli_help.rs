@@ -33,7 +33,7 @@ fn commands() -> Vec<(&'static str, Vec<&'static str>)> {
     };
     vec![
         ("order", vec!["--diameter-mm", "--speed-kmh", "--frequency-hz"]),
-        ("critical-speeds", vec!["--diameter-mm", "--frequency-hz", "--orders", "--tolerance-hz"]),
+        ("critical-speeds", vec!["--diameter-mm", "--frequency-hz", "--orders", "--speed-range-kmh", "--tolerance-hz"]),
         ("critical-diameters", vec!["--speed-kmh", "--frequency-hz", "--diameter-range-mm", "--tolerance-hz"]),
         ("estimate-frequency", vec!["--records"]),
         ("default-model", vec![]),
@@ -117,7 +117,7 @@ fn option_defaults_and_units_are_in_the_help() {
     let (_, out, _) = run(&["critical-diameters", "--help"]);
     assert!(out.contains("[default: 830-920]") && out.contains("[default: 5]"), "{out}");
     let (_, out, _) = run(&["critical-speeds", "--help"]);
-    assert!(out.contains("[default: 15-30]"), "{out}");
+    assert!(out.contains("[default: 200-380]") && out.contains("reaches --speed-range-kmh]"), "{out}");
     let (_, out, _) = run(&["modes", "--help"]);
     assert!(out.contains("[default: 10]"), "{out}");
     let (_, out, _) = run(&["transient", "--help"]);

@@ -166,5 +166,8 @@ fn several_frequencies() {
         "{}",
         r.verdicts[1].order.order
     );
-    assert_eq!(r.critical_speeds.len(), 32);
+    // Each f1 lists its own orders on the map: 15-30 at 580 Hz, 8-15 at 300 Hz.
+    let orders = |f: f64| r.critical_speeds.iter().filter(|c| c.frequency_hz == f).map(|c| c.order).collect::<Vec<_>>();
+    assert_eq!(orders(580.0), (15..=30).collect::<Vec<_>>());
+    assert_eq!(orders(300.0), (8..=15).collect::<Vec<_>>());
 }

@@ -41,9 +41,11 @@ pub struct CalculatorInput {
     /// Speed range drawn on the danger map.
     pub speed_min_kmh: f64,
     pub speed_max_kmh: f64,
-    /// Orders listed in the critical-speed table and drawn on the map.
-    pub order_min: u32,
-    pub order_max: u32,
+    /// Orders listed in the critical-speed table and drawn on the map. None (a blank
+    /// field, the default) takes each f1's own orders: those whose band crosses the
+    /// map (see [`window_orders`]); a given end replaces that end for every f1.
+    pub order_min: Option<u32>,
+    pub order_max: Option<u32>,
     /// Half-width of the band around each f1 that counts as critical.
     pub tolerance_hz: f64,
 }
@@ -58,15 +60,59 @@ impl Default for CalculatorInput {
             diameter_limit_mm: 830.0,
             speed_min_kmh: 200.0,
             speed_max_kmh: 380.0,
-            order_min: 15,
-            order_max: 30,
+            order_min: None,
+            order_max: None,
             tolerance_hz: 5.0,
         }
     }
 }
 
-/// The most orders one table may list.
-pub const MAX_ORDERS: u32 = 200;
+/// The most orders listed for one f1: the highest order accepted anywhere
+/// ([`ORDER`]), so a table has at most this many rows per f1.
+pub const MAX_ORDERS: u32 = ORDER.max as u32;
+
+/// The orders whose band f1 ± tolerance crosses the window `diameter_mm` (low,
+/// high) × `speed_kmh` (low, high), as (lowest, highest): on the danger map, the
+/// bands that show. N runs from ⌈π D_low (f1 − tol) / v_high⌉ to
+/// ⌊π D_high (f1 + tol) / v_low⌋, within 1 … [`MAX_ORDERS`]; None when no band
+/// reaches the window. For the paper's window (830–920 mm, 200–380 km/h, ±5 Hz):
+/// 15–30 at 580 Hz, 8–15 at 300 Hz.
+pub fn window_orders(frequency_hz: f64, tolerance_hz: f64, diameter_mm: (f64, f64), speed_kmh: (f64, f64)) -> Option<(u32, u32)> {
+    critical::orders_crossing(
+        frequency_hz,
+        tolerance_hz,
+        (mm_to_m(diameter_mm.0), mm_to_m(diameter_mm.1)),
+        (kmh_to_m_s(speed_kmh.0), kmh_to_m_s(speed_kmh.1)),
+        MAX_ORDERS,
+    )
+}
+
+/// The orders shown for one f1: the critical-speed table's rows and the map's bands.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct OrderSpan {
+    pub frequency_hz: f64,
+    pub order_min: u32,
+    pub order_max: u32,
+}
+
+/// Each f1's orders, in the order of `frequencies_hz`: `typed` (lowest, highest),
+/// each end None to take it from `auto(f1)`. An f1 with no order (`auto` finds
+/// none where an end is needed, or the range is empty) has no span.
+fn order_spans(frequencies_hz: &[f64], typed: (Option<u32>, Option<u32>), auto: impl Fn(f64) -> Option<(u32, u32)>) -> Vec<OrderSpan> {
+    frequencies_hz
+        .iter()
+        .filter_map(|&f| {
+            let (lo, hi) = match typed {
+                (Some(a), Some(b)) => (a, b),
+                (a, b) => {
+                    let w = auto(f);
+                    (a.or(w.map(|w| w.0))?, b.or(w.map(|w| w.1))?)
+                }
+            };
+            (lo <= hi).then_some(OrderSpan { frequency_hz: f, order_min: lo, order_max: hi })
+        })
+        .collect()
+}
 
 /// The keys of [`CalculatorInput`] as they appear in a form or URL query.
 pub const FORM_KEYS: [&str; 10] = [
@@ -96,8 +142,8 @@ pub fn fields() -> Vec<super::fields::Field> {
         f("diameter_limit_mm", "Limit", &DIAMETER_MM),
         f("speed_min_kmh", "Speed from", &SPEED_KMH),
         f("speed_max_kmh", "to", &SPEED_KMH),
-        f("order_min", "Orders from", &lobes).integer(),
-        f("order_max", "to", &lobes).integer(),
+        f("order_min", "Orders from", &lobes).integer().optional("blank: from each f1"),
+        f("order_max", "to", &lobes).integer().optional("blank: from each f1"),
         f("tolerance_hz", "Tolerance ±", &TOLERANCE_HZ),
     ]
 }
@@ -133,9 +179,10 @@ impl CalculatorInput {
             Some(t) => c.take(lim.parse(key, t), dflt),
             None => dflt,
         };
-        let int = |c: &mut Collector, key: &str, dflt: u32| match form.get(key) {
-            Some(t) => c.take(ORDER.parse_integer(key, t), dflt),
-            None => dflt,
+        // A blank order means "from each f1".
+        let order = |c: &mut Collector, key: &str| match form.get(key).map(|t| t.trim()) {
+            Some(t) if !t.is_empty() => c.take(ORDER.parse_integer(key, t).map(Some), None),
+            _ => None,
         };
         let input = Self {
             diameter_mm: num(&mut c, "diameter_mm", &DIAMETER_MM, d.diameter_mm),
@@ -156,8 +203,8 @@ impl CalculatorInput {
             ),
             speed_min_kmh: num(&mut c, "speed_min_kmh", &SPEED_KMH, d.speed_min_kmh),
             speed_max_kmh: num(&mut c, "speed_max_kmh", &SPEED_KMH, d.speed_max_kmh),
-            order_min: int(&mut c, "order_min", d.order_min),
-            order_max: int(&mut c, "order_max", d.order_max),
+            order_min: order(&mut c, "order_min"),
+            order_max: order(&mut c, "order_max"),
             tolerance_hz: num(&mut c, "tolerance_hz", &TOLERANCE_HZ, d.tolerance_hz),
         };
         let input = c.finish(input)?;
@@ -165,7 +212,7 @@ impl CalculatorInput {
         Ok(input)
     }
 
-    /// The form (URL query) that reproduces this input.
+    /// The form (URL query) that reproduces this input; a blank order is "".
     pub fn to_form(&self) -> BTreeMap<String, String> {
         let freqs: Vec<String> = self.frequencies_hz.iter().map(|f| f.to_string()).collect();
         let vals = [
@@ -176,8 +223,8 @@ impl CalculatorInput {
             self.diameter_limit_mm.to_string(),
             self.speed_min_kmh.to_string(),
             self.speed_max_kmh.to_string(),
-            self.order_min.to_string(),
-            self.order_max.to_string(),
+            self.order_min.map(|n| n.to_string()).unwrap_or_default(),
+            self.order_max.map(|n| n.to_string()).unwrap_or_default(),
             self.tolerance_hz.to_string(),
         ];
         FORM_KEYS.iter().map(|k| k.to_string()).zip(vals).collect()
@@ -219,18 +266,11 @@ impl CalculatorInput {
                 .map(drop),
             (),
         );
-        c.take(
-            ORDER
-                .check("order_min", f64::from(self.order_min))
-                .map(drop),
-            (),
-        );
-        c.take(
-            ORDER
-                .check("order_max", f64::from(self.order_max))
-                .map(drop),
-            (),
-        );
+        for (key, n) in [("order_min", self.order_min), ("order_max", self.order_max)] {
+            if let Some(n) = n {
+                c.take(ORDER.check(key, f64::from(n)).map(drop), ());
+            }
+        }
         c.take(
             TOLERANCE_HZ
                 .check("tolerance_hz", self.tolerance_hz)
@@ -256,14 +296,13 @@ impl CalculatorInput {
                     ),
                 );
             }
-            if self.order_min > self.order_max {
-                c.push(
-                    "order_max",
-                    format!(
-                        "highest order must be at least the lowest order ({}), got {}",
-                        self.order_min, self.order_max
-                    ),
-                );
+            if let (Some(lo), Some(hi)) = (self.order_min, self.order_max) {
+                if lo > hi {
+                    c.push(
+                        "order_max",
+                        format!("highest order must be at least the lowest order ({lo}), got {hi}"),
+                    );
+                }
             }
             if let Some(&fmin) = freqs.iter().min_by(|a, b| a.total_cmp(b)) {
                 if self.tolerance_hz >= fmin {
@@ -278,6 +317,16 @@ impl CalculatorInput {
             }
         }
         c.finish(())
+    }
+}
+
+impl CalculatorInput {
+    /// The orders shown for each f1 (see the fields' doc): the typed ends, the rest
+    /// from [`window_orders`] over the map's window.
+    pub fn orders(&self) -> Vec<OrderSpan> {
+        order_spans(&self.frequencies_hz, (self.order_min, self.order_max), |f| {
+            window_orders(f, self.tolerance_hz, (self.diameter_limit_mm, self.diameter_new_mm), (self.speed_min_kmh, self.speed_max_kmh))
+        })
     }
 }
 
@@ -350,15 +399,10 @@ pub struct CriticalDiameterRow {
     pub band_mm: [f64; 2],
 }
 
-fn speed_rows(
-    diameter_mm: f64,
-    freqs: &[f64],
-    tol: f64,
-    orders: (u32, u32),
-) -> Vec<CriticalSpeedRow> {
-    let mut rows: Vec<CriticalSpeedRow> = freqs
+fn speed_rows(diameter_mm: f64, spans: &[OrderSpan], tol: f64) -> Vec<CriticalSpeedRow> {
+    let mut rows: Vec<CriticalSpeedRow> = spans
         .iter()
-        .flat_map(|&f| critical::critical_speeds(mm_to_m(diameter_mm), f, tol, orders.0..=orders.1))
+        .flat_map(|s| critical::critical_speeds(mm_to_m(diameter_mm), s.frequency_hz, tol, s.order_min..=s.order_max))
         .map(|c| CriticalSpeedRow {
             order: c.order,
             frequency_hz: c.frequency_hz,
@@ -417,13 +461,23 @@ fn check_orders(c: &mut Collector, orders: (u32, u32)) {
     }
 }
 
-/// Critical speeds at one diameter for the orders `orders.0 ..= orders.1`.
+/// A critical-speed table: each f1's orders and the rows.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CriticalSpeeds {
+    pub orders: Vec<OrderSpan>,
+    pub critical_speeds: Vec<CriticalSpeedRow>,
+}
+
+/// Critical speeds at one diameter for the orders `orders.0 ..= orders.1`, or,
+/// with `orders` None, for each f1 the orders whose band at this diameter reaches
+/// `speed_range_kmh` (low, high; see [`window_orders`]).
 pub fn critical_speeds(
     diameter_mm: f64,
     frequencies_hz: &[f64],
     tolerance_hz: f64,
-    orders: (u32, u32),
-) -> Result<Vec<CriticalSpeedRow>, Errors> {
+    orders: Option<(u32, u32)>,
+    speed_range_kmh: (f64, f64),
+) -> Result<CriticalSpeeds, Errors> {
     let mut c = Collector(Vec::new());
     c.take(DIAMETER_MM.check("diameter_mm", diameter_mm).map(drop), ());
     let freqs = c.take(
@@ -434,9 +488,20 @@ pub fn critical_speeds(
         TOLERANCE_HZ.check("tolerance_hz", tolerance_hz).map(drop),
         (),
     );
-    check_orders(&mut c, orders);
+    match orders {
+        Some(o) => check_orders(&mut c, o),
+        None => {
+            for v in [speed_range_kmh.0, speed_range_kmh.1] {
+                c.take(SPEED_KMH.check("speed_range_kmh", v).map(drop), ());
+            }
+        }
+    }
     c.finish(())?;
-    Ok(speed_rows(diameter_mm, &freqs, tolerance_hz, orders))
+    let (vlo, vhi) = if speed_range_kmh.0 <= speed_range_kmh.1 { speed_range_kmh } else { (speed_range_kmh.1, speed_range_kmh.0) };
+    let spans = order_spans(&freqs, (orders.map(|o| o.0), orders.map(|o| o.1)), |f| {
+        window_orders(f, tolerance_hz, (diameter_mm, diameter_mm), (vlo, vhi))
+    });
+    Ok(CriticalSpeeds { critical_speeds: speed_rows(diameter_mm, &spans, tolerance_hz), orders: spans })
 }
 
 /// Critical diameters at one speed within `range_mm` (low, high), largest first.
@@ -552,6 +617,8 @@ pub struct CalculatorReport {
     /// The URL query that reproduces this view.
     pub query: String,
     pub verdicts: Vec<Verdict>,
+    /// The orders listed and drawn for each f1 (an f1 with none has no entry).
+    pub orders: Vec<OrderSpan>,
     pub critical_speeds: Vec<CriticalSpeedRow>,
     pub critical_diameters: Vec<CriticalDiameterRow>,
 }
@@ -560,16 +627,13 @@ pub struct CalculatorReport {
 pub fn calculate(input: &CalculatorInput) -> Result<CalculatorReport, Errors> {
     input.validate()?;
     let freqs = &input.frequencies_hz;
+    let orders = input.orders();
     Ok(CalculatorReport {
         input: input.clone(),
         query: to_query(&input.to_form()),
         verdicts: freqs.iter().map(|&f| verdict(input, f)).collect(),
-        critical_speeds: speed_rows(
-            input.diameter_mm,
-            freqs,
-            input.tolerance_hz,
-            (input.order_min, input.order_max),
-        ),
+        critical_speeds: speed_rows(input.diameter_mm, &orders, input.tolerance_hz),
+        orders,
         critical_diameters: diameter_rows(
             input.speed_kmh,
             freqs,
@@ -581,10 +645,12 @@ pub fn calculate(input: &CalculatorInput) -> Result<CalculatorReport, Errors> {
 
 fn to_query(form: &BTreeMap<String, String>) -> String {
     // Values are numbers, commas and dots only: nothing needs escaping but the comma.
+    // A blank field (an order from each f1) is left out: a missing key means the same.
     FORM_KEYS
         .iter()
         .filter_map(|k| {
             form.get(*k)
+                .filter(|v| !v.is_empty())
                 .map(|v| format!("{k}={}", v.replace(',', "%2C")))
         })
         .collect::<Vec<_>>()
@@ -594,9 +660,12 @@ fn to_query(form: &BTreeMap<String, String>) -> String {
 impl CalculatorReport {
     /// The critical-speed table as CSV (km/h, two decimals).
     pub fn critical_speeds_csv(&self) -> String {
+        let orders: Vec<String> = self.orders.iter().map(|o| format!("{}-{} at {} Hz", o.order_min, o.order_max, o.frequency_hz)).collect();
         let mut s = format!(
-            "# critical speeds at D = {} mm, tolerance ±{} Hz\nfrequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh\n",
-            self.input.diameter_mm, self.input.tolerance_hz
+            "# critical speeds at D = {} mm, tolerance ±{} Hz, orders {}\nfrequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh\n",
+            self.input.diameter_mm,
+            self.input.tolerance_hz,
+            if orders.is_empty() { "none".to_string() } else { orders.join(", ") }
         );
         for r in &self.critical_speeds {
             s.push_str(&format!(
@@ -703,6 +772,8 @@ mod tests {
         assert_eq!(CalculatorInput::from_form(&form).unwrap(), CalculatorInput::default());
         assert_eq!(f[0].range, "between 300 and 1500 mm");
         assert!(f[7].integer && f[7].unit == "lobes");
+        // The order range starts blank: each f1's own orders.
+        assert!(f[7].optional && f[8].optional && f[7].default.is_empty() && f[8].default.is_empty());
     }
 
     fn form(pairs: &[(&str, &str)]) -> BTreeMap<String, String> {
@@ -757,6 +828,85 @@ mod tests {
             &[("frequencies_hz", "50"), ("tolerance_hz", "60")],
             "tolerance_hz",
         );
+    }
+
+    /// Whether order `n`'s band for `f` ± `tol` reaches the window (D mm, v km/h),
+    /// checked at the window's edges: the band's speeds at a diameter D are
+    /// π D (f ∓ tol) / N, rising with D.
+    fn band_reaches(f: f64, tol: f64, n: u32, d: (f64, f64), v: (f64, f64)) -> bool {
+        let speed = |dd: f64, ff: f64| std::f64::consts::PI * dd * 1e-3 * ff / f64::from(n) * 3.6;
+        speed(d.0, f - tol) <= v.1 && speed(d.1, f + tol) >= v.0
+    }
+
+    #[test]
+    fn window_orders_are_the_bands_that_reach_the_window() {
+        let (d, v) = ((830.0, 920.0), (200.0, 380.0));
+        assert_eq!(window_orders(580.0, 5.0, d, v), Some((15, 30)));
+        assert_eq!(window_orders(300.0, 5.0, d, v), Some((8, 15)));
+        for (f, tol) in [(580.0, 5.0), (300.0, 5.0), (50.0, 0.0), (2000.0, 20.0)] {
+            let (lo, hi) = window_orders(f, tol, d, v).unwrap();
+            assert!((lo..=hi).all(|n| band_reaches(f, tol, n, d, v)), "{f} Hz: {lo}-{hi}");
+            assert!(lo == 1 || !band_reaches(f, tol, lo - 1, d, v), "{f} Hz: {} also reaches", lo - 1);
+            assert!(hi == MAX_ORDERS || !band_reaches(f, tol, hi + 1, d, v), "{f} Hz: {} also reaches", hi + 1);
+        }
+        // A slow window on a high f1: capped at the highest order.
+        assert_eq!(window_orders(5000.0, 0.0, (1400.0, 1500.0), (1.0, 600.0)).map(|o| o.1), Some(MAX_ORDERS));
+        // A window between two lines: no order.
+        assert_eq!(window_orders(580.0, 0.0, (915.0, 916.0), (298.0, 299.0)), None);
+    }
+
+    #[test]
+    fn orders_follow_each_f1_unless_typed() {
+        let two = CalculatorInput { frequencies_hz: vec![580.0, 300.0], ..Default::default() };
+        let r = calculate(&two).unwrap();
+        let spans: Vec<(f64, u32, u32)> = r.orders.iter().map(|o| (o.frequency_hz, o.order_min, o.order_max)).collect();
+        assert_eq!(spans, vec![(580.0, 15, 30), (300.0, 8, 15)]);
+        let at = |f: f64| r.critical_speeds.iter().filter(|x| x.frequency_hz == f).map(|x| x.order).collect::<Vec<_>>();
+        assert_eq!(at(580.0), (15..=30).collect::<Vec<_>>());
+        assert_eq!(at(300.0), (8..=15).collect::<Vec<_>>());
+        // v_10 at 300 Hz and 920 mm: π 0.92 m 300 Hz / 10 = 86.708 m/s = 312.15 km/h.
+        let v10 = r.critical_speeds.iter().find(|x| x.frequency_hz == 300.0 && x.order == 10).unwrap();
+        assert!((v10.speed_kmh - 312.149).abs() < 0.001, "{v10:?}");
+        assert!(r.critical_speeds_csv().starts_with("# critical speeds at D = 920 mm, tolerance ±5 Hz, orders 15-30 at 580 Hz, 8-15 at 300 Hz\n"));
+        // A typed range applies to every f1; one typed end replaces that end only.
+        let typed = CalculatorInput { order_min: Some(10), order_max: Some(20), ..two.clone() };
+        assert!(typed.orders().iter().all(|o| (o.order_min, o.order_max) == (10, 20)));
+        let low = CalculatorInput { order_min: Some(10), ..two.clone() };
+        assert_eq!(low.orders().iter().map(|o| (o.order_min, o.order_max)).collect::<Vec<_>>(), vec![(10, 30), (10, 15)]);
+        // A typed end past an f1's own range leaves that f1 without orders.
+        let high = CalculatorInput { order_min: Some(20), ..two };
+        assert_eq!(high.orders().len(), 1);
+    }
+
+    #[test]
+    fn blank_orders_read_as_from_each_f1_and_stay_out_of_the_query() {
+        let i = CalculatorInput::from_form(&form(&[("order_min", " "), ("order_max", "")])).unwrap();
+        assert_eq!((i.order_min, i.order_max), (None, None));
+        let r = calculate(&i).unwrap();
+        assert!(!r.query.contains("order_"), "{}", r.query);
+        let i = CalculatorInput::from_form(&form(&[("order_min", "12")])).unwrap();
+        assert_eq!((i.order_min, i.order_max), (Some(12), None));
+        let q = calculate(&i).unwrap().query;
+        assert!(q.contains("order_min=12") && !q.contains("order_max"), "{q}");
+        assert_eq!(CalculatorInput::from_form(&i.to_form()).unwrap(), i);
+        let e = CalculatorInput::from_form(&form(&[("order_max", "12.5")])).unwrap_err();
+        assert_eq!(e.0[0].field, "order_max");
+        // The typed JSON takes null or a missing key as blank, a number as typed.
+        let j: CalculatorInput = serde_json::from_str(r#"{"order_min": null, "order_max": 25}"#).unwrap();
+        assert_eq!((j.order_min, j.order_max), (None, Some(25)));
+    }
+
+    #[test]
+    fn critical_speeds_take_orders_from_a_speed_range() {
+        // 920 mm, 200–380 km/h, ±2 Hz: 580 Hz → 16–30 (order 15 runs at 402 km/h), 300 Hz → 9–15.
+        let t = critical_speeds(920.0, &[580.0, 300.0], 2.0, None, (200.0, 380.0)).unwrap();
+        let spans: Vec<(u32, u32)> = t.orders.iter().map(|o| (o.order_min, o.order_max)).collect();
+        assert_eq!(spans, vec![(16, 30), (9, 15)]);
+        assert!(t.critical_speeds.iter().all(|r| r.band_kmh[1] >= 200.0 && r.band_kmh[0] <= 380.0));
+        assert_eq!(t.critical_speeds.len(), 15 + 7);
+        let t = critical_speeds(920.0, &[580.0, 300.0], 2.0, Some((15, 30)), (200.0, 380.0)).unwrap();
+        assert_eq!(t.critical_speeds.len(), 32);
+        assert!(critical_speeds(920.0, &[580.0], 2.0, None, (0.0, 380.0)).is_err());
     }
 
     #[test]

@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::app::calculator::DEFAULT_FREQUENCY_HZ;
 use crate::error::{Error, Errors};
 use crate::limits::{Limit, DIAMETER_MM, SPEED_KMH};
 use crate::rotor::modal::{self, Family, ModalSolver, ModeKey, Plane, Solver, Whirl};
@@ -37,7 +38,9 @@ pub const PANEL_SHAPE_ASPECT: f64 = 0.55;
 pub const PANEL_CAMPBELL_ASPECT: f64 = 0.6;
 
 /// What the page's wheelset panel shows for one view: the calculator's operating
-/// point and speed and order ranges, and the width of each chart.
+/// point and speed and order ranges, and the width of each chart. An order end that
+/// is missing or null (the calculator's blank "from each f1") is taken from the
+/// constant-frequency mode (see [`Wheelset::train_campbell_open`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PanelView {
@@ -45,8 +48,10 @@ pub struct PanelView {
     pub diameter_mm: f64,
     pub speed_min_kmh: f64,
     pub speed_max_kmh: f64,
-    pub order_min: u32,
-    pub order_max: u32,
+    #[serde(default)]
+    pub order_min: Option<u32>,
+    #[serde(default)]
+    pub order_max: Option<u32>,
     pub axle_width_px: u32,
     pub shape_width_px: u32,
     pub campbell_width_px: u32,
@@ -316,14 +321,27 @@ impl Wheelset {
         SPEED_KMH.check("speed_min_kmh", view.speed_min_kmh)?;
         SPEED_KMH.check("speed_max_kmh", view.speed_max_kmh)?;
         let speeds = sweep("speeds_kmh", view.speed_min_kmh, view.speed_max_kmh, PANEL_CAMPBELL_SPEEDS, modal::MAX_CAMPBELL_SPEEDS)?;
-        let campbell = self.train_campbell(view.diameter_mm, &speeds, PANEL_CAMPBELL_MODES, (view.order_min, view.order_max), CONSTANT_FREQUENCY_MODE)?;
+        let campbell = self.train_campbell_open(view.diameter_mm, &speeds, PANEL_CAMPBELL_MODES, (view.order_min, view.order_max), CONSTANT_FREQUENCY_MODE)?;
         Ok(Panel { modes, campbell })
     }
 
     pub fn train_campbell(&self, diameter_mm: f64, speeds_kmh: &[f64], count: usize, orders: (u32, u32), track: ModeKey) -> Result<TrainCampbell, Errors> {
+        self.train_campbell_open(diameter_mm, speeds_kmh, count, (Some(orders.0), Some(orders.1)), track)
+    }
+
+    /// [`Self::train_campbell`] with either end of the order range open (None): taken
+    /// from the tracked mode, as the calculator takes a blank order from each f1: the
+    /// orders whose excitation N · f2 meets the mode's frequency range over the
+    /// speeds ([`crate::critical::orders_crossing`]). Without a tracked mode, the
+    /// default f1 ([`DEFAULT_FREQUENCY_HZ`]) stands in for it. `orders` in the
+    /// result is [1, 0] (none) when no order meets it.
+    pub fn train_campbell_open(&self, diameter_mm: f64, speeds_kmh: &[f64], count: usize, orders: (Option<u32>, Option<u32>), track: ModeKey) -> Result<TrainCampbell, Errors> {
         DIAMETER_MM.check("diameter_mm", diameter_mm)?;
-        crate::limits::ORDER.check("order_min", f64::from(orders.0))?;
-        crate::limits::ORDER.check("order_max", f64::from(orders.1))?;
+        for (key, n) in [("order_min", orders.0), ("order_max", orders.1)] {
+            if let Some(n) = n {
+                crate::limits::ORDER.check(key, f64::from(n))?;
+            }
+        }
         if speeds_kmh.len() < 2 || speeds_kmh.len() > modal::MAX_CAMPBELL_SPEEDS {
             return Err(Error::new("speeds_kmh", format!("give 2 to {} speeds, got {}", modal::MAX_CAMPBELL_SPEEDS, speeds_kmh.len())).into());
         }
@@ -333,6 +351,22 @@ impl Wheelset {
             .collect::<Result<_, Errors>>()?;
         let report = self.campbell(&rpm, count)?;
         let tracked = report.modes.iter().position(|m| m.key == track);
+        let orders = match orders {
+            (Some(a), Some(b)) => (a, b),
+            (a, b) => {
+                let (lo, hi) = match tracked {
+                    Some(t) => report.modes[t].frequencies_hz.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &f| (lo.min(f), hi.max(f))),
+                    None => (DEFAULT_FREQUENCY_HZ, DEFAULT_FREQUENCY_HZ),
+                };
+                let (vlo, vhi) = speeds_kmh.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+                let d_m = mm_to_m(diameter_mm);
+                let auto = crate::critical::orders_crossing(0.5 * (lo + hi), 0.5 * (hi - lo), (d_m, d_m), (kmh_to_m_s(vlo), kmh_to_m_s(vhi)), crate::app::calculator::MAX_ORDERS);
+                match (a.or(auto.map(|x| x.0)), b.or(auto.map(|x| x.1))) {
+                    (Some(a), Some(b)) => (a, b),
+                    _ => (1, 0),
+                }
+            }
+        };
         let mut crossings = Vec::new();
         if let Some(t) = tracked {
             let f = &report.modes[t].frequencies_hz;
@@ -372,8 +406,8 @@ mod tests {
             diameter_mm: 920.0,
             speed_min_kmh: 200.0,
             speed_max_kmh: 380.0,
-            order_min: 15,
-            order_max: 30,
+            order_min: Some(15),
+            order_max: Some(30),
             axle_width_px: 800,
             shape_width_px: 600,
             campbell_width_px: 800,
@@ -387,6 +421,23 @@ mod tests {
         assert!(p.campbell.tracked_mode.is_some());
         // The operating point at 300 km/h on 920 mm wheels: Ω = 2 v / D = 181.16 rad/s.
         assert!((p.modes.speed_rad_s - 2.0 * 300.0 / 3.6 / 0.92).abs() < 1e-9);
+        // Blank orders (null from the page) follow the constant-frequency mode:
+        // 578-585 Hz over 200-380 km/h at 920 mm gives orders 16-30, and every
+        // crossing of the typed 15-30 range is still found.
+        let open: PanelView = serde_json::from_value(serde_json::json!({
+            "speed_kmh": 300.0, "diameter_mm": 920.0, "speed_min_kmh": 200.0, "speed_max_kmh": 380.0,
+            "order_min": null, "axle_width_px": 800, "shape_width_px": 600, "campbell_width_px": 800,
+        }))
+        .unwrap();
+        assert_eq!((open.order_min, open.order_max), (None, None));
+        let q = w.panel(&open).unwrap();
+        let t = q.campbell.tracked_mode.unwrap();
+        let f = &q.campbell.modes[t].frequencies_hz;
+        let (lo, hi) = (f.iter().copied().fold(f64::INFINITY, f64::min), f.iter().copied().fold(0.0, f64::max));
+        let expect = ((std::f64::consts::PI * 0.92 * lo / (380.0 / 3.6)).ceil() as u32, (std::f64::consts::PI * 0.92 * hi / (200.0 / 3.6)).floor() as u32);
+        assert_eq!((q.campbell.orders[0], q.campbell.orders[1]), expect);
+        assert_eq!(q.campbell.orders, [16, 30]);
+        assert_eq!(q.campbell.crossings, p.campbell.crossings);
         let e = w.panel(&PanelView { speed_max_kmh: 700.0, ..view.clone() }).err().unwrap();
         assert_eq!(e.0[0].field, "speed_max_kmh", "{e:?}");
         assert!(e.0[0].message.ends_with("at most 600 km/h, got 700"), "{e:?}");

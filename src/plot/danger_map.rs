@@ -29,14 +29,15 @@ pub struct Band {
 }
 
 /// The bands visible in the window of `input` (diameter range × speed range),
-/// for the orders in its order range.
+/// for each f1's orders ([`CalculatorInput::orders`]).
 pub fn bands(input: &CalculatorInput) -> Vec<Band> {
     let (dl, dn) = (input.diameter_limit_mm, input.diameter_new_mm);
     let (vmin, vmax) = (input.speed_min_kmh, input.speed_max_kmh);
     let tol = input.tolerance_hz;
     let mut out = Vec::new();
-    for &f in &input.frequencies_hz {
-        for n in input.order_min..=input.order_max {
+    for span in input.orders() {
+        let f = span.frequency_hz;
+        for n in span.order_min..=span.order_max {
             let lo = |d| line_kmh(d, (f - tol).max(0.0), n);
             let hi = |d| line_kmh(d, f + tol, n);
             let wedge = [(dn, lo(dn)), (dl, lo(dl)), (dl, hi(dl)), (dn, hi(dn))];
@@ -235,6 +236,21 @@ mod tests {
         let b20 = bands(&input).into_iter().find(|b| b.order == 20).unwrap();
         let (d, v) = b20.label_at.unwrap();
         assert!((v - line_kmh(d, 580.0, 20)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_second_f1_brings_its_own_orders() {
+        // 300 Hz in the same window: v_N spans 2813/N … 3122/N km/h, so orders 8
+        // (352–390 km/h) to 15 (188–208 km/h) reach it.
+        let input = CalculatorInput { frequencies_hz: vec![580.0, 300.0], ..Default::default() };
+        let orders = |f: f64| bands(&input).iter().filter(|b| b.frequency_hz == f).map(|b| b.order).collect::<Vec<_>>();
+        assert_eq!(orders(580.0), (15..=30).collect::<Vec<_>>());
+        assert_eq!(orders(300.0), (8..=15).collect::<Vec<_>>());
+        assert!(bands(&input).iter().all(|b| b.outline.len() >= 3));
+        // A typed range is used as typed for both: 300 Hz's orders 18-20 run below
+        // 200 km/h (156-173 km/h at 920 mm), so only 580 Hz's bands show.
+        let typed = CalculatorInput { order_min: Some(18), order_max: Some(20), ..input };
+        assert_eq!(bands(&typed).iter().map(|b| b.order).collect::<Vec<_>>(), vec![18, 19, 20]);
     }
 
     #[test]

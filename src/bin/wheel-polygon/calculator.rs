@@ -57,11 +57,19 @@ pub struct CriticalSpeeds {
     diameter_mm: Option<String>,
     #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
     frequency_hz: Option<String>,
-    #[arg(long, value_name = "N-M", allow_hyphen_values = true, help = {
-        let d = CalculatorInput::default();
-        with_default("Polygon orders listed, whole numbers from-to (1 to 200)", format!("{}-{}", d.order_min, d.order_max))
-    })]
+    #[arg(long, value_name = "N-M", allow_hyphen_values = true, help = with_default(
+        "Polygon orders listed for every f1, whole numbers from-to (1 to 200)",
+        "each f1's orders whose critical speed band at this diameter reaches --speed-range-kmh",
+    ))]
     orders: Option<String>,
+    #[arg(long, value_name = "MIN-MAX", allow_hyphen_values = true, help = {
+        let d = CalculatorInput::default();
+        with_default(
+            "Speeds searched for each f1's orders when --orders is not given, km/h, from-to (above 0, at most 600; the danger map's range)",
+            format!("{}-{}", d.speed_min_kmh, d.speed_max_kmh),
+        )
+    })]
+    speed_range_kmh: Option<String>,
     #[arg(long, value_name = "HZ", allow_hyphen_values = true, help = tolerance_help())]
     tolerance_hz: Option<String>,
 }
@@ -78,18 +86,27 @@ impl CriticalSpeeds {
                 if a.fract() != 0.0 || b.fract() != 0.0 {
                     return Err(Failure(format!("--orders: order range must be whole numbers like 15-30, got {t}")));
                 }
-                (a as u32, b as u32)
+                Some((a as u32, b as u32))
             }
-            None => (defaults.order_min, defaults.order_max),
+            None => None,
+        };
+        let speeds = match self.speed_range_kmh.as_deref() {
+            Some(t) => parse_range(&SPEED_KMH, "speed-range-kmh", "speed range", t)?,
+            None => (defaults.speed_min_kmh, defaults.speed_max_kmh),
         };
         #[derive(Serialize)]
         struct Out {
             diameter_mm: f64,
             tolerance_hz: f64,
-            critical_speeds: Vec<calculator::CriticalSpeedRow>,
+            /// The speeds searched, when the orders come from them.
+            #[serde(skip_serializing_if = "Option::is_none")]
+            speed_range_kmh: Option<[f64; 2]>,
+            #[serde(flatten)]
+            table: calculator::CriticalSpeeds,
         }
-        let rows = calculator::critical_speeds(d, &freqs, tol, orders)?;
-        emit(&Out { diameter_mm: d, tolerance_hz: tol, critical_speeds: rows })
+        let table = calculator::critical_speeds(d, &freqs, tol, orders, speeds)?;
+        let speed_range_kmh = orders.is_none().then_some([speeds.0, speeds.1]);
+        emit(&Out { diameter_mm: d, tolerance_hz: tol, speed_range_kmh, table })
     }
 }
 
