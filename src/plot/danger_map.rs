@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, clip_polygon, draw_error, fit_title, runs_priority, text_box, thin_labels, LabelBox, Legend, Swatch, SERIES_COLOURS};
+use super::{check_size, clip_polygon, draw_error, fit_title, place_labels, runs_priority, text_box, LabelBox, Legend, Swatch, SERIES_COLOURS};
 use crate::app::calculator::CalculatorInput;
 use crate::error::Errors;
 
@@ -24,7 +24,9 @@ pub struct Band {
     pub order: u32,
     pub frequency_hz: f64,
     pub outline: Vec<(f64, f64)>,
-    /// Where the label sits: the middle of the visible part of the centre line.
+    /// Where the label sits on the visible part of the centre line: its middle for
+    /// one f1; with several, the i-th f1's labels at (i + 1) / (count + 1) of the way
+    /// from the new wheel to the limit, so the families' labels stand apart.
     pub label_at: Option<(f64, f64)>,
 }
 
@@ -35,8 +37,11 @@ pub fn bands(input: &CalculatorInput) -> Vec<Band> {
     let (vmin, vmax) = (input.speed_min_kmh, input.speed_max_kmh);
     let tol = input.tolerance_hz;
     let mut out = Vec::new();
+    let count = input.frequencies_hz.len();
     for span in input.orders() {
         let f = span.frequency_hz;
+        let fi = input.frequencies_hz.iter().position(|&x| x == f).unwrap_or(0);
+        let along = (fi + 1) as f64 / (count + 1) as f64;
         for n in span.order_min..=span.order_max {
             let lo = |d| line_kmh(d, (f - tol).max(0.0), n);
             let hi = |d| line_kmh(d, f + tol, n);
@@ -46,7 +51,7 @@ pub fn bands(input: &CalculatorInput) -> Vec<Band> {
             let k = line_kmh(1.0, f, n);
             let (a, b) = ((vmin / k).max(dl), (vmax / k).min(dn));
             let label_at = (a < b).then(|| {
-                let d = 0.5 * (a + b);
+                let d = b - along * (b - a);
                 (d, k * d)
             });
             if outline.len() >= 3 || label_at.is_some() {
@@ -179,35 +184,44 @@ pub fn danger_map_svg(
             blocked.push(label);
         }
 
-        // Band labels: each where its centre line's visible part has its middle,
+        // Band labels: each at its place on its centre line (`Band::label_at`),
         // moved inside the plot if it would stick out, and thinned so none overlaps
         // another: per f1 the lowest and highest order and the order nearest the
-        // operating point first, then every other order, then the rest.
-        let mut boxes = Vec::new();
+        // operating point first, then every other order, then the rest. Those
+        // first three may also move along their line to find room.
+        let mut labels = Vec::new();
+        let mut candidates: Vec<Vec<LabelBox>> = Vec::new();
         let mut runs = Vec::new();
         for (fi, &f) in input.frequencies_hz.iter().enumerate() {
             let m = f * std::f64::consts::PI * (d * 1e-3) / (v / 3.6);
+            let mine: Vec<&Band> = bands.iter().filter(|b| b.frequency_hz == f && b.label_at.is_some()).collect();
+            let favourite = (0..mine.len()).min_by(|&i, &j| (f64::from(mine[i].order) - m).abs().total_cmp(&(f64::from(mine[j].order) - m).abs()));
+            let anchors = super::run_stages(mine.len(), favourite)[0].clone();
             let mut idx = Vec::new();
-            let mut favourite: Option<(usize, f64)> = None;
-            for b in bands.iter().filter(|b| b.frequency_hz == f) {
-                let Some((bd, bv)) = b.label_at else { continue };
+            for (i, b) in mine.iter().enumerate() {
                 let text = format!("N={}", b.order);
                 let (tw, th) = text_box(&text, LABEL_PX);
-                let (px, py) = chart.backend_coord(&(-bd, bv));
-                let x = f64::from(px).min(plot.x + plot.w - tw).max(plot.x);
-                let y = f64::from(py).min(plot.y + plot.h - th).max(plot.y);
-                let off = (f64::from(b.order) - m).abs();
-                if favourite.is_none_or(|(_, o)| off < o) {
-                    favourite = Some((idx.len(), off));
+                let place = |(bd, bv): (f64, f64)| {
+                    let (px, py) = chart.backend_coord(&(-bd, bv));
+                    let x = f64::from(px).min(plot.x + plot.w - tw).max(plot.x);
+                    let y = f64::from(py).min(plot.y + plot.h - th).max(plot.y);
+                    LabelBox { x, y, w: tw, h: th }
+                };
+                let mut options = vec![place(b.label_at.unwrap_or_default())];
+                if anchors.contains(&i) {
+                    // The visible part of the centre line v = k D, D from lo to hi.
+                    let k = line_kmh(1.0, f, b.order);
+                    let (lo, hi) = ((vmin / k).max(dl), (vmax / k).min(dn));
+                    options.extend([0.15, 0.3, 0.5, 0.7, 0.85].map(|t| place((hi - t * (hi - lo), k * (hi - t * (hi - lo))))));
                 }
-                idx.push(boxes.len());
-                boxes.push((LabelBox { x, y, w: tw, h: th }, text, fi));
+                idx.push(labels.len());
+                labels.push((text, fi));
+                candidates.push(options);
             }
-            runs.push((idx, favourite.map(|(i, _)| i)));
+            runs.push((idx, favourite));
         }
-        let placed: Vec<LabelBox> = boxes.iter().map(|b| b.0).collect();
-        for k in thin_labels(&placed, &runs_priority(&runs), &blocked, LABEL_GAP_PX) {
-            let (b, text, fi) = &boxes[k];
+        for (k, b) in place_labels(&candidates, &runs_priority(&runs), &blocked, LABEL_GAP_PX) {
+            let (text, fi) = &labels[k];
             root.draw(&Text::new(
                 text.clone(),
                 (b.x.round() as i32, b.y.round() as i32),

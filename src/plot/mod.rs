@@ -171,24 +171,36 @@ impl LabelBox {
 /// `blocked` (a legend, another text). Returns the kept indices, ascending. A box
 /// that is not finite is never kept.
 pub fn thin_labels(boxes: &[LabelBox], priority: &[usize], blocked: &[LabelBox], gap: f64) -> Vec<usize> {
-    let mut kept: Vec<usize> = Vec::new();
+    let candidates: Vec<Vec<LabelBox>> = boxes.iter().map(|b| vec![*b]).collect();
+    place_labels(&candidates, priority, blocked, gap).into_iter().map(|(i, _)| i).collect()
+}
+
+/// [`thin_labels`] with several places to try for each label: `candidates[i]`
+/// lists label i's boxes, best first, and the first one clear of everything placed
+/// so far is taken. Returns (index, box taken), by index.
+pub fn place_labels(candidates: &[Vec<LabelBox>], priority: &[usize], blocked: &[LabelBox], gap: f64) -> Vec<(usize, LabelBox)> {
+    let mut kept: Vec<(usize, LabelBox)> = Vec::new();
     for &i in priority {
-        let Some(b) = boxes.get(i) else { continue };
-        if ![b.x, b.y, b.w, b.h].iter().all(|v| v.is_finite()) || kept.contains(&i) {
+        let Some(options) = candidates.get(i) else { continue };
+        if kept.iter().any(|&(k, _)| k == i) {
             continue;
         }
-        if blocked.iter().chain(kept.iter().map(|&k| &boxes[k])).all(|o| !b.overlaps(o, gap)) {
-            kept.push(i);
+        let clear = |b: &LabelBox| {
+            [b.x, b.y, b.w, b.h].iter().all(|v| v.is_finite())
+                && blocked.iter().chain(kept.iter().map(|(_, k)| k)).all(|o| !b.overlaps(o, gap))
+        };
+        if let Some(b) = options.iter().find(|b| clear(b)) {
+            kept.push((i, *b));
         }
     }
-    kept.sort_unstable();
+    kept.sort_by_key(|&(i, _)| i);
     kept
 }
 
 /// One run's labels (orders low to high, `n` of them) in three stages: the first,
 /// the last and `favourite` (the one nearest the operating point); every other one
 /// from the first; the rest.
-fn run_stages(n: usize, favourite: Option<usize>) -> [Vec<usize>; 3] {
+pub(crate) fn run_stages(n: usize, favourite: Option<usize>) -> [Vec<usize>; 3] {
     let mut anchors: Vec<usize> = Vec::with_capacity(3);
     for i in [Some(0), n.checked_sub(1), favourite].into_iter().flatten() {
         if i < n && !anchors.contains(&i) {
@@ -472,6 +484,17 @@ mod tests {
         // A run after another in plain order loses its labels.
         let plain: Vec<usize> = run_priority(10, None).into_iter().chain([10, 11]).collect();
         assert!(!thin_labels(&boxes, &plain, &[], 2.0).contains(&10));
+    }
+
+    #[test]
+    fn a_label_with_other_places_moves_instead_of_going() {
+        // Two labels on one spot: the second has a place further down and takes it.
+        let a = LabelBox { x: 0.0, y: 0.0, w: 40.0, h: 16.0 };
+        let moved = LabelBox { y: 30.0, ..a };
+        let placed = place_labels(&[vec![a], vec![a, moved]], &[0, 1], &[], 2.0);
+        assert_eq!(placed, vec![(0, a), (1, moved)]);
+        // Without the second place it is left out.
+        assert_eq!(place_labels(&[vec![a], vec![a]], &[0, 1], &[], 2.0), vec![(0, a)]);
     }
 
     #[test]
