@@ -141,3 +141,90 @@ fn danger_map_band_labels_never_overlap_at_phone_and_tablet_widths() {
         }
     }
 }
+
+/// A `<polyline>`: stroke colour, width and points.
+#[derive(Debug, Clone)]
+struct SvgLine {
+    stroke: String,
+    width: String,
+    points: Vec<(f64, f64)>,
+}
+
+fn svg_polylines(svg: &str) -> Vec<SvgLine> {
+    svg.split("<polyline")
+        .skip(1)
+        .filter_map(|t| {
+            let tag = t.split('>').next()?;
+            let points = attr(tag, "points")?
+                .split_whitespace()
+                .filter_map(|p| p.split_once(',').and_then(|(x, y)| Some((x.parse().ok()?, y.parse().ok()?))))
+                .collect();
+            Some(SvgLine { stroke: attr(tag, "stroke")?.to_string(), width: attr(tag, "stroke-width").unwrap_or("1").to_string(), points })
+        })
+        .collect()
+}
+
+/// The plot rectangle (left, top, right, bottom) as the mesh lines span it.
+fn mesh_rect(svg: &str) -> (f64, f64, f64, f64) {
+    let mut r = (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for t in svg.split("<line").skip(1) {
+        let tag = t.split('>').next().unwrap();
+        let n = |k: &str| attr(tag, k).unwrap().parse::<f64>().unwrap();
+        for (x, y) in [(n("x1"), n("y1")), (n("x2"), n("y2"))] {
+            r = (r.0.min(x), r.1.min(y), r.2.max(x), r.3.max(y));
+        }
+    }
+    assert!(r.0 < r.2 && r.1 < r.3, "no mesh lines");
+    r
+}
+
+/// A text's width by the metrics plotters lays text out with, at the size it was
+/// laid out at (the SVG's font-size × 1.24).
+fn layout_width(t: &SvgText) -> f64 {
+    use plotters::style::IntoFont;
+    ("sans-serif", t.font_px * 1.24).into_font().box_size(&t.text).unwrap().0 as f64
+}
+
+#[test]
+fn campbell_legend_stands_outside_the_plot_and_every_mode_looks_different() {
+    let m = WheelsetParameters::default().model();
+    let speeds = sweep("s", 200.0, 380.0, 37, 1000).unwrap();
+    let c = train_campbell(&m, 920.0, &speeds, 10, (15, 30), wheel_polygon::app::wheelset::CONSTANT_FREQUENCY_MODE).unwrap();
+    assert_eq!(c.modes.len(), 10);
+    let labels: Vec<&str> = c.modes.iter().map(|m| m.label.as_str()).collect();
+    for (w, h) in [(360, 216), (450, 270), (768, 461), (1000, 600), (1200, 720)] {
+        let svg = campbell_svg(&c, w, h).unwrap();
+        let plot = mesh_rect(&svg);
+        let texts = svg_texts(&svg);
+        let lines = svg_polylines(&svg);
+        let mut looks = Vec::new();
+        for label in &labels {
+            let t = texts.iter().find(|t| t.text == *label).unwrap_or_else(|| panic!("{w} px: {label} missing"));
+            let b = drawn_box(t, layout_width(t));
+            assert!(!overlap(b, plot), "{w} px: legend entry {label} at {b:?} lies on the plot {plot:?}");
+            assert!(b.0 >= 0.0 && b.2 <= w as f64, "{w} px: {label} sticks out: {b:?}");
+            // Its sample: the line pieces in the 34 px left of the words, on their row.
+            let mid = 0.5 * (b.1 + b.3);
+            let sample: Vec<&SvgLine> = lines
+                .iter()
+                .filter(|l| l.points.iter().all(|&(x, y)| (t.x - 34.0..t.x).contains(&x) && (y - mid).abs() <= 6.0))
+                .collect();
+            assert!(!sample.is_empty(), "{w} px: no sample for {label}");
+            assert!(sample.iter().all(|l| l.stroke == sample[0].stroke && l.width == sample[0].width));
+            // Colour, width and the number of dashes in the sample: solid is one piece.
+            looks.push((sample[0].stroke.clone(), sample[0].width.clone(), sample.len()));
+        }
+        for i in 0..looks.len() {
+            for j in i + 1..looks.len() {
+                assert_ne!(looks[i], looks[j], "{w} px: {} and {} look the same", labels[i], labels[j]);
+            }
+        }
+        // Wide charts put the legend beside the plot, narrow ones below it.
+        let t = texts.iter().find(|t| t.text == labels[0]).unwrap();
+        if w >= 1000 {
+            assert!(t.x > plot.2, "{w} px: legend not beside the plot");
+        } else {
+            assert!(t.y > plot.3, "{w} px: legend not below the plot");
+        }
+    }
+}

@@ -299,12 +299,23 @@ const LEGEND_PAD_PX: u32 = 8;
 impl Legend {
     /// A legend of `entries` in `font_px` type, laid out to fit `width_px` (as many
     /// columns as fit, at least one).
+    /// When one column is all that fits, a type 1 px smaller is used if that makes two.
     pub(crate) fn new(entries: Vec<(String, Swatch)>, font_px: u32, width_px: u32) -> Self {
-        let widest = entries.iter().map(|(t, _)| text_box(t, font_px).0).fold(0.0, f64::max);
-        let col_w = (f64::from(SAMPLE_PX + SAMPLE_GAP_PX) + widest).ceil() as u32 + ENTRY_GAP_PX;
-        let row_h = (text_box("Ag", font_px).1.ceil() as u32).max(12) + 6;
-        let mut l = Self { entries, font_px, col_w, row_h, cols: 1 };
-        l.fit(width_px);
+        let at = |font_px: u32| {
+            let widest = entries.iter().map(|(t, _)| text_box(t, font_px).0).fold(0.0, f64::max);
+            let col_w = (f64::from(SAMPLE_PX + SAMPLE_GAP_PX) + widest).ceil() as u32 + ENTRY_GAP_PX;
+            let row_h = (text_box("Ag", font_px).1.ceil() as u32).max(12) + 6;
+            let mut l = Self { entries: entries.clone(), font_px, col_w, row_h, cols: 1 };
+            l.fit(width_px);
+            l
+        };
+        let l = at(font_px);
+        if l.cols == 1 && entries.len() > 1 && font_px > 10 {
+            let smaller = at(font_px - 1);
+            if smaller.cols > 1 {
+                return smaller;
+            }
+        }
         l
     }
 
@@ -332,8 +343,16 @@ impl Legend {
         self.col_w + 2 * LEGEND_PAD_PX
     }
 
-    /// Draws the legend into `area`, its rows from the top, starting `left` px in.
+    /// Width of the entries as laid out, px.
+    pub(crate) fn width(&self) -> u32 {
+        (self.cols * self.col_w).saturating_sub(ENTRY_GAP_PX)
+    }
+
+    /// Draws the legend into `area`, its rows from the top, starting `left` px in
+    /// (or further left, so that it ends inside the area).
     pub(crate) fn draw(&self, area: &DrawingArea<SVGBackend<'_>, Shift>, left: i32) -> Result<(), Errors> {
+        let room = area.dim_in_pixel().0 as i32 - self.width() as i32 - LEGEND_PAD_PX as i32;
+        let left = left.min(room).max(LEGEND_PAD_PX as i32);
         let font = ("sans-serif", self.font_px).into_font().color(&RGBColor(40, 40, 40));
         let text_h = text_box("Ag", self.font_px).1 as i32;
         for (k, (label, swatch)) in self.entries.iter().enumerate() {
