@@ -58,6 +58,8 @@ struct SvgText {
     font_px: f64,
     anchor: String,
     fill: String,
+    /// Set for a rotated text (the y axis's description).
+    rotated: bool,
     text: String,
 }
 
@@ -79,7 +81,17 @@ fn svg_texts(svg: &str) -> Vec<SvgText> {
                 font_px: num("font-size")?,
                 anchor: attr(tag, "text-anchor").unwrap_or("start").to_string(),
                 fill: attr(tag, "fill").unwrap_or("").to_string(),
-                text: rest.split("</text>").next().unwrap_or("").trim().to_string(),
+                rotated: attr(tag, "transform").is_some(),
+                text: rest
+                    .split("</text>")
+                    .next()
+                    .unwrap_or("")
+                    .trim()
+                    .replace("&apos;", "'")
+                    .replace("&quot;", "\"")
+                    .replace("&lt;", "<")
+                    .replace("&gt;", ">")
+                    .replace("&amp;", "&"),
             })
         })
         .collect()
@@ -225,6 +237,86 @@ fn campbell_legend_stands_outside_the_plot_and_every_mode_looks_different() {
             assert!(t.x > plot.2, "{w} px: legend not beside the plot");
         } else {
             assert!(t.y > plot.3, "{w} px: legend not below the plot");
+        }
+    }
+}
+
+/// Every chart the crate draws, at `w` px wide (heights as the page asks for them).
+fn every_chart(w: u32) -> Vec<(&'static str, String)> {
+    use wheel_polygon::app::calculator::CalculatorInput;
+    use wheel_polygon::app::measured::{analyse, ProfileForm};
+    use wheel_polygon::app::transient::SpectrumLine;
+    use wheel_polygon::app::wear::SweepReport;
+    use wheel_polygon::plot::{chart_box, danger_map, profile, wear};
+    let (bw, bh) = chart_box(w as f64, 0.6);
+    let m = WheelsetParameters::default().model();
+    let speeds = sweep("s", 200.0, 380.0, 37, 1000).unwrap();
+    let camp = train_campbell(&m, 920.0, &speeds, 10, (15, 30), wheel_polygon::app::wheelset::CONSTANT_FREQUENCY_MODE).unwrap();
+    let r = modes(&m, 0.0, 12, true, true).unwrap();
+    let disks: Vec<f64> = m.disks.iter().map(|d| m.node_positions_m()[d.node]).collect();
+    let wheel = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/wheel.csv")).unwrap();
+    let form = [("profile_diameter_mm".to_string(), "915".to_string())].into_iter().collect();
+    let a = analyse(&wheel, &ProfileForm::read(&form).unwrap(), &CalculatorInput::default()).unwrap();
+    let p = &a.spectrum.tracks[0].profile_um;
+    let two = CalculatorInput { frequencies_hz: vec![580.0, 300.0], ..Default::default() };
+    // A sweep over 240-350 km/h with a ridge along order 23, and three spectra.
+    let n_speeds = 12;
+    let sweep_report = SweepReport {
+        speeds_kmh: (0..n_speeds).map(|i| 240.0 + 10.0 * i as f64).collect(),
+        dominant_order: vec![23; n_speeds],
+        dominant_amplitude_um: vec![1.0; n_speeds],
+        amplitudes_um: (0..n_speeds).map(|i| (1..=40).map(|o| 1e-3 * (1.0 + i as f64) / (1.0 + (o as f64 - 23.0).abs())).collect()).collect(),
+        max_order: 40,
+        dominant_min_order: 5,
+        diameter_mm: 920.0,
+        mode: wheel_polygon::wear::Evolution::Feedback,
+        engine: Default::default(),
+        law: String::new(),
+        distance_km: 50000.0,
+        notes: Vec::new(),
+    };
+    let lines: Vec<SpectrumLine> = (0..3)
+        .map(|k| SpectrumLine {
+            label: format!("{} km/h", 250 + 25 * k),
+            frequency_step_hz: 2.0,
+            amplitude_m: (0..600).map(|b| 1e-7 / (1.0 + (b as f64 - 290.0 - 10.0 * k as f64).abs())).collect(),
+        })
+        .collect();
+    vec![
+        ("danger map", danger_map::danger_map_svg(&CalculatorInput::default(), bw, bh).unwrap()),
+        ("danger map, two f1", danger_map::danger_map_svg(&two, bw, bh).unwrap()),
+        ("Campbell", campbell_svg(&camp, bw, bh).unwrap()),
+        ("axle", axle_svg(&m, w, 260).unwrap()),
+        ("mode shape", mode_shape_svg(&r.modes[r.modes.len() - 1], &disks, w, chart_box(w as f64, 0.55).1).unwrap()),
+        ("polar", profile::polar_svg(p, 915.0, None, w.min(700)).unwrap().0),
+        ("deviation", profile::line_svg(p, w, w / 3 + 120).unwrap()),
+        ("order spectrum", profile::spectrum_svg(&a.spectrum.orders, &a.predicted, &a.alarms, w, (w / 2).max(200)).unwrap()),
+        ("wear orders", wear::orders_svg(&a.spectrum.orders, 20, "Order spectrum at 262 km/h (left wheel)", w, 420).unwrap()),
+        ("wear sweep", wear::sweep_map_svg(&sweep_report, 580.0, 5, w, chart_box(w as f64, 0.55).1).unwrap()),
+        ("spectra", wear::spectra_svg(&lines, 1000.0, w, (w as f64 * 0.6) as u32).unwrap()),
+    ]
+}
+
+#[test]
+fn at_360_px_every_title_and_label_fits_the_chart() {
+    for (name, svg) in every_chart(360) {
+        let size = |k: &str| attr(svg.split('>').next().unwrap(), k).unwrap().parse::<f64>().unwrap();
+        let (w, h) = (size("width"), size("height"));
+        let texts = svg_texts(&svg);
+        // The title is drawn first, centred.
+        let title = &texts[0];
+        assert_eq!(title.anchor, "middle", "{name}: {title:?}");
+        let tw = layout_width(title);
+        assert!(tw <= w, "{name}: title '{}' is {tw} px wide in a {w} px chart", title.text);
+        for t in &texts {
+            let width = layout_width(t);
+            if t.rotated {
+                // Turned a quarter about its anchor: it spans y ± width / 2.
+                assert!(t.y - width / 2.0 >= -0.5 && t.y + width / 2.0 <= h + 0.5, "{name}: '{}' is cut off at the top or bottom", t.text);
+            } else {
+                let b = drawn_box(t, width);
+                assert!(b.0 >= -0.5 && b.2 <= w + 0.5, "{name}: '{}' at {:.1}..{:.1} is cut off in {w} px", t.text, b.0, b.2);
+            }
         }
     }
 }

@@ -2,7 +2,7 @@
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error};
+use super::{check_size, draw_error, fit_title};
 use crate::error::{Error, Errors};
 use crate::app::wheelset::ModeRow;
 
@@ -18,9 +18,17 @@ pub fn mode_shape_svg(mode: &ModeRow, disk_positions_m: &[f64], width_px: u32, h
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
+        // The title fits the width: without the whirl, then without the frequency.
+        let (label, f) = (&mode.mode.label, mode.mode.damped_frequency_hz);
+        let margin = 10;
+        let (title, title_px) = fit_title(
+            &[&format!("{label} — {f:.1} Hz ({})", whirl_word(mode)), &format!("{label} — {f:.1} Hz"), label],
+            16,
+            w - 2 * margin,
+        );
         let mut chart = ChartBuilder::on(&root)
-            .caption(format!("{} — {:.1} Hz ({})", mode.mode.label, mode.mode.damped_frequency_hz, whirl_word(mode)), ("sans-serif", 16))
-            .margin(10)
+            .caption(title, ("sans-serif", title_px))
+            .margin(margin)
             .x_label_area_size(40)
             .y_label_area_size(50)
             .build_cartesian_2d(0.0..length, -1.1..1.1)

@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error};
+use super::{check_size, draw_error, fit_title};
 use crate::error::{Error, Errors};
 use crate::app::measured::{Alarm, OrderLevel, PredictedOrder};
 pub use crate::app::measured::{exaggeration_for, exaggeration_text};
@@ -39,8 +39,10 @@ pub fn polar_svg_titled(profile_um: &[f64], diameter_mm: f64, exaggeration: Opti
     {
         let root = SVGBackend::with_string(&mut svg, (w, w)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
+        let k_text = exaggeration_text(k);
+        let (caption, caption_px) = fit_title(&[&format!("{title}, deviation × {k_text}"), &format!("{title}, × {k_text}")], 15, w - 24);
         let mut chart = ChartBuilder::on(&root)
-            .caption(format!("{title}, deviation × {}", exaggeration_text(k)), ("sans-serif", 15))
+            .caption(caption, ("sans-serif", caption_px))
             .margin(12)
             .build_cartesian_2d(-1.25..1.25, -1.25..1.25)
             .map_err(draw_error)?;
@@ -77,8 +79,9 @@ pub fn line_svg(profile_um: &[f64], width_px: u32, height_px: u32) -> Result<Str
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
+        let (title, title_px) = fit_title(&["Radial deviation around the wheel", "Radial deviation"], 15, w - 20);
         let mut chart = ChartBuilder::on(&root)
-            .caption("Radial deviation around the wheel", ("sans-serif", 15))
+            .caption(title, ("sans-serif", title_px))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(55)
@@ -115,8 +118,9 @@ pub fn spectrum_svg(orders: &[OrderLevel], predicted: &[PredictedOrder], alarms:
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
+        let (title, title_px) = fit_title(&["Order spectrum, level in dB re 1 µm (rms)", "Order spectrum, dB re 1 µm (rms)"], 15, w - 20);
         let mut chart = ChartBuilder::on(&root)
-            .caption("Order spectrum, level in dB re 1 µm (rms)", ("sans-serif", 15))
+            .caption(title, ("sans-serif", title_px))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(55)

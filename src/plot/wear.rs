@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error, SERIES_COLOURS};
+use super::{check_size, draw_error, fit_title, run_priority, series_style, text_box, thin_labels, LabelBox, Legend, Swatch};
 use crate::error::{Error, Errors};
 use crate::app::transient::SpectrumLine;
 use crate::measured::OrderLevel;
@@ -46,8 +46,9 @@ pub fn orders_svg(orders: &[OrderLevel], dominant_order: u32, caption: &str, wid
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
+        let (caption, caption_px) = fit_title(&[caption], 15, w - 20);
         let mut chart = ChartBuilder::on(&root)
-            .caption(caption, ("sans-serif", 15))
+            .caption(caption, ("sans-serif", caption_px))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(55)
@@ -114,11 +115,21 @@ pub fn sweep_map_svg(r: &SweepReport, f1_hz: f64, min_order: u32, width_px: u32,
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
         let (main, legend) = root.split_horizontally(w.saturating_sub(90));
+        let mode = match r.mode {
+            crate::wear::Evolution::Paper => "paper",
+            crate::wear::Evolution::Feedback => "feedback",
+        };
+        let (title, title_px) = fit_title(
+            &[
+                &format!("Predicted wear by order and speed, D = {} mm ({mode} mode)", r.diameter_mm),
+                &format!("Predicted wear, D = {} mm ({mode})", r.diameter_mm),
+                &format!("Wear, D = {} mm ({mode})", r.diameter_mm),
+            ],
+            15,
+            w.saturating_sub(90) - 20,
+        );
         let mut chart = ChartBuilder::on(&main)
-            .caption(format!("Predicted wear by order and speed, D = {} mm ({} mode)", r.diameter_mm, match r.mode {
-                crate::wear::Evolution::Paper => "paper",
-                crate::wear::Evolution::Feedback => "feedback",
-            }), ("sans-serif", 15))
+            .caption(title, ("sans-serif", title_px))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(50)
@@ -153,15 +164,29 @@ pub fn sweep_map_svg(r: &SweepReport, f1_hz: f64, min_order: u32, width_px: u32,
         let m_of = |v: f64| f1_hz * PI * d_m / (v / 3.6);
         let pts: Vec<(f64, f64)> = (0..=200).map(|i| v0 + (v1 - v0) * f64::from(i) / 200.0).map(|v| (v, m_of(v))).filter(|(_, m)| *m >= f64::from(min_order) - 0.5 && *m <= f64::from(top) + 0.5).collect();
         chart.draw_series(LineSeries::new(pts, white.stroke_width(1))).map_err(draw_error)?;
+        // A circle at each critical speed, its label above-right of it where that
+        // clears the other labels (lowest and highest order first) and stays in the plot.
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        let mut labels: Vec<(String, LabelBox)> = Vec::new();
         for order in min_order..=top {
             let v_n = PI * d_m * f1_hz / f64::from(order) * 3.6;
             if v_n >= v0 && v_n <= v1 {
                 chart
-                    .draw_series([EmptyElement::at((v_n, f64::from(order)))
-                        + Circle::new((0, 0), 5, white.stroke_width(2))
-                        + Text::new(format!("v{} = {:.0}", order, v_n), (6, -14), ("sans-serif", 11).into_font().color(&white))])
+                    .draw_series([EmptyElement::at((v_n, f64::from(order))) + Circle::new((0, 0), 5, white.stroke_width(2))])
                     .map_err(draw_error)?;
+                let text = format!("v{} = {:.0}", order, v_n);
+                let (tw, th) = text_box(&text, 11);
+                let (px, py) = chart.backend_coord(&(v_n, f64::from(order)));
+                let x = (f64::from(px) + 6.0).min(f64::from(xr.end) - tw).max(f64::from(xr.start));
+                let y = (f64::from(py) - 14.0).max(f64::from(yr.start));
+                labels.push((text, LabelBox { x, y, w: tw, h: th }));
             }
+        }
+        let boxes: Vec<LabelBox> = labels.iter().map(|l| l.1).collect();
+        for k in thin_labels(&boxes, &run_priority(boxes.len(), None), &[], 2.0) {
+            let (text, b) = &labels[k];
+            main.draw(&Text::new(text.clone(), (b.x.round() as i32, b.y.round() as i32), ("sans-serif", 11).into_font().color(&white)))
+                .map_err(draw_error)?;
         }
         // Colour legend.
         let steps = 40;
@@ -181,7 +206,9 @@ pub fn sweep_map_svg(r: &SweepReport, f1_hz: f64, min_order: u32, width_px: u32,
 }
 
 /// Spectra of the wheel's vertical displacement at several speeds, one line
-/// each, amplitude in µm on a log axis up to `max_frequency_hz`.
+/// each (its own colour and dash, [`super::series_style`]), amplitude in µm on a
+/// log axis up to `max_frequency_hz`; the legend below the plot, the document
+/// taller than `height_px` by its rows.
 pub fn spectra_svg(lines: &[SpectrumLine], max_frequency_hz: f64, width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
     if lines.is_empty() || lines.len() > 12 {
@@ -201,13 +228,22 @@ pub fn spectra_svg(lines: &[SpectrumLine], max_frequency_hz: f64, width_px: u32,
     let all: Vec<Vec<(f64, f64)>> = lines.iter().map(visible).collect();
     let top = all.iter().flatten().map(|p| p.1).fold(0.0, f64::max).max(1e-12) * 3.0;
     let bottom = top * 1e-7;
+    let legend = Legend::new(lines.iter().enumerate().map(|(i, l)| (l.label.clone(), Swatch::Line(series_style(i), 2))).collect(), 11, w);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption("Left wheel's vertical displacement spectrum (Hann window)", ("sans-serif", 15))
+        let (upper, lower) = root.split_vertically(h);
+        let (title, title_px) = fit_title(
+            &["Left wheel's vertical displacement spectrum (Hann window)", "Left wheel's vertical displacement spectrum", "Displacement spectrum"],
+            15,
+            w - 20,
+        );
+        let mut chart = ChartBuilder::on(&upper)
+            .caption(title, ("sans-serif", title_px))
             .margin(10)
+            // Room for the last frequency's tick label, centred on the right edge.
+            .margin_right(22)
             .x_label_area_size(40)
             .y_label_area_size(65)
             .build_cartesian_2d(0.0..max_frequency_hz, (bottom..top).log_scale())
@@ -222,23 +258,11 @@ pub fn spectra_svg(lines: &[SpectrumLine], max_frequency_hz: f64, width_px: u32,
             .light_line_style(RGBColor(240, 240, 240))
             .draw()
             .map_err(draw_error)?;
-        for (i, (l, pts)) in lines.iter().zip(all).enumerate() {
-            let (r, g, b) = SERIES_COLOURS[i % SERIES_COLOURS.len()];
-            let c = RGBColor(r, g, b);
-            chart
-                .draw_series(LineSeries::new(pts.into_iter().map(|(f, a)| (f, a.max(bottom))), c.stroke_width(1)))
-                .map_err(draw_error)?
-                .label(l.label.clone())
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], c.stroke_width(2)));
+        for (i, pts) in all.into_iter().enumerate() {
+            series_style(i).draw(&mut chart, pts.into_iter().map(|(f, a)| (f, a.max(bottom))), 1)?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(180, 180, 180))
-            .label_font(("sans-serif", 11))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(draw_error)?;
+        let (xr, _) = chart.plotting_area().get_pixel_range();
+        legend.draw(&lower, xr.start)?;
         root.present().map_err(draw_error)?;
     }
     Ok(svg)
