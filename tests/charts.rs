@@ -320,3 +320,88 @@ fn at_360_px_every_title_and_label_fits_the_chart() {
         }
     }
 }
+
+/// `<rect>` elements: left, top, width, height and fill.
+fn svg_rects(svg: &str) -> Vec<(f64, f64, f64, f64, String)> {
+    svg.split("<rect")
+        .skip(1)
+        .filter_map(|t| {
+            let tag = t.split('>').next()?;
+            let n = |k: &str| attr(tag, k).and_then(|v| v.parse::<f64>().ok());
+            Some((n("x")?, n("y")?, n("width")?, n("height")?, attr(tag, "fill")?.to_string()))
+        })
+        .collect()
+}
+
+/// 30 orders with levels spread over −5 … 25 dB, three alarms (two overlapping:
+/// the lower one applies) and a predicted order.
+fn spectrum_case() -> (Vec<wheel_polygon::measured::OrderLevel>, Vec<wheel_polygon::app::measured::Alarm>, Vec<wheel_polygon::app::measured::PredictedOrder>) {
+    use wheel_polygon::app::measured::{parse_alarms, Alarm, PredictedOrder};
+    let orders = (1..=30u32)
+        .map(|o| wheel_polygon::measured::OrderLevel { order: o, amplitude_um: 1.0, phase_rad: 0.0, level_db: f64::from((o * 7) % 31) - 5.0, wavelength_mm: None })
+        .collect();
+    let alarms: Vec<Alarm> = parse_alarms("1-10: 10; 11-30: 15; 20-25: 8").unwrap();
+    let predicted = vec![PredictedOrder { order: 20, frequency_hz: 580.0, exact_order: 20.1, status: wheel_polygon::app::calculator::Status::Critical }];
+    (orders, alarms, predicted)
+}
+
+#[test]
+fn spectrum_bars_over_their_alarm_are_critical_and_the_others_normal() {
+    use wheel_polygon::plot::profile::spectrum_svg;
+    let (orders, alarms, predicted) = spectrum_case();
+    // Over the alarm: above the lowest level of the alarms that cover the order.
+    let alarm_of = |o: u32| alarms.iter().filter(|a| (a.order_min..=a.order_max).contains(&o)).map(|a| a.level_db).fold(f64::INFINITY, f64::min);
+    let expected: Vec<u32> = orders.iter().filter(|o| o.level_db > alarm_of(o.order)).map(|o| o.order).collect();
+    assert_eq!(expected, vec![3, 4, 7, 8, 12, 13, 17, 20, 21, 22, 25, 26, 30]);
+    // Order 20 (11 dB) is under the 15 dB alarm but over 20-25's 8 dB; order 24 sits on it (8 dB).
+    assert_eq!((orders[19].level_db, orders[23].level_db), (11.0, 8.0));
+    for (w, h) in [(360, 200), (800, 400)] {
+        let svg = spectrum_svg(&orders, &predicted, &alarms, w, h).unwrap();
+        let (left, top, right, bottom) = mesh_rect(&svg);
+        let bars: Vec<(u32, String)> = svg_rects(&svg)
+            .into_iter()
+            .filter(|r| r.4 == "#B3261E" || r.4 == "#0072B2")
+            .filter(|r| r.1 >= top - 0.5 && r.1 + r.3 <= bottom + 0.5)
+            .map(|r| (((r.0 + r.2 / 2.0 - left) / (right - left) * 31.0).round() as u32, r.4))
+            .collect();
+        assert_eq!(bars.len(), 30, "{w} px: {bars:?}");
+        for (order, fill) in &bars {
+            let want = if expected.contains(order) { "#B3261E" } else { "#0072B2" };
+            assert_eq!(fill, want, "{w} px: order {order}");
+        }
+        // The legend names the critical colour, below the plot.
+        let texts = svg_texts(&svg);
+        let t = texts.iter().find(|t| t.text == "over your alarm").expect("legend entry");
+        assert!(t.y > bottom, "{w} px: the legend lies on the plot");
+        let swatch = svg_rects(&svg).into_iter().find(|r| r.4 == "#B3261E" && r.1 > bottom && r.0 < t.x && (r.1 - t.y).abs() < 12.0);
+        assert!(swatch.is_some(), "{w} px: no critical swatch beside 'over your alarm'");
+    }
+}
+
+#[test]
+fn spectrum_alarm_labels_stand_above_their_lines() {
+    use wheel_polygon::plot::profile::spectrum_svg;
+    let (orders, alarms, predicted) = spectrum_case();
+    for (w, h) in [(360, 200), (450, 225), (1000, 500)] {
+        let svg = spectrum_svg(&orders, &predicted, &alarms, w, h).unwrap();
+        let (_, top, _, bottom) = mesh_rect(&svg);
+        let texts = svg_texts(&svg);
+        let lines: Vec<SvgLine> = svg_polylines(&svg).into_iter().filter(|l| l.stroke == "#E69F00" && l.points.iter().all(|p| p.1 < bottom)).collect();
+        assert_eq!(lines.len(), alarms.len(), "{w} px");
+        for a in &alarms {
+            let t = texts.iter().find(|t| t.text == format!("alarm {} dB", a.level_db)).unwrap();
+            let b = drawn_box(t, layout_width(t));
+            // Its own line: the one its left end sits over.
+            let line = lines
+                .iter()
+                .filter(|l| l.points[0].0 - 3.0 <= b.0 && b.0 < l.points[1].0)
+                .min_by(|p, q| (p.points[0].1 - b.3).abs().total_cmp(&(q.points[0].1 - b.3).abs()))
+                .unwrap_or_else(|| panic!("{w} px: no line under '{}'", t.text));
+            let y = line.points[0].1;
+            // Above the 2 px line, not struck through by it, and inside the plot.
+            assert!(b.3 <= y - 1.0, "{w} px: '{}' bottom {:.1} reaches its line at {y}", t.text, b.3);
+            assert!(b.3 >= y - 20.0, "{w} px: '{}' floats far from its line", t.text);
+            assert!(b.1 >= top - 1.0, "{w} px: '{}' sticks out of the plot", t.text);
+        }
+    }
+}

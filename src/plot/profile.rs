@@ -6,9 +6,9 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error, fit_title};
+use super::{check_size, draw_error, fit_title, text_box, Dash, Legend, SeriesStyle, Swatch, CRITICAL};
 use crate::error::{Error, Errors};
-use crate::app::measured::{Alarm, OrderLevel, PredictedOrder};
+use crate::app::measured::{exceedances, Alarm, OrderLevel, PredictedOrder};
 pub use crate::app::measured::{exaggeration_for, exaggeration_text};
 
 fn check_profile(profile_um: &[f64]) -> Result<(), Errors> {
@@ -104,22 +104,40 @@ pub fn line_svg(profile_um: &[f64], width_px: u32, height_px: u32) -> Result<Str
     Ok(svg)
 }
 
-/// The order spectrum as bars (dB re 1 µm, rms), predicted orders in red with a
-/// label, the operator's alarm levels as steps.
+/// The order spectrum as bars (dB re 1 µm, rms): a bar above the operator's alarm
+/// for its order (the lowest alarm covering it, as [`exceedances`] decides) in the
+/// critical colour, the others in the normal one; the alarm levels as steps,
+/// each labelled just above its line; the predicted orders marked with a
+/// triangle above their bar and a label. A legend below the plot names the four,
+/// so the document is taller than `height_px` by its row(s).
 pub fn spectrum_svg(orders: &[OrderLevel], predicted: &[PredictedOrder], alarms: &[Alarm], width_px: u32, height_px: u32) -> Result<String, Errors> {
     let (w, h) = check_size(width_px, height_px)?;
     let top = orders.last().map(|o| o.order).unwrap_or(1);
-    if orders.is_empty() {
-        return Err(Error::new("orders", "no orders to draw").into());
+    if orders.is_empty() || orders.iter().any(|o| !o.level_db.is_finite()) || alarms.iter().any(|a| !a.level_db.is_finite()) {
+        return Err(Error::new("orders", "no finite order levels to draw").into());
     }
+    let over: Vec<u32> = exceedances(orders, alarms).iter().map(|e| e.order).collect();
     let hi = orders.iter().map(|o| o.level_db).fold(0.0f64, f64::max).max(alarms.iter().map(|a| a.level_db).fold(0.0, f64::max)) + 6.0;
     let lo = -20.0;
+    let blue = RGBColor(0, 114, 178);
+    let amber = RGBColor(230, 159, 0);
+    let ink = RGBColor(40, 40, 40);
+    let mut entries = vec![("level".to_string(), Swatch::Block(blue.mix(0.85)))];
+    if !alarms.is_empty() {
+        entries.push(("over your alarm".to_string(), Swatch::Block(CRITICAL.mix(0.85))));
+        entries.push(("your alarm level".to_string(), Swatch::Line(SeriesStyle { colour: (amber.0, amber.1, amber.2), dash: Dash::Solid }, 2)));
+    }
+    if !predicted.is_empty() {
+        entries.push(("predicted order".to_string(), Swatch::Marker(ink)));
+    }
+    let legend = Legend::new(entries, 11, w);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
+        let (upper, lower) = root.split_vertically(h);
         let (title, title_px) = fit_title(&["Order spectrum, level in dB re 1 µm (rms)", "Order spectrum, dB re 1 µm (rms)"], 15, w - 20);
-        let mut chart = ChartBuilder::on(&root)
+        let mut chart = ChartBuilder::on(&upper)
             .caption(title, ("sans-serif", title_px))
             .margin(10)
             .x_label_area_size(40)
@@ -136,34 +154,42 @@ pub fn spectrum_svg(orders: &[OrderLevel], predicted: &[PredictedOrder], alarms:
             .light_line_style(RGBColor(240, 240, 240))
             .draw()
             .map_err(draw_error)?;
-        let blue = RGBColor(0, 114, 178);
-        let red = RGBColor(179, 38, 30);
         chart
             .draw_series(orders.iter().map(|o| {
                 let x = f64::from(o.order);
-                let c = if predicted.iter().any(|p| p.order == o.order) { red } else { blue };
-                Rectangle::new([(x - 0.35, lo), (x + 0.35, o.level_db.max(lo))], c.mix(0.85).filled())
+                let c = if over.contains(&o.order) { CRITICAL } else { blue };
+                Rectangle::new([(x - 0.35, lo), (x + 0.35, o.level_db.clamp(lo, hi))], c.mix(0.85).filled())
             }))
             .map_err(draw_error)?;
-        for p in predicted {
-            if p.order <= top {
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        format!("predicted N={}", p.order),
-                        (f64::from(p.order) + 0.4, hi - 3.0),
-                        ("sans-serif", 12).into_font().color(&red),
-                    )))
-                    .map_err(draw_error)?;
-            }
-        }
-        let amber = RGBColor(230, 159, 0);
-        for a in alarms {
-            let (x0, x1) = (f64::from(a.order_min) - 0.5, f64::from(a.order_max.min(top)) + 0.5);
-            chart.draw_series(LineSeries::new([(x0, a.level_db), (x1, a.level_db)], amber.stroke_width(2))).map_err(draw_error)?;
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        for p in predicted.iter().filter(|p| p.order <= top) {
+            let level = orders.iter().find(|o| o.order == p.order).map_or(lo, |o| o.level_db.clamp(lo, hi));
             chart
-                .draw_series(std::iter::once(Text::new(format!("alarm {} dB", a.level_db), (x0, a.level_db + 1.0), ("sans-serif", 11).into_font().color(&amber))))
+                .draw_series([EmptyElement::at((f64::from(p.order), level)) + Polygon::new(vec![(-5, -10), (5, -10), (0, -3)], ink.filled())])
+                .map_err(draw_error)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!("predicted N={}", p.order),
+                    (f64::from(p.order) + 0.4, hi - 3.0),
+                    ("sans-serif", 12).into_font().color(&ink),
+                )))
                 .map_err(draw_error)?;
         }
+        // Each alarm's line, and its label standing on it (bottom 3 px above the
+        // line), inside the plot, on a white ground where a bar runs behind it.
+        for a in alarms {
+            let (x0, x1) = (f64::from(a.order_min) - 0.5, f64::from(a.order_max.min(top)) + 0.5);
+            let level = a.level_db.clamp(lo, hi);
+            chart.draw_series(LineSeries::new([(x0, level), (x1, level)], amber.stroke_width(2))).map_err(draw_error)?;
+            let text = format!("alarm {} dB", a.level_db);
+            let (tw, th) = text_box(&text, 11);
+            let (px, py) = chart.backend_coord(&(x0, level));
+            let x = (px + 2).min(xr.end - tw as i32).max(xr.start);
+            let y = (py - 3 - th as i32).max(yr.start);
+            root.draw(&Rectangle::new([(x - 1, y + 2), (x + tw as i32 + 1, y + th as i32)], WHITE.mix(0.75).filled())).map_err(draw_error)?;
+            root.draw(&Text::new(text, (x, y), ("sans-serif", 11).into_font().color(&RGBColor(150, 100, 0)))).map_err(draw_error)?;
+        }
+        legend.draw(&lower, xr.start)?;
         root.present().map_err(draw_error)?;
     }
     Ok(svg)
