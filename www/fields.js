@@ -51,7 +51,7 @@ export function showFieldErrors(err, keys) {
     const input = field && keys.includes(field) ? document.getElementById(field) : null;
     const box = input && errorBox(input);
     if (!box) { rest.push(message); continue; }
-    box.textContent = box.textContent ? `${box.textContent} ${message}` : message;
+    box.textContent = box.textContent ? `${box.textContent}\n${message}` : message;
     input.setAttribute('aria-invalid', 'true');
   }
   return rest;

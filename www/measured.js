@@ -126,7 +126,7 @@ export function initMeasured(wp, calc) {
     if (!file) return;
     $('profile-err').textContent = '';
     try {
-      wp.checkTableFileSize(file.size);
+      wp.checkTableFileSize(file.size, 'profile');
     } catch (err) {
       $('profile-err').textContent = `${file.name}: ${err.message}`;
       st.name = file.name;
@@ -166,7 +166,7 @@ export function initFleet(wp, calc) {
       if (w.risk >= view.high_risk) tr.className = 'hit';
       for (const [v, cls] of [[w.wheel_id], [fmt(w.diameter_mm, 1), 'num'], [fmt(w.speed_kmh, 0), 'num'], [fmt(w.order, 2), 'num'],
         [fmt(w.detuning_orders, 2), 'num'], [w.next_critical_diameter_mm == null ? '—' : fmt(w.next_critical_diameter_mm, 1), 'num'],
-        [w.margin_mm == null ? '—' : fmt(w.margin_mm, 1), 'num'], [fmt(w.risk, 0), 'num']]) {
+        [w.margin_mm == null ? '—' : fmt(w.margin_mm, 1), 'num'], [fmt(w.risk, 1), 'num']]) {
         const td = document.createElement('td'); td.textContent = v; if (cls) td.className = cls; tr.append(td);
       }
       frag.append(tr);
@@ -212,13 +212,22 @@ export function initFleet(wp, calc) {
   $('fleet-filter').addEventListener('input', render);
   $('fleet-file').addEventListener('change', async (ev) => {
     const file = ev.target.files?.[0];
-    if (file) { $('fleet-text').value = await file.text(); run(); }
     ev.target.value = '';
+    if (!file) return;
+    try {
+      wp.checkTableFileSize(file.size, 'fleet');
+    } catch (err) {
+      showFileErrors($('fleet-err'), `${file.name} was not read.`, messages(err));
+      return;
+    }
+    $('fleet-text').value = await file.text();
+    run();
   });
   $('fleet-export').addEventListener('click', () => { if (st.table) calc.download('fleet.csv', st.table.csv(), 'text/csv'); });
   for (const th of document.querySelectorAll('#fleet-table th[data-key]')) {
     th.querySelector('button').addEventListener('click', () => {
-      st.desc = st.sort === th.dataset.key ? !st.desc : th.dataset.key !== 'wheel_id';
+      // First click: the most urgent end first (highest risk, least wear left, A to Z).
+      st.desc = st.sort === th.dataset.key ? !st.desc : !['wheel_id', 'margin_mm'].includes(th.dataset.key);
       st.sort = th.dataset.key;
       render();
     });

@@ -84,7 +84,8 @@ export function initWheelset(wp, calc) {
     const t = ev.target;
     if (!t.dataset?.table) return;
     const text = t.value.trim();
-    st.table[t.dataset.table][Number(t.dataset.row)][t.dataset.key] = text === '' ? NaN : Number(text);
+    // The module's number rule: a decimal point or one decimal comma (0,5 from a German keypad).
+    st.table[t.dataset.table][Number(t.dataset.row)][t.dataset.key] = text === '' ? NaN : wp.parseNumber(text);
     schedule();
   }
 

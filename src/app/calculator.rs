@@ -137,7 +137,7 @@ pub fn fields() -> Vec<super::fields::Field> {
     vec![
         f("diameter_mm", "Wheel diameter", &DIAMETER_MM),
         f("speed_kmh", "Cruise speed", &SPEED_KMH),
-        Field { default: d["frequencies_hz"].replace(',', ", "), ..f("frequencies_hz", "f1, one or more", &FREQUENCY_HZ).hint("comma-separated") },
+        Field { default: d["frequencies_hz"].replace(',', ", "), ..f("frequencies_hz", "f1, one or more", &FREQUENCY_HZ).hint("separated by commas; by ';' when a value has a decimal comma: 580,5; 300") },
         f("diameter_new_mm", "New", &DIAMETER_MM),
         f("diameter_limit_mm", "Limit", &DIAMETER_MM),
         f("speed_min_kmh", "Speed from", &SPEED_KMH),
