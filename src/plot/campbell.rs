@@ -3,7 +3,8 @@
 //! constant-frequency mode with them marked as critical speeds.
 //!
 //! The legend stands outside the plot: beside it on the right when the chart is
-//! wide enough ([`SIDE_LEGEND_MIN_WIDTH_PX`]) and the entries fit its height,
+//! wide enough ([`SIDE_LEGEND_MIN_WIDTH_PX`]), the column takes at most a third
+//! of it and the entries fit its height,
 //! otherwise below it in as many columns as fit, the document growing by its
 //! rows. Each mode has its own colour and dash ([`super::series_style`]).
 
@@ -43,7 +44,8 @@ pub fn campbell_svg(c: &TrainCampbell, width_px: u32, height_px: u32) -> Result<
         w,
     );
     let margin = 12u32;
-    let side = w >= SIDE_LEGEND_MIN_WIDTH_PX && {
+    // Beside the plot only when the column leaves the plot most of the width.
+    let side = w >= SIDE_LEGEND_MIN_WIDTH_PX && 3 * legend.column_width() <= w && {
         let mut one = legend.clone();
         one.fit(0);
         one.height() + 2 * margin <= h
@@ -147,4 +149,49 @@ pub fn campbell_svg(c: &TrainCampbell, width_px: u32, height_px: u32) -> Result<
         root.present().map_err(draw_error)?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::wheelset::CampbellRow;
+    use crate::rotor::modal::{Family, ModeKey, Plane, Whirl};
+
+    fn diagram(labels: &[String]) -> TrainCampbell {
+        TrainCampbell {
+            diameter_mm: 920.0,
+            speeds_kmh: vec![200.0, 300.0, 380.0],
+            speeds_rpm: vec![1000.0, 1500.0, 1900.0],
+            modes: labels
+                .iter()
+                .enumerate()
+                .map(|(i, l)| CampbellRow {
+                    key: ModeKey::new(Plane::Vertical, Family::Bending, i as u32 + 1),
+                    label: l.clone(),
+                    frequencies_hz: vec![100.0 * (i + 1) as f64; 3],
+                    whirl: vec![Whirl::Forward; 3],
+                    log_dec: vec![0.0; 3],
+                })
+                .collect(),
+            tracked_mode: None,
+            orders: [15, 30],
+            crossings: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn the_legend_goes_below_when_its_column_would_crowd_the_plot() {
+        // A diagram read back from JSON may carry any label: a very long one keeps
+        // the legend below, and nothing panics.
+        let long = vec!["a".repeat(400), "b".to_string()];
+        let svg = campbell_svg(&diagram(&long), 1000, 600).unwrap();
+        let height: u32 = svg.split("height=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+        assert!(height > 600, "legend below: {height}");
+        // Short labels at 1000 px: beside the plot, the document as tall as asked.
+        let short = vec!["vertical bending 1".to_string(), "vertical bending 2".to_string()];
+        let svg = campbell_svg(&diagram(&short), 1000, 600).unwrap();
+        assert!(svg.starts_with("<svg width=\"1000\" height=\"600\""), "{}", &svg[..60]);
+        // No modes at all: an empty legend, still a chart.
+        assert!(campbell_svg(&diagram(&[]), 360, 216).is_ok());
+    }
 }
