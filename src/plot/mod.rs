@@ -256,14 +256,25 @@ pub fn fit_title(titles: &[&str], size: u32, width_px: u32) -> (String, u32) {
     if let Some(s) = (min..size).rev().find(|&s| fits(last, s)) {
         return (last.to_string(), s);
     }
+    // The longest prefix that fits with its ellipsis (widths grow with the prefix:
+    // a binary search, so a very long name costs a few measurements, not one per character).
     let chars: Vec<char> = last.chars().collect();
-    for n in (0..chars.len()).rev() {
-        let t = format!("{}…", chars[..n].iter().collect::<String>().trim_end());
-        if fits(&t, min) {
-            return (t, min);
+    let cut = |n: usize| format!("{}…", chars[..n].iter().collect::<String>().trim_end());
+    let (mut lo, mut hi) = (0usize, chars.len());
+    while lo < hi {
+        let mid = (lo + hi).div_ceil(2);
+        if fits(&cut(mid), min) {
+            lo = mid;
+        } else {
+            hi = mid - 1;
         }
     }
-    (String::new(), min)
+    let t = cut(lo);
+    if fits(&t, min) {
+        (t, min)
+    } else {
+        (String::new(), min)
+    }
 }
 
 /// What a legend entry shows beside its words.
@@ -537,6 +548,14 @@ mod tests {
         // Too narrow for any size: cut with an ellipsis, still within the width.
         let (t, s) = fit_title(&[long, short], 20, 60);
         assert!(t.ends_with('…') && s == MIN_TITLE_PX && text_box(&t, s).0 <= 60.0, "{t}");
+        // The longest cut that fits: one more character would not.
+        let kept = t.trim_end_matches('…').chars().count();
+        let longer: String = short.chars().take(kept + 1).collect();
+        assert!(text_box(&format!("{}…", longer.trim_end()), s).0 > 60.0, "{t}");
+        // A megabyte of name is cut as quickly.
+        let huge = "x".repeat(1 << 20);
+        let (t, _) = fit_title(&[&huge], 16, 300);
+        assert!(t.ends_with('…') && text_box(&t, MIN_TITLE_PX).0 <= 300.0);
     }
 
     #[test]
