@@ -559,8 +559,11 @@ fn measured_out(text: &str, pf: &profile::ProfileForm, form: JsValue, width_px: 
     let a = profile::analyse(text, pf, &input).map_err(errs)?;
     let p = &a.spectrum.tracks[0].profile_um;
     let (polar, exaggeration) = crate::plot::profile::polar_svg(p, pf.diameter_mm, None, width_px.min(700)).map_err(errs)?;
-    let line = crate::plot::profile::line_svg(p, width_px, width_px / 3 + 120).map_err(errs)?;
-    let bars = crate::plot::profile::spectrum_svg(&a.spectrum.orders, &a.predicted, &a.alarms, width_px, width_px / 2).map_err(errs)?;
+    // Sizes the charts accept at any box width (a phone's 360 px too): the page's chart box.
+    let (line_w, line_h) = crate::plot::chart_box(f64::from(width_px), profile::LINE_ASPECT);
+    let line = crate::plot::profile::line_svg(p, line_w, line_h).map_err(errs)?;
+    let (bars_w, bars_h) = crate::plot::chart_box(f64::from(width_px), profile::SPECTRUM_ASPECT);
+    let bars = crate::plot::profile::spectrum_svg(&a.spectrum.orders, &a.predicted, &a.alarms, bars_w, bars_h).map_err(errs)?;
     #[derive(Serialize)]
     struct Out<'a> {
         diameter_mm: f64,

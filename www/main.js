@@ -96,6 +96,11 @@ function renderTables(report) {
     cell(row, `${fmt(r.band_mm[0], 1)} – ${fmt(r.band_mm[1], 1)}`, 'num');
   }
   $('diameters-empty').hidden = report.critical_diameters.length > 0;
+  const typed = report.input.order_min != null || report.input.order_max != null;
+  $('cs-orders').textContent = report.orders.length
+    ? `Orders ${report.orders.map((o) => `${o.order_min}–${o.order_max} at ${o.frequency_hz} Hz`).join(', ')}`
+      + (typed ? ' (as typed).' : ' (each f1\'s orders whose band reaches the map).')
+    : 'No order of any f1 reaches the map.';
 }
 
 function renderChart(svgText) {

@@ -189,7 +189,11 @@ export function initWheelset(wp, calc) {
   function refresh() {
     const { report } = calc();
     if (!report) return;
-    const { diameter_mm, speed_kmh, speed_min_kmh, speed_max_kmh, order_min, order_max } = report.input;
+    const { diameter_mm, speed_kmh, speed_min_kmh, speed_max_kmh } = report.input;
+    // The calculator's orders (typed, or each f1's own): the Campbell diagram's lines.
+    const spans = report.orders ?? [];
+    const order_min = spans.length ? Math.min(...spans.map((o) => o.order_min)) : null;
+    const order_max = spans.length ? Math.max(...spans.map((o) => o.order_max)) : null;
     const id = (st.seq = (st.seq ?? 0) + 1);
     st.pending = { id, report, t0: performance.now() };
     worker.postMessage({

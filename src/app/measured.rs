@@ -374,6 +374,11 @@ pub fn predicted_orders(input: &crate::app::calculator::CalculatorInput, wheel_d
 
 /// Highest order listed when none is given.
 pub const DEFAULT_MAX_ORDER: u32 = 60;
+/// The measured wheel's order-spectrum chart: height over width (the page's chart box,
+/// [`crate::plot::chart_box`], keeps it within the sides every chart accepts).
+pub const SPECTRUM_ASPECT: f64 = 0.5;
+/// The deviation-over-angle chart: height over width.
+pub const LINE_ASPECT: f64 = 0.5;
 /// The alarm levels the page's form starts with: examples to edit, not a standard
 /// (docs/measured.md).
 pub const DEFAULT_ALARMS: &str = "15-30: 20; 1-5: 30";

@@ -5,11 +5,20 @@
 // and the console stays clean. Screenshots of 390, 768 and 1366 px go to target/.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { startServer, openPage, shots } from './harness.mjs';
 
 let env;
-before(async () => { env = await startServer(); });
+let profile;
+before(async () => {
+  env = await startServer();
+  let csv = 'angle_deg,deviation_um\n';
+  for (let k = 0; k < 360; k += 1) csv += `${k},${(20 * Math.cos((20 * k * Math.PI) / 180)).toFixed(4)}\n`;
+  profile = path.join(mkdtempSync(path.join(os.tmpdir(), 'wp-layout-')), 'wheel.csv');
+  writeFileSync(profile, csv);
+});
 after(async () => { await env?.stop(); });
 
 const WIDTHS = [[320, 640], [390, 844], [768, 1024], [1366, 900], [1920, 1080]];
@@ -20,6 +29,10 @@ for (const [width, height] of WIDTHS) {
     await page.waitForFunction(() => window.wheelPolygon?.ready === true
       && window.wheelPolygon.chartDrawn === window.wheelPolygon.updates
       && window.wheelPolygon.wheelset?.pending === null && window.wheelPolygon.wheelsetReady === true, null, { timeout: 30000 });
+    // A measured profile too: its charts must draw at this width.
+    await page.setInputFiles('#profile-file', profile);
+    await page.waitForFunction(() => window.wheelPolygon.measuredReady === true
+      || document.getElementById('profile-err').textContent !== '');
     // Panels below the first screen skip layout until scrolled to (content-visibility:
     // auto): lay every one out, so their width is measured and they show in the screenshot.
     await page.evaluate(() => {
