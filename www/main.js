@@ -113,8 +113,11 @@ function renderChart(svgText) {
 }
 
 // The danger map's size for its box, from the module (always one the chart accepts).
+// A phone's box is narrow: the map is drawn taller there (0.9 of its width, not 0.6), so
+// its bands and labels keep room.
 function chartSize() {
-  return wp.chartBox($('chart').clientWidth || 800, 0.6);
+  const w = $('chart').clientWidth || 800;
+  return wp.chartBox(w, w < 560 ? 0.9 : 0.6);
 }
 
 // A chart that cannot be drawn says so in its own box; it never blocks the answer
