@@ -29,6 +29,10 @@ for (const [width, height] of WIDTHS) {
     await page.waitForFunction(() => window.wheelPolygon?.ready === true
       && window.wheelPolygon.chartDrawn === window.wheelPolygon.updates
       && window.wheelPolygon.wheelset?.pending === null && window.wheelPolygon.wheelsetReady === true, null, { timeout: 30000 });
+    // The model editor open: its three tables must not overlap (at 768 px the Supports
+    // table was drawn over the Disks table).
+    await page.click('#model-editor summary');
+    await page.evaluate(() => document.getElementById('model-editor').scrollIntoView());
     // A measured profile too: its charts must draw at this width.
     await page.setInputFiles('#profile-file', profile);
     await page.waitForFunction(() => window.wheelPolygon.measuredReady === true
@@ -62,9 +66,18 @@ for (const [width, height] of WIDTHS) {
         speeds: document.querySelectorAll('#speeds-table tbody tr').length,
         chartTexts: document.querySelectorAll('#chart svg text').length,
         campbell: document.querySelectorAll('#campbell svg').length,
+        // Each model cell that shows in its box can be clicked: nothing lies over it.
+        overlaps: [...document.querySelectorAll('.model-tables input')].filter((e) => {
+          const r = e.getBoundingClientRect();
+          const box = e.closest('.scroll-x').getBoundingClientRect();
+          const [x, y] = [r.left + r.width / 2, r.top + r.height / 2];
+          if (x < box.left || x > box.right || y < 0 || y > window.innerHeight) return false; // scrolled out of its box or off screen
+          return document.elementFromPoint(x, y) !== e;
+        }).map((e) => e.getAttribute('aria-label')),
       };
     });
     assert.deepEqual(seen.errors, [], `errors shown at ${width} px`);
+    assert.deepEqual(seen.overlaps, [], `model cells covered by something else at ${width} px`);
     assert.deepEqual(seen.invalid, [], `fields marked invalid at ${width} px`);
     assert.ok(seen.verdicts >= 1 && seen.speeds > 0, `no answer at ${width} px: ${JSON.stringify(seen)}`);
     assert.ok(seen.chartTexts > 0 && seen.campbell === 1, `charts missing at ${width} px`);
