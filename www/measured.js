@@ -54,9 +54,8 @@ export function initMeasured(wp, calc) {
       // Each error under the field it names (the form's keys), the rest under the file.
       const fileErrors = showFieldErrors(err, keys);
       if (fileErrors.length) showFileErrors($('profile-err'), `${st.name}: not read.`, fileErrors);
-      clearResult(fileErrors.length
-        ? `${st.name} could not be read: the results of the previous file were cleared.`
-        : 'Not updated: correct the marked field. The results below are from the last valid input.');
+      if (fileErrors.length) fileFailed(st.name);
+      else $('profile-summary').textContent = 'Not updated: correct the marked field. The results below are from the last valid input.';
       return;
     }
     $('measured-panel').classList.remove('stale-result');
@@ -95,18 +94,15 @@ export function initMeasured(wp, calc) {
     window.wheelPolygon.measuredReady = true;
   }
 
-  // After a failure: a file that cannot be read clears the last file's results (they
-  // would pass for this file's); a bad field only marks them as not updated.
-  function clearResult(why) {
-    const cleared = why.includes('cleared');
-    if (cleared) {
-      st.result = null;
-      for (const id of ['profile-polar', 'profile-bars', 'profile-line']) $(id).replaceChildren();
-      for (const id of ['orders-table', 'bands-table', 'exceed-table']) $(id).tBodies[0].replaceChildren();
-      $('exceed-none').hidden = true;
-      for (const id of ['export-spectrum', 'export-polar', 'export-bars', 'print-report']) $(id).disabled = true;
-    }
-    $('profile-summary').textContent = why;
+  // A file that cannot be read clears the last file's results: they would pass for this
+  // file's. (A bad field only marks them as not updated.)
+  function fileFailed(name) {
+    st.result = null;
+    for (const id of ['profile-polar', 'profile-bars', 'profile-line']) $(id).replaceChildren();
+    for (const id of ['orders-table', 'bands-table', 'exceed-table']) $(id).tBodies[0].replaceChildren();
+    $('exceed-none').hidden = true;
+    for (const id of ['export-spectrum', 'export-polar', 'export-bars', 'print-report']) $(id).disabled = true;
+    $('profile-summary').textContent = `${name} could not be read: the results of the previous file were cleared.`;
   }
 
   function report() {
@@ -130,7 +126,7 @@ export function initMeasured(wp, calc) {
     } catch (err) {
       $('profile-err').textContent = `${file.name}: ${err.message}`;
       st.name = file.name;
-      clearResult(`${file.name} could not be read: the results of the previous file were cleared.`);
+      fileFailed(file.name);
       return;
     }
     st.text = await file.text();
