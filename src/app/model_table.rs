@@ -251,16 +251,90 @@ mod tests {
     use super::*;
     use crate::rotor::wheelset::WheelsetParameters;
 
-    #[test]
-    fn round_trip_keeps_the_model() {
-        let m = WheelsetParameters::default().model();
-        let back = ModelTable::from_model(&m).to_model().unwrap();
-        assert_eq!(back.shaft.len(), m.shaft.len());
-        for (a, b) in back.shaft.iter().zip(&m.shaft) {
-            assert!((a.length_m - b.length_m).abs() < 1e-15);
+    /// The default wheelset with every field the table carries set, each to a
+    /// value of its own, so that a swapped or mis-scaled column shows.
+    fn full_model() -> RotorModel {
+        let mut m = WheelsetParameters::default().model();
+        m.name = "round trip".into();
+        m.notes = "every field set".into();
+        m.material.poisson_ratio = 0.29;
+        m.shear_deformation = false;
+        m.rotary_inertia = true;
+        m.gyroscopic = false;
+        m.proportional_damping = Some(crate::rotor::model::ProportionalDamping { mass_coefficient_per_s: 1.5, stiffness_coefficient_s: 2.5e-6 });
+        for (i, d) in m.disks.iter_mut().enumerate() {
+            d.eccentricity_m = 1e-5 * (i + 1) as f64;
         }
-        assert!((back.supports[1].stiffness_vertical_n_m - 20e6).abs() < 1e-6);
-        assert_eq!(back.material.youngs_modulus_pa, 2.059e11);
+        for (i, s) in m.supports.iter_mut().enumerate() {
+            let k = (i + 1) as f64;
+            s.stiffness_longitudinal_n_m = 11e6 * k;
+            s.stiffness_vertical_n_m = 23e6 * k;
+            s.damping_longitudinal_n_s_m = 3.1e3 * k;
+            s.damping_vertical_n_s_m = 4.7e3 * k;
+            s.stiffness_longitudinal_vertical_n_m = 1.3e5 * k;
+            s.stiffness_vertical_longitudinal_n_m = -2.9e5 * k;
+        }
+        m
+    }
+
+    /// Every number of two models' JSON agrees to `rel`, every other value exactly.
+    fn same(a: &serde_json::Value, b: &serde_json::Value, path: &str, rel: f64) {
+        use serde_json::Value as V;
+        match (a, b) {
+            (V::Number(x), V::Number(y)) => {
+                let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+                assert!((x - y).abs() <= rel * x.abs().max(y.abs()), "{path}: {x} against {y}");
+            }
+            (V::Object(x), V::Object(y)) => {
+                assert_eq!(x.keys().collect::<Vec<_>>(), y.keys().collect::<Vec<_>>(), "{path}");
+                for (k, v) in x {
+                    same(v, &y[k], &format!("{path}.{k}"), rel);
+                }
+            }
+            (V::Array(x), V::Array(y)) => {
+                assert_eq!(x.len(), y.len(), "{path}");
+                for (i, (u, v)) in x.iter().zip(y).enumerate() {
+                    same(u, v, &format!("{path}[{i}]"), rel);
+                }
+            }
+            _ => assert_eq!(a, b, "{path}"),
+        }
+    }
+
+    #[test]
+    fn round_trip_keeps_every_field_of_the_model() {
+        let m = full_model();
+        let back = ModelTable::from_model(&m).to_model().unwrap();
+        // Scaling by 1e3 and back costs at most a few ulps (achieved 2.2e-16).
+        same(&serde_json::to_value(&m).unwrap(), &serde_json::to_value(&back).unwrap(), "model", 1e-15);
+    }
+
+    #[test]
+    fn the_table_shows_each_quantity_in_its_unit() {
+        // By definition: 1 mm = 1e-3 m, 1 GPa = 1e9 Pa, 1 MN/m = 1e6 N/m, 1 kN·s/m = 1e3 N·s/m.
+        let m = full_model();
+        let t = ModelTable::from_model(&m);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(close(t.youngs_modulus_gpa, 205.9), "{}", t.youngs_modulus_gpa);
+        assert!(close(t.shaft[0].length_mm, m.shaft[0].length_m * 1000.0));
+        assert!(close(t.shaft[0].outer_diameter_mm, m.shaft[0].outer_diameter_m * 1000.0));
+        assert!(close(t.disks[1].eccentricity_mm, 0.02));
+        let s = &t.supports[1];
+        assert!(close(s.stiffness_longitudinal_mn_m, 22.0) && close(s.stiffness_vertical_mn_m, 46.0), "{s:?}");
+        assert!(close(s.damping_longitudinal_kn_s_m, 6.2) && close(s.damping_vertical_kn_s_m, 9.4), "{s:?}");
+        assert_eq!(t.cross_coupling_n_m[1], [2.6e5, -5.8e5]);
+        // And typed values come back in SI: 2.5 kN·s/m is 2500 N·s/m.
+        let mut t = t;
+        t.supports[0].damping_vertical_kn_s_m = 2.5;
+        t.supports[0].damping_longitudinal_kn_s_m = 0.5;
+        t.supports[0].stiffness_vertical_mn_m = 30.0;
+        t.disks[0].eccentricity_mm = 0.25;
+        t.shaft[0].inner_diameter_mm = 12.5;
+        let back = t.to_model().unwrap();
+        assert!(close(back.supports[0].damping_vertical_n_s_m, 2500.0) && close(back.supports[0].damping_longitudinal_n_s_m, 500.0));
+        assert!(close(back.supports[0].stiffness_vertical_n_m, 30e6));
+        assert!(close(back.disks[0].eccentricity_m, 2.5e-4));
+        assert!(close(back.shaft[0].inner_diameter_m, 0.0125));
     }
 
     #[test]

@@ -480,9 +480,10 @@ mod tests {
             let modes = solver.modes(w, 8, Solver::Reduced(usize::MAX)).unwrap();
             let near = modes.iter().map(|m| (m.damped_frequency_hz - x.frequency_hz).abs()).fold(f64::INFINITY, f64::min);
             assert!(near / x.frequency_hz < 1e-4, "{x:?}: nearest mode {near} Hz away");
-            // And it is the calculator's critical speed for that frequency.
-            let v = crate::critical::critical_speed_m_s(0.92, x.frequency_hz, x.order) * 3.6;
-            assert!((v - x.speed_kmh).abs() < 1e-9);
+            // And the order's excitation is at that frequency there: N f2 = N v / (π D),
+            // written out (not the calculator's function), with v in km/h / 3.6.
+            let excitation_hz = f64::from(x.order) * (x.speed_kmh / 3.6) / (std::f64::consts::PI * 0.92);
+            assert!((excitation_hz - x.frequency_hz).abs() / x.frequency_hz < 1e-12, "{x:?}: N f2 = {excitation_hz} Hz");
         }
     }
 

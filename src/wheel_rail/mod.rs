@@ -738,6 +738,91 @@ mod tests {
     }
 
     #[test]
+    fn wheel_roughness_has_its_level_in_every_order() {
+        // dB re 1 µm, rms: L = 20 log10((A/√2) / 1 µm), so A = √2 · 10^(L/20) µm; read
+        // back by the order analysis (an FFT, measured.rs), a second method. Levels
+        // off 0 dB, where 10^(L/10) and 10^(L/20) would agree. Achieved: 1e-13 dB.
+        for (level, seed) in [(-6.0, 3), (13.5, 11), (27.0, 5)] {
+            let r = Roughness::seeded(level, 40, seed);
+            let a_um = 2f64.sqrt() * 10f64.powf(level / 20.0);
+            assert!(r.amplitudes_m.iter().all(|a| (a * 1e6 - a_um).abs() < 1e-12 * a_um), "{level} dB");
+            let p = WheelProfile::from_roughness(&r, 720);
+            let um: Vec<f64> = p.radius_deviation_m.iter().map(|x| x * 1e6).collect();
+            let orders = crate::measured::OrderAnalyser::new(720).orders(&um, 60, 0.0, None);
+            for o in &orders[..40] {
+                assert!((o.level_db - level).abs() < 1e-9, "order {}: {} dB, not {level} dB", o.order, o.level_db);
+            }
+            // Orders above the roughness's highest are empty.
+            assert!(orders[40..].iter().all(|o| o.amplitude_um < 1e-9 * a_um));
+            // The phases are the seeded ones: r = Σ A cos(nθ + φ_n).
+            for (o, phi) in orders.iter().zip(&r.phases_rad) {
+                let d = (o.phase_rad - phi).rem_euclid(2.0 * PI);
+                assert!(d.min(2.0 * PI - d) < 1e-9, "order {}", o.order);
+            }
+        }
+    }
+
+    #[test]
+    fn rail_roughness_has_its_rms_along_the_track() {
+        // The total rms of the rail's roughness is its level: 10^(L/20) µm. Sampled every
+        // 2 mm over 2 km (below the shortest wavelength's half, 5 mm) by the phasor
+        // stepping the runs use; the sample rms of 400 random-phase cosines over a finite
+        // length differs from the ideal by the cross terms (achieved 0.21 % and 0.14 %).
+        for (level, seed) in [(-10.0, 2), (8.0, 9)] {
+            let rail = RailRoughness::seeded(level, seed);
+            let target_um = 10f64.powf(level / 20.0);
+            let (dx, n) = (2e-3, 1_000_000);
+            let mut sampler = RailSampler::new(&rail, 0.0, dx);
+            let mut sum2 = 0.0;
+            for k in 0..n {
+                let y = sampler.next();
+                if k % 99_991 == 0 {
+                    // The stepping agrees with the exact sum (second method).
+                    let exact = rail.at(k as f64 * dx);
+                    assert!((y - exact).abs() < 1e-9 * target_um * 1e-6, "step {k}: {y} against {exact}");
+                }
+                sum2 += y * y;
+            }
+            let rms_um = (sum2 / n as f64).sqrt() * 1e6;
+            eprintln!("{level} dB: rms {rms_um:.5} µm against {target_um:.5} µm");
+            assert!((rms_um / target_um - 1.0).abs() < 0.02, "{level} dB: rms {rms_um} µm, not {target_um} µm");
+            // Wavelengths within RAIL_WAVELENGTHS_M.
+            let (l0, l1) = RAIL_WAVELENGTHS_M;
+            assert!(rail.wavenumbers.iter().all(|k| (2.0 * PI / l1 - 1e-9..=2.0 * PI / l0 + 1e-9).contains(k)));
+        }
+    }
+
+    #[test]
+    fn saturated_creep_in_a_full_run() {
+        // Traction creepage 1 %: the linear force G a b C11 ξ = 2.0e5 N is far above
+        // μ F_z = 17.5 kN, so the creep force is saturated at every step: F_x = −μ F_z
+        // (Kalker's law with Coulomb's limit; domain.md). With 10 dB of wheel roughness
+        // the normal force varies, and the force follows it. The time average of the
+        // normal force is the wheel load (no mean acceleration; achieved 0.018 %).
+        let m = WheelsetParameters::default().model();
+        let run = SimulationInput { traction_creepage: 0.01, roughness_level_db: Some(10.0), roughness_max_order: 30, ..input(0.05) };
+        let r = simulate(&m, &run).unwrap();
+        assert_eq!(r.contact_losses, vec![0, 0]);
+        for w in 0..2 {
+            let (fz, fx) = (&r.normal_force_n[w], &r.creep_force_n[w]);
+            let spread = fz.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - fz.iter().cloned().fold(f64::INFINITY, f64::min);
+            assert!(spread > 1e3, "the roughness moves the normal force: {spread} N");
+            for (z, x) in fz.iter().zip(fx) {
+                assert!((x + 0.25 * z).abs() <= 1e-9 * z, "F_x {x} N at F_z {z} N");
+            }
+            // After the first 10 ms, the mean normal force is the wheel load.
+            let tail = &fz[500..];
+            let mean = tail.iter().sum::<f64>() / tail.len() as f64;
+            eprintln!("wheel {w}: mean normal force {mean:.2} N, spread {spread:.0} N");
+            assert!((mean / 70e3 - 1.0).abs() < 2e-3, "mean normal force {mean} N");
+        }
+        // Below saturation (ξ = 1e-4) the force is linear: −G a b C11 ξ = −2014.5 N while
+        // the wheel is still at rest (the first step; then the traction sets it moving).
+        let linear = simulate(&m, &SimulationInput { traction_creepage: 1e-4, ..input(2e-4) }).unwrap();
+        assert!((linear.creep_force_n[0][0] + 2014.5).abs() < 1e-6, "{:?}", &linear.creep_force_n[0][..3]);
+    }
+
+    #[test]
     fn inputs_are_checked() {
         let m = WheelsetParameters::default().model();
         let ok = input(0.5);
