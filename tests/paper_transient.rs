@@ -39,16 +39,26 @@ fn figures_5_and_6_unbalance_and_constant_frequency() {
         low.push(p2.amplitude);
         high.push(p1);
     }
-    // The rotation-frequency peak grows with the eccentricity (linear: ×100 from 0.01 to 1 mm).
-    assert!(low.windows(2).all(|w| w[1] > w[0]), "{low:?}");
-    assert!(low[3] / low[0] > 50.0, "{low:?}");
-    // The high-frequency peak sits within 1 % of the model's constant frequency
-    // (the third vertical bending mode, 581.6 Hz at standstill) at every e …
+    // The model is linear while the wheels keep contact (no losses above), and the
+    // unbalance force m e Ω² is linear in e: the rotation-frequency peak per mm of
+    // eccentricity is the same at every e (achieved: the four agree to 4.9e-7; the
+    // rails' roughness adds its own small share at 30 Hz).
+    let per_mm: Vec<f64> = low.iter().zip([0.01, 0.1, 0.5, 1.0]).map(|(a, e)| a / e).collect();
+    let ratio = per_mm.iter().cloned().fold(f64::MIN, f64::max) / per_mm.iter().cloned().fold(f64::MAX, f64::min);
+    eprintln!("f2 peak per mm {per_mm:?}: spread {:.2e}", ratio - 1.0);
+    assert!(ratio - 1.0 < 5e-6, "{low:?}");
+    // The high-frequency peak sits at the model's constant frequency (the third vertical
+    // bending mode at standstill, from the modal solver): within 1 %, because the track
+    // springs under the wheels shift it (achieved: 580.3 Hz against 581.6 Hz, 0.22 %).
+    let f1 = wheel_polygon::rotor::calibration::mode_frequency(&model, "vertical bending 3").unwrap();
     for p in &high {
-        assert!((p.frequency_hz - 581.6).abs() / 581.6 < 0.01, "{p:?}");
+        assert!((p.frequency_hz - f1).abs() / f1 < 0.01, "{p:?} against {f1} Hz");
     }
-    // … and its amplitude changes far less than the f2 peak's.
+    // … and its amplitude does not depend on e: it rings from the rails' roughness, the
+    // unbalance excites only f2; achieved: the four agree to 5.3e-6, the f2 peak's
+    // leakage into the band).
     let amps: Vec<f64> = high.iter().map(|p| p.amplitude).collect();
     let spread = amps.iter().cloned().fold(f64::MIN, f64::max) / amps.iter().cloned().fold(f64::MAX, f64::min);
-    assert!(spread < 1.5, "high-frequency amplitudes {amps:?}");
+    eprintln!("high peak spread {:.2e}", spread - 1.0);
+    assert!(spread - 1.0 < 5e-5, "high-frequency amplitudes {amps:?}");
 }

@@ -10,7 +10,7 @@ use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::RotorModel;
 use wheel_polygon::app::transient::SimulationInput;
 use wheel_polygon::app::wear::{parse_speed_range, predict, sweep, SweepInput, SweepReport, WearInput};
-use wheel_polygon::wear::{revolutions_in, Engine};
+use wheel_polygon::wear::Engine;
 
 fn model() -> RotorModel {
     WheelsetParameters::default().model()
@@ -164,6 +164,12 @@ fn frequency_domain_growth_matches_the_time_domain() {
         let mut worst: f64 = 0.0;
         for (k, (a, b)) in t.iter().zip(&f).enumerate() {
             // Orders that carry at least a tenth of the largest wear agree within 10 %.
+            // Achieved: 9.6 % (order 28 at 300 km/h, 0.29 of the largest), 6 % at v_22. This
+            // is the linearisation's own error, not noise: the frequency engine keeps the
+            // wear's term linear in the vibration creepage (2 K C ξ0 ξ') and drops the
+            // quadratic C ξ'², whose products of orders land on other orders. Settling
+            // longer (120 revolutions) moves it the other way (11 %), so the bound is the
+            // method's accuracy, stated in docs/wear.md, not a margin over the run's.
             if *b > 0.1 * top {
                 worst = worst.max((a - b).abs() / b);
                 eprintln!("{kmh} km/h order {}: time {a:.4e} µm, frequency {b:.4e} µm", k + 10);
@@ -174,21 +180,111 @@ fn frequency_domain_growth_matches_the_time_domain() {
 }
 
 #[test]
-fn paper_mode_distance_scales_the_simulated_wear() {
+fn paper_mode_distance_repeats_what_simulating_longer_gives() {
+    // Second method for the repetition to a distance: 10 simulated revolutions
+    // repeated to 40 revolutions' distance against simulating the 40, on the steady
+    // unbalance response (round wheels, smooth rails, no traction, a whole number of
+    // steps per revolution). The mean radius worn agrees (achieved 1.6e-6); the
+    // ripple around it (1e-6 of the mean) does not repeat exactly, because the
+    // lightly damped modes still ring after the steady start, so it is not compared.
     let m = model();
-    let base = WearInput {
-        simulation: SimulationInput { speed_kmh: 263.0, ..WearInput::paper().simulation },
-        distance_km: None,
+    let steady = WearInput {
+        simulation: SimulationInput { speed_kmh: 3.6 * PI * 0.92 / (2000.0 * 2e-5), time_step_s: 2e-5, traction_creepage: 0.0, start: wheel_polygon::wheel_rail::Start::SteadyUnbalance, ..WearInput::paper().simulation },
+        settle_revolutions: 0,
         ..WearInput::paper()
     };
-    let run = predict(&m, &base).unwrap();
-    let far = predict(&m, &WearInput { distance_km: Some(10_000.0), ..base.clone() }).unwrap();
-    let scale = revolutions_in(10_000e3, 0.92) / base.revolutions as f64;
-    assert_eq!(run.dominant_order, 23);
-    assert!((far.dominant_amplitude_um / run.dominant_amplitude_um / scale - 1.0).abs() < 1e-9);
-    // Mean wear over 10,000 km: domain.md's 0.05 mm (the mean creepage is set for it).
-    assert!((far.wheels[0].mean_wear_um - 50.0).abs() < 8.0, "{} µm", far.wheels[0].mean_wear_um);
+    let forty = PI * 0.92 * 40.0 / 1e3;
+    let repeated = predict(&m, &WearInput { revolutions: 10, distance_km: Some(forty), ..steady.clone() }).unwrap();
+    let simulated = predict(&m, &WearInput { revolutions: 40, distance_km: None, ..steady.clone() }).unwrap();
+    let (a, b) = (repeated.wheels[0].mean_wear_um, simulated.wheels[0].mean_wear_um);
+    assert!(b > 0.0 && (a / b - 1.0).abs() < 2e-5, "{a} µm against {b} µm");
+    // Without feedback the wear is linear in the distance: twice the distance, twice
+    // every bin and every order (achieved 1e-15).
+    let base = WearInput { simulation: SimulationInput { speed_kmh: 263.0, ..WearInput::paper().simulation }, ..WearInput::paper() };
+    let far = predict(&m, &base).unwrap();
+    let half = predict(&m, &WearInput { distance_km: Some(5_000.0), ..base.clone() }).unwrap();
+    assert_eq!(far.dominant_order, 23);
+    for (x, y) in far.profile_um.iter().zip(&half.profile_um) {
+        assert!((x - 2.0 * y).abs() < 1e-12 * far.dominant_amplitude_um, "{x} against 2 × {y}");
+    }
+    assert!((far.wheels[0].mean_wear_um / half.wheels[0].mean_wear_um - 2.0).abs() < 1e-12);
     assert!(far.notes.iter().any(|n| n.contains("repeated")));
+}
+
+/// K_w / (ρ b_w) × C ξ0² × d / (π D): the mean radius a run at the mean creepage
+/// alone wears off over `distance_m`, m (equation 2 as domain.md writes it, with
+/// Kalker's linear creep force C ξ0 at the mean creepage ξ0; no vibration).
+fn closed_form_mean_wear_m(input: &WearInput, distance_m: f64) -> f64 {
+    let law = input.law;
+    let c = input.simulation.creep.stiffness_n();
+    let xi0 = input.simulation.traction_creepage;
+    law.coefficient_kg_per_n_m / (law.density_kg_m3 * law.band_width_m) * c * xi0 * xi0 * distance_m / (PI * input.simulation.diameter_mm * 1e-3)
+}
+
+#[test]
+fn mean_wear_is_the_friction_work_rolled_over_the_distance() {
+    // Paper mode at 263 km/h over 10,000 km. Second method: the same run through
+    // wheel_rail::simulate, its contact samples averaged directly (no bins, no
+    // repetition): each passage wears K_w F_x ξ / (ρ b_w), and 10,000 km is
+    // d / (π D) revolutions.
+    let m = model();
+    let input = WearInput { simulation: SimulationInput { speed_kmh: 263.0, ..WearInput::paper().simulation }, ..WearInput::paper() };
+    let report = predict(&m, &input).unwrap();
+    let core = input.to_core();
+    let dt = report.time_step_s;
+    let per_rev = (1.0 / report.rotation_frequency_hz / dt).round() as usize;
+    let (skip, n) = (per_rev * input.settle_revolutions, per_rev * input.revolutions);
+    let run = wheel_polygon::wheel_rail::simulate(&m, &wheel_polygon::wheel_rail::SimulationInput { duration_s: (skip + n) as f64 * dt, ..core.simulation.clone() }).unwrap();
+    let law = input.law;
+    let d_m = 10_000e3;
+    let revs = d_m / (PI * 0.92);
+    for w in 0..2 {
+        let fx = &run.creep_force_n[w][skip..skip + n];
+        let xi = &run.creepage[w][skip..skip + n];
+        let work = fx.iter().zip(xi).map(|(f, x)| (f * x).abs()).sum::<f64>() / n as f64;
+        let direct_um = law.coefficient_kg_per_n_m / (law.density_kg_m3 * law.band_width_m) * work * revs * 1e6;
+        let got = report.wheels[w].mean_wear_um;
+        eprintln!("wheel {w}: mean wear {got:.4} µm, direct {direct_um:.4} µm, mean F_x ξ {work:.4} N");
+        // Achieved 4e-5 (the bins count Ω Δt per step, the revolution is a whole number of steps).
+        assert!((got / direct_um - 1.0).abs() < 4e-4, "wheel {w}: {got} µm against {direct_um} µm");
+    }
+    // The mean creepage alone wears 49.0 µm (C ξ0² = 0.42 N, domain.md's 0.05 mm per
+    // 10,000 km); the vibration adds C var(ξ), never takes off.
+    let closed = closed_form_mean_wear_m(&input, d_m) * 1e6;
+    eprintln!("closed form without vibration {closed:.4} µm");
+    assert!((closed - 49.0).abs() < 0.05, "{closed}");
+    assert!(report.wheels[0].mean_wear_um > closed);
+}
+
+#[test]
+fn feedback_takes_the_wear_off_the_wheel() {
+    // Each engine of the feedback loop over 2 × 5,000 km at 263 km/h: the mean radius
+    // goes down by about the mean creepage's closed-form wear (the vibration adds a
+    // little), never up.
+    let m = model();
+    let base = WearInput {
+        simulation: SimulationInput { speed_kmh: 263.0, ..WearInput::feedback().simulation },
+        distance_km: Some(10_000.0),
+        step_km: 5_000.0,
+        revolutions: 4,
+        settle_revolutions: 4,
+        ..WearInput::feedback()
+    };
+    let closed = closed_form_mean_wear_m(&base, 10_000e3) * 1e6;
+    for engine in [Engine::TimeDomain, Engine::Frequency] {
+        let r = predict(&m, &WearInput { engine, ..base.clone() }).unwrap();
+        for w in &r.wheels {
+            let excess = w.mean_wear_um / closed - 1.0;
+            eprintln!("{engine:?}: mean wear {:.6} µm, closed form {closed:.6} µm, excess {excess:.3e}", w.mean_wear_um);
+            match engine {
+                // The Newmark run's vibration adds C var(ξ): achieved +0.17 %.
+                Engine::TimeDomain => assert!(excess > 0.0 && excess < 0.02, "{engine:?}: {} µm", w.mean_wear_um),
+                // The linearised growth wears the mean creepage's share exactly (achieved 1e-15).
+                Engine::Frequency => assert!(excess.abs() < 1e-13, "{engine:?}: {} µm", w.mean_wear_um),
+            }
+        }
+        assert_eq!(r.growth.len(), 3);
+    }
 }
 
 #[test]
