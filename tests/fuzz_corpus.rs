@@ -58,5 +58,38 @@ fn corpus_replays_without_panics() {
 #[test]
 fn regressions_replay_without_panics() {
     let n = replay("regressions");
+    // The folder holds the fuzz-found inputs below: none found means they went missing.
+    assert!(n >= FIXES.len(), "only {n} regression files replayed, {} expected", FIXES.len());
     eprintln!("{n} regression files replayed");
+}
+
+/// Every fuzz-found fix (docs/hardening.md), pinned: the kept input, the field its
+/// reader must name, and a word of the message.
+const FIXES: [(&str, &str, &str); 1] = [
+    // A density of 1e-300 kg/m³ passed "above 0" and sent every state-space solve to the
+    // Schur iteration's 10,000-sweep cap (3.7 s per harness run): now at least 1 kg/m³.
+    ("model_file/density-1e-300.json", "material.density_kg_m3", "kg/m³"),
+];
+
+#[test]
+fn fuzz_found_fixes_stay_fixed() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/regressions");
+    for (file, field, word) in FIXES {
+        let text = std::fs::read_to_string(root.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let errors = match file.split('/').next() {
+            Some("model_file") => wheel_polygon::rotor::RotorModel::from_json(&text).err(),
+            other => panic!("no reader for {other:?}"),
+        };
+        let errors = errors.unwrap_or_else(|| panic!("{file} is read without an error again"));
+        assert!(
+            errors.0.iter().any(|e| e.field == field && e.message.contains(word)),
+            "{file}: expected an error on {field} saying {word:?}, got {errors}"
+        );
+    }
+    // The limit's edge: 1 kg/m³ is allowed, just below it is not.
+    let mut m = wheel_polygon::rotor::wheelset::WheelsetParameters::default().model();
+    m.material.density_kg_m3 = 1.0;
+    assert!(m.validate().is_ok());
+    m.material.density_kg_m3 = 0.999;
+    assert_eq!(m.validate().unwrap_err().0[0].field, "material.density_kg_m3");
 }
