@@ -319,6 +319,9 @@ mod tests {
         assert_eq!(RealFft::new(8).forward(&[1.0; 7]), vec![C::new(0.0, 0.0); 5]);
         assert_eq!(CompactRealFft::new(8).forward(&[1.0; 7]), vec![C::new(0.0, 0.0); 5]);
         assert_eq!(CompactRealFft::new(0).forward(&[]), vec![C::new(0.0, 0.0)]);
+        // A plan knows its length.
+        assert!(RealFft::new(0).is_empty() && !RealFft::new(8).is_empty());
+        assert_eq!(RealFft::new(8).len(), 8);
     }
 
     #[test]
