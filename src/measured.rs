@@ -129,16 +129,12 @@ pub fn resample(samples: &mut [(f64, f64)]) -> Vec<f64> {
 
 pub fn bands(orders_all: &[OrderLevel], diameter_mm: f64) -> Vec<BandLevel> {
     let circ = PI * diameter_mm;
-    let top = orders_all.last().map(|o| o.order).unwrap_or(1);
-    let lambda_min = circ / f64::from(top);
     let mut out = Vec::new();
-    // Centres 10^(k/10) mm from about 1 mm to the circumference.
+    // Centres 10^(k/10) mm from about 1 mm to 10 m; a band no order's wavelength
+    // falls in is left out.
     for k in 0..=40 {
         let centre = 10f64.powf(f64::from(k) / 10.0);
         let (low, high) = (centre * 10f64.powf(-0.05), centre * 10f64.powf(0.05));
-        if high < lambda_min || low > circ {
-            continue;
-        }
         let inside: Vec<&OrderLevel> = orders_all
             .iter()
             .filter(|o| {
