@@ -496,6 +496,19 @@ mod tests {
         let mut s = vec![(10.0, 2.0), (180.0, 0.0), (350.0, 0.0)];
         let g = resample(&mut s);
         assert!((g[0] - 1.0).abs() < 1e-12, "{}", g[0]);
+        // And between samples: 90° is 80/170 of the way from 2 at 10° to 0 at 180°.
+        assert!((g[180] - (2.0 - 2.0 * 80.0 / 170.0)).abs() < 1e-12, "{}", g[180]);
+        assert!((g[700] - 0.0).abs() < 1e-12 && (g[710] - 0.5).abs() < 1e-12, "{} {}", g[700], g[710]);
+        // Irregular samples of cos 3θ: every grid value within linear interpolation's
+        // error bound h² max|f''| / 8 (h the widest gap, f'' = 9 cos 3θ).
+        let angles: Vec<f64> = (0..97).map(|i| 1.3 + 3.7 * i as f64 + 0.9 * ((i * 7) % 5) as f64 / 5.0).collect();
+        let h = angles.windows(2).map(|w| w[1] - w[0]).fold(360.0 + angles[0] - angles[96], f64::max).to_radians();
+        let mut s: Vec<(f64, f64)> = angles.iter().map(|a| (*a, (3.0 * a.to_radians()).cos())).collect();
+        let g = resample(&mut s);
+        for (k, v) in g.iter().enumerate() {
+            let exact = (3.0 * (k as f64 * 0.5).to_radians()).cos();
+            assert!((v - exact).abs() <= h * h * 9.0 / 8.0, "grid point {k}: {v} against {exact}");
+        }
     }
 
     fn form(pairs: &[(&str, &str)]) -> BTreeMap<String, String> {
