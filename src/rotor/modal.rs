@@ -494,6 +494,10 @@ pub struct ModalSolver<'a> {
     /// Φᵀ G Φ and Φᵀ C Φ on the whole basis, projected once.
     gyroscopic_modal: DMatrix<f64>,
     damping_modal: DMatrix<f64>,
+    /// Φᵀ K_a Φ of the antisymmetric part K_a = (K − Kᵀ)/2 (cross-coupled
+    /// supports with k_uv ≠ k_vu); None when K is symmetric. The basis solves the
+    /// symmetric part, so Φᵀ K Φ = Λ + Φᵀ K_a Φ.
+    stiffness_skew_modal: Option<DMatrix<f64>>,
 }
 
 impl<'a> ModalSolver<'a> {
@@ -502,7 +506,19 @@ impl<'a> ModalSolver<'a> {
         let phi = &basis.vectors;
         let gyroscopic_modal = phi.transpose() * &asm.gyroscopic * phi;
         let damping_modal = phi.transpose() * &asm.damping * phi;
-        Ok(Self { asm, basis, gyroscopic_modal, damping_modal })
+        let k = &asm.stiffness;
+        let stiffness_skew_modal =
+            (k != &k.transpose()).then(|| phi.transpose() * ((k - k.transpose()) * 0.5) * phi);
+        Ok(Self { asm, basis, gyroscopic_modal, damping_modal, stiffness_skew_modal })
+    }
+
+    /// Φᵣᵀ K Φᵣ for the lowest r basis modes: Λ, plus the antisymmetric part of K if any.
+    fn reduced_stiffness(&self, r: usize) -> DMatrix<f64> {
+        let mut kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
+        if let Some(ka) = &self.stiffness_skew_modal {
+            kr += ka.view((0, 0), (r, r));
+        }
+        kr
     }
 
     /// Φᵣᵀ (C + Ω G) Φᵣ for the lowest r basis modes.
@@ -525,12 +541,14 @@ impl<'a> ModalSolver<'a> {
     /// Eigenvalues in a basis of the lowest `r` standstill modes.
     fn reduced_eigenvalues(&self, speed_rad_s: f64, r: usize, count: usize) -> Result<Reduced, Errors> {
         let cr = self.projected(speed_rad_s, r);
-        let undamped = is_zero(&self.asm.damping) && self.basis.omega_sq[..r].iter().all(|&w2| w2 > 0.0);
+        let undamped = is_zero(&self.asm.damping)
+            && self.stiffness_skew_modal.is_none()
+            && self.basis.omega_sq[..r].iter().all(|&w2| w2 > 0.0);
         if undamped {
             let (ev, z) = skew_eigenvalues(&self.basis.omega_sq[..r], &cr, count)?;
             Ok(Reduced { ev, vectors: Some(z), cr })
         } else {
-            let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
+            let kr = self.reduced_stiffness(r);
             let ev = state_eigenvalues(&state_matrix(&(-&kr), &(-&cr)), count)?;
             Ok(Reduced { ev, vectors: None, cr })
         }
@@ -542,7 +560,7 @@ impl<'a> ModalSolver<'a> {
         match red.vectors {
             Some(z) => red.ev.into_iter().zip(z).map(|(l, z)| (l, self.on_dofs(&z))).collect(),
             None => {
-                let kr = DMatrix::from_diagonal(&DVector::from_fn(r, |i, _| self.basis.omega_sq[i]));
+                let kr = self.reduced_stiffness(r);
                 let mr = DMatrix::identity(r, r);
                 red.ev.into_iter().map(|l| (l, self.on_dofs(&pencil_vector(&mr, &red.cr, &kr, l)))).collect()
             }
@@ -620,8 +638,8 @@ impl<'a> ModalSolver<'a> {
         let asm = self.asm;
         let n = asm.dof();
         let count = count.clamp(1, n);
-        if speed_rad_s == 0.0 && is_zero(&asm.damping) {
-            // Undamped standstill: the symmetric solution is exact.
+        if speed_rad_s == 0.0 && is_zero(&asm.damping) && self.stiffness_skew_modal.is_none() {
+            // Undamped standstill with a symmetric K: the symmetric solution is exact.
             let out = self
                 .basis
                 .omega_sq
