@@ -184,3 +184,163 @@ fn both_planes(a: &Mat4) -> Mat8 {
     }
     m
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Case G's axle section (rotor-validation-cases.json): OD 190 / ID 60 mm,
+    /// E 2.059e11 Pa, ρ 7860 kg/m³, ν 0.3.
+    const OD: f64 = 0.19;
+    const ID: f64 = 0.06;
+    const A: f64 = 0.02552544031041707;
+    const I: f64 = 6.333499877022236e-05;
+    const KAPPA: f64 = 0.7258521284731193;
+    const E: f64 = 2.059e11;
+    const G_SHEAR: f64 = 79192307692.3077;
+    const RHO: f64 = 7860.0;
+
+    fn axle() -> (ShaftElement, Material) {
+        (
+            ShaftElement { length_m: 0.25, outer_diameter_m: OD, inner_diameter_m: ID },
+            Material { density_kg_m3: RHO, youngs_modulus_pa: E, poisson_ratio: 0.3 },
+        )
+    }
+
+    fn effects(shear: bool, rotary: bool) -> Effects {
+        Effects { shear_deformation: shear, rotary_inertia: rotary, gyroscopic: true }
+    }
+
+    /// The lateral stiffness on [u0, v0, α0, β0, u1, v1, α1, β1] from the
+    /// one-plane entries a (force per translation), b (force per rotation), c
+    /// (moment per own rotation), d (moment per the other end's rotation): the
+    /// (u, β) plane as in the textbook (β = du/dz), the (v, α) plane with the sign
+    /// of b flipped (α = −dv/dz).
+    #[rustfmt::skip]
+    fn lateral(a: f64, b: f64, c: f64, d: f64) -> [[f64; 8]; 8] {
+        [
+            [  a, 0.0, 0.0,   b,  -a, 0.0, 0.0,   b],
+            [0.0,   a,  -b, 0.0, 0.0,  -a,  -b, 0.0],
+            [0.0,  -b,   c, 0.0, 0.0,   b,   d, 0.0],
+            [  b, 0.0, 0.0,   c,  -b, 0.0, 0.0,   d],
+            [ -a, 0.0, 0.0,  -b,   a, 0.0, 0.0,  -b],
+            [0.0,  -a,   b, 0.0, 0.0,   a,   b, 0.0],
+            [0.0,  -b,   d, 0.0, 0.0,   b,   c, 0.0],
+            [  b, 0.0, 0.0,   d,  -b, 0.0, 0.0,   c],
+        ]
+    }
+
+    fn worst_relative(k: &Mat8, want: &[[f64; 8]; 8]) -> f64 {
+        let scale = want.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mut worst: f64 = 0.0;
+        for i in 0..8 {
+            for j in 0..8 {
+                worst = worst.max((k[(i, j)] - want[i][j]).abs() / scale);
+            }
+        }
+        worst
+    }
+
+    #[test]
+    fn euler_bernoulli_stiffness_has_the_textbook_entries() {
+        // Shear off: 12EI/L³, 6EI/L², 4EI/L, 2EI/L (Friswell et al. 2010, eq. 5.53).
+        let (e, mat) = axle();
+        let l = e.length_m;
+        let ei = E * I;
+        let want = lateral(12.0 * ei / l.powi(3), 6.0 * ei / l.powi(2), 4.0 * ei / l, 2.0 * ei / l);
+        for rotary in [false, true] {
+            let worst = worst_relative(&e.stiffness(&mat, effects(false, rotary)), &want);
+            // Achieved 0 (case G's I and the code's π(OD⁴ − ID⁴)/64 agree to the bit).
+            assert!(worst < 1e-15, "Euler–Bernoulli stiffness off by {worst:e}");
+        }
+    }
+
+    #[test]
+    fn timoshenko_stiffness_divides_by_one_plus_phi() {
+        // φ = 12EI/(κGAL²) with case G's κ, A, I, G; then 12, 6L, (4 + φ)L², (2 − φ)L²
+        // times EI/(L³(1 + φ)) (Friswell et al. 2010, eq. 5.69).
+        let (e, mat) = axle();
+        let l = e.length_m;
+        let phi = 12.0 * E * I / (KAPPA * G_SHEAR * A * l * l);
+        let got = e.shear_parameter(&mat, effects(true, true));
+        // Achieved 0.
+        assert!((got - phi).abs() / phi < 1e-15, "φ = {got}, closed form {phi}");
+        assert_eq!(e.shear_parameter(&mat, effects(false, true)), 0.0);
+        let s = E * I / (l.powi(3) * (1.0 + phi));
+        let want = lateral(12.0 * s, 6.0 * l * s, (4.0 + phi) * l * l * s, (2.0 - phi) * l * l * s);
+        let worst = worst_relative(&e.stiffness(&mat, effects(true, true)), &want);
+        // Achieved 0.
+        assert!(worst < 1e-15, "Timoshenko stiffness off by {worst:e}");
+    }
+
+    /// The element's DOF vectors of a rigid motion: translation by one metre, or a
+    /// tilt of one radian about the element's middle, in one plane.
+    fn rigid(plane_u: bool, tilt: bool, l: f64) -> nalgebra::SVector<f64, 8> {
+        let mut q = nalgebra::SVector::<f64, 8>::zeros();
+        let (w, th, sign) = if plane_u { (0, 3, 1.0) } else { (1, 2, -1.0) };
+        if tilt {
+            // u = (z − L/2) β with β = 1; v = −(z − L/2) α with α = 1.
+            q[w] = -sign * l / 2.0;
+            q[w + 4] = sign * l / 2.0;
+            q[th] = 1.0;
+            q[th + 4] = 1.0;
+        } else {
+            q[w] = 1.0;
+            q[w + 4] = 1.0;
+        }
+        q
+    }
+
+    #[test]
+    fn consistent_mass_has_the_rigid_body_inertias() {
+        // A rigid translation carries the element's mass ρAL; a rigid tilt about the
+        // middle ρAL³/12 (translation) plus ρIL (rotary inertia), in both planes and
+        // with or without shear (closed forms of a uniform bar).
+        let (e, mat) = axle();
+        let l = e.length_m;
+        let mut worst: f64 = 0.0;
+        for shear in [false, true] {
+            for rotary in [false, true] {
+                let m = e.mass(&mat, effects(shear, rotary));
+                for plane_u in [true, false] {
+                    let q = rigid(plane_u, false, l);
+                    let mass = (q.transpose() * m * q)[(0, 0)];
+                    worst = worst.max((mass - RHO * A * l).abs() / (RHO * A * l));
+                    let q = rigid(plane_u, true, l);
+                    let tilt = (q.transpose() * m * q)[(0, 0)];
+                    let want = RHO * A * l.powi(3) / 12.0 + if rotary { RHO * I * l } else { 0.0 };
+                    worst = worst.max((tilt - want).abs() / want);
+                }
+            }
+        }
+        // (The translation's qᵀ M q is the sum of the translational block's entries.)
+        // Achieved 4.3e-16.
+        assert!(worst < 4e-15, "rigid-body inertia off by {worst:e}");
+    }
+
+    #[test]
+    fn gyroscopic_is_skew_and_spins_the_polar_inertia() {
+        // Skew-symmetric; zero on rigid translations; on rigid tilts α = 1 and β = 1
+        // it gives +Ip of the element, Ip = ρ J L = 2 ρ I L, with the sign of a
+        // disk's G[α, β] = +Ip (the conventions of rotor-validation-cases.json).
+        let (e, mat) = axle();
+        let l = e.length_m;
+        for shear in [false, true] {
+            let g = e.gyroscopic(&mat, effects(shear, true));
+            assert_eq!(g, -g.transpose());
+            let (tu, tv) = (rigid(true, false, l), rigid(false, false, l));
+            let (bu, av) = (rigid(true, true, l), rigid(false, true, l));
+            let moment = (av.transpose() * g * bu)[(0, 0)];
+            let ip = 2.0 * RHO * I * l;
+            // Achieved 1.1e-16.
+            assert!((moment - ip).abs() / ip < 1e-15, "shear {shear}: αᵀ G β = {moment}, 2ρIL = {ip}");
+            assert!((tv.transpose() * g * tu)[(0, 0)].abs() < 1e-14 * ip);
+            assert!((av.transpose() * g * tu)[(0, 0)].abs() < 1e-14 * ip);
+            // Proportional to ρ: twice the density, twice the matrix, exactly.
+            let heavy = Material { density_kg_m3: 2.0 * RHO, ..mat };
+            assert_eq!(e.gyroscopic(&heavy, effects(shear, true)), g * 2.0);
+        }
+        let off = Effects { gyroscopic: false, ..effects(true, true) };
+        assert_eq!(e.gyroscopic(&mat, off), Mat8::zeros());
+    }
+}
