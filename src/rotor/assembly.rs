@@ -83,3 +83,207 @@ pub fn assemble(model: &RotorModel) -> Result<Assembled, Errors> {
         disk_tilt_inertia: tilt,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotor::model::ProportionalDamping;
+    use crate::rotor::{Disk, Material, ShaftElement, Support, ALPHA, BETA, U, V};
+    use std::f64::consts::PI;
+
+    const E: f64 = 2.0e11;
+    const RHO: f64 = 7800.0;
+    /// Two different elements: (length, outer, inner diameter), m.
+    const E1: (f64, f64, f64) = (0.3, 0.10, 0.0);
+    const E2: (f64, f64, f64) = (0.2, 0.08, 0.02);
+
+    /// Euler–Bernoulli (no shear, no rotary inertia), so the entries have closed forms.
+    fn two_elements() -> RotorModel {
+        let el = |(l, od, id): (f64, f64, f64)| ShaftElement { length_m: l, outer_diameter_m: od, inner_diameter_m: id };
+        RotorModel {
+            name: "two elements".into(),
+            material: Material { density_kg_m3: RHO, youngs_modulus_pa: E, poisson_ratio: 0.3 },
+            shear_deformation: false,
+            rotary_inertia: false,
+            gyroscopic: true,
+            shaft: vec![el(E1), el(E2)],
+            disks: vec![],
+            supports: vec![],
+            proportional_damping: None,
+            notes: String::new(),
+        }
+    }
+
+    /// EI and ρA of an element, from π(OD⁴ − ID⁴)/64 and π(OD² − ID²)/4.
+    fn ei_rho_a((_, od, id): (f64, f64, f64)) -> (f64, f64) {
+        (E * PI * (od.powi(4) - id.powi(4)) / 64.0, RHO * PI * (od * od - id * id) / 4.0)
+    }
+
+    fn dof(node: usize, d: usize) -> usize {
+        node * DOF_PER_NODE + d
+    }
+
+    /// Largest |A − B| outside node `node`'s 4 × 4 block, and that block of A − B.
+    fn difference_at(a: &DMatrix<f64>, b: &DMatrix<f64>, node: usize) -> (f64, SMatrix<f64, 4, 4>) {
+        let d = a - b;
+        let mut outside: f64 = 0.0;
+        for i in 0..d.nrows() {
+            for j in 0..d.ncols() {
+                if i / DOF_PER_NODE != node || j / DOF_PER_NODE != node {
+                    outside = outside.max(d[(i, j)].abs());
+                }
+            }
+        }
+        (outside, d.fixed_view::<4, 4>(node * DOF_PER_NODE, node * DOF_PER_NODE).into_owned())
+    }
+
+    #[test]
+    fn sizes_are_four_dof_per_node() {
+        let mut m = two_elements();
+        for elements in [1, 2, 5] {
+            m.shaft = vec![m.shaft[0]; elements];
+            let a = assemble(&m).unwrap();
+            let n = 4 * (elements + 1);
+            for x in [&a.mass, &a.damping, &a.gyroscopic, &a.stiffness] {
+                assert_eq!((x.nrows(), x.ncols()), (n, n));
+            }
+            assert_eq!(a.dof(), n);
+            assert_eq!(a.node_positions_m.len(), elements + 1);
+            assert!((a.node_positions_m[elements] - elements as f64 * E1.0).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn elements_add_up_at_their_shared_node() {
+        // Node 1 is element 1's right end and element 2's left end: its entries are
+        // the sums of the two elements' Euler–Bernoulli entries (12EI/L³, 6EI/L²,
+        // 4EI/L; consistent mass 156 ρAL/420 and 4 ρAL³/420), node 0 has element 1's
+        // alone, and nodes 0 and 2 do not touch.
+        let a = assemble(&two_elements()).unwrap();
+        let ((l1, ..), (l2, ..)) = (E1, E2);
+        let ((ei1, ra1), (ei2, ra2)) = (ei_rho_a(E1), ei_rho_a(E2));
+        let (k, m) = (&a.stiffness, &a.mass);
+        let checks = [
+            (k[(dof(1, U), dof(1, U))], 12.0 * ei1 / l1.powi(3) + 12.0 * ei2 / l2.powi(3)),
+            (k[(dof(1, V), dof(1, V))], 12.0 * ei1 / l1.powi(3) + 12.0 * ei2 / l2.powi(3)),
+            (k[(dof(1, BETA), dof(1, BETA))], 4.0 * ei1 / l1 + 4.0 * ei2 / l2),
+            (k[(dof(1, ALPHA), dof(1, ALPHA))], 4.0 * ei1 / l1 + 4.0 * ei2 / l2),
+            // β = du/dz: −6EI/L² from the element on the left, +6EI/L² from the right.
+            (k[(dof(1, U), dof(1, BETA))], -6.0 * ei1 / l1.powi(2) + 6.0 * ei2 / l2.powi(2)),
+            // α = −dv/dz: the opposite signs.
+            (k[(dof(1, V), dof(1, ALPHA))], 6.0 * ei1 / l1.powi(2) - 6.0 * ei2 / l2.powi(2)),
+            (k[(dof(0, U), dof(0, U))], 12.0 * ei1 / l1.powi(3)),
+            (k[(dof(2, U), dof(2, U))], 12.0 * ei2 / l2.powi(3)),
+            (k[(dof(0, U), dof(1, U))], -12.0 * ei1 / l1.powi(3)),
+            (k[(dof(1, U), dof(2, U))], -12.0 * ei2 / l2.powi(3)),
+            (m[(dof(1, U), dof(1, U))], 156.0 / 420.0 * (ra1 * l1 + ra2 * l2)),
+            (m[(dof(1, BETA), dof(1, BETA))], 4.0 / 420.0 * (ra1 * l1.powi(3) + ra2 * l2.powi(3))),
+            (m[(dof(0, V), dof(0, V))], 156.0 / 420.0 * ra1 * l1),
+        ];
+        for (i, (got, want)) in checks.iter().enumerate() {
+            // Achieved 1.4e-15 relative at worst (printed once).
+            assert!((got - want).abs() / want.abs() < 1.4e-14, "check {i}: {got} against {want}");
+        }
+        for x in [k, m] {
+            for i in 0..4 {
+                for j in 0..4 {
+                    assert_eq!(x[(dof(0, i), dof(2, j))], 0.0);
+                }
+            }
+        }
+        // The planes are not coupled by the shaft.
+        assert_eq!(k[(dof(1, U), dof(1, V))], 0.0);
+        assert_eq!(m[(dof(1, U), dof(1, V))], 0.0);
+    }
+
+    #[test]
+    fn a_disk_lands_on_its_node() {
+        let bare = two_elements();
+        let disk = Disk { node: 1, mass_kg: 30.0, polar_inertia_kg_m2: 0.7, diametral_inertia_kg_m2: 0.4, eccentricity_m: 0.0 };
+        let b = assemble(&bare).unwrap();
+        let want = SMatrix::<f64, 4, 4>::from_diagonal(&nalgebra::Vector4::new(30.0, 30.0, 0.4, 0.4));
+        for node in [1, 2] {
+            let a = assemble(&RotorModel { disks: vec![Disk { node, ..disk }], ..bare.clone() }).unwrap();
+            let (outside, m) = difference_at(&a.mass, &b.mass, node);
+            assert_eq!(outside, 0.0, "a disk's mass outside its node {node}");
+            // Achieved 1.2e-16 of the disk's mass (the shaft's entry added and taken off again).
+            assert!((m - want).amax() <= 1e-15 * 30.0, "node {node}: {m}");
+        }
+        // Gyroscopic: G[α, β] = +Ip, G[β, α] = −Ip at the node, nothing else.
+        let single = RotorModel { disks: vec![disk], ..bare.clone() };
+        let a = assemble(&single).unwrap();
+        let (outside, g) = difference_at(&a.gyroscopic, &b.gyroscopic, 1);
+        assert_eq!(outside, 0.0);
+        let mut want = SMatrix::<f64, 4, 4>::zeros();
+        want[(ALPHA, BETA)] = 0.7;
+        want[(BETA, ALPHA)] = -0.7;
+        assert_eq!(g, want);
+        assert_eq!(a.stiffness, b.stiffness);
+        assert_eq!((a.disk_nodes.clone(), a.disk_tilt_inertia.clone()), (vec![1], vec![0.0, 0.4, 0.0]));
+        // Without the gyroscopic effect, no disk term either.
+        let off = assemble(&RotorModel { gyroscopic: false, ..single }).unwrap();
+        assert_eq!(off.gyroscopic, DMatrix::zeros(12, 12));
+    }
+
+    #[test]
+    fn a_support_lands_on_its_node() {
+        let bare = two_elements();
+        let s = Support {
+            node: 2,
+            stiffness_longitudinal_n_m: 1e6,
+            stiffness_vertical_n_m: 2e6,
+            damping_longitudinal_n_s_m: 30.0,
+            damping_vertical_n_s_m: 40.0,
+            stiffness_longitudinal_vertical_n_m: 5e5,
+            stiffness_vertical_longitudinal_n_m: -7e5,
+        };
+        let (a, b) = (assemble(&RotorModel { supports: vec![s], ..bare.clone() }).unwrap(), assemble(&bare).unwrap());
+        let (outside, k) = difference_at(&a.stiffness, &b.stiffness, 2);
+        assert_eq!(outside, 0.0);
+        #[rustfmt::skip]
+        let want = SMatrix::<f64, 4, 4>::from_row_slice(&[
+            1e6, 5e5, 0.0, 0.0,
+            -7e5, 2e6, 0.0, 0.0,
+            0.0, 0.0, 0.0, 0.0,
+            0.0, 0.0, 0.0, 0.0,
+        ]);
+        // Achieved 0 (the shaft's u–v entries are zero, its diagonal comes back exactly).
+        assert!((k - want).amax() <= 1e-15 * 2e6, "{k}");
+        let (outside, c) = difference_at(&a.damping, &b.damping, 2);
+        assert_eq!(outside, 0.0);
+        assert_eq!(c, SMatrix::<f64, 4, 4>::from_diagonal(&nalgebra::Vector4::new(30.0, 40.0, 0.0, 0.0)));
+        assert_eq!(a.mass, b.mass);
+    }
+
+    #[test]
+    fn proportional_damping_is_alpha_m_plus_beta_k_of_the_shaft() {
+        // C = α M_shaft + β K_shaft (Rayleigh damping of the shaft elements, the
+        // model file's definition), plus the supports' dampers; the disks' mass and
+        // the supports' stiffness take no part.
+        let (alpha, beta) = (3.0, 2e-5);
+        let shaft_only = assemble(&two_elements()).unwrap();
+        let s = Support {
+            node: 0,
+            stiffness_longitudinal_n_m: 1e7,
+            stiffness_vertical_n_m: 1e7,
+            damping_longitudinal_n_s_m: 50.0,
+            damping_vertical_n_s_m: 60.0,
+            stiffness_longitudinal_vertical_n_m: 0.0,
+            stiffness_vertical_longitudinal_n_m: 0.0,
+        };
+        let disk = Disk { node: 1, mass_kg: 30.0, polar_inertia_kg_m2: 0.7, diametral_inertia_kg_m2: 0.4, eccentricity_m: 0.0 };
+        let model = RotorModel {
+            disks: vec![disk],
+            supports: vec![s],
+            proportional_damping: Some(ProportionalDamping { mass_coefficient_per_s: alpha, stiffness_coefficient_s: beta }),
+            ..two_elements()
+        };
+        let a = assemble(&model).unwrap();
+        let mut want = &shaft_only.mass * alpha + &shaft_only.stiffness * beta;
+        want[(dof(0, U), dof(0, U))] += 50.0;
+        want[(dof(0, V), dof(0, V))] += 60.0;
+        let worst = (&a.damping - &want).amax() / want.amax();
+        // Achieved 2.7e-18 of the largest entry.
+        assert!(worst < 3e-17, "{worst:e}");
+    }
+}
