@@ -802,6 +802,142 @@ mod tests {
         s
     }
 
+    /// One node with diagonal M, K, C on [u, v, α, β] and a disk's gyroscopic
+    /// coupling Ip between α and β: four uncoupled single-degree-of-freedom
+    /// oscillators at standstill, with closed-form eigenvalues.
+    fn one_node(m: [f64; 4], k: [f64; 4], c: [f64; 4], ip: f64) -> Assembled {
+        let diag = |x: [f64; 4]| DMatrix::from_diagonal(&DVector::from_row_slice(&x));
+        let mut g = DMatrix::zeros(4, 4);
+        g[(ALPHA, BETA)] = ip;
+        g[(BETA, ALPHA)] = -ip;
+        Assembled {
+            mass: diag(m),
+            damping: diag(c),
+            gyroscopic: g,
+            stiffness: diag(k),
+            node_positions_m: vec![0.0],
+            disk_nodes: vec![0],
+            disk_tilt_inertia: vec![m[ALPHA]],
+        }
+    }
+
+    const METHODS: [Solver; 3] = [Solver::Full, Solver::Reduced(usize::MAX), Solver::Fixed(4)];
+
+    #[test]
+    fn undamped_frequencies_are_sqrt_k_over_m() {
+        // ω = √(k/m) per degree of freedom: 10, 20, 30, 40 rad/s (closed form).
+        let asm = one_node([0.5, 2.0, 3.0, 0.7], [50.0, 800.0, 2700.0, 1120.0], [0.0; 4], 0.0);
+        let solver = ModalSolver::new(&asm).unwrap();
+        let mut worst: f64 = 0.0;
+        for method in METHODS {
+            // At standstill (the symmetric shortcut) and at speed (no Ip: the same
+            // frequencies through the state-space paths).
+            for speed in [0.0, 100.0] {
+                let modes = solver.modes(speed, 4, method).unwrap();
+                assert_eq!(modes.len(), 4);
+                for (mode, w) in modes.iter().zip([10.0, 20.0, 30.0, 40.0]) {
+                    let f = w / (2.0 * PI);
+                    worst = worst.max((mode.frequency_hz - f).abs() / f);
+                    worst = worst.max((mode.damped_frequency_hz - f).abs() / f);
+                    // Achieved |ζ| 1.3e-16.
+                    assert!(mode.damping_ratio.abs() < 1.3e-15, "{method:?}: {mode:?}");
+                }
+            }
+        }
+        // Achieved 9.8e-16 (printed once).
+        assert!(worst < 1e-14, "{worst:e}");
+    }
+
+    #[test]
+    fn damping_ratio_and_log_dec_of_one_damped_mode() {
+        // m u'' + c u' + k u = 0 with c = 2 ζ √(k m), ζ = 0.3: λ = −ζω ± iω√(1 − ζ²),
+        // ζ = c / (2√(km)), δ = 2πζ / √(1 − ζ²) (closed forms; ζ = 0.3 is large
+        // enough that δ ≈ 2πζ would be off by 5 %). The others stay undamped.
+        let (m, k, zeta): (f64, f64, f64) = (2.0, 800.0, 0.3);
+        let c = 2.0 * zeta * (k * m).sqrt();
+        let asm = one_node([0.5, m, 3.0, 0.7], [50.0, k, 2700.0, 1120.0], [0.0, c, 0.0, 0.0], 0.0);
+        let solver = ModalSolver::new(&asm).unwrap();
+        let w = (k / m).sqrt();
+        let log_dec = 2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt();
+        let mut worst: f64 = 0.0;
+        for method in METHODS {
+            let modes = solver.modes(0.0, 4, method).unwrap();
+            // Sorted by damped frequency: 10, 20 √(1 − ζ²) = 19.08, 30, 40 rad/s.
+            let d = &modes[1];
+            worst = worst.max((d.frequency_hz - w / (2.0 * PI)).abs() / (w / (2.0 * PI)));
+            worst = worst.max((d.damped_frequency_hz - w * (1.0 - zeta * zeta).sqrt() / (2.0 * PI)).abs() / (w / (2.0 * PI)));
+            worst = worst.max((d.damping_ratio - zeta).abs() / zeta);
+            worst = worst.max((d.log_dec - log_dec).abs() / log_dec);
+            let others = d.shape[U].norm().max(d.shape[ALPHA].norm()).max(d.shape[BETA].norm());
+            // Only v moves (achieved 8.9e-19 of |v|).
+            assert!(others < 1e-17 * d.shape[V].norm(), "{method:?}: {:?}", d.shape);
+            for other in [&modes[0], &modes[2], &modes[3]] {
+                // Achieved |ζ| 2.4e-16.
+                assert!(other.damping_ratio.abs() < 2.4e-15, "{method:?}: {other:?}");
+            }
+        }
+        // Achieved 7.0e-16 (printed once).
+        assert!(worst < 7e-15, "{worst:e}");
+    }
+
+    #[test]
+    fn gyroscopic_moment_splits_the_tilt_mode() {
+        // A rigid disk on a tilting spring k_t: Id α'' + Ω Ip β' + k_t α = 0,
+        // Id β'' − Ω Ip α' + k_t β = 0 gives Id ω² ∓ Ω Ip ω − k_t = 0, so
+        // ω = (±Ω Ip + √(Ω² Ip² + 4 Id k_t)) / (2 Id) (closed form): 61.8 and
+        // 161.8 rad/s at Ω = 50 rad/s; the translations stay at √(k/m) = 200 rad/s.
+        let (id, ip, kt, omega): (f64, f64, f64, f64) = (0.5, 1.0, 5000.0, 50.0);
+        let asm = one_node([25.0, 25.0, id, id], [1e6, 1e6, kt, kt], [0.0; 4], ip);
+        let solver = ModalSolver::new(&asm).unwrap();
+        let root = (omega * omega * ip * ip + 4.0 * id * kt).sqrt();
+        let want = [(root - omega * ip) / (2.0 * id), (root + omega * ip) / (2.0 * id), 200.0, 200.0];
+        let mut worst: f64 = 0.0;
+        for method in METHODS {
+            let modes = solver.modes(omega, 4, method).unwrap();
+            for (mode, w) in modes.iter().zip(want) {
+                let f = w / (2.0 * PI);
+                worst = worst.max((mode.damped_frequency_hz - f).abs() / f);
+            }
+            // Without spin the pair meets at √(k_t / Id) = 100 rad/s.
+            let still = solver.modes(0.0, 2, method).unwrap();
+            for mode in &still {
+                worst = worst.max((mode.frequency_hz - 100.0 / (2.0 * PI)).abs() / (100.0 / (2.0 * PI)));
+            }
+        }
+        // Achieved 2.2e-15 (printed once).
+        assert!(worst < 2.2e-14, "{worst:e}");
+    }
+
+    #[test]
+    fn antisymmetric_cross_stiffness_destabilises_one_of_a_pair() {
+        // A circulatory pair, K = [[k, a], [−a, k]] on (u, v) with mass m: λ² m = −(k ± i a),
+        // so λ = i √((k ± i a)/m): both at |λ| = ((k² + a²)^½ / m)^½, with
+        // ζ = ± sin(½ atan(a/k)), one damped and one growing (closed form; the
+        // classic destabilising cross-coupled bearing). Needs the antisymmetric
+        // part of K, which the symmetric standstill basis alone does not carry.
+        let (m, k, a): (f64, f64, f64) = (1.0, 1e4, 2e3);
+        let mut asm = one_node([m, m, 1e-2, 1e-2], [k, k, 1e4, 1e4], [0.0; 4], 0.0);
+        asm.stiffness[(U, V)] = a;
+        asm.stiffness[(V, U)] = -a;
+        let solver = ModalSolver::new(&asm).unwrap();
+        let wn = (k.hypot(a) / m).sqrt();
+        let zeta = (0.5 * (a / k).atan()).sin();
+        let mut worst: f64 = 0.0;
+        for method in METHODS {
+            for speed in [0.0, 30.0] {
+                let modes = solver.modes(speed, 2, method).unwrap();
+                let mut z: Vec<f64> = modes.iter().map(|md| md.damping_ratio).collect();
+                z.sort_by(f64::total_cmp);
+                for md in &modes {
+                    worst = worst.max((md.frequency_hz * 2.0 * PI - wn).abs() / wn);
+                }
+                worst = worst.max((z[0] + zeta).abs() / zeta).max((z[1] - zeta).abs() / zeta);
+            }
+        }
+        // Achieved 5.5e-14 (printed once).
+        assert!(worst < 5e-13, "{worst:e}");
+    }
+
     /// ROSS's rule: with d = arg v − arg u, 0 < d < π is backward, anything else forward.
     #[test]
     fn whirl_follows_the_phase_of_v_behind_u() {
