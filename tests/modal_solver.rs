@@ -3,7 +3,8 @@
 //! mode tracking by shape in the Campbell diagram.
 #![cfg(not(target_arch = "wasm32"))]
 
-use wheel_polygon::rotor::modal::{campbell, mac, ModalSolver, Solver, Whirl};
+use nalgebra::DVector;
+use wheel_polygon::rotor::modal::{campbell, mac, ModalSolver, Plane, Solver, Whirl};
 use wheel_polygon::rotor::wheelset::WheelsetParameters;
 use wheel_polygon::rotor::{assemble, Support};
 
@@ -22,29 +23,61 @@ fn reduced_basis_matches_full_state_space_within_0_01_percent() {
         }
     }
     assert!(worst < 1e-4, "worst relative difference {worst:e}");
-    // In practice far below the bound.
+    // In practice far below the bound: achieved 1.7e-6.
     assert!(worst < 1e-5, "worst relative difference {worst:e}");
 }
 
 #[test]
-fn damped_model_uses_the_general_path_and_agrees_with_full() {
-    // Damping at the track springs makes the problem non-gyroscopic-only: the
-    // reduced basis goes through the Schur form and must still match.
+fn track_dampers_give_first_order_modal_damping_and_reduced_matches_full() {
+    // Dampers of 5e4 N·s/m beside the track springs. The damped problem goes
+    // through the general (Schur) path, reduced and full.
     let mut m = WheelsetParameters::default().model();
+    let undamped = assemble(&m).unwrap();
     for s in m.supports.iter_mut().filter(|s| s.stiffness_vertical_n_m == 20e6) {
         s.damping_vertical_n_s_m = 5e4;
     }
     let asm = assemble(&m).unwrap();
     let s = ModalSolver::new(&asm).unwrap();
+
+    // At standstill, against an independent value: Rayleigh's first-order modal
+    // damping ζ ≈ φᵀCφ / (2 ω φᵀMφ) from the undamped model's real modes (exact
+    // as ζ → 0; here the modes are well separated within each plane and the
+    // planes do not couple at standstill). Achieved 3.8e-4 relative (vertical
+    // bending 4); the longitudinal modes, which the vertical dampers cannot
+    // reach, have |ζ| ≤ 8.4e-14.
+    let reference = ModalSolver::new(&undamped).unwrap().modes(0.0, 12, Solver::Full).unwrap();
+    for method in [Solver::Full, Solver::Reduced(usize::MAX)] {
+        let damped = s.modes(0.0, 12, method).unwrap();
+        assert_eq!(damped.len(), 12);
+        for (d, u) in damped.iter().zip(&reference) {
+            assert_eq!(d.key, u.key, "{method:?}");
+            let phi = DVector::from_iterator(u.shape.len(), u.shape.iter().map(|z| z.re));
+            let omega = 2.0 * std::f64::consts::PI * u.frequency_hz;
+            let first_order = (phi.transpose() * &asm.damping * &phi)[(0, 0)]
+                / (2.0 * omega * (phi.transpose() * &asm.mass * &phi)[(0, 0)]);
+            match u.plane {
+                Plane::Vertical => assert!(
+                    (d.damping_ratio - first_order).abs() < 3.8e-3 * first_order,
+                    "{method:?} {}: ζ {} against first order {first_order}",
+                    u.label,
+                    d.damping_ratio
+                ),
+                _ => assert!(d.damping_ratio.abs() < 1e-12, "{method:?} {}: ζ {}", u.label, d.damping_ratio),
+            }
+        }
+    }
+
+    // At 300 km/h the planes couple; the reduced basis against the full state
+    // space, both Schur solves of the same model: achieved 3.3e-7 relative in
+    // frequency and 1.7e-6 in log dec (of 0.014–0.12).
     let full = s.modes(181.16, 8, Solver::Full).unwrap();
     let red = s.modes(181.16, 8, Solver::Reduced(usize::MAX)).unwrap();
+    assert_eq!(full.len(), 8);
     for (a, b) in full.iter().zip(&red) {
-        assert!((a.damped_frequency_hz - b.damped_frequency_hz).abs() / a.damped_frequency_hz < 1e-4);
-        assert!((a.log_dec - b.log_dec).abs() < 1e-3 + 1e-2 * a.log_dec.abs(), "{} vs {}", a.log_dec, b.log_dec);
+        assert_eq!(a.key, b.key);
+        assert!((a.damped_frequency_hz - b.damped_frequency_hz).abs() / a.damped_frequency_hz < 3.3e-6, "{a:?} {b:?}");
+        assert!((a.log_dec - b.log_dec).abs() < 1.7e-5, "{}: {} vs {}", a.label, a.log_dec, b.log_dec);
     }
-    // The track damper damps the modes that move the wheels vertically.
-    assert!(red.iter().any(|m| m.log_dec > 0.01));
-    assert!(red.iter().all(|m| m.log_dec >= -1e-9));
 }
 
 #[test]
