@@ -180,3 +180,71 @@ pub fn calibrate_wheelset(
     let cal = calibrate_with(|x| Ok(with(x)?.model()), field, label, target_hz, low, high)?;
     Ok((with(cal.value)?, cal))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::ErrorKind;
+    use crate::rotor::modal::{nodal_points, Plane};
+    use crate::rotor::V;
+
+    const FIELD: &str = "hub_outer_diameter_m";
+    /// Bounds of the hub diameter: "vertical bending 3" runs from 552.9 to 606.4 Hz.
+    const BOUNDS: (f64, f64) = (0.25, 0.40);
+
+    /// The standstill frequency of the third vertical bending mode found by its
+    /// shape (vertical, two nodal points, not the labels the calibration uses),
+    /// confirmed by a second eigen solve: the nearest eigenvalue of M⁻¹K by a
+    /// general Schur form.
+    fn third_vertical_bending_hz(model: &RotorModel) -> f64 {
+        let asm = assemble(model).unwrap();
+        let modes = ModalSolver::new(&asm).unwrap().modes(0.0, 16, Solver::Full).unwrap();
+        let vertical: Vec<_> = modes
+            .iter()
+            .filter(|m| m.plane == Plane::Vertical && nodal_points(&m.deflection(V)) == 2)
+            .collect();
+        let f = vertical[0].frequency_hz;
+        let a = asm.mass.clone().try_inverse().unwrap() * &asm.stiffness;
+        let w2 = (2.0 * std::f64::consts::PI * f).powi(2);
+        let nearest = nalgebra::Schur::new(a)
+            .complex_eigenvalues()
+            .iter()
+            .map(|l| (l.re - w2).abs() / w2)
+            .fold(f64::INFINITY, f64::min);
+        // Achieved 6.7e-12 in ω² between the two solves (printed once).
+        assert!(nearest < 6.7e-11, "the general solve is {nearest:e} away from {f} Hz");
+        f
+    }
+
+    #[test]
+    fn calibration_moves_vertical_bending_3_to_560_and_600_hz() {
+        let p = WheelsetParameters::default();
+        let default_hz = third_vertical_bending_hz(&p.model());
+        for target in [560.0, 600.0] {
+            let (tuned, cal) = calibrate_wheelset(&p, FIELD, "vertical bending 3", target, BOUNDS.0, BOUNDS.1).unwrap();
+            let f = third_vertical_bending_hz(&tuned.model());
+            // The bisection stops when the mode is within 1e-7 of the target (the
+            // calibration's tolerance): achieved 2.6e-5 Hz at 560, 3.5e-5 Hz at 600 Hz.
+            assert!((f - target).abs() <= 1e-7 * target, "{target} Hz: the tuned model's mode is at {f} Hz");
+            assert!(BOUNDS.0 < cal.value && cal.value < BOUNDS.1, "{}", cal.value);
+            // The field and nothing else changed; the model returned is the tuned one.
+            assert_eq!(tuned, WheelsetParameters { hub_outer_diameter_m: cal.value, ..p });
+            assert_eq!(cal.model, tuned.model());
+            // A stiffer seat raises the mode: below the default for 560 Hz, above for 600 Hz.
+            assert_eq!(cal.value > p.hub_outer_diameter_m, target > default_hz);
+        }
+    }
+
+    #[test]
+    fn a_target_out_of_reach_is_an_error_naming_the_field() {
+        let p = WheelsetParameters::default();
+        for target in [520.0, 620.0] {
+            let e = calibrate_wheelset(&p, FIELD, "vertical bending 3", target, BOUNDS.0, BOUNDS.1).unwrap_err();
+            assert_eq!(e.0.len(), 1);
+            let e = &e.0[0];
+            assert_eq!((e.kind, e.field.as_str()), (ErrorKind::BadInput, "range"));
+            assert!(e.message.contains(FIELD) && e.message.contains(&format!("cannot reach {target} Hz")), "{}", e.message);
+            assert!(e.message.contains("between 0.25 and 0.4"), "{}", e.message);
+        }
+    }
+}
