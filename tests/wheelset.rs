@@ -1,5 +1,9 @@
 //! The default wheelset (paper, Table 2, plus the choices in docs/wheelset.md)
 //! and its third vertical bending mode near the paper's 581.6 Hz (section 5).
+//! The default was calibrated to 581.6 Hz (HUB_OUTER_DIAMETER_M), so a check that
+//! it gives 581.6 Hz documents that calibration and guards against regressions;
+//! it validates nothing. The calibration itself is tested against other targets
+//! in rotor::calibration's unit tests and below.
 #![cfg(not(target_arch = "wasm32"))]
 
 use wheel_polygon::rotor::calibration::{calibrate, calibrate_wheelset, mode_frequency};
@@ -8,7 +12,7 @@ use wheel_polygon::rotor::wheelset::{WheelsetParameters, HUB_OUTER_DIAMETER_M};
 use wheel_polygon::rotor::{assemble, V};
 
 #[test]
-fn third_vertical_bending_lands_near_581_6_hz_identified_by_shape() {
+fn default_documents_its_calibration_to_581_6_hz_found_by_shape() {
     let model = WheelsetParameters::default().model();
     let asm = assemble(&model).unwrap();
     let modes = ModalSolver::new(&asm).unwrap().modes(0.0, 16, Solver::Full).unwrap();
@@ -19,8 +23,9 @@ fn third_vertical_bending_lands_near_581_6_hz_identified_by_shape() {
     let third = bending[2];
     assert_eq!(third.label, "vertical bending 3");
     assert_eq!(wheel_polygon::rotor::modal::nodal_points(&third.deflection(V)), 2);
-    // The window 575–590 Hz; the calibrated default is within 0.1 Hz of 581.6 Hz.
-    assert!((575.0..=590.0).contains(&third.frequency_hz), "{}", third.frequency_hz);
+    // Circular by construction (a regression pin, not a validation): the default's
+    // hub diameter was calibrated to put this mode at 581.6 Hz, rounded to 0.1 mm;
+    // it sits at 581.613 Hz (0.013 Hz off; the 0.1 Hz bound is the rounding's reach).
     assert!((third.frequency_hz - 581.6).abs() < 0.1, "{}", third.frequency_hz);
     // Symmetric about the middle of the axle: both wheels move alike.
     let d = third.deflection(V);
@@ -52,20 +57,45 @@ fn hub_mass_is_moved_not_counted_twice() {
 }
 
 #[test]
-fn calibration_reproduces_the_default_and_hits_a_measured_577_hz() {
+fn default_hub_diameter_is_what_calibration_finds_for_581_6_hz() {
+    // How HUB_OUTER_DIAMETER_M was made (circular by design: it documents the
+    // constant's origin). Achieved 3.0e-5 m from the constant, rounded to 0.1 mm.
+    let (_, cal) = calibrate_wheelset(&WheelsetParameters::default(), "hub_outer_diameter_m", "vertical bending 3", 581.6, 0.25, 0.32).unwrap();
+    assert!((cal.value - HUB_OUTER_DIAMETER_M).abs() < 5e-5, "{}", cal.value);
+}
+
+/// The lowest vertical mode with two nodal points, by shape (not by label).
+fn third_vertical_bending_hz(model: &wheel_polygon::rotor::RotorModel) -> f64 {
+    let asm = assemble(model).unwrap();
+    let modes = ModalSolver::new(&asm).unwrap().modes(0.0, 16, Solver::Full).unwrap();
+    modes
+        .iter()
+        .find(|m| m.plane == Plane::Vertical && wheel_polygon::rotor::modal::nodal_points(&m.deflection(V)) == 2)
+        .unwrap()
+        .frequency_hz
+}
+
+#[test]
+fn calibration_to_a_measured_577_hz_on_the_parameters_and_on_the_model_file() {
+    // 577 Hz, the paper's Table 1 mean. The tuned model is solved again and the
+    // mode found by its shape; the bisection stops within 1e-7 of the target
+    // (achieved 2.1e-5 Hz on the hub, 4.5e-5 Hz on the disk masses; bound 5.8e-5 Hz).
     let p = WheelsetParameters::default();
-    let (_, cal) = calibrate_wheelset(&p, "hub_outer_diameter_m", "vertical bending 3", 581.6, 0.25, 0.32).unwrap();
-    assert!((cal.value - HUB_OUTER_DIAMETER_M).abs() < 2e-4, "{}", cal.value);
     let (tuned, cal) = calibrate_wheelset(&p, "hub_outer_diameter_m", "vertical bending 3", 577.0, 0.25, 0.32).unwrap();
-    assert!((cal.frequency_hz - 577.0).abs() < 0.01, "{}", cal.frequency_hz);
-    assert!(tuned.hub_outer_diameter_m < HUB_OUTER_DIAMETER_M);
-    // On the model file: the wheel disk masses, both at once.
+    let f = third_vertical_bending_hz(&tuned.model());
+    assert!((f - 577.0).abs() <= 1e-7 * 577.0, "{f}");
+    assert!(tuned.hub_outer_diameter_m < HUB_OUTER_DIAMETER_M && tuned.hub_outer_diameter_m == cal.value);
+    // On the model file: the wheel disk masses, both at once (a heavier wheel lowers the mode).
     let ptrs = vec!["/disks/0/mass_kg".to_string(), "/disks/1/mass_kg".to_string()];
-    let cal = calibrate(&p.model(), &ptrs, "vertical bending 3", 577.0, 250.0, 320.0).unwrap();
-    assert!((cal.frequency_hz - 577.0).abs() < 0.01);
-    // Out of reach: a clear message, not a wrong answer.
+    let base = p.model();
+    let cal = calibrate(&base, &ptrs, "vertical bending 3", 577.0, 250.0, 320.0).unwrap();
+    let f = third_vertical_bending_hz(&cal.model);
+    assert!((f - 577.0).abs() <= 1e-7 * 577.0, "{f}");
+    assert!(cal.value > base.disks[0].mass_kg && (250.0..320.0).contains(&cal.value), "{}", cal.value);
+    assert_eq!((cal.model.disks[0].mass_kg, cal.model.disks[1].mass_kg), (cal.value, cal.value));
+    // Out of reach: a clear message naming the parameter, not a wrong answer.
     let e = calibrate_wheelset(&p, "hub_outer_diameter_m", "vertical bending 3", 900.0, 0.25, 0.32).unwrap_err();
-    assert!(e.to_string().contains("cannot reach 900 Hz"), "{e}");
+    assert!(e.to_string().contains("cannot reach 900 Hz with hub_outer_diameter_m"), "{e}");
     let e = calibrate_wheelset(&p, "colour", "vertical bending 3", 577.0, 0.0, 1.0).unwrap_err();
     assert!(e.to_string().contains("not a tunable"), "{e}");
 }
