@@ -231,4 +231,29 @@ mod tests {
         assert_eq!(fields, vec!["shaft[0].length_m", "shaft[1].inner_diameter_m", "disks[0].node"]);
         assert!(e.0[2].message.contains("between 0 and 2"), "{}", e.0[2].message);
     }
+
+    #[test]
+    fn density_below_one_kg_per_m3_is_refused() {
+        // Regression of a fuzz-found fix (docs/hardening.md): 1e-300 kg/m³ passed
+        // "above 0" and drove every solve at speed to the eigen solver's 10,000
+        // sweeps. The limit is 1 kg/m³, inclusive.
+        for density in [1e-300, 0.5, 0.0, -1.0, f64::NAN] {
+            let mut m = tiny();
+            m.material.density_kg_m3 = density;
+            let e = m.validate().unwrap_err();
+            assert_eq!(e.0.len(), 1, "{e}");
+            assert_eq!(e.0[0].field, "material.density_kg_m3");
+            assert!(e.0[0].message.starts_with("material.density_kg_m3: density must be"), "{}", e.0[0].message);
+            // The model file reader refuses it too, before any solve.
+            assert!(RotorModel::from_json(&m.to_json()).is_err());
+        }
+        for density in [1.0, 7810.0, 1e5] {
+            let mut m = tiny();
+            m.material.density_kg_m3 = density;
+            assert!(m.validate().is_ok(), "{density}");
+        }
+        let mut m = tiny();
+        m.material.density_kg_m3 = 1.0000001e5;
+        assert_eq!(m.validate().unwrap_err().0[0].field, "material.density_kg_m3");
+    }
 }
