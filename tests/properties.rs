@@ -61,8 +61,11 @@ prop_compose! {
 }
 
 /// A random valid rotor: 2–20 elements, up to 4 disks and 4 supports anywhere,
-/// random effects and proportional damping; no cross-coupled stiffness (that one
-/// makes K non-symmetric on purpose).
+/// random effects and proportional damping. Half the supports have cross-coupled
+/// stiffness k_uv = s₁ √(k_u k_v), k_vu = s₂ √(k_u k_v) with s₁, s₂ in [−1, 1]: K is
+/// then not symmetric, but each support's symmetric part [[k_u, (k_uv + k_vu)/2],
+/// [(k_uv + k_vu)/2, k_v]] stays positive semidefinite, so the symmetric part of K
+/// does too.
 fn rotor_model() -> impl Strategy<Value = RotorModel> {
     (material(), prop::collection::vec(element(), 2..=20), any::<[bool; 3]>(), prop::option::of((0.0..10.0f64, 0.0..1e-4f64)))
         .prop_flat_map(|(material, shaft, fx, damping)| {
@@ -74,8 +77,18 @@ fn rotor_model() -> impl Strategy<Value = RotorModel> {
                 diametral_inertia_kg_m2: id,
                 eccentricity_m: 0.0,
             });
-            let sup = (0..nodes, 0.0..12.0f64, 0.0..12.0f64, 0.0..1e4f64, 0.0..1e4f64)
-                .prop_map(|(node, kx, ky, cx, cy)| support(node, 10f64.powf(kx), 10f64.powf(ky), cx, cy));
+            let cross = prop_oneof![Just((0.0, 0.0)), (-1.0..=1.0f64, -1.0..=1.0f64)];
+            let sup = (0..nodes, 0.0..12.0f64, 0.0..12.0f64, 0.0..1e4f64, 0.0..1e4f64, cross).prop_map(
+                |(node, kx, ky, cx, cy, (s1, s2))| {
+                    let (kx, ky) = (10f64.powf(kx), 10f64.powf(ky));
+                    let scale = (kx * ky).sqrt();
+                    Support {
+                        stiffness_longitudinal_vertical_n_m: s1 * scale,
+                        stiffness_vertical_longitudinal_n_m: s2 * scale,
+                        ..support(node, kx, ky, cx, cy)
+                    }
+                },
+            );
             (
                 Just((material, shaft, fx, damping)),
                 prop::collection::vec(disk, 0..=4),
@@ -132,12 +145,27 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
 
-    /// M and K symmetric, M positive definite, K positive semidefinite, G skew.
+    /// M and C symmetric, M positive definite, G skew; K's antisymmetric part is
+    /// exactly the supports' (k_uv − k_vu)/2 at their nodes' (u, v) entries and zero
+    /// elsewhere (the shaft's u–v entries are zero and its K symmetric, so the sums
+    /// come out exact: achieved 0), and K's symmetric part positive semidefinite.
     #[test]
     fn assembled_matrices_are_well_formed(model in rotor_model()) {
         let asm = assemble(&model).expect("a valid model assembles");
         prop_assert!(asymmetry(&asm.mass, false) <= 1e-12, "M asymmetric: {}", asymmetry(&asm.mass, false));
-        prop_assert!(asymmetry(&asm.stiffness, false) <= 1e-12, "K asymmetric: {}", asymmetry(&asm.stiffness, false));
+        let n = asm.dof();
+        let (mut kuv, mut kvu) = (vec![0.0; n / 4], vec![0.0; n / 4]);
+        for s in &model.supports {
+            kuv[s.node] += s.stiffness_longitudinal_vertical_n_m;
+            kvu[s.node] += s.stiffness_vertical_longitudinal_n_m;
+        }
+        let mut want = DMatrix::zeros(n, n);
+        for node in 0..n / 4 {
+            want[(4 * node, 4 * node + 1)] = (kuv[node] - kvu[node]) / 2.0;
+            want[(4 * node + 1, 4 * node)] = -(kuv[node] - kvu[node]) / 2.0;
+        }
+        let antisymmetric = (&asm.stiffness - asm.stiffness.transpose()) * 0.5;
+        prop_assert!(antisymmetric == want, "K's antisymmetric part off by {:e}", (&antisymmetric - &want).amax());
         prop_assert!(asymmetry(&asm.damping, false) <= 1e-12, "C asymmetric: {}", asymmetry(&asm.damping, false));
         prop_assert!(asymmetry(&asm.gyroscopic, true) <= 1e-12, "G not skew: {}", asymmetry(&asm.gyroscopic, true));
         prop_assert!(asm.mass.clone().cholesky().is_some(), "M is not positive definite");
