@@ -119,12 +119,19 @@ fn transient_form() {
         "transient", &path, "--speed-kmh", "312.2", "--duration-s", "0.2", "--eccentricity-mm", "0.5",
         "--csv", csv.to_str().unwrap(),
     ]);
-    assert!((v["rotation_frequency_hz"].as_f64().unwrap() - 29.9995).abs() < 0.01);
+    // f2 = v / (π D) = (312.2 / 3.6) / (π 0.92) = 30.00494 Hz (closed form; achieved 7e-15 Hz).
+    let f2 = 312.2 / 3.6 / (std::f64::consts::PI * 0.92);
+    assert!((v["rotation_frequency_hz"].as_f64().unwrap() - f2).abs() < 1e-9 * f2);
     let peaks = v["peaks"].as_array().unwrap();
     assert_eq!(peaks[0]["name"], "rotation frequency f2");
-    assert!((peaks[0]["frequency_hz"].as_f64().unwrap() - 30.0).abs() < 1.0);
+    // The interpolated spectral peak: achieved 6.5e-4 Hz from f2.
+    assert!((peaks[0]["frequency_hz"].as_f64().unwrap() - f2).abs() < 6.5e-3, "{}", peaks[0]["frequency_hz"]);
     assert!(peaks[1]["name"].as_str().unwrap().starts_with("constant frequency"));
-    assert!((peaks[1]["frequency_hz"].as_f64().unwrap() - 581.6).abs() / 581.6 < 0.02);
+    // Against the eigen solution (581.6 Hz at standstill): the 0.2 s run's bins are
+    // 1 / 0.2 s = 5 Hz wide, and at this speed the mode is a backward/forward pair
+    // (578.5 / 584.1 Hz from `modes`) about one bin apart, which the run cannot
+    // resolve, so the bound is one bin. Achieved 584.89 Hz, 3.3 Hz off.
+    assert!((peaks[1]["frequency_hz"].as_f64().unwrap() - 581.6).abs() <= 1.0 / 0.2, "{}", peaks[1]["frequency_hz"]);
     assert_eq!(v["contact_losses"], 0);
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.starts_with("time_s,wheel0_node2_vertical_m"));
