@@ -35,11 +35,17 @@ fn modal_coordinates_reproduce_the_full_model() {
             let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             let worst = a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
             eprintln!("wheel {w} {name}: max {scale:.3e}, worst difference {worst:.3e}");
-            assert!(worst < 0.01 * scale, "wheel {w} {name}: {worst:e} against {scale:e}");
+            // Achieved: 1.5e-4 of the largest value for both displacements, 6.9e-3 for the
+            // creep force (it follows the wheel's longitudinal velocity, which the kept
+            // modes reproduce less closely than the displacement).
+            let bound = if name == "creep force" { 1e-2 } else { 1.5e-3 };
+            assert!(worst < bound * scale, "wheel {w} {name}: {worst:e} against {scale:e}");
         }
         // The constant-frequency peak: same frequency, same height.
         let (sa, sb) = (amplitude_spectrum(&full.vertical_m[w], full.time_step_s).unwrap(), amplitude_spectrum(&fast.vertical_m[w], fast.time_step_s).unwrap());
         let (pa, pb) = (peak_between(&sa, 500.0, 700.0).unwrap(), peak_between(&sb, 500.0, 700.0).unwrap());
-        assert!((pa.frequency_hz - pb.frequency_hz).abs() < 0.05 && (pa.amplitude - pb.amplitude).abs() < 0.01 * pa.amplitude, "{pa:?} {pb:?}");
+        eprintln!("peak {:.4} / {:.4} Hz, amplitude ratio {:.3e}", pa.frequency_hz, pb.frequency_hz, pb.amplitude / pa.amplitude - 1.0);
+        // Achieved: 3e-4 Hz and 1.2e-5 of the height.
+        assert!((pa.frequency_hz - pb.frequency_hz).abs() < 3e-3 && (pa.amplitude - pb.amplitude).abs() < 1.2e-4 * pa.amplitude, "{pa:?} {pb:?}");
     }
 }
