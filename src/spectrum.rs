@@ -77,11 +77,17 @@ mod tests {
             .collect();
         let s = amplitude_spectrum(&x, dt).unwrap();
         let p = peak_between(&s, 20.0, 40.0).unwrap();
-        assert!((p.frequency_hz - 30.0).abs() < 0.05 && (p.amplitude - 3e-6).abs() / 3e-6 < 0.01, "{p:?}");
+        // On a bin (30 whole periods in 1 s): exact but for round-off (achieved 1.5e-12 Hz, 3e-11).
+        assert!((p.frequency_hz - 30.0).abs() < 1e-10 && (p.amplitude - 3e-6).abs() / 3e-6 < 3e-10, "{p:?}");
         let q = peak_between(&s, 500.0, 700.0).unwrap();
-        // Off-bin: the Hann window's scalloping loss is at most 15 %; the parabola refines it.
+        // Off-bin: the Hann window's scalloping loss is at most 15 %; the parabola refines it
+        // (achieved 0.012 Hz and 2.5 %).
         assert!((q.frequency_hz - 581.6).abs() < 0.1, "{q:?}");
         assert!((q.amplitude - 0.2e-6).abs() / 0.2e-6 < 0.05, "{q:?}");
+        // A band that starts on the big peak's skirt: its edge bin is larger than the
+        // small peak but not a local maximum, so the small peak is the answer.
+        let r = peak_between(&s, 31.5, 700.0).unwrap();
+        assert!((r.frequency_hz - 581.6).abs() < 0.1, "{r:?}");
         assert!(amplitude_spectrum(&x[..4], dt).is_err());
     }
 }
