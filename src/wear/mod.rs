@@ -395,3 +395,95 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
 fn cancelled() -> Errors {
     Error::cancelled().into()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotor::wheelset::WheelsetParameters;
+    use crate::wheel_rail::SimulationInput;
+
+    /// The application's paper-mode input in SI, the core's own entry point.
+    fn paper() -> WearInput {
+        crate::app::wear::WearInput::paper().to_core()
+    }
+
+    #[test]
+    fn the_core_checks_its_own_input() {
+        // Called directly (as the benches and the fuzz harness do), the core refuses what
+        // the application would, naming its SI field; nothing is simulated first.
+        let m = WheelsetParameters::default().model();
+        let feedback = crate::app::wear::WearInput::feedback().to_core();
+        let cases: Vec<(WearInput, &str)> = vec![
+            (WearInput { bins: 8, ..paper() }, "bins"),
+            (WearInput { bins: MAX_BINS + 1, ..paper() }, "bins"),
+            (WearInput { revolutions: 0, ..paper() }, "revolutions"),
+            (WearInput { revolutions: MAX_SIMULATED_REVOLUTIONS + 1, ..paper() }, "revolutions"),
+            (WearInput { settle_revolutions: MAX_SIMULATED_REVOLUTIONS + 1, ..paper() }, "settle_revolutions"),
+            (WearInput { distance_m: Some(0.0), ..paper() }, "distance_m"),
+            (WearInput { distance_m: Some(MAX_DISTANCE_M * 1.01), ..paper() }, "distance_m"),
+            (WearInput { distance_m: Some(f64::NAN), ..paper() }, "distance_m"),
+            (WearInput { step_m: 0.0, ..feedback.clone() }, "step_m"),
+            (WearInput { distance_m: Some(1e6), step_m: 1e6 / (MAX_STEPS as f64 + 0.5), ..feedback.clone() }, "step_m"),
+            (
+                WearInput { engine: Engine::Frequency, simulation: SimulationInput { traction_creepage: 0.0, ..feedback.simulation.clone() }, ..feedback.clone() },
+                "traction_creepage",
+            ),
+            (WearInput { initial_roughness_db: Some(41.0), ..paper() }, "initial_roughness_db"),
+            (WearInput { initial_roughness_db: Some(f64::INFINITY), ..paper() }, "initial_roughness_db"),
+            (WearInput { dominant_min_order: 0, ..paper() }, "dominant_min_order"),
+            (WearInput { max_order: MAX_ORDER + 1, ..paper() }, "max_order"),
+            (WearInput { bins: 64, max_order: 32, dominant_min_order: 2, ..paper() }, "max_order"),
+            (WearInput { law: WearLaw { band_width_m: 0.0, ..WearLaw::default() }, ..paper() }, "band_width_m"),
+            (WearInput { simulation: SimulationInput { time_step_s: 0.0, ..paper().simulation }, ..paper() }, "time_step_s"),
+        ];
+        for (input, field) in cases {
+            let e = predict(&m, &input).unwrap_err();
+            assert_eq!(e.0[0].field, field, "{e}");
+        }
+        // The edges that are allowed: exactly MAX_STEPS steps, 16 and MAX_BINS bins, the
+        // highest order just below half the bins, -60 and 40 dB.
+        for ok in [
+            WearInput { distance_m: Some(1e6), step_m: 1e6 / MAX_STEPS as f64, ..feedback.clone() },
+            WearInput { bins: 16, max_order: 7, dominant_min_order: 2, ..paper() },
+            WearInput { bins: MAX_BINS, ..paper() },
+            WearInput { bins: 64, max_order: 31, dominant_min_order: 2, ..paper() },
+            WearInput { initial_roughness_db: Some(-60.0), ..paper() },
+            WearInput { initial_roughness_db: Some(40.0), ..paper() },
+            WearInput { revolutions: MAX_SIMULATED_REVOLUTIONS, settle_revolutions: MAX_SIMULATED_REVOLUTIONS, ..paper() },
+        ] {
+            assert!(ok.check().is_ok(), "{:?}", ok.check());
+        }
+    }
+
+    #[test]
+    fn bins_collect_one_passage_per_revolution() {
+        // A constant depth d per step: the weight Ω Δt M / 2π makes each bin gain d per
+        // revolution, whatever the bin count (closed form: a revolution is 2π / (Ω Δt)
+        // steps spread over M bins). A bin holds a whole number of steps, so it is off by
+        // at most one step's share, M Ω Δt / 2π; the sum is exact to round-off.
+        let (spin, dt): (f64, f64) = (2.0 * PI * 25.0, 2e-5);
+        let steps = (1.0 / 25.0 / dt).round() as usize;
+        for m in [16, 360, 1000] {
+            let mut b = Bins::new(1, m, spin, dt);
+            for k in 0..steps {
+                let angle = (spin * k as f64 * dt).rem_euclid(2.0 * PI);
+                let s = ContactSample { wheel: 0, time_s: k as f64 * dt, angle_rad: angle, vertical_m: 0.0, longitudinal_m: 0.0, normal_force_n: 0.0, creep_force_n: 0.0, creepage: 0.0 };
+                b.add(&s, 1e-9);
+            }
+            let share = m as f64 / steps as f64;
+            for w in &b.wear_m[0] {
+                assert!((w / 1e-9 - 1.0).abs() <= share * (1.0 + 1e-9), "{m} bins: {w}");
+            }
+            let total: f64 = b.wear_m[0].iter().sum();
+            assert!((total / (m as f64 * 1e-9) - 1.0).abs() < 1e-12, "{m} bins: {total}");
+        }
+        // Revolutions in a distance: d / (π D).
+        assert!((revolutions_in(1000.0, 0.92) - 1000.0 / (PI * 0.92)).abs() < 1e-12);
+        // The dominant order is the largest from the lowest order searched on.
+        let o = |order: u32, a: f64| OrderLevel { order, amplitude_um: a, phase_rad: 0.0, level_db: 0.0, wavelength_mm: None };
+        let orders = [o(1, 9.0), o(2, 1.0), o(3, 4.0), o(4, 2.0)];
+        assert_eq!(dominant(&orders, 2), (3, 4.0));
+        assert_eq!(dominant(&orders, 1), (1, 9.0));
+        assert_eq!(dominant(&orders, 5), (0, 0.0));
+    }
+}
