@@ -57,6 +57,18 @@ pub struct SimulationInput {
     pub coordinates: Coordinates,
 }
 
+/// Uniform numbers in [0, 1) from a seed: Marsaglia's xorshift64 (13, 7, 17),
+/// the top 53 bits. Reproducible on every platform, which is all the roughness needs.
+fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut s = seed | 1;
+    move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 /// A wheel's radius deviation around its circumference: Σ A_n cos(n θ + φ_n).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Roughness {
@@ -68,13 +80,7 @@ impl Roughness {
     /// Orders 1 … max_order at one level (dB re 1 µm, rms) with seeded random phases.
     pub fn seeded(level_db: f64, max_order: u32, seed: u64) -> Self {
         let a = 1e-6 * 10f64.powf(level_db / 20.0) * std::f64::consts::SQRT_2;
-        let mut s = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-        let mut next = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15));
         Self { amplitudes_m: vec![a; max_order as usize], phases_rad: (0..max_order).map(|_| 2.0 * PI * next()).collect() }
     }
 
@@ -100,13 +106,7 @@ pub struct RailRoughness {
 impl RailRoughness {
     pub fn seeded(level_db: f64, seed: u64) -> Self {
         let rms = 1e-6 * 10f64.powf(level_db / 20.0);
-        let mut s = seed.wrapping_mul(0xD1B5_4A32_D192_ED03) | 1;
-        let mut next = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(seed.wrapping_mul(0xD1B5_4A32_D192_ED03));
         let (l0, l1) = RAIL_WAVELENGTHS_M;
         let mut wavenumbers = Vec::with_capacity(RAIL_COMPONENTS);
         let mut phases = Vec::with_capacity(RAIL_COMPONENTS);
