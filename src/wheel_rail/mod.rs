@@ -131,8 +131,8 @@ pub enum Start {
     /// From the steady unbalance response: the wheelset has been turning for a while.
     #[default]
     SteadyUnbalance,
-    /// From rest in static equilibrium, the unbalance switched on at t = 0, as the
-    /// paper's transient analysis does: the start rings every mode.
+    /// From rest and undeflected, the wheel loads and the unbalance switched on at
+    /// t = 0, as the paper's transient analysis does: the start rings every mode.
     Rest,
 }
 
@@ -820,6 +820,38 @@ mod tests {
         // the wheel is still at rest (the first step; then the traction sets it moving).
         let linear = simulate(&m, &SimulationInput { traction_creepage: 1e-4, ..input(2e-4) }).unwrap();
         assert!((linear.creep_force_n[0][0] + 2014.5).abs() < 1e-6, "{:?}", &linear.creep_force_n[0][..3]);
+    }
+
+    #[test]
+    fn the_linear_unbalance_response_is_the_time_domains_steady_state() {
+        // Second method for the frequency engine's unbalance term: the wheels'
+        // longitudinal response to the rotating unbalance m e Ω² from the linearised
+        // steady solve (longitudinal_response at the spin speed) against the f2
+        // component of a Newmark run, over 20 whole revolutions (Fourier coefficient
+        // (2/N) Σ u_k e^(−iΩt_k)). No traction, smooth wheels and rails: the creep law
+        // is then exactly the damper the linear solve uses. Achieved 3.1e-5 (the
+        // trapezoidal rule's period error at f2 and the start's ringing).
+        let m = WheelsetParameters::default().model();
+        let run = SimulationInput { eccentricity_m: 1e-4, duration_s: 1.0, ..input(1.0) };
+        let track = WheelTrack::new(&m, &run).unwrap();
+        let (_, xu) = track.longitudinal_response(track.spin_rad_s).unwrap();
+        // Not at another frequency: the unbalance turns with the wheel.
+        let (_, none) = track.longitudinal_response(2.0 * track.spin_rad_s).unwrap();
+        assert!(none.iter().all(|x| x.norm() == 0.0));
+        let per_rev = track.steps_per_revolution();
+        let steps = 20 * per_rev;
+        let mut state = track.initial_state();
+        let mut sums = vec![Complex::new(0.0, 0.0); 2];
+        let w = track.spin_rad_s;
+        track
+            .run(&mut state, None, steps, |s| sums[s.wheel] += Complex::from_polar(s.longitudinal_m, -w * s.time_s))
+            .unwrap();
+        for (i, (sum, x)) in sums.iter().zip(&xu).enumerate() {
+            let fitted = sum * (2.0 / steps as f64);
+            let err = (fitted.norm() - x.norm()).abs() / x.norm();
+            eprintln!("wheel {i}: linear {:.6e} m, time domain {:.6e} m, {err:.2e}", x.norm(), fitted.norm());
+            assert!(x.norm() > 1e-9 && err < 3e-4, "wheel {i}: {fitted} against {x}");
+        }
     }
 
     #[test]
