@@ -247,4 +247,26 @@ mod tests {
             assert!(e.message.contains("between 0.25 and 0.4"), "{}", e.message);
         }
     }
+
+    #[test]
+    fn calibration_inputs_are_checked_and_the_bisection_counts_its_steps() {
+        let p = WheelsetParameters::default();
+        for (target, low, high, field) in [
+            (0.0, BOUNDS.0, BOUNDS.1, "target_hz"),
+            (-5.0, BOUNDS.0, BOUNDS.1, "target_hz"),
+            (f64::NAN, BOUNDS.0, BOUNDS.1, "target_hz"),
+            (560.0, BOUNDS.1, BOUNDS.0, "range"),
+            (560.0, BOUNDS.0, BOUNDS.0, "range"),
+            (560.0, f64::NEG_INFINITY, BOUNDS.1, "range"),
+        ] {
+            let e = calibrate_wheelset(&p, FIELD, "vertical bending 3", target, low, high).unwrap_err();
+            assert_eq!(e.0[0].field, field, "{target} {low} {high}: {e}");
+        }
+        // Bisection halves the bracket each step. To bring the mode within 1e-7 of 570 Hz
+        // the hub diameter must be known to about 1e-7 × 570 Hz / (357 Hz/m, the mode's
+        // slope over the bounds) = 1.6e-7 m, from a 0.15 m bracket: about 20 halvings
+        // (fewer only if a midpoint lands on the target early).
+        let (_, cal) = calibrate_wheelset(&p, FIELD, "vertical bending 3", 570.0, BOUNDS.0, BOUNDS.1).unwrap();
+        assert!((10..=25).contains(&cal.steps), "{} steps", cal.steps);
+    }
 }

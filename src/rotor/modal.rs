@@ -792,6 +792,27 @@ pub fn campbell(
 mod tests {
     use super::*;
 
+    #[test]
+    fn mode_names_read_back() {
+        // Every plane, family and order: the display name parses to the same key, in any
+        // letter case; names that are not a mode's are refused.
+        for plane in [Plane::Vertical, Plane::Longitudinal, Plane::Coupled] {
+            for family in [Family::Bending, Family::DiskRocking] {
+                for order in [1, 3, 12] {
+                    let key = ModeKey::new(plane, family, order);
+                    let name = key.to_string();
+                    assert_eq!(ModeKey::parse(&name), Some(key), "{name}");
+                    assert_eq!(ModeKey::parse(&name.to_uppercase()), Some(key), "{name}");
+                }
+            }
+        }
+        assert_eq!(ModeKey::parse("vertical bending 3").map(|k| (k.plane, k.family, k.order)), Some((Plane::Vertical, Family::Bending, 3)));
+        assert_eq!(ModeKey::parse("longitudinal disk rocking 1").map(|k| (k.plane, k.family)), Some((Plane::Longitudinal, Family::DiskRocking)));
+        for bad in ["", "vertical", "vertical bending", "lateral bending 3", "vertical twisting 3", "vertical bending three", "vertical bending 0"] {
+            assert_eq!(ModeKey::parse(bad), None, "{bad:?}");
+        }
+    }
+
     /// A shape of `nodes` nodes with each node's (u, v); the rotations are zero.
     fn shape(uv: &[(C64, C64)]) -> Vec<C64> {
         let mut s = vec![C64::new(0.0, 0.0); uv.len() * DOF_PER_NODE];

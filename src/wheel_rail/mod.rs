@@ -855,6 +855,29 @@ mod tests {
     }
 
     #[test]
+    fn a_continued_run_is_the_same_run() {
+        // Second method for the run's state hand-over (the feedback loop continues one
+        // run from step to step): 2 × 400 steps continued against 800 in one go, with
+        // roughness, unbalance and traction so every term moves: equal to round-off.
+        let m = WheelsetParameters::default().model();
+        let run = SimulationInput { eccentricity_m: 1e-4, traction_creepage: 1e-4, roughness_level_db: Some(5.0), ..input(1.0) };
+        let track = WheelTrack::new(&m, &run).unwrap();
+        let collect = |state: &mut RunState, steps: usize, out: &mut Vec<(f64, f64, f64)>| {
+            track.run(state, None, steps, |s| if s.wheel == 0 { out.push((s.time_s, s.vertical_m, s.creep_force_n)) }).unwrap();
+        };
+        let (mut once, mut twice) = (Vec::new(), Vec::new());
+        collect(&mut track.initial_state(), 800, &mut once);
+        let mut state = track.initial_state();
+        collect(&mut state, 400, &mut twice);
+        collect(&mut state, 400, &mut twice);
+        assert_eq!(once.len(), twice.len());
+        for (a, b) in once.iter().zip(&twice) {
+            // Achieved 1.2e-18 m on a micrometre, 3e-11 N on 1.9 kN.
+            assert!((a.0 - b.0).abs() < 1e-15 && (a.1 - b.1).abs() <= 1e-16 && (a.2 - b.2).abs() <= 1e-9, "{a:?} against {b:?}");
+        }
+    }
+
+    #[test]
     fn inputs_are_checked() {
         let m = WheelsetParameters::default().model();
         let ok = input(0.5);
