@@ -793,6 +793,24 @@ mod tests {
     use super::*;
 
     #[test]
+    fn shapes_are_scaled_to_their_largest_component() {
+        // The documented convention: the largest component is 1 with zero phase, so two
+        // solvers' shapes of one mode compare directly. On the default wheelset, every
+        // solver, at standstill and at speed (achieved 1e-15). A symmetric mode has two
+        // components of almost equal size; the convention picks the larger.
+        let m = crate::rotor::wheelset::WheelsetParameters::default().model();
+        let asm = crate::rotor::assemble(&m).unwrap();
+        let solver = ModalSolver::new(&asm).unwrap();
+        for (speed, how) in [(0.0, Solver::Full), (180.0, Solver::Full), (180.0, Solver::Reduced(usize::MAX))] {
+            for mode in solver.modes(speed, 6, how).unwrap() {
+                let big = mode.shape.iter().map(|z| z.norm()).fold(0.0, f64::max);
+                let first = mode.shape.iter().find(|z| z.norm() == big).unwrap();
+                assert!((big - 1.0).abs() < 1e-12 && (first - C64::new(1.0, 0.0)).norm() < 1e-12, "{speed} rad/s {how:?} {}: {first}", mode.label);
+            }
+        }
+    }
+
+    #[test]
     fn mode_names_read_back() {
         // Every plane, family and order: the display name parses to the same key, in any
         // letter case; names that are not a mode's are refused.
