@@ -283,7 +283,10 @@ fn feedback_takes_the_wear_off_the_wheel() {
                 Engine::Frequency => assert!(excess.abs() < 1e-13, "{engine:?}: {} µm", w.mean_wear_um),
             }
         }
-        assert_eq!(r.growth.len(), 3);
+        // Two steps of 5,000 km: the growth is recorded at 0, 5,000 and 10,000 km.
+        let at: Vec<f64> = r.growth.iter().map(|g| g.distance_km).collect();
+        assert_eq!(at, [0.0, 5_000.0, 10_000.0], "{engine:?}");
+        assert_eq!(r.distance_km, 10_000.0);
     }
 }
 

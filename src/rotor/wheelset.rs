@@ -185,3 +185,28 @@ impl WheelsetParameters {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn brake_discs_are_evenly_spaced_between_the_wheels() {
+        // n discs divide the span between the wheel seats into n + 1 equal parts: disc k
+        // sits at z_w0 + (k + 1)(z_w1 − z_w0)/(n + 1), on the nearest node (within half an
+        // element of it).
+        for n in [1u32, 2, 3] {
+            let p = WheelsetParameters { brake_disc_count: n, ..WheelsetParameters::default() };
+            let m = p.model();
+            let z: Vec<f64> = std::iter::once(0.0).chain(m.shaft.iter().scan(0.0, |z, e| { *z += e.length_m; Some(*z) })).collect();
+            let [w0, w1] = p.wheel_nodes();
+            let discs: Vec<&Disk> = m.disks.iter().filter(|d| d.mass_kg == p.brake_disc_mass_kg).collect();
+            assert_eq!(discs.len(), n as usize);
+            for (k, d) in discs.iter().enumerate() {
+                let want = z[w0] + (k as f64 + 1.0) * (z[w1] - z[w0]) / (f64::from(n) + 1.0);
+                let half = m.shaft[d.node.min(m.shaft.len() - 1)].length_m / 2.0 + m.shaft[d.node.saturating_sub(1)].length_m / 2.0;
+                assert!((z[d.node] - want).abs() <= half, "{n} discs, disc {k}: node at {} m, wanted {want} m", z[d.node]);
+            }
+        }
+    }
+}
