@@ -230,6 +230,8 @@ fn mean_wear_is_the_friction_work_rolled_over_the_distance() {
     let m = model();
     let input = WearInput { simulation: SimulationInput { speed_kmh: 263.0, ..WearInput::paper().simulation }, ..WearInput::paper() };
     let report = predict(&m, &input).unwrap();
+    // The paper's procedure: 1 revolution let go, 20 mapped.
+    assert_eq!((input.settle_revolutions, input.revolutions, report.revolutions_simulated), (1, 20, 21));
     let core = input.to_core();
     let dt = report.time_step_s;
     let per_rev = (1.0 / report.rotation_frequency_hz / dt).round() as usize;
