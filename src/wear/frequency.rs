@@ -118,21 +118,6 @@ impl Growth {
         Ok(Self { a, unbalance, mean_m: law.depth_m(-c * xi0, xi0) })
     }
 
-    /// Wear per passage for profile coefficients [wheel][order-1], and the uniform part per wheel.
-    pub fn wear_per_passage(&self, coeffs: &[Vec<Complex<f64>>]) -> (Vec<Vec<Complex<f64>>>, Vec<f64>) {
-        let nw = coeffs.len();
-        let mut out = vec![vec![Complex::new(0.0, 0.0); self.a.len()]; nw];
-        for (n, an) in self.a.iter().enumerate() {
-            for i in 0..nw {
-                out[i][n] = (0..nw).map(|j| an[i][j] * coeffs[j][n]).sum();
-                if n == 0 {
-                    out[i][0] += self.unbalance[i];
-                }
-            }
-        }
-        (out, vec![self.mean_m; nw])
-    }
-
     /// Advances the coefficients [wheel][order-1] by `passages` passages exactly.
     pub fn advance(&self, coeffs: &mut [Vec<Complex<f64>>], passages: f64) {
         let nw = coeffs.len();
