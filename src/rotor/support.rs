@@ -140,6 +140,30 @@ mod tests {
     }
 
     #[test]
+    fn a_coupled_modes_energy_is_shared_between_the_planes() {
+        // k_u ≠ k_v with cross terms: per support [[k_u, a], [b, k_v]] x = μ x has
+        // μ = ((k_u + k_v) ± √((k_u − k_v)² + 4ab)) / 2 and x = (a, μ − k_u). The
+        // plane's share of the mode's energy (strain + kinetic at the natural
+        // frequency, rigid translation: the shaft stores none) is
+        // (2 k_v + ω² m)|v|² / ((2 k_u + ω² m)|u|² + (2 k_v + ω² m)|v|²), ω² = 2μ/m.
+        let (ku, kv, a, b) = (1e6, 1.5e6, 4e5, 1e5);
+        let asm = assemble(&rigid_body(spring(ku, kv, a, b, 0.0, 0.0))).unwrap();
+        let modes = ModalSolver::new(&asm).unwrap().modes(0.0, 8, Solver::Full).unwrap();
+        let m = total_mass();
+        let root = ((ku - kv) * (ku - kv) + 4.0 * a * b).sqrt();
+        for mu in [(ku + kv + root) / 2.0, (ku + kv - root) / 2.0] {
+            let w2 = 2.0 * mu / m;
+            let (u, v) = (a, mu - ku);
+            let (eu, ev) = ((2.0 * ku + w2 * m) * u * u, (2.0 * kv + w2 * m) * v * v);
+            let frac = ev / (eu + ev);
+            let mode = nearest(&modes, hz(w2));
+            eprintln!("{}: share {:.15} against {frac:.15}", mode.label, mode.vertical_energy_fraction);
+            // Achieved 2.2e-13 (the shaft's 2e11 N/m beside the supports).
+            assert!((mode.vertical_energy_fraction - frac).abs() < 2e-12, "{}: {} against {frac}", mode.label, mode.vertical_energy_fraction);
+        }
+    }
+
+    #[test]
     fn cross_coupling_orients_the_mode_shapes() {
         // k_u = k_v = k with cross terms a (u per v) and b (v per u): the rigid
         // translation's eigenproblem [[k, a], [b, k]] x = μ x (per support, two
