@@ -168,5 +168,39 @@ mod tests {
         let m = DMatrix::from_element(1, 1, 1.0);
         assert!(Integrator::new(&m, &m, &m, Newmark::average_acceleration(0.0)).is_err());
         assert!(Integrator::new(&m, &m, &m, Newmark::average_acceleration(f64::NAN)).is_err());
+        // One step more than the limit is refused before anything runs.
+        let integ = Integrator::new(&m, &m, &m, Newmark::average_acceleration(1e-3)).unwrap();
+        let mut ran = false;
+        let e = integ.run(DVector::zeros(1), DVector::zeros(1), MAX_STEPS + 1, |_, _, _, _| ran = true, |_| ()).unwrap_err();
+        assert_eq!(e.0[0].field, "steps");
+        assert!(!ran);
+    }
+
+    #[test]
+    fn damped_oscillator_follows_the_exact_solution() {
+        // m = 1, 10 Hz, ζ = 0.05, q(0) = 1 mm, at rest: q(t) = q0 e^(−ζωt) (cos ω_d t +
+        // ζ ω / ω_d sin ω_d t), ω_d = ω √(1 − ζ²) (closed form). Two Newmark rules, both
+        // second order: the average acceleration (β = 1/4) and the linear acceleration
+        // (β = 1/6, which weights the damping term by Δt (γ/2β − 1) = Δt / 2).
+        // Achieved over 1 s at Δt = 1e-4: 2.4e-5 and 1.2e-5 of q0.
+        let (w, zeta, q0): (f64, f64, f64) = (2.0 * std::f64::consts::PI * 10.0, 0.05, 1e-3);
+        let wd = w * (1.0 - zeta * zeta).sqrt();
+        let m = DMatrix::from_element(1, 1, 1.0);
+        let k = DMatrix::from_element(1, 1, w * w);
+        let d = DMatrix::from_element(1, 1, 2.0 * zeta * w);
+        let dt = 1e-4;
+        for (scheme, bound) in [(Newmark::average_acceleration(dt), 2e-4), (Newmark { beta: 1.0 / 6.0, gamma: 0.5, time_step_s: dt }, 1e-4)] {
+            let integ = Integrator::new(&m, &d, &k, scheme).unwrap();
+            let mut worst: f64 = 0.0;
+            integ
+                .run(DVector::from_element(1, q0), DVector::zeros(1), 10_000, |_, _, _, f| f[0] = 0.0, |s| {
+                    let t = s.time_s;
+                    let exact = q0 * (-zeta * w * t).exp() * ((wd * t).cos() + zeta * w / wd * (wd * t).sin());
+                    worst = worst.max((s.displacement[0] - exact).abs() / q0);
+                })
+                .unwrap();
+            eprintln!("β = {}: worst {worst:.2e} of q0", scheme.beta);
+            assert!(worst < bound, "β = {}: {worst:e}", scheme.beta);
+        }
     }
 }
