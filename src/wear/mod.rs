@@ -450,6 +450,8 @@ mod tests {
             WearInput { initial_roughness_db: Some(-60.0), ..paper() },
             WearInput { initial_roughness_db: Some(40.0), ..paper() },
             WearInput { revolutions: MAX_SIMULATED_REVOLUTIONS, settle_revolutions: MAX_SIMULATED_REVOLUTIONS, ..paper() },
+            // The run's own duration is not the wear's input: the revolutions set it.
+            WearInput { simulation: SimulationInput { duration_s: 0.0, ..paper().simulation }, ..paper() },
         ] {
             assert!(ok.check().is_ok(), "{:?}", ok.check());
         }
