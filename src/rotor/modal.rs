@@ -506,9 +506,8 @@ impl<'a> ModalSolver<'a> {
         let phi = &basis.vectors;
         let gyroscopic_modal = phi.transpose() * &asm.gyroscopic * phi;
         let damping_modal = phi.transpose() * &asm.damping * phi;
-        let k = &asm.stiffness;
-        let stiffness_skew_modal =
-            (k != &k.transpose()).then(|| phi.transpose() * ((k - k.transpose()) * 0.5) * phi);
+        let skew = (&asm.stiffness - asm.stiffness.transpose()) * 0.5;
+        let stiffness_skew_modal = (!is_zero(&skew)).then(|| phi.transpose() * skew * phi);
         Ok(Self { asm, basis, gyroscopic_modal, damping_modal, stiffness_skew_modal })
     }
 
