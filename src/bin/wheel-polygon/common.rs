@@ -20,9 +20,19 @@ impl Failure {
     }
 }
 
+/// Errors a failure lists on its one line; the rest are counted.
+pub const MAX_ERRORS: usize = 5;
+/// Longest single message on the line, in characters (a value echoed back is
+/// clipped by the validators already; this bounds anything else).
+pub const MAX_MESSAGE_CHARS: usize = 400;
+
 impl From<Errors> for Failure {
     fn from(e: Errors) -> Self {
-        let parts: Vec<String> = e.0.iter().map(option_message).collect();
+        let n = e.0.len();
+        let mut parts: Vec<String> = e.0.iter().take(MAX_ERRORS).map(option_message).collect();
+        if n > MAX_ERRORS {
+            parts.push(format!("… and {} more problems", n - MAX_ERRORS));
+        }
         Failure(parts.join("; "))
     }
 }
@@ -42,6 +52,36 @@ const RENAMED: [(&str, &str); 4] = [
     ("settle_revolutions", "revolutions"),
 ];
 
+/// The files a command reads, by the field their reader names its errors with.
+const FILES: [(&str, &str); 4] =
+    [("profile", "profile file"), ("fleet", "fleet file"), ("records", "records file"), ("model", "model file")];
+
+/// The long options (`--diameter-mm`) of the command being run with their help
+/// text, set once by main before the command runs, so that a message names an
+/// option only when the user could have typed it, and a value that is not a number
+/// is answered with the option's help (its unit, range and default).
+static OPTIONS: std::sync::OnceLock<Vec<(String, String)>> = std::sync::OnceLock::new();
+
+/// Records the running command's long options and their help (main, before the command runs).
+pub fn set_options(options: Vec<(String, String)>) {
+    let _ = OPTIONS.set(options);
+}
+
+/// The help of the running command's option `--name`, if it has one.
+fn help_of(name: &str) -> Option<&'static str> {
+    let option = format!("--{name}");
+    OPTIONS.get()?.iter().find(|(o, _)| *o == option).map(|(_, h)| h.as_str()).filter(|h| !h.is_empty())
+}
+
+/// "--name must be KIND, got 'TEXT'", with the option's help (its unit and range).
+fn not_a(name: &str, kind: &str, text: &str) -> Failure {
+    let got = wheel_polygon::limits::clip(text);
+    match help_of(name) {
+        Some(help) => Failure(format!("--{name} must be {kind}, got '{got}' (--{name}: {help})")),
+        None => Failure(format!("--{name} must be {kind}, got '{got}'")),
+    }
+}
+
 /// The option a field path names: `diameter_mm` → `--diameter-mm`,
 /// `simulation.eccentricity_m` → `--eccentricity-mm`.
 pub fn option_name(field: &str) -> String {
@@ -52,13 +92,38 @@ pub fn option_name(field: &str) -> String {
     }
 }
 
-/// "--diameter-mm: wheel diameter must be …" from a field-named error.
-/// A failure that is not one input's (a solver, a cancelled run) names no option.
+/// "--diameter-mm: wheel diameter must be …" from a field-named error, when the
+/// running command has that option; otherwise the field as the data names it: a
+/// file's problems after the file ("profile file: line 3: …"), a model value by its
+/// path in the model file ("disks[0].mass_kg: …"), a limit of the job itself by
+/// its message alone. A failure that is not one input's names nothing.
 pub fn option_message(e: &Error) -> String {
+    let message = clip_message(&e.message);
     if e.field.is_empty() {
-        e.message.clone()
+        return message;
+    }
+    let option = option_name(&e.field);
+    match OPTIONS.get() {
+        Some(options) if !options.iter().any(|(o, _)| *o == option) => {
+            if let Some((_, file)) = FILES.iter().find(|(f, _)| *f == e.field) {
+                format!("{file}: {message}")
+            } else if e.field.contains(['[', '.']) {
+                format!("{}: {message}", clip_message(&e.field))
+            } else {
+                message
+            }
+        }
+        _ => format!("{option}: {message}"),
+    }
+}
+
+/// A message cut to [`MAX_MESSAGE_CHARS`] characters with "…".
+pub fn clip_message(text: &str) -> String {
+    if text.chars().count() <= MAX_MESSAGE_CHARS {
+        text.to_string()
     } else {
-        format!("{}: {}", option_name(&e.field), e.message)
+        let head: String = text.chars().take(MAX_MESSAGE_CHARS).collect();
+        format!("{head}…")
     }
 }
 
@@ -130,7 +195,7 @@ pub fn number(name: &str, text: Option<&str>) -> Result<Option<f64>, Failure> {
         Some(t) => wheel_polygon::limits::parse_number(t)
             .filter(|x| x.is_finite())
             .map(Some)
-            .ok_or_else(|| Failure(format!("--{name} must be a number, got '{t}'"))),
+            .ok_or_else(|| not_a(name, "a number", t)),
         None => Ok(None),
     }
 }
@@ -138,7 +203,7 @@ pub fn number(name: &str, text: Option<&str>) -> Result<Option<f64>, Failure> {
 /// A whole number whose range the application layer checks.
 pub fn whole(name: &str, text: Option<&str>) -> Result<Option<usize>, Failure> {
     match text {
-        Some(t) => t.trim().parse::<usize>().map(Some).map_err(|_| Failure(format!("--{name} must be a whole number, got '{t}'"))),
+        Some(t) => t.trim().parse::<usize>().map(Some).map_err(|_| not_a(name, "a whole number", t)),
         None => Ok(None),
     }
 }
@@ -161,7 +226,8 @@ pub fn clap_failure(e: &clap::Error, command: Option<&str>, options: &[String]) 
         _ => None,
     };
     // "--diameter-mm <MM>" → "--diameter-mm"
-    let arg = context(ContextKind::InvalidArg).map(|a| a.split_whitespace().next().unwrap_or_default().to_string());
+    // (An option name echoed back is clipped: a 100 kB name is shown by its start.)
+    let arg = context(ContextKind::InvalidArg).map(|a| wheel_polygon::limits::clip(a.split_whitespace().next().unwrap_or_default()));
     let hint = match command {
         Some(c) => format!("see wheel-polygon {c} --help"),
         None => "see wheel-polygon --help".to_string(),
@@ -200,7 +266,7 @@ fn first_line(e: &clap::Error, hint: &str) -> String {
     let text = e.render().to_string();
     let line = text.lines().next().unwrap_or_default();
     let line = line.strip_prefix("error: ").unwrap_or(line);
-    format!("{line} ({hint})")
+    format!("{} ({hint})", clip_message(line))
 }
 
 #[cfg(test)]

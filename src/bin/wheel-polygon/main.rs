@@ -117,13 +117,26 @@ fn run(command: Option<Command>) -> Result<(), Failure> {
     }
 }
 
+/// The long options (`--diameter-mm`) of the command named `name`, without
+/// `--help`, each with its help text.
+fn long_options(name: Option<&str>) -> Vec<(String, String)> {
+    let cli = Cli::command();
+    name.and_then(|n| cli.find_subcommand(n))
+        .map(|c| {
+            c.get_arguments()
+                .filter_map(|a| Some((a.get_long()?, a.get_help().map(|h| h.to_string()).unwrap_or_default())))
+                .filter(|(l, _)| *l != "help")
+                .map(|(l, h)| (format!("--{l}"), h))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
 /// clap's error as the tool's one line, naming the command typed and its options.
 fn parse_failure(e: &clap::Error, args: &[String]) -> Failure {
     let cli = Cli::command();
     let command = args.get(1).and_then(|name| cli.find_subcommand(name));
-    let options: Vec<String> = command
-        .map(|c| c.get_arguments().filter_map(|a| a.get_long()).filter(|l| *l != "help").map(|l| format!("--{l}")).collect())
-        .unwrap_or_default();
+    let options: Vec<String> = long_options(args.get(1).map(String::as_str)).into_iter().map(|(o, _)| o).collect();
     common::clap_failure(e, command.map(|c| c.get_name()), &options)
 }
 
@@ -133,7 +146,11 @@ fn main() -> ExitCode {
         .chain(std::env::args_os().skip(1).map(|a: OsString| a.to_string_lossy().into_owned()))
         .collect();
     let result = match Cli::try_parse_from(&args) {
-        Ok(cli) => run(cli.command),
+        Ok(cli) => {
+            // A message names an option only when the command typed has it.
+            common::set_options(long_options(args.get(1).map(String::as_str)));
+            run(cli.command)
+        }
         Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
             // Help and version go to stdout.
             let _ = e.print();
