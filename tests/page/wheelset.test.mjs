@@ -87,7 +87,18 @@ test('editing, presets, bad values, save and load', async () => {
   const file = path.join(dir, 'model.json');
   writeFileSync(file, JSON.stringify(saved));
   await page.setInputFiles('#model-file', file);
-  await page.waitForFunction(() => Number(document.querySelector('input[data-table="shaft"][data-row="1"][data-key="outer_diameter_mm"]').value) === 190);
+  // The loaded model's cell, or the message that says why it was not loaded (a CI run
+  // once timed out here with no clue: the state is now reported either way).
+  const cellSel = 'input[data-table="shaft"][data-row="1"][data-key="outer_diameter_mm"]';
+  const loaded = await page.waitForFunction((sel) => {
+    const v = Number(document.querySelector(sel).value);
+    const err = document.getElementById('model-err').textContent;
+    return v === 190 || err ? { v, err } : null;
+  }, cellSel, { timeout: 15000 }).then((h) => h.jsonValue()).catch(async (e) => ({
+    timeout: String(e), v: await page.inputValue(cellSel), err: await page.textContent('#model-err'),
+    status: await page.textContent('#model-status'), problems,
+  }));
+  assert.equal(loaded.v, 190, `the saved model did not load: ${JSON.stringify(loaded)}`);
   // A broken file gives a message and keeps the model.
   writeFileSync(file, '{"name": 1}');
   await page.setInputFiles('#model-file', file);
