@@ -59,6 +59,12 @@ pub struct Modes {
 impl Modes {
     /// Spin speed (rad/s) from --speed-rpm, or --speed-kmh with --diameter-mm; standstill if neither.
     fn spin(&self) -> Result<f64, Failure> {
+        if self.diameter_mm.is_some() && self.speed_kmh.is_none() {
+            // A value that would be ignored is refused, not dropped.
+            return Err(Failure::new(
+                "--diameter-mm goes with --speed-kmh (it turns the train speed into the spin speed); without --speed-kmh it is not used",
+            ));
+        }
         match (self.speed_rpm.as_deref(), self.speed_kmh.as_deref()) {
             (Some(_), Some(_)) => Err(Failure::new("give --speed-rpm or --speed-kmh with --diameter-mm, not both")),
             (Some(t), None) => Ok(SPEED_RPM.parse("speed-rpm", t)? * std::f64::consts::PI / 30.0),
@@ -100,6 +106,11 @@ impl Campbell {
     pub fn run(&self) -> Result<(), Failure> {
         let model = model("campbell", self.model.as_deref())?;
         let max = MAX_CAMPBELL_SPEEDS;
+        if self.diameter_mm.is_some() && self.speeds_kmh.is_none() {
+            return Err(Failure::new(
+                "--diameter-mm goes with --speeds-kmh (it turns the train speeds into spin speeds); without --speeds-kmh it is not used",
+            ));
+        }
         let speeds_rpm = match (self.speeds_rpm.as_deref(), self.speeds_kmh.as_deref()) {
             (Some(t), None) => report::parse_sweep("speeds-rpm", t, &SPEED_RPM, max)?,
             (None, Some(t)) => {
