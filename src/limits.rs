@@ -27,12 +27,24 @@ pub const DIAMETER_MM: Limit = Limit {
     max: 1500.0,
     min_inclusive: true,
 };
-/// Running speed. Above zero; 600 km/h is beyond any wheel-on-rail record (574.8 km/h).
+/// Running speed. At least 1 km/h, a shunting crawl: slower, no wheel wears a
+/// polygon, the order π D f1 / v runs into the tens of thousands (84,823 at 1 km/h
+/// on a 1500 mm wheel at 5000 Hz, still a safe whole number) and one revolution of a
+/// wheel–track run takes seconds of simulated time. 600 km/h is beyond any
+/// wheel-on-rail record (574.8 km/h). docs/defaults.md, "Speed".
 pub const SPEED_KMH: Limit = Limit {
     what: "speed",
     unit: "km/h",
-    min: 0.0,
+    min: 1.0,
     max: 600.0,
+    min_inclusive: true,
+};
+/// Static load on each wheel, kN: above 0, at most 500 (a 100 t axle load is 490 kN per wheel).
+pub const WHEEL_LOAD_KN: Limit = Limit {
+    what: "static wheel load",
+    unit: "kN",
+    min: 0.0,
+    max: 500.0,
     min_inclusive: false,
 };
 /// The constant frequency f1. Published cases run from about 50 Hz (metro track
@@ -134,6 +146,105 @@ pub fn check_model_file_size(bytes: f64) -> Result<(), Error> {
 
 /// How many constant frequencies one request may carry.
 pub const MAX_FREQUENCIES: usize = 8;
+
+/// Operations (multiply-adds of the solvers) this project's machine does per
+/// second natively (release build): measured on the wheel–track run, 1.6e9 both on
+/// smooth rails (0.9 µs per step of 16 coordinates) and rough ones (5 µs). The
+/// page's WebAssembly in a Worker runs about half as fast (docs/hardening.md,
+/// "Work per job"). Used only to say how long a refused job would have taken.
+pub const OPERATIONS_PER_SECOND: f64 = 1.6e9;
+
+/// The work one job may do, in the solvers' operations (docs/hardening.md, "Work
+/// per job"). Each job estimates its work before it starts and is refused above
+/// its budget, with the estimate, the budget and what to change.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Budget {
+    /// The job in words: "wear prediction".
+    pub job: &'static str,
+    /// Most operations.
+    pub max_operations: f64,
+}
+
+/// One wear prediction at one speed (`wear`, each polygon's prediction): 4e9
+/// operations, about 2.5 s natively. The README's and the page's predictions take
+/// at most 3e8; `wear --speed-kmh 1` (1.7e10) and `--time-step-s 1e-7` (1.1e10) are above.
+pub const WEAR_BUDGET: Budget = Budget { job: "wear prediction", max_operations: 4e9 };
+/// A wear sweep over speeds (`wear-sweep`, the page's sweep): 1.6e10 operations,
+/// about 10 s natively. The page's default sweep (111 speeds in paper mode) takes
+/// 6.3e9 at 920 mm, 1.03e10 at 1500 mm; the README's feedback sweep in the time
+/// domain 2.7e10 (use the frequency engine: 1.2e9).
+pub const SWEEP_BUDGET: Budget = Budget { job: "wear sweep", max_operations: 1.6e10 };
+/// The page's polygons job: a prediction and a 0.5 s wheel–track run at each of up
+/// to 8 speeds, 1.6e10 operations in all (each prediction also within [`WEAR_BUDGET`]).
+pub const POLYGONS_BUDGET: Budget = Budget { job: "polygons job", max_operations: 1.6e10 };
+/// One wheel–track run (`transient`): 4e9 operations, about 2.5 s natively: 10 s of
+/// simulated time at the default step on rough rails (its default run, 0.5 s, is 2e8).
+/// The histories it keeps and writes grow with it (about 200 bytes per step).
+pub const TRANSIENT_BUDGET: Budget = Budget { job: "wheel–track run", max_operations: 4e9 };
+/// A Campbell diagram or a modes list (`campbell`, `modes`, the wheelset panel):
+/// 8e9 operations, about 5 s natively. The README's diagram takes 3e7, the page's
+/// panel 4e7; 1000 speeds of 60 modes on a 60-element model 1.1e11.
+pub const CAMPBELL_BUDGET: Budget = Budget { job: "Campbell diagram", max_operations: 8e9 };
+/// Most rows of a critical-diameter table (`critical-diameters`, the calculator's
+/// table): one row per order and constant frequency, at most [`MAX_FREQUENCIES`]
+/// frequencies of 200 orders each ([`ORDER`]).
+pub const MAX_CRITICAL_DIAMETER_ROWS: usize = MAX_FREQUENCIES * ORDER.max as usize;
+
+/// A large count in words: "987,654", "10.9 million", "1.70e10".
+pub fn count_text(x: f64) -> String {
+    if !x.is_finite() {
+        return fmt_num(x);
+    }
+    if x < 1e6 {
+        let s = format!("{:.0}", x.round());
+        let (sign, digits) = s.split_at(if s.starts_with('-') { 1 } else { 0 });
+        let mut out = String::new();
+        for (i, c) in digits.chars().enumerate() {
+            if i > 0 && (digits.len() - i) % 3 == 0 {
+                out.push(',');
+            }
+            out.push(c);
+        }
+        format!("{sign}{out}")
+    } else if x < 1e9 {
+        format!("{:.3} million", x / 1e6).replace(".000 ", " ")
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
+/// Seconds in words, rounded: "0.3 s", "12 s", "6 min".
+pub fn seconds_text(s: f64) -> String {
+    if s < 10.0 {
+        format!("{:.1} s", s)
+    } else if s < 120.0 {
+        format!("{:.0} s", s)
+    } else {
+        format!("{:.0} min", s / 60.0)
+    }
+}
+
+impl Budget {
+    /// Refuses `estimate_operations` above the budget: the error (kind
+    /// limit_exceeded, on `field`) says `what` the job would do, its operations and
+    /// time against the budget's, and `advice`.
+    pub fn check(&self, field: &str, estimate_operations: f64, what: &str, advice: &str) -> Result<(), Error> {
+        if estimate_operations.is_finite() && estimate_operations <= self.max_operations {
+            return Ok(());
+        }
+        Err(Error::limit(
+            field,
+            format!(
+                "{what}: about {} operations ({} here), more than the {} ({}) one {} may take; {advice}",
+                count_text(estimate_operations),
+                seconds_text(estimate_operations / OPERATIONS_PER_SECOND),
+                count_text(self.max_operations),
+                seconds_text(self.max_operations / OPERATIONS_PER_SECOND),
+                self.job
+            ),
+        ))
+    }
+}
 
 fn fmt_num(x: f64) -> String {
     if x.is_nan() {
@@ -424,8 +535,32 @@ pub fn clip(text: &str) -> String {
     }
 }
 
+/// An example range people would type for this quantity ("830-920 mm"): the
+/// wheel's life for diameters, the danger map's speeds, the paper's orders; else
+/// the quantity's own bounds.
+fn range_example(limit: &Limit) -> String {
+    let (a, b) = match (limit.what, limit.unit) {
+        (_, "mm") => ("830", "920"),
+        (_, "km/h") => ("200", "380"),
+        ("polygon order", _) => ("15", "30"),
+        _ => return format!("{}-{}{}", fmt_num(limit.min), fmt_num(limit.max), unit_suffix(limit)),
+    };
+    format!("{a}-{b}{}", unit_suffix(limit))
+}
+
+fn unit_suffix(limit: &Limit) -> String {
+    if limit.unit.is_empty() { String::new() } else { format!(" {}", limit.unit) }
+}
+
+/// Splits "A-B", "A:B" or "A–B" on the first separator that is not a leading sign.
+fn split_range(t: &str) -> Option<(&str, &str)> {
+    let (i, c) = t.char_indices().skip(1).find(|&(_, c)| c == '-' || c == ':' || c == '–')?;
+    Some((&t[..i], &t[i + c.len_utf8()..]))
+}
+
 /// Parses "A-B" or "A:B" (either order allowed; returned low, high) for a range of a
-/// quantity, e.g. "830-920" mm. `what` names the range in messages.
+/// quantity, e.g. "830-920" mm. `what` names the range in messages, which give an
+/// example with its unit and the allowed bounds of each end.
 pub fn parse_range(
     limit: &Limit,
     field: &str,
@@ -433,32 +568,42 @@ pub fn parse_range(
     text: &str,
 ) -> Result<(f64, f64), Error> {
     let t = text.trim();
-    // Split on the first '-' or ':' that is not a leading sign.
-    let split = t
-        .char_indices()
-        .skip(1)
-        .find(|&(_, c)| c == '-' || c == ':' || c == '–')
-        .map(|(i, c)| (i, c.len_utf8()));
-    let Some((i, w)) = split else {
+    let Some((a, b)) = split_range(t) else {
         return Err(Error::new(
             field,
-            format!(
-                "{what} must be two values like 830-920 ({}), got '{}'",
-                limit.unit,
-                clip(t)
-            ),
+            format!("{what} must be two values FROM-TO like {}, each {}, got '{}'", range_example(limit), limit.range_text(), clip(t)),
         ));
     };
-    let a = limit.parse(field, &t[..i])?;
-    let b = limit.parse(field, &t[i + w..])?;
+    let a = limit.parse(field, a)?;
+    let b = limit.parse(field, b)?;
     let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
     if lo == hi {
         return Err(Error::new(
             field,
-            format!("{what} must span more than one value, got {}", clip(t)),
+            format!("{what} must span more than one value, like {}, got '{}'", range_example(limit), clip(t)),
         ));
     }
     Ok((lo, hi))
+}
+
+/// Parses an order range "N-M" (either order, returned low, high) or one order "N"
+/// (returned (N, N)): whole numbers within [`ORDER`].
+pub fn parse_order_range(field: &str, text: &str) -> Result<(u32, u32), Error> {
+    let t = text.trim();
+    let whole = |part: &str| -> Result<u32, Error> {
+        let v = ORDER.parse(field, part).map_err(|e| Error::new(field, format!("{}; give N or N-M like 15-30", e.message)))?;
+        if v.fract() != 0.0 {
+            return Err(Error::new(field, format!("polygon orders must be whole numbers {}, like 15-30, got '{}'", ORDER.range_text(), clip(t))));
+        }
+        Ok(v as u32)
+    };
+    match split_range(t) {
+        None => whole(t).map(|n| (n, n)),
+        Some((a, b)) => {
+            let (a, b) = (whole(a)?, whole(b)?);
+            Ok((a.min(b), a.max(b)))
+        }
+    }
 }
 
 /// Parses a list of constant frequencies such as "580, 300" or "580,5; 300" (the

@@ -13,7 +13,8 @@ use crate::measured::{wavelength_mm, OrderLevel};
 use crate::rotor::RotorModel;
 use crate::units::{km_to_m, m_to_km};
 use crate::wear::{self, Engine, Evolution, Progress, WearForm, WearLaw, WheelWear, MAX_STEPS, WEAR_TRACTION_CREEPAGE};
-use crate::wheel_rail::Start;
+use crate::wheel_rail::{self, RunPlan, Start};
+use crate::limits::{count_text, Budget, WEAR_BUDGET};
 
 /// Angular bins around the circumference by default (0.5°).
 pub const DEFAULT_BINS: usize = 720;
@@ -153,6 +154,120 @@ impl WearInput {
         }
         core.check_engine()?;
         core.check_orders()
+    }
+
+    /// The engine that runs: the time domain in paper mode.
+    pub fn engine_run(&self) -> Engine {
+        if self.mode == Evolution::Paper { Engine::TimeDomain } else { self.engine }
+    }
+
+    /// Distance steps of the feedback loop (1 in paper mode), as the core counts them.
+    pub fn distance_steps(&self) -> f64 {
+        match self.mode {
+            Evolution::Paper => 1.0,
+            Evolution::Feedback => (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil().max(1.0),
+        }
+    }
+
+    /// Wheel revolutions the run integrates: settling and counted ones, over every
+    /// distance step in the time-domain feedback loop; none in the frequency engine.
+    pub fn revolutions_run(&self) -> f64 {
+        let (settle, revs) = (self.settle_revolutions as f64, self.revolutions as f64);
+        match (self.mode, self.engine_run()) {
+            (Evolution::Paper, _) => settle + revs,
+            (Evolution::Feedback, Engine::TimeDomain) => settle + self.distance_steps() * revs,
+            (Evolution::Feedback, Engine::Frequency) => 0.0,
+        }
+    }
+
+    /// Rotation frequency f2 = v / (π D) of the run, Hz.
+    pub fn rotation_frequency_hz(&self) -> f64 {
+        crate::critical::rotation_frequency_hz(crate::units::kmh_to_m_s(self.simulation.speed_kmh), crate::units::mm_to_m(self.simulation.diameter_mm))
+    }
+
+    /// Time steps in one revolution, as the run rounds them.
+    pub fn steps_per_revolution(&self) -> f64 {
+        (1.0 / (self.rotation_frequency_hz() * self.simulation.time_step_s)).round().max(1.0)
+    }
+
+    /// The work of this prediction in a run planned as `plan`, estimated before it
+    /// starts (docs/hardening.md, "Work per job").
+    pub fn work(&self, plan: &RunPlan) -> WearWork {
+        let time_steps = self.steps_per_revolution() * self.revolutions_run();
+        let rough = self.simulation.rail_roughness_db.is_some();
+        let mut operations = wheel_rail::setup_operations(plan) + time_steps * wheel_rail::step_operations(plan, rough);
+        if self.engine_run() == Engine::Frequency {
+            // Per order: a complex r × r factorisation and one solve per wheel; per
+            // distance step and order, a matrix exponential of (wheels + 1)²; the
+            // Fourier analysis and synthesis of each wheel's profile.
+            let (r, w, n) = (plan.coordinates as f64, plan.wheels as f64, self.max_order as f64);
+            operations += n * (3.0 * r.powi(3) + 10.0 * r * r * (w + 1.0))
+                + self.distance_steps() * n * 200.0 * (w + 1.0).powi(3)
+                + 16.0 * self.bins as f64 * n * w;
+        }
+        WearWork { time_steps, operations }
+    }
+
+    /// The field whose value makes this prediction's work largest, against the
+    /// mode's defaults: the one a refusal names.
+    fn work_field(&self) -> &'static str {
+        let d = match self.mode {
+            Evolution::Paper => Self::paper(),
+            Evolution::Feedback => Self::feedback(),
+        };
+        let s = &self.simulation;
+        let speed = (d.simulation.speed_kmh / s.speed_kmh) * (s.diameter_mm / d.simulation.diameter_mm);
+        let step = d.simulation.time_step_s / s.time_step_s;
+        let revs = (self.revolutions as f64 + self.settle_revolutions as f64) / (d.revolutions as f64 + d.settle_revolutions as f64);
+        let distance = self.distance_steps() / d.distance_steps();
+        let candidates = [("speed_kmh", speed), ("time_step_s", step), ("revolutions", revs), ("distance_km", distance)];
+        candidates.iter().fold(("revolutions", 0.0), |best, c| if c.1 > best.1 { *c } else { best }).0
+    }
+
+    /// Checks the time step and the work of this prediction against `plan` (made
+    /// once per model: [`wheel_rail::plan`]) and `budget`; the work on success.
+    pub fn check_planned(&self, plan: &RunPlan, budget: &Budget) -> Result<WearWork, Errors> {
+        if self.engine_run() == Engine::TimeDomain {
+            crate::app::transient::check_time_step(
+                self.simulation.time_step_s,
+                plan,
+                Some((self.max_order, self.rotation_frequency_hz(), self.dominant_min_order)),
+            )?;
+        }
+        let w = self.work(plan);
+        let what = match self.engine_run() {
+            Engine::TimeDomain => format!(
+                "this wear prediction at {} km/h integrates {} wheel revolutions of {} time steps each ({} steps of {} coordinates)",
+                crate::app::fields::text(self.simulation.speed_kmh),
+                count_text(self.revolutions_run()),
+                count_text(self.steps_per_revolution()),
+                count_text(w.time_steps),
+                plan.coordinates
+            ),
+            Engine::Frequency => format!(
+                "this wear prediction at {} km/h follows {} orders over {} distance steps",
+                crate::app::fields::text(self.simulation.speed_kmh),
+                self.max_order,
+                count_text(self.distance_steps())
+            ),
+        };
+        let advice = match (self.mode, self.engine_run()) {
+            (Evolution::Feedback, Engine::TimeDomain) => {
+                "simulate fewer revolutions per step, take fewer distance steps (a longer step or a shorter distance), a larger time step or a higher speed, or use the frequency engine"
+            }
+            _ => "simulate fewer revolutions, or use a larger time step or a higher speed",
+        };
+        budget.check(self.work_field(), w.operations, &what, advice)?;
+        Ok(w)
+    }
+
+    /// Checks the input ([`WearInput::check`]), plans the run on `model` and checks
+    /// the time step and the work against [`WEAR_BUDGET`], before anything runs.
+    pub fn check_job(&self, model: &RotorModel) -> Result<RunPlan, Errors> {
+        self.check()?;
+        let plan = wheel_rail::plan(model, self.simulation.coordinates)?;
+        self.check_planned(&plan, &WEAR_BUDGET)?;
+        Ok(plan)
     }
 
     /// A distance from the core in km: as typed when it is the distance asked for.
@@ -298,14 +413,34 @@ pub struct WearReport {
     pub notes: Vec<String>,
 }
 
+/// A prediction's work, estimated before it runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WearWork {
+    /// Time steps integrated (none in the frequency engine).
+    pub time_steps: f64,
+    /// Operations in all, setup included (docs/hardening.md, "Work per job").
+    pub operations: f64,
+}
+
 /// Predicts the wheels' profiles at one speed.
 pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, Errors> {
     predict_with_progress(model, input, &mut |_| true)
 }
 
 /// As [`predict`], calling `progress` with the fraction done (false cancels).
+/// The job is checked first ([`WearInput::check_job`]): a time step too coarse for
+/// the run or work above [`WEAR_BUDGET`] is refused before anything runs.
 pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, Errors> {
+    input.check_job(model)?;
+    let p = wear::predict_with_progress(model, &input.to_core(), progress)?;
+    Ok(input.report(p))
+}
+
+/// As [`predict_with_progress`] for a job planned once for several speeds (a
+/// sweep, the polygons): the input checked against `plan` and [`WEAR_BUDGET`].
+pub(crate) fn predict_planned(model: &RotorModel, input: &WearInput, plan: &RunPlan, progress: Progress) -> Result<WearReport, Errors> {
     input.check()?;
+    input.check_planned(plan, &WEAR_BUDGET)?;
     let p = wear::predict_with_progress(model, &input.to_core(), progress)?;
     Ok(input.report(p))
 }

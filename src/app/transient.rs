@@ -8,12 +8,12 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
-use crate::limits::{clip, DIAMETER_MM, SPEED_KMH};
+use crate::limits::{clip, count_text, Budget, DIAMETER_MM, ECCENTRICITY_MM, SPEED_KMH, TRANSIENT_BUDGET, WHEEL_LOAD_KN};
 use crate::app::wheelset::CONSTANT_FREQUENCY_MODE;
 use crate::rotor::RotorModel;
 use crate::units::{kmh_to_m_s, mm_to_m};
 use crate::wheel_rail::contact::CreepLaw;
-use crate::wheel_rail::{self, simulate, Coordinates, Start};
+use crate::wheel_rail::{self, simulate, Coordinates, RunPlan, Start};
 
 /// The wheel–track run as people give it: speed in km/h and diameter in mm (the
 /// rest in SI, as the core takes it), with the defaults of docs/transient.md.
@@ -113,6 +113,91 @@ impl SimulationInput {
         DIAMETER_MM.check("diameter_mm", self.diameter_mm)?;
         wheel_rail::check_run(&self.to_core())
     }
+
+    /// Time steps of the run.
+    pub fn steps(&self) -> f64 {
+        (self.duration_s / self.time_step_s).round()
+    }
+
+    /// Rotation frequency f2 = v / (π D), Hz.
+    fn rotation_frequency_hz(&self) -> f64 {
+        crate::critical::rotation_frequency_hz(kmh_to_m_s(self.speed_kmh), mm_to_m(self.diameter_mm))
+    }
+
+    /// Operations of this run planned as `plan` (docs/hardening.md, "Work per job").
+    pub fn operations(&self, plan: &RunPlan) -> f64 {
+        wheel_rail::setup_operations(plan) + self.steps() * wheel_rail::step_operations(plan, self.rail_roughness_db.is_some())
+    }
+
+    /// Checks the time step against the modes of `plan` (and the wheel roughness's
+    /// orders, when the wheels are rough) and the run's work against `budget`.
+    pub fn check_planned(&self, plan: &RunPlan, budget: &Budget) -> Result<(), Errors> {
+        let orders = self.roughness_level_db.map(|_| (self.roughness_max_order, self.rotation_frequency_hz(), 1));
+        check_time_step(self.time_step_s, plan, orders)?;
+        let d = Self::default();
+        let field = if d.time_step_s / self.time_step_s > self.duration_s / d.duration_s { "time_step_s" } else { "duration_s" };
+        let what = format!(
+            "this run integrates {} time steps of {} coordinates ({} s at {} s a step)",
+            count_text(self.steps()),
+            plan.coordinates,
+            crate::app::fields::text(self.duration_s),
+            self.time_step_s
+        );
+        budget.check(field, self.operations(plan), &what, "shorten the run or lengthen the time step")?;
+        Ok(())
+    }
+}
+
+/// The wheels' mass eccentricity as typed, mm, checked against [`ECCENTRICITY_MM`]
+/// (field `eccentricity_mm`), in m for the run.
+pub fn eccentricity_m_from_mm(eccentricity_mm: f64) -> Result<f64, Errors> {
+    Ok(mm_to_m(ECCENTRICITY_MM.check("eccentricity_mm", eccentricity_mm)?))
+}
+
+/// The static wheel load as typed, kN, checked against [`WHEEL_LOAD_KN`] (field
+/// `wheel_load_kn`), in N for the run.
+pub fn wheel_load_n_from_kn(wheel_load_kn: f64) -> Result<f64, Errors> {
+    Ok(WHEEL_LOAD_KN.check("wheel_load_kn", wheel_load_kn)? * 1e3)
+}
+
+/// Refuses a time step that cannot resolve the run: the highest mode kept
+/// (`plan.top_mode_hz`) and, when given as (highest order, f2 in Hz, lowest order
+/// that still makes sense), the highest order's passing frequency, each with
+/// [`wheel_rail::STEPS_PER_PERIOD`] steps per period (docs/transient.md, "Time step").
+pub fn check_time_step(time_step_s: f64, plan: &RunPlan, orders: Option<(u32, f64, u32)>) -> Result<(), Errors> {
+    let modes_hz = plan.top_mode_hz;
+    let orders_hz = orders.map_or(0.0, |(n, f2, _)| f64::from(n) * f2);
+    let need_hz = modes_hz.max(orders_hz);
+    if !(need_hz > 0.0) {
+        return Ok(());
+    }
+    let dt_max = wheel_rail::max_time_step_s(need_hz);
+    if time_step_s <= dt_max * (1.0 + 1e-9) {
+        return Ok(());
+    }
+    let what = match orders {
+        Some((n, f2, _)) if orders_hz > modes_hz => format!("order {n} at a rotation frequency of {f2:.1} Hz ({orders_hz:.0} Hz)"),
+        _ => format!("the highest mode kept ({modes_hz:.0} Hz)"),
+    };
+    let mut msg = format!(
+        "time step must be at most {} s to resolve {what} with {} steps per period (Newmark's period error, (ω Δt)²/12, is then 3.3 %), got {time_step_s}",
+        step_text(dt_max),
+        wheel_rail::STEPS_PER_PERIOD
+    );
+    if let Some((_, f2, lowest)) = orders.filter(|_| orders_hz > modes_hz && time_step_s <= wheel_rail::max_time_step_s(modes_hz)) {
+        let n_ok = (1.0 / (wheel_rail::STEPS_PER_PERIOD * time_step_s * f2)).floor();
+        if n_ok >= f64::from(lowest) {
+            msg.push_str(&format!(", or analyse orders up to {n_ok} only"));
+        }
+    }
+    Err(Error::new("time_step_s", msg).into())
+}
+
+/// A largest allowed value rounded down to three significant digits ("3.44e-5"),
+/// so the number shown passes.
+fn step_text(x: f64) -> String {
+    let e = 10f64.powf(x.log10().floor() - 2.0);
+    format!("{:.2e}", (x / e).floor() * e)
 }
 
 /// How the contact patch is sized.
@@ -204,6 +289,15 @@ pub const SPECTRUM_MAX_HZ: f64 = 2000.0;
 /// largest above 5 f2 when the model has no such mode).
 pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<TransientReport, Errors> {
     input.check()?;
+    let plan = wheel_rail::plan(model, input.coordinates)?;
+    transient_report_planned(model, input, &plan, &TRANSIENT_BUDGET)
+}
+
+/// As [`transient_report`] for a run planned as `plan` (a job of several runs
+/// plans once), its work checked against `budget`.
+pub(crate) fn transient_report_planned(model: &RotorModel, input: &SimulationInput, plan: &RunPlan, budget: &Budget) -> Result<TransientReport, Errors> {
+    input.check()?;
+    input.check_planned(plan, budget)?;
     let r = simulate(model, &input.to_core())?;
     let s = crate::spectrum::amplitude_spectrum(&r.vertical_m[0], r.time_step_s)?;
     let f2 = r.rotation_frequency_hz;
