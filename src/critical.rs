@@ -140,6 +140,20 @@ pub struct CriticalDiameter {
     pub band_m: (f64, f64),
 }
 
+/// How many orders have their critical diameter D_N = N v / (π f1) within
+/// [min_diameter_m, max_diameter_m] at this speed: the rows
+/// [`critical_diameters`] would return, counted without making them (as f64: at a
+/// tiny speed the count exceeds any integer type).
+pub fn critical_diameter_count(speed_m_s: f64, frequency_hz: f64, min_diameter_m: f64, max_diameter_m: f64) -> f64 {
+    let step = critical_diameter_m(speed_m_s, frequency_hz, 1);
+    let n_lo = (min_diameter_m / step).ceil().max(1.0);
+    let n_hi = (max_diameter_m / step).floor();
+    if n_hi.is_nan() || n_lo.is_nan() {
+        return f64::INFINITY;
+    }
+    (n_hi - n_lo + 1.0).max(0.0)
+}
+
 /// Critical diameters at one speed for the orders whose D_N lies in
 /// [min_diameter_m, max_diameter_m], largest diameter first: the order in
 /// which a wearing wheel meets them, new to limit.

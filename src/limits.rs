@@ -39,6 +39,12 @@ pub const SPEED_KMH: Limit = Limit {
     max: 600.0,
     min_inclusive: true,
 };
+/// Integration time step of a wheel–track run, s: 1e-7 to 1e-3 s (the core's
+/// bounds); whether a step resolves the run is checked against the model's modes
+/// and the orders asked for (docs/transient.md, "Time step").
+pub const TIME_STEP_S: Limit = Limit { what: "integration time step", unit: "s", min: 1e-7, max: 1e-3, min_inclusive: true };
+/// Simulated time of a wheel–track run, s: above 0, at most 20 s (the core's bounds).
+pub const DURATION_S: Limit = Limit { what: "simulated time", unit: "s", min: 0.0, max: 20.0, min_inclusive: false };
 /// Static load on each wheel, kN: above 0, at most 500 (a 100 t axle load is 490 kN per wheel).
 pub const WHEEL_LOAD_KN: Limit = Limit {
     what: "static wheel load",
@@ -255,11 +261,20 @@ fn fmt_num(x: f64) -> String {
         } else {
             "-infinity".to_string()
         }
+    } else if x != 0.0 && !(1e-6..1e16).contains(&x.abs()) {
+        // Huge and tiny values in exponent form ("1e308", "1e-300"), not hundreds of digits.
+        format!("{x:e}")
     } else {
         // Shortest representation that round-trips, without a trailing ".0".
         let s = format!("{x}");
         s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
     }
+}
+
+/// A number as messages echo it: as [`Limit::check`] does, huge and tiny values in
+/// exponent form ("1e308" rather than 309 digits).
+pub fn number_text(x: f64) -> String {
+    fmt_num(x)
 }
 
 impl Limit {

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::critical::{self, OrderAnalysis};
 use crate::error::{Error, Errors};
-use crate::limits::{check_frequencies, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
+use crate::limits::{check_frequencies, count_text, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, MAX_CRITICAL_DIAMETER_ROWS, ORDER, SPEED_KMH, TOLERANCE_HZ};
 use crate::app::records::{self, RecordInput};
 use crate::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
 
@@ -304,6 +304,11 @@ impl CalculatorInput {
                     );
                 }
             }
+            if self.diameter_limit_mm < self.diameter_new_mm {
+                if let Err(e) = check_diameter_rows("speed_kmh", self.speed_kmh, &freqs, (self.diameter_limit_mm, self.diameter_new_mm)) {
+                    c.0.push(e);
+                }
+            }
             if let Some(&fmin) = freqs.iter().min_by(|a, b| a.total_cmp(b)) {
                 if self.tolerance_hz >= fmin {
                     c.push(
@@ -418,6 +423,36 @@ fn speed_rows(diameter_mm: f64, spans: &[OrderSpan], tol: f64) -> Vec<CriticalSp
     });
     rows
 }
+
+/// Refuses a critical-diameter table of more than [`MAX_CRITICAL_DIAMETER_ROWS`]
+/// rows, counted before any is made: at a low speed or a high frequency a range of
+/// diameters holds a critical diameter for each of thousands of orders (D_N =
+/// N v / (π f1) are v / (π f1) apart), far more than anyone reads. `field` names
+/// what the error is put on.
+pub fn check_diameter_rows(field: &str, speed_kmh: f64, freqs: &[f64], range_mm: (f64, f64)) -> Result<(), Error> {
+    let v = kmh_to_m_s(speed_kmh);
+    let (d0, d1) = (mm_to_m(range_mm.0.min(range_mm.1)), mm_to_m(range_mm.0.max(range_mm.1)));
+    let rows: f64 = freqs.iter().map(|&f| critical::critical_diameter_count(v, f, d0, d1)).sum();
+    if rows <= MAX_CRITICAL_DIAMETER_ROWS as f64 {
+        return Ok(());
+    }
+    let fmax = freqs.iter().fold(0.0f64, |a, &f| a.max(f));
+    Err(Error::limit(
+        field,
+        format!(
+            "at {} km/h and up to {} Hz the diameters from {} to {} mm hold about {} critical diameters (orders up to {}), more than the {} a table may list; narrow the diameter range or give a higher speed",
+            crate::app::fields::text(speed_kmh),
+            crate::app::fields::text(fmax),
+            crate::app::fields::text(range_mm.0.min(range_mm.1)),
+            crate::app::fields::text(range_mm.0.max(range_mm.1)),
+            count_text(rows),
+            count_text((PI_F * d1 * fmax / v).floor()),
+            count_text(MAX_CRITICAL_DIAMETER_ROWS as f64)
+        ),
+    ))
+}
+
+const PI_F: f64 = std::f64::consts::PI;
 
 fn diameter_rows(
     speed_kmh: f64,
@@ -535,6 +570,7 @@ pub fn critical_diameters(
     } else {
         (range_mm.1, range_mm.0)
     };
+    check_diameter_rows("diameter_range_mm", speed_kmh, &freqs, (lo, hi))?;
     Ok(diameter_rows(speed_kmh, &freqs, tolerance_hz, (lo, hi)))
 }
 

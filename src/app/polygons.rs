@@ -12,15 +12,15 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 
 use super::fields::{text, Choice, Field};
-use super::transient::{transient_report, Contact, PeakKind, TransientReport};
+use super::transient::{Contact, PeakKind, TransientReport};
 use super::wear::{speeds_by_step, SweepInput};
 use crate::error::{Error, Errors};
-use crate::limits::{
+use crate::limits::{POLYGONS_BUDGET, TRANSIENT_BUDGET, WEAR_BUDGET, 
     clip, Limit, BAND_WIDTH_MM, DIAMETER_MM, DISTANCE_KM, ECCENTRICITY_MM, REVOLUTIONS, ROUGHNESS_DB, SPEED_KMH,
     TRACTION_CREEPAGE, WEAR_COEFFICIENT,
 };
 use crate::rotor::RotorModel;
-use super::prediction::{predict_with_progress, WearInput, WearReport};
+use super::prediction::{WearInput, WearReport};
 use crate::wear::{Engine, Evolution, WearForm as LawForm};
 use crate::wheel_rail::Start;
 
@@ -336,10 +336,31 @@ pub fn short(x: f64) -> String {
     }
 }
 
+/// Checks the polygons job before it runs: at each speed the prediction (its time
+/// step, its work within [`WEAR_BUDGET`]) and the run beside it (within
+/// [`TRANSIENT_BUDGET`]), and their work in all against [`POLYGONS_BUDGET`]
+/// (docs/hardening.md, "Work per job"). The plan, made once for every speed.
+fn check_job(model: &RotorModel, form: &WearForm) -> Result<crate::wheel_rail::RunPlan, Errors> {
+    let plan = crate::wheel_rail::plan(model, form.wear.simulation.coordinates)?;
+    let mut total = 0.0;
+    for &v in &form.speeds_kmh {
+        let mut w = form.wear.clone();
+        w.simulation.speed_kmh = v;
+        total += w.check_planned(&plan, &WEAR_BUDGET)?.operations;
+        let run = form.spectrum_run(v);
+        run.check_planned(&plan, &TRANSIENT_BUDGET)?;
+        total += run.operations(&plan);
+    }
+    let what = format!("the polygons at {} speeds, each a wear prediction and a wheel–track run", form.speeds_kmh.len());
+    POLYGONS_BUDGET.check("wear_speeds_kmh", total, &what, "give fewer speeds or simulate fewer revolutions")?;
+    Ok(plan)
+}
+
 /// The polygons at the form's speeds, one speed per [`Polygons::step`].
 pub struct Polygons {
     model: RotorModel,
     form: WearForm,
+    plan: crate::wheel_rail::RunPlan,
     reports: Vec<WearReport>,
     runs: Vec<TransientReport>,
 }
@@ -347,7 +368,8 @@ pub struct Polygons {
 impl Polygons {
     pub fn new(model: &RotorModel, form: WearForm) -> Result<Self, Errors> {
         model.validate()?;
-        Ok(Self { model: model.clone(), form, reports: Vec::new(), runs: Vec::new() })
+        let plan = check_job(model, &form).map_err(in_form_terms)?;
+        Ok(Self { model: model.clone(), form, plan, reports: Vec::new(), runs: Vec::new() })
     }
 
     pub fn len(&self) -> usize {
@@ -374,8 +396,9 @@ impl Polygons {
         let (i, n) = (self.done() as f64, self.len() as f64);
         let mut w = self.form.wear.clone();
         w.simulation.speed_kmh = v;
-        let r = predict_with_progress(&self.model, &w, &mut |f| progress((i + 0.8 * f) / n)).map_err(in_form_terms)?;
-        let mut t = transient_report(&self.model, &self.form.spectrum_run(v)).map_err(in_form_terms)?;
+        let r = super::prediction::predict_planned(&self.model, &w, &self.plan, &mut |f| progress((i + 0.8 * f) / n)).map_err(in_form_terms)?;
+        let mut t = super::transient::transient_report_planned(&self.model, &self.form.spectrum_run(v), &self.plan, &TRANSIENT_BUDGET)
+            .map_err(in_form_terms)?;
         // Histories only for the first speed: they are large (one row per time step).
         if !self.runs.is_empty() {
             t.csv.clear();

@@ -14,7 +14,7 @@ use crate::rotor::RotorModel;
 use crate::units::{km_to_m, m_to_km};
 use crate::wear::{self, Engine, Evolution, Progress, WearForm, WearLaw, WheelWear, MAX_STEPS, WEAR_TRACTION_CREEPAGE};
 use crate::wheel_rail::{self, RunPlan, Start};
-use crate::limits::{count_text, Budget, WEAR_BUDGET};
+use crate::limits::{count_text, Budget, SWEEP_BUDGET, WEAR_BUDGET};
 
 /// Angular bins around the circumference by default (0.5°).
 pub const DEFAULT_BINS: usize = 720;
@@ -411,6 +411,37 @@ pub struct WearReport {
     pub coordinates: usize,
     pub contact_losses: usize,
     pub notes: Vec<String>,
+}
+
+/// Checks a sweep of `wear` over `speeds_kmh` before it runs: each speed's time
+/// step and work ([`WearInput::check_planned`] against [`WEAR_BUDGET`]) and the
+/// sweep's work in all against [`SWEEP_BUDGET`]. The plan, made once for every speed.
+pub fn check_sweep(model: &RotorModel, wear: &WearInput, speeds_kmh: &[f64]) -> Result<RunPlan, Errors> {
+    let plan = wheel_rail::plan(model, wear.simulation.coordinates)?;
+    let mut total = 0.0;
+    let mut steps = 0.0;
+    for &v in speeds_kmh {
+        let mut w = wear.clone();
+        w.simulation.speed_kmh = v;
+        let work = w.check_planned(&plan, &WEAR_BUDGET)?;
+        total += work.operations;
+        steps += work.time_steps;
+    }
+    let what = match wear.engine_run() {
+        Engine::TimeDomain => format!(
+            "this sweep of {} speeds integrates {} time steps of {} coordinates in all",
+            speeds_kmh.len(),
+            count_text(steps),
+            plan.coordinates
+        ),
+        Engine::Frequency => format!("this sweep of {} speeds follows {} orders at each", speeds_kmh.len(), wear.max_order),
+    };
+    let advice = match (wear.mode, wear.engine_run()) {
+        (Evolution::Feedback, Engine::TimeDomain) => "sweep fewer speeds, or use the frequency engine (--engine frequency)",
+        _ => "sweep fewer speeds or simulate fewer revolutions",
+    };
+    SWEEP_BUDGET.check("speeds_kmh", total, &what, advice)?;
+    Ok(plan)
 }
 
 /// A prediction's work, estimated before it runs.

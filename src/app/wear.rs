@@ -113,6 +113,7 @@ pub fn sweep_csv(r: &SweepReport) -> String {
 pub struct Sweep {
     model: RotorModel,
     input: SweepInput,
+    plan: crate::wheel_rail::RunPlan,
     next: usize,
     report: SweepReport,
 }
@@ -128,10 +129,12 @@ impl Sweep {
         }
         model.validate()?;
         input.wear.check()?;
+        let plan = crate::app::prediction::check_sweep(model, &input.wear, &input.speeds_kmh)?;
         let w = &input.wear;
         Ok(Self {
             model: model.clone(),
             input: input.clone(),
+            plan,
             next: 0,
             report: SweepReport {
                 speeds_kmh: input.speeds_kmh.clone(),
@@ -167,7 +170,7 @@ impl Sweep {
         let Some(&v) = self.input.speeds_kmh.get(self.next) else { return Ok(false) };
         let mut w = self.input.wear.clone();
         w.simulation.speed_kmh = v;
-        let r = predict(&self.model, &w)?;
+        let r = crate::app::prediction::predict_planned(&self.model, &w, &self.plan, &mut |_| true)?;
         self.report.dominant_order.push(r.dominant_order);
         self.report.dominant_amplitude_um.push(r.dominant_amplitude_um);
         self.report.amplitudes_um.push(r.orders.iter().map(|o| o.amplitude_um).collect());

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::app::calculator::DEFAULT_FREQUENCY_HZ;
 use crate::error::{Error, Errors};
-use crate::limits::{Limit, DIAMETER_MM, SPEED_KMH};
+use crate::limits::{Limit, CAMPBELL_BUDGET, DIAMETER_MM, SPEED_KMH};
 use crate::rotor::modal::{self, Family, ModalSolver, ModeKey, Plane, Solver, Whirl};
 use crate::rotor::{assemble, Assembled, RotorModel, U, V};
 use crate::units::{kmh_to_m_s, mm_to_m};
@@ -241,6 +241,17 @@ pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<
     Wheelset::new(model.clone())?.campbell(speeds_rpm, count)
 }
 
+/// Work of a Campbell diagram, in operations (docs/hardening.md, "Work per job"):
+/// the standstill eigen-solve of the `dof`-DOF model (about 10 n³) and, at each of
+/// `speeds` speeds, the eigen-solve of the 2r-state reduced problem in a basis of
+/// r = `basis` modes (about 10 (2r)³), each of the `count` modes' vectors by
+/// inverse iteration (about 3 r³) and brought onto the model's DOFs and matched
+/// (about 2 n r + 2 n count).
+pub fn campbell_operations(dof: usize, basis: usize, count: usize, speeds: usize) -> f64 {
+    let (n, r, c) = (dof as f64, basis as f64, count as f64);
+    10.0 * n.powi(3) + speeds as f64 * (10.0 * (2.0 * r).powi(3) + c * (3.0 * r.powi(3) + 2.0 * n * r + 2.0 * n * c))
+}
+
 impl Wheelset {
     /// See [`campbell`].
     pub fn campbell(&self, speeds_rpm: &[f64], count: usize) -> Result<CampbellReport, Errors> {
@@ -256,6 +267,15 @@ impl Wheelset {
         let lead = if first != 0.0 { LEAD_IN } else { 0 };
         rad.extend((0..lead).map(|i| first * i as f64 / lead as f64 / RPM_PER_RAD_S));
         rad.extend(speeds_rpm.iter().map(|r| r / RPM_PER_RAD_S));
+        let fastest = rad.iter().fold(0.0f64, |a, w| a.max(w.abs()));
+        let basis = solver.converged_basis_size(fastest, count, usize::MAX)?;
+        let operations = campbell_operations(self.asm.dof(), basis, count, rad.len());
+        let what = format!(
+            "this Campbell diagram follows {count} modes over {} speeds in a basis of {basis} modes of the {}-DOF model",
+            speeds_rpm.len(),
+            self.asm.dof()
+        );
+        CAMPBELL_BUDGET.check("count", operations, &what, "give fewer speeds or fewer modes (--count)")?;
         let tracks = modal::campbell(&solver, &rad, count, Solver::Reduced(usize::MAX))?;
         Ok(CampbellReport {
             speeds_rpm: speeds_rpm.to_vec(),

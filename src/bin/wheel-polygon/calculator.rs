@@ -5,7 +5,7 @@
 use clap::Args;
 use serde::Serialize;
 use wheel_polygon::app::calculator::{self, CalculatorInput, DEFAULT_FREQUENCY_HZ};
-use wheel_polygon::limits::{parse_frequencies, parse_range, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
+use wheel_polygon::limits::{parse_frequencies, parse_order_range, parse_range, DIAMETER_MM, FREQUENCY_HZ, SPEED_KMH, TOLERANCE_HZ};
 
 use crate::common::{emit, optional, required, with_default, Failure};
 
@@ -14,7 +14,7 @@ pub struct Order {
     /// Wheel rolling-circle diameter, mm (300 to 1500) [required]
     #[arg(long, value_name = "MM", allow_hyphen_values = true)]
     diameter_mm: Option<String>,
-    /// Train speed, km/h (above 0, at most 600) [required]
+    /// Train speed, km/h (1 to 600) [required]
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     speed_kmh: Option<String>,
     #[arg(long, value_name = "HZ", allow_hyphen_values = true,
@@ -58,14 +58,14 @@ pub struct CriticalSpeeds {
     #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
     frequency_hz: Option<String>,
     #[arg(long, value_name = "N-M", allow_hyphen_values = true, help = with_default(
-        "Polygon orders listed for every f1, whole numbers from-to (1 to 200)",
+        "Polygon orders listed for every f1, whole numbers from-to like 15-30, or one order (1 to 200)",
         "each f1's orders whose critical speed band at this diameter reaches --speed-range-kmh",
     ))]
     orders: Option<String>,
     #[arg(long, value_name = "MIN-MAX", allow_hyphen_values = true, help = {
         let d = CalculatorInput::default();
         with_default(
-            "Speeds searched for each f1's orders when --orders is not given, km/h, from-to (above 0, at most 600; the danger map's range)",
+            "Speeds searched for each f1's orders when --orders is not given, km/h, from-to (1 to 600; the danger map's range)",
             format!("{}-{}", d.speed_min_kmh, d.speed_max_kmh),
         )
     })]
@@ -81,13 +81,7 @@ impl CriticalSpeeds {
         let freqs = frequencies(self.frequency_hz.as_deref())?;
         let tol = optional("tolerance-hz", &TOLERANCE_HZ, self.tolerance_hz.as_deref(), defaults.tolerance_hz)?;
         let orders = match self.orders.as_deref() {
-            Some(t) => {
-                let (a, b) = parse_range(&ORDER, "orders", "order range", t)?;
-                if a.fract() != 0.0 || b.fract() != 0.0 {
-                    return Err(Failure(format!("--orders: order range must be whole numbers like 15-30, got {t}")));
-                }
-                Some((a as u32, b as u32))
-            }
+            Some(t) => Some(parse_order_range("orders", t)?),
             None => None,
         };
         let speeds = match self.speed_range_kmh.as_deref() {
@@ -112,7 +106,7 @@ impl CriticalSpeeds {
 
 #[derive(Args)]
 pub struct CriticalDiameters {
-    /// Train speed, km/h (above 0, at most 600) [required]
+    /// Train speed, km/h (1 to 600) [required]
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     speed_kmh: Option<String>,
     #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]

@@ -5,13 +5,19 @@
 use std::fmt::Display;
 
 use clap::Args;
-use wheel_polygon::app::transient::{transient_report, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB};
+use wheel_polygon::app::transient::{
+    eccentricity_m_from_mm, transient_report, wheel_load_n_from_kn, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB,
+};
 use wheel_polygon::app::wear::{self as app_wear, WearInput};
-use wheel_polygon::limits::{DIAMETER_MM, SPEED_KMH};
-use wheel_polygon::units::mm_to_m;
+use wheel_polygon::limits::{DIAMETER_MM, DURATION_S, ECCENTRICITY_MM, SPEED_KMH, TIME_STEP_S, WHEEL_LOAD_KN};
 use wheel_polygon::wear;
 
 use crate::common::{emit, model, number, optional, required, to_json, whole, with_default, Failure};
+
+// Declared here rather than in main.rs, which this change leaves alone.
+#[path = "progress.rs"]
+mod progress;
+use progress::Progress;
 
 const CONTACT_HELP: &str =
     "Contact patch: 'paper' (a 10 mm, b 5 mm, C11 5.10) or 'hertz' (from the wheel load) [default: paper]";
@@ -29,7 +35,7 @@ pub struct Transient {
     /// The wheelset model file (JSON, SI units)
     #[arg(value_name = "MODEL.json")]
     model: Option<String>,
-    /// Train speed, km/h (above 0, at most 600) [required]
+    /// Train speed, km/h (1 to 600) [required]
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     speed_kmh: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
@@ -65,11 +71,11 @@ impl Transient {
         let mut input = SimulationInput {
             speed_kmh: required("transient", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?,
             diameter_mm: optional("diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref(), d.diameter_mm)?,
-            duration_s: num("duration-s", &self.duration_s, d.duration_s)?,
-            time_step_s: num("time-step-s", &self.time_step_s, d.time_step_s)?,
-            eccentricity_m: mm_to_m(num("eccentricity-mm", &self.eccentricity_mm, RUN_ECCENTRICITY_MM)?),
+            duration_s: optional("duration-s", &DURATION_S, self.duration_s.as_deref(), d.duration_s)?,
+            time_step_s: optional("time-step-s", &TIME_STEP_S, self.time_step_s.as_deref(), d.time_step_s)?,
+            eccentricity_m: eccentricity_m_from_mm(optional("eccentricity-mm", &ECCENTRICITY_MM, self.eccentricity_mm.as_deref(), RUN_ECCENTRICITY_MM)?)?,
             rail_roughness_db: Some(num("rail-roughness-db", &self.rail_roughness_db, d.rail_roughness_db.unwrap_or(RUN_RAIL_ROUGHNESS_DB))?),
-            wheel_load_n: num("wheel-load-kn", &self.wheel_load_kn, d.wheel_load_n * 1e-3)? * 1e3,
+            wheel_load_n: wheel_load_n_from_kn(optional("wheel-load-kn", &WHEEL_LOAD_KN, self.wheel_load_kn.as_deref(), d.wheel_load_n * 1e-3)?)?,
             ..d
         };
         input.creep = contact(self.contact.as_deref())?.creep_law(input.diameter_mm, input.wheel_load_n)?;
@@ -184,11 +190,11 @@ impl WearOptions {
         if let Some(s) = number("step-km", self.step_km.as_deref())? {
             w.step_km = s;
         }
-        if let Some(e) = number("eccentricity-mm", self.eccentricity_mm.as_deref())? {
-            w.simulation.eccentricity_m = e * 1e-3;
+        if let Some(e) = self.eccentricity_mm.as_deref() {
+            w.simulation.eccentricity_m = eccentricity_m_from_mm(ECCENTRICITY_MM.parse("eccentricity-mm", e)?)?;
         }
-        if let Some(dt) = number("time-step-s", self.time_step_s.as_deref())? {
-            w.simulation.time_step_s = dt;
+        if let Some(dt) = self.time_step_s.as_deref() {
+            w.simulation.time_step_s = TIME_STEP_S.parse("time-step-s", dt)?;
         }
         if let Some(l) = number("initial-roughness-db", self.initial_roughness_db.as_deref())? {
             w.initial_roughness_db = Some(l);
@@ -213,7 +219,7 @@ pub struct Wear {
     /// The wheelset model file (JSON, SI units)
     #[arg(value_name = "MODEL.json")]
     model: Option<String>,
-    /// Train speed, km/h (above 0, at most 600) [required]
+    /// Train speed, km/h (1 to 600) [required]
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     speed_kmh: Option<String>,
     #[command(flatten)]
@@ -225,7 +231,10 @@ impl Wear {
         let model = model("wear", self.model.as_deref())?;
         let mut w = self.options.input()?;
         w.simulation.speed_kmh = required("wear", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?;
-        emit(&app_wear::predict(&model, &w)?)
+        let mut progress = Progress::new(format!("wear at {} km/h", w.simulation.speed_kmh));
+        let report = app_wear::predict_with_progress(&model, &w, &mut |f| progress.update(f))?;
+        drop(progress);
+        emit(&report)
     }
 }
 
@@ -249,6 +258,12 @@ impl WearSweep {
             Failure::new("--speeds-kmh is missing: 'wear-sweep' needs START:STOP:COUNT in km/h, for example 240:350:111")
         })?;
         let speeds_kmh = app_wear::parse_speed_range(text)?;
-        emit(&app_wear::sweep(&model, &app_wear::SweepInput { speeds_kmh, wear })?)
+        let mut sweep = app_wear::Sweep::new(&model, &app_wear::SweepInput { speeds_kmh, wear })?;
+        let mut progress = Progress::new(format!("wear sweep of {} speeds", sweep.len()));
+        while sweep.step()? {
+            progress.update(sweep.done() as f64 / sweep.len() as f64);
+        }
+        drop(progress);
+        emit(sweep.report())
     }
 }

@@ -43,7 +43,7 @@ pub struct Modes {
     /// Spin speed, rpm (-100000 to 100000) [default: standstill]
     #[arg(long, value_name = "RPM", allow_hyphen_values = true)]
     speed_rpm: Option<String>,
-    /// Spin from the train speed, km/h (above 0, at most 600), with --diameter-mm; instead of --speed-rpm
+    /// Spin from the train speed, km/h (1 to 600), with --diameter-mm; instead of --speed-rpm
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     speed_kmh: Option<String>,
     /// Wheel diameter for --speed-kmh, mm (300 to 1500)
