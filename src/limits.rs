@@ -31,7 +31,7 @@ pub const DIAMETER_MM: Limit = Limit {
 /// polygon, the order π D f1 / v runs into the tens of thousands (84,823 at 1 km/h
 /// on a 1500 mm wheel at 5000 Hz, still a safe whole number) and one revolution of a
 /// wheel–track run takes seconds of simulated time. 600 km/h is beyond any
-/// wheel-on-rail record (574.8 km/h). docs/defaults.md, "Speed".
+/// wheel-on-rail record (574.8 km/h). docs/hardening.md, "Minimum speed".
 pub const SPEED_KMH: Limit = Limit {
     what: "speed",
     unit: "km/h",
@@ -41,7 +41,7 @@ pub const SPEED_KMH: Limit = Limit {
 };
 /// Integration time step of a wheel–track run, s: 1e-7 to 1e-3 s (the core's
 /// bounds); whether a step resolves the run is checked against the model's modes
-/// and the orders asked for (docs/transient.md, "Time step").
+/// and the orders asked for (docs/hardening.md, "Time steps").
 pub const TIME_STEP_S: Limit = Limit { what: "integration time step", unit: "s", min: 1e-7, max: 1e-3, min_inclusive: true };
 /// Simulated time of a wheel–track run, s: above 0, at most 20 s (the core's bounds).
 pub const DURATION_S: Limit = Limit { what: "simulated time", unit: "s", min: 0.0, max: 20.0, min_inclusive: false };
@@ -241,7 +241,7 @@ impl Budget {
         Err(Error::limit(
             field,
             format!(
-                "{what}: about {} operations ({} here), more than the {} ({}) one {} may take; {advice}",
+                "{what}: about {} operations (some {} of computing), more than the {} ({}) one {} may take; {advice}",
                 count_text(estimate_operations),
                 seconds_text(estimate_operations / OPERATIONS_PER_SECOND),
                 count_text(self.max_operations),
@@ -661,8 +661,8 @@ mod tests {
         assert_eq!(msg("240:350:100000", (1, 400)), "the number of speeds must be between 1 and 400, got 100000");
         assert_eq!(msg("240:350:x", (1, 400)), "COUNT must be a whole number from 1 to 400, got 'x'");
         // START and STOP are each checked against the quantity's range, at once.
-        assert_eq!(msg("240:700:10", (1, 400)), "speed must be above 0 and at most 600 km/h, got 700");
-        assert_eq!(msg("a:350:10", (1, 400)), "speed must be a number above 0 and at most 600 km/h, got 'a'");
+        assert_eq!(msg("240:700:10", (1, 400)), "speed must be between 1 and 600 km/h, got 700");
+        assert_eq!(msg("a:350:10", (1, 400)), "speed must be a number between 1 and 600 km/h, got 'a'");
         // The field is the error's, never repeated in its message.
         assert!(p("350:240:10", (1, 400)).unwrap_err().field == "speeds");
     }
@@ -690,7 +690,7 @@ mod tests {
         let e = SPEED_KMH.parse("speed_kmh", "abc").unwrap_err();
         assert_eq!(
             e.message,
-            "speed must be a number above 0 and at most 600 km/h, got 'abc'"
+            "speed must be a number between 1 and 600 km/h, got 'abc'"
         );
         let e = SPEED_KMH.parse("speed_kmh", "  ").unwrap_err();
         assert!(e.message.contains("missing"), "{}", e.message);

@@ -166,11 +166,11 @@ fn bad_input_is_one_line_exit_2_naming_field_and_range() {
         ),
         (
             &["order", "--diameter-mm", "915", "--speed-kmh", "NaN"],
-            "--speed-kmh: speed must be above 0 and at most 600 km/h, got NaN",
+            "--speed-kmh: speed must be between 1 and 600 km/h, got NaN",
         ),
         (
             &["order", "--diameter-mm", "915", "--speed-kmh", "0"],
-            "--speed-kmh: speed must be above 0",
+            "--speed-kmh: speed must be between 1 and 600 km/h, got 0",
         ),
         (
             &["order", "--diameter-mm", "915", "--speed-kmh", "-300"],

@@ -173,7 +173,7 @@ fn missing_and_repeated_values_are_one_line_naming_the_option() {
 #[test]
 fn negative_and_inline_values_reach_the_validators() {
     one_line_exit_2(&["order", "--diameter-mm", "-915", "--speed-kmh", "300"], &["--diameter-mm: wheel diameter", "got -915"]);
-    one_line_exit_2(&["order", "--diameter-mm=915", "--speed-kmh=-3"], &["--speed-kmh: speed must be above 0", "got -3"]);
+    one_line_exit_2(&["order", "--diameter-mm=915", "--speed-kmh=-3"], &["--speed-kmh: speed must be between 1 and 600", "got -3"]);
     let (code, out, err) = run(&["order", "--diameter-mm=915", "--speed-kmh=300"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("\"nearest_order\": 20"), "{out}");

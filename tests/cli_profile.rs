@@ -71,7 +71,7 @@ fn errors_are_one_line_exit_2() {
         (vec!["spectrum", bad.as_str()], "line 3: column 'deviation_um': 'x' is not a number"),
         (vec!["spectrum", bad.as_str(), "--max-order", "9999"], "--max-order must be between 1 and 359"),
         (vec!["spectrum"], "needs a profile file"),
-        (vec!["fleet", badfleet.as_str()], "line 2: speed must be above 0"),
+        (vec!["fleet", badfleet.as_str()], "line 2: speed must be between 1 and 600"),
         (vec!["fleet", badfleet.as_str(), "--frequency-hz", "0"], "--frequency-hz"),
     ] {
         let (code, out, err) = run(&args);

@@ -248,6 +248,9 @@ impl WearForm {
             return Err(Errors(r.errors));
         }
         wear.simulation.creep = contact.creep_law(diameter_mm, wear.simulation.wheel_load_n).map_err(in_form_terms)?;
+        // The form has no time step: the default one, refined if a small wheel at a
+        // high speed needs it for the highest order (docs/hardening.md, "Time steps").
+        wear.refine_time_step(&speeds_kmh);
         let mut probe = wear.clone();
         probe.simulation.speed_kmh = speeds_kmh[0];
         probe.check().map_err(in_form_terms)?;
@@ -281,7 +284,10 @@ pub fn sweep_speeds(form: &BTreeMap<String, String>) -> Result<Vec<f64>, Errors>
 /// errors and the prediction's, all at once.
 pub fn sweep_input(form: &BTreeMap<String, String>, diameter_mm: f64) -> Result<SweepInput, Errors> {
     match (sweep_speeds(form), WearForm::read(form, diameter_mm)) {
-        (Ok(speeds_kmh), Ok(w)) => Ok(SweepInput { speeds_kmh, wear: w.wear }),
+        (Ok(speeds_kmh), Ok(mut w)) => {
+            w.wear.refine_time_step(&speeds_kmh);
+            Ok(SweepInput { speeds_kmh, wear: w.wear })
+        }
         (Err(mut a), Err(b)) => {
             a.0.extend(b.0);
             Err(a)
@@ -509,7 +515,7 @@ mod tests {
         assert_eq!(keys, ["wear_speeds_kmh", "wear_eccentricity_mm", "wear_revolutions", "wear_step_km", "wear_traction"], "{e:?}");
         assert!(e.0[1].message.contains("eccentricity must be between 0 and 10 mm, got -3"), "{}", e.0[1].message);
         assert!(e.0[2].message.contains("whole number"), "{}", e.0[2].message);
-        assert!(e.0[0].message.contains("speed must be above 0 and at most 600 km/h, got 700"), "{}", e.0[0].message);
+        assert!(e.0[0].message.contains("speed must be between 1 and 600 km/h, got 700"), "{}", e.0[0].message);
         let too_many = BTreeMap::from([("wear_speeds_kmh".to_string(), "1,2,3,4,5,6,7,8,9".to_string())]);
         let e = WearForm::read(&too_many, 920.0).unwrap_err();
         assert!(e.0.iter().any(|x| x.field == "wear_speeds_kmh" && x.message.contains("1 to 8 speeds")), "{e:?}");

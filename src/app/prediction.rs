@@ -190,6 +190,29 @@ impl WearInput {
         (1.0 / (self.rotation_frequency_hz() * self.simulation.time_step_s)).round().max(1.0)
     }
 
+    /// The default time step made fine enough for the highest order asked at the
+    /// fastest of `speeds_kmh` (each lobe of order max_order with
+    /// [`wheel_rail::STEPS_PER_PERIOD`] steps, docs/hardening.md, "Time steps"),
+    /// rounded down to three significant digits; unchanged when it already is, or
+    /// in the frequency engine. For a step nobody typed (the page has no field for
+    /// it, the command line's default): a step that was typed is checked instead
+    /// and refused when too coarse. The new step, if it changed.
+    pub fn refine_time_step(&mut self, speeds_kmh: &[f64]) -> Option<f64> {
+        if self.engine_run() != Engine::TimeDomain {
+            return None;
+        }
+        let fastest = speeds_kmh.iter().fold(0.0f64, |a, &v| a.max(v));
+        let f2 = crate::critical::rotation_frequency_hz(crate::units::kmh_to_m_s(fastest), crate::units::mm_to_m(self.simulation.diameter_mm));
+        let need = wheel_rail::max_time_step_s(f64::from(self.max_order) * f2);
+        if !(need.is_finite() && need > 0.0) || self.simulation.time_step_s <= need {
+            return None;
+        }
+        let e = 10f64.powf(need.log10().floor() - 2.0);
+        let dt = ((need / e).floor() * e).max(crate::limits::TIME_STEP_S.min);
+        self.simulation.time_step_s = dt;
+        Some(dt)
+    }
+
     /// The work of this prediction in a run planned as `plan`, estimated before it
     /// starts (docs/hardening.md, "Work per job").
     pub fn work(&self, plan: &RunPlan) -> WearWork {
@@ -479,6 +502,82 @@ pub(crate) fn predict_planned(model: &RotorModel, input: &WearInput, plan: &RunP
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_estimated_steps_are_the_steps_the_engine_takes() {
+        let model = crate::rotor::wheelset::WheelsetParameters::default().model();
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
+        let paper = WearInput { revolutions: 2, settle_revolutions: 1, distance_km: None, ..WearInput::paper() };
+        let mut feedback = WearInput::feedback();
+        feedback.revolutions = 1;
+        feedback.settle_revolutions = 1;
+        feedback.distance_km = Some(3.0 * feedback.step_km);
+        for (mut w, speed) in [(paper, 300.0), (feedback, 350.0)] {
+            w.simulation.speed_kmh = speed;
+            let est = w.check_planned(&plan, &WEAR_BUDGET).unwrap();
+            let r = predict(&model, &w).unwrap();
+            let track = wheel_rail::WheelTrack::new(&model, &w.simulation.to_core()).unwrap();
+            assert_eq!(est.time_steps, (r.revolutions_simulated * track.steps_per_revolution()) as f64, "{:?}", w.mode);
+            assert_eq!(w.revolutions_run(), r.revolutions_simulated as f64);
+            assert_eq!(plan.coordinates, r.coordinates);
+        }
+        // The frequency engine integrates no time steps.
+        let mut f = WearInput::feedback();
+        f.engine = Engine::Frequency;
+        assert_eq!(f.work(&plan).time_steps, 0.0);
+        assert!(f.work(&plan).operations > 0.0);
+    }
+
+    #[test]
+    fn a_default_step_is_refined_for_the_highest_order_and_then_passes() {
+        let model = crate::rotor::wheelset::WheelsetParameters::default().model();
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
+        let mut w = WearInput::paper();
+        w.simulation.speed_kmh = 262.0;
+        assert_eq!(w.refine_time_step(&[262.0]), None, "the paper's case is resolved already");
+        // 600 km/h on a 300 mm wheel: order 60 passes at 10.6 kHz.
+        w.simulation.speed_kmh = 600.0;
+        w.simulation.diameter_mm = 300.0;
+        assert_eq!(w.check_planned(&plan, &WEAR_BUDGET).unwrap_err().0[0].field, "time_step_s");
+        let dt = w.refine_time_step(&[600.0]).unwrap();
+        assert!(dt <= 9.43e-6 && dt > 9.3e-6, "{dt}");
+        assert!(w.check_planned(&plan, &WEAR_BUDGET).is_ok());
+        assert_eq!(w.refine_time_step(&[600.0]), None);
+    }
+
+    #[test]
+    fn the_defaults_fit_their_budgets_and_the_issue_cases_do_not() {
+        let model = crate::rotor::wheelset::WheelsetParameters::default().model();
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
+        let at = |mut w: WearInput, v: f64| {
+            w.simulation.speed_kmh = v;
+            w
+        };
+        for w in [at(WearInput::paper(), 262.0), at(WearInput::feedback(), 263.0)] {
+            let ops = w.check_planned(&plan, &WEAR_BUDGET).unwrap().operations;
+            assert!(ops < WEAR_BUDGET.max_operations / 4.0, "{ops:e}");
+        }
+        let mut fb = at(WearInput::feedback(), 263.0);
+        fb.distance_km = Some(50_000.0);
+        assert!(fb.check_planned(&plan, &WEAR_BUDGET).is_ok(), "the README's feedback run");
+        fb.distance_km = Some(1e6);
+        fb.revolutions = 400;
+        let e = fb.check_planned(&plan, &WEAR_BUDGET).unwrap_err();
+        assert_eq!(e.0[0].field, "revolutions");
+        let e = at(WearInput::paper(), 1.0).check_planned(&plan, &WEAR_BUDGET).unwrap_err();
+        assert_eq!(e.0[0].field, "speed_kmh");
+        // The README's sweep: in the frequency engine within the budget, not in the time domain.
+        let speeds = crate::app::wear::parse_speed_range("240:350:111").unwrap();
+        let mut sweep = WearInput::feedback();
+        sweep.engine = Engine::Frequency;
+        assert!(check_sweep(&model, &sweep, &speeds).is_ok());
+        sweep.engine = Engine::TimeDomain;
+        assert_eq!(check_sweep(&model, &sweep, &speeds).unwrap_err().0[0].field, "speeds_kmh");
+        // The page's default sweep (paper mode, 111 speeds) at the largest wheel.
+        let mut page = WearInput::paper();
+        page.simulation.diameter_mm = 1500.0;
+        assert!(check_sweep(&model, &page, &speeds).is_ok());
+    }
 
     #[test]
     fn defaults_convert_to_si() {

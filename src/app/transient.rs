@@ -163,7 +163,7 @@ pub fn wheel_load_n_from_kn(wheel_load_kn: f64) -> Result<f64, Errors> {
 /// Refuses a time step that cannot resolve the run: the highest mode kept
 /// (`plan.top_mode_hz`) and, when given as (highest order, f2 in Hz, lowest order
 /// that still makes sense), the highest order's passing frequency, each with
-/// [`wheel_rail::STEPS_PER_PERIOD`] steps per period (docs/transient.md, "Time step").
+/// [`wheel_rail::STEPS_PER_PERIOD`] steps per period (docs/hardening.md, "Time steps").
 pub fn check_time_step(time_step_s: f64, plan: &RunPlan, orders: Option<(u32, f64, u32)>) -> Result<(), Errors> {
     let modes_hz = plan.top_mode_hz;
     let orders_hz = orders.map_or(0.0, |(n, f2, _)| f64::from(n) * f2);
@@ -361,11 +361,50 @@ mod tests {
         assert_eq!(field(SimulationInput { diameter_mm: 0.92, ..s.clone() }), "diameter_mm");
         assert_eq!(field(SimulationInput { time_step_s: 0.0, ..s.clone() }), "time_step_s");
         // The bounds in km/h and mm pass the core's own check once converted.
-        for (v, d) in [(600.0, 300.0), (1e-3, 1500.0)] {
+        for (v, d) in [(600.0, 300.0), (1.0, 1500.0)] {
             let at = SimulationInput { speed_kmh: v, diameter_mm: d, ..s.clone() };
             assert!(at.check().is_ok() && wheel_rail::check_input(&at.to_core()).is_ok(), "{v} km/h, {d} mm");
         }
         let e = SimulationInput { speed_kmh: 700.0, ..s }.check().unwrap_err();
-        assert_eq!(e.0[0].message, "speed must be above 0 and at most 600 km/h, got 700");
+        assert_eq!(e.0[0].message, "speed must be between 1 and 600 km/h, got 700");
+    }
+
+    fn model() -> RotorModel {
+        crate::rotor::wheelset::WheelsetParameters::default().model()
+    }
+
+    #[test]
+    fn the_estimated_steps_are_the_steps_the_run_takes() {
+        let m = model();
+        for dt in [2e-5, 3e-5] {
+            let s = SimulationInput { duration_s: 0.01, time_step_s: dt, ..SimulationInput::default() };
+            let plan = wheel_rail::plan(&m, s.coordinates).unwrap();
+            let r = simulate(&m, &s.to_core()).unwrap();
+            // One sample at the start, then one per step.
+            assert_eq!(s.steps() as usize + 1, r.vertical_m[0].len(), "{dt} s");
+            assert_eq!(plan.coordinates, r.coordinates);
+            assert_eq!(plan.wheels, r.vertical_m.len());
+        }
+    }
+
+    #[test]
+    fn a_time_step_must_resolve_the_highest_mode_and_order() {
+        let m = model();
+        let s = SimulationInput::default();
+        let plan = wheel_rail::plan(&m, s.coordinates).unwrap();
+        assert!(plan.top_mode_hz > 1000.0 && plan.top_mode_hz <= wheel_rail::DEFAULT_MODAL_CUTOFF_HZ, "{plan:?}");
+        let dt = wheel_rail::max_time_step_s(plan.top_mode_hz);
+        assert!((dt * wheel_rail::STEPS_PER_PERIOD * plan.top_mode_hz - 1.0).abs() < 1e-12);
+        assert!(check_time_step(dt, &plan, None).is_ok());
+        let e = check_time_step(dt * 1.01, &plan, None).unwrap_err();
+        assert_eq!(e.0[0].field, "time_step_s");
+        assert!(e.0[0].message.contains("highest mode kept"), "{}", e.0[0].message);
+        // Order 60 at f2 = 100 Hz passes at 6 kHz, above the modes: it sets the step.
+        let e = check_time_step(dt, &plan, Some((60, 100.0, 10))).unwrap_err();
+        assert!(e.0[0].message.contains("order 60") && e.0[0].message.contains("orders up to"), "{}", e.0[0].message);
+        assert!(check_time_step(wheel_rail::max_time_step_s(6000.0), &plan, Some((60, 100.0, 10))).is_ok());
+        // The default run passes; 1 ms is refused.
+        assert!(s.check_planned(&plan, &TRANSIENT_BUDGET).is_ok());
+        assert!(SimulationInput { time_step_s: 1e-3, ..s }.check_planned(&plan, &TRANSIENT_BUDGET).is_err());
     }
 }

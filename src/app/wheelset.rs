@@ -460,7 +460,7 @@ mod tests {
         assert_eq!(q.campbell.crossings, p.campbell.crossings);
         let e = w.panel(&PanelView { speed_max_kmh: 700.0, ..view.clone() }).err().unwrap();
         assert_eq!(e.0[0].field, "speed_max_kmh", "{e:?}");
-        assert!(e.0[0].message.ends_with("at most 600 km/h, got 700"), "{e:?}");
+        assert!(e.0[0].message.ends_with("between 1 and 600 km/h, got 700"), "{e:?}");
     }
 
     use super::*;

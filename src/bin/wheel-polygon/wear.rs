@@ -134,7 +134,7 @@ pub struct WearOptions {
           help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", by_mode(|w| w.simulation.eccentricity_m * 1e3)))]
     eccentricity_mm: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
-          help = with_default("Integration time step, s (1e-7 to 1e-3)", by_mode(|w| format!("{:e}", w.simulation.time_step_s))))]
+          help = with_default("Integration time step, s (1e-7 to 1e-3, and at least 10 steps per period of the highest mode kept and per lobe of --max-order; the default is made finer when a small wheel at a high speed needs it)", by_mode(|w| format!("{:e}", w.simulation.time_step_s))))]
     time_step_s: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
           help = with_default("Initial wheel roughness per order, dB re 1 µm (-60 to 40)", by_mode(|w| or_none(w.initial_roughness_db))))]
@@ -231,6 +231,9 @@ impl Wear {
         let model = model("wear", self.model.as_deref())?;
         let mut w = self.options.input()?;
         w.simulation.speed_kmh = required("wear", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?;
+        if self.options.time_step_s.is_none() {
+            w.refine_time_step(&[w.simulation.speed_kmh]);
+        }
         let mut progress = Progress::new(format!("wear at {} km/h", w.simulation.speed_kmh));
         let report = app_wear::predict_with_progress(&model, &w, &mut |f| progress.update(f))?;
         drop(progress);
@@ -258,6 +261,10 @@ impl WearSweep {
             Failure::new("--speeds-kmh is missing: 'wear-sweep' needs START:STOP:COUNT in km/h, for example 240:350:111")
         })?;
         let speeds_kmh = app_wear::parse_speed_range(text)?;
+        let mut wear = wear;
+        if self.options.time_step_s.is_none() {
+            wear.refine_time_step(&speeds_kmh);
+        }
         let mut sweep = app_wear::Sweep::new(&model, &app_wear::SweepInput { speeds_kmh, wear })?;
         let mut progress = Progress::new(format!("wear sweep of {} speeds", sweep.len()));
         while sweep.step()? {
