@@ -183,10 +183,12 @@ pub const SWEEP_BUDGET: Budget = Budget { job: "wear sweep", max_operations: 1.6
 /// The page's polygons job: a prediction and a 0.5 s wheel–track run at each of up
 /// to 8 speeds, 1.6e10 operations in all (each prediction also within [`WEAR_BUDGET`]).
 pub const POLYGONS_BUDGET: Budget = Budget { job: "polygons job", max_operations: 1.6e10 };
-/// One wheel–track run (`transient`): 4e9 operations, about 2.5 s natively: 10 s of
-/// simulated time at the default step on rough rails (its default run, 0.5 s, is 2e8).
-/// The histories it keeps and writes grow with it (about 200 bytes per step).
-pub const TRANSIENT_BUDGET: Budget = Budget { job: "wheel–track run", max_operations: 4e9 };
+/// One wheel–track run (`transient`, the run beside each polygon): 1e10
+/// operations, about 6 s natively: the longest run the core allows (20 s of
+/// simulated time) at the default step on rough rails is 8e9; its default run,
+/// 0.5 s, is 2e8; 20 s at 1e-5 s (1.6e10) is refused. The histories it keeps and
+/// writes grow with it (about 200 bytes per step).
+pub const TRANSIENT_BUDGET: Budget = Budget { job: "wheel–track run", max_operations: 1e10 };
 /// A Campbell diagram or a modes list (`campbell`, `modes`, the wheelset panel):
 /// 8e9 operations, about 5 s natively. The README's diagram takes 3e7, the page's
 /// panel 4e7; 1000 speeds of 60 modes on a 60-element model 1.1e11.

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::critical::{self, OrderAnalysis};
 use crate::error::{Error, Errors};
-use crate::limits::{check_frequencies, count_text, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, MAX_CRITICAL_DIAMETER_ROWS, ORDER, SPEED_KMH, TOLERANCE_HZ};
+use crate::limits::{check_frequencies, count_text, number_text, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, MAX_CRITICAL_DIAMETER_ROWS, ORDER, SPEED_KMH, TOLERANCE_HZ};
 use crate::app::records::{self, RecordInput};
 use crate::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
 
@@ -283,7 +283,7 @@ impl CalculatorInput {
                     "diameter_limit_mm",
                     format!(
                         "limit diameter must be smaller than the new-wheel diameter ({} mm), got {} mm",
-                        self.diameter_new_mm, self.diameter_limit_mm
+                        number_text(self.diameter_new_mm), number_text(self.diameter_limit_mm)
                     ),
                 );
             }
@@ -292,7 +292,7 @@ impl CalculatorInput {
                     "speed_max_kmh",
                     format!(
                         "highest speed must be above the lowest speed ({} km/h), got {} km/h",
-                        self.speed_min_kmh, self.speed_max_kmh
+                        number_text(self.speed_min_kmh), number_text(self.speed_max_kmh)
                     ),
                 );
             }

@@ -14,7 +14,7 @@ use crate::rotor::RotorModel;
 use crate::units::{km_to_m, m_to_km};
 use crate::wear::{self, Engine, Evolution, Progress, WearForm, WearLaw, WheelWear, MAX_STEPS, WEAR_TRACTION_CREEPAGE};
 use crate::wheel_rail::{self, RunPlan, Start};
-use crate::limits::{count_text, Budget, SWEEP_BUDGET, WEAR_BUDGET};
+use crate::limits::{count_text, number_text, Budget, SWEEP_BUDGET, WEAR_BUDGET};
 
 /// Angular bins around the circumference by default (0.5°).
 pub const DEFAULT_BINS: usize = 720;
@@ -136,20 +136,23 @@ impl WearInput {
     pub fn check(&self) -> Result<(), Errors> {
         check_law(&self.law)?;
         SimulationInput { duration_s: 1.0, ..self.simulation.clone() }.check()?;
+        if let Some(l) = self.initial_roughness_db {
+            crate::limits::ROUGHNESS_DB.check("initial_roughness_db", l)?;
+        }
         let core = self.to_core();
         core.check_runs()?;
         if let Some(d) = self.distance_km {
             if !(d.is_finite() && d > 0.0 && d <= MAX_DISTANCE_KM) {
-                return Err(bad("distance_km", format!("distance must be above 0 and at most {MAX_DISTANCE_KM} km, got {d}")));
+                return Err(bad("distance_km", format!("distance must be above 0 and at most {MAX_DISTANCE_KM} km, got {}", number_text(d))));
             }
         }
         if self.mode == Evolution::Feedback {
             if !(self.step_km.is_finite() && self.step_km > 0.0) {
-                return Err(bad("step_km", format!("distance step must be above 0 km, got {}", self.step_km)));
+                return Err(bad("step_km", format!("distance step must be above 0 km, got {}", number_text(self.step_km))));
             }
             let steps = (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil();
             if steps > MAX_STEPS as f64 {
-                return Err(Error::limit("step_km", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")).into());
+                return Err(Error::limit("step_km", format!("{} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance", count_text(steps))).into());
             }
         }
         core.check_engine()?;
@@ -381,13 +384,13 @@ impl WearInput {
 pub fn check_law(law: &WearLaw) -> Result<(), Errors> {
     let ok = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
     if !ok(law.coefficient_kg_per_n_m, 0.0, 1e-3) {
-        return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", law.coefficient_kg_per_n_m)));
+        return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", number_text(law.coefficient_kg_per_n_m))));
     }
     if !ok(law.band_width_m, 0.0, 0.2) {
-        return Err(bad("band_width_mm", format!("wear band width must be above 0 and at most 200 mm, got {} mm", law.band_width_m * 1e3)));
+        return Err(bad("band_width_mm", format!("wear band width must be above 0 and at most 200 mm, got {} mm", number_text(law.band_width_m * 1e3))));
     }
     if !ok(law.density_kg_m3, 100.0, 30000.0) {
-        return Err(bad("density", format!("density must be between 100 and 30000 kg/m³, got {}", law.density_kg_m3)));
+        return Err(bad("density", format!("density must be between 100 and 30000 kg/m³, got {}", number_text(law.density_kg_m3))));
     }
     Ok(())
 }

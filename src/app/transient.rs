@@ -180,9 +180,10 @@ pub fn check_time_step(time_step_s: f64, plan: &RunPlan, orders: Option<(u32, f6
         _ => format!("the highest mode kept ({modes_hz:.0} Hz)"),
     };
     let mut msg = format!(
-        "time step must be at most {} s to resolve {what} with {} steps per period (Newmark's period error, (ω Δt)²/12, is then 3.3 %), got {time_step_s}",
+        "time step must be at most {} s to resolve {what} with {} steps per period (Newmark's period error, (ω Δt)²/12, is then 3.3 %), got {}",
         step_text(dt_max),
-        wheel_rail::STEPS_PER_PERIOD
+        wheel_rail::STEPS_PER_PERIOD,
+        crate::limits::number_text(time_step_s)
     );
     if let Some((_, f2, lowest)) = orders.filter(|_| orders_hz > modes_hz && time_step_s <= wheel_rail::max_time_step_s(modes_hz)) {
         let n_ok = (1.0 / (wheel_rail::STEPS_PER_PERIOD * time_step_s * f2)).floor();

@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
+use crate::limits::number_text;
 use crate::rotor::RotorModel;
 use crate::wear::{Engine, Evolution};
 
@@ -57,10 +58,10 @@ pub fn speeds_by_step(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f
     crate::limits::SPEED_KMH.check("sweep_from_kmh", from_kmh)?;
     crate::limits::SPEED_KMH.check("sweep_to_kmh", to_kmh)?;
     if to_kmh <= from_kmh {
-        return Err(bad("sweep_to_kmh", format!("the sweep must end above where it starts ({from_kmh} km/h), got {to_kmh} km/h")));
+        return Err(bad("sweep_to_kmh", format!("the sweep must end above where it starts ({} km/h), got {} km/h", number_text(from_kmh), number_text(to_kmh))));
     }
     if !(step_kmh.is_finite() && step_kmh > 0.0) {
-        return Err(bad("sweep_step_kmh", format!("the speed step must be above 0 km/h, got {step_kmh}")));
+        return Err(bad("sweep_step_kmh", format!("the speed step must be above 0 km/h, got {}", number_text(step_kmh))));
     }
     let n = ((to_kmh - from_kmh) / step_kmh + 1e-9).floor() as usize + 1;
     if n > MAX_SWEEP_SPEEDS {

@@ -244,12 +244,14 @@ pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<
 /// Work of a Campbell diagram, in operations (docs/hardening.md, "Work per job"):
 /// the standstill eigen-solve of the `dof`-DOF model (about 10 n³) and, at each of
 /// `speeds` speeds, the eigen-solve of the 2r-state reduced problem in a basis of
-/// r = `basis` modes (about 10 (2r)³), each of the `count` modes' vectors by
-/// inverse iteration (about 3 r³) and brought onto the model's DOFs and matched
-/// (about 2 n r + 2 n count).
+/// r = `basis` modes (about 2 (2r)³), each of the `count` modes' vectors (about
+/// 0.6 r³) brought onto the model's DOFs and matched (about 2 n r + 2 n count).
+/// The factors are fitted to release timings on this project's machine: 60 modes
+/// of a 60-element model (r = 182) take 0.19 s a speed, 3.1e8 operations; 8 modes
+/// of the default wheelset 0.18 ms.
 pub fn campbell_operations(dof: usize, basis: usize, count: usize, speeds: usize) -> f64 {
     let (n, r, c) = (dof as f64, basis as f64, count as f64);
-    10.0 * n.powi(3) + speeds as f64 * (10.0 * (2.0 * r).powi(3) + c * (3.0 * r.powi(3) + 2.0 * n * r + 2.0 * n * c))
+    10.0 * n.powi(3) + speeds as f64 * (2.0 * (2.0 * r).powi(3) + c * (0.6 * r.powi(3) + 2.0 * n * r + 2.0 * n * c))
 }
 
 impl Wheelset {

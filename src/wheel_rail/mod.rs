@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::wheel_rail::contact::CreepLaw;
 use crate::error::{Error, Errors};
-use crate::limits::{DIAMETER_MM, SPEED_KMH};
+use crate::limits::{number_text, DIAMETER_MM, SPEED_KMH};
 use crate::rotor::{assemble, RotorModel, U, V};
 use crate::wheel_rail::newmark::{harmonic_response, Integrator, Newmark};
 use crate::units::{kmh_to_m_s, mm_to_m};
@@ -209,24 +209,24 @@ pub fn check_rolling(input: &SimulationInput) -> Result<(), Errors> {
 /// excitation, contact and coordinates (fields named as in the input).
 pub fn check_run(input: &SimulationInput) -> Result<(), Errors> {
     if !(input.duration_s.is_finite() && input.duration_s > 0.0 && input.duration_s <= 20.0) {
-        return Err(bad("duration_s", format!("duration must be above 0 and at most 20 s, got {}", input.duration_s)));
+        return Err(bad("duration_s", format!("duration must be above 0 and at most 20 s, got {}", number_text(input.duration_s))));
     }
     if !(input.time_step_s.is_finite() && input.time_step_s >= 1e-7 && input.time_step_s <= 1e-3) {
-        return Err(bad("time_step_s", format!("time step must be between 1e-7 and 1e-3 s, got {}", input.time_step_s)));
+        return Err(bad("time_step_s", format!("time step must be between 1e-7 and 1e-3 s, got {}", number_text(input.time_step_s))));
     }
     if !(input.eccentricity_m.is_finite() && (0.0..=0.01).contains(&input.eccentricity_m)) {
-        return Err(bad("eccentricity_m", format!("eccentricity must be between 0 and 0.01 m, got {} m", input.eccentricity_m)));
+        return Err(bad("eccentricity_m", format!("eccentricity must be between 0 and 0.01 m, got {} m", number_text(input.eccentricity_m))));
     }
     if !(input.wheel_load_n.is_finite() && input.wheel_load_n > 0.0 && input.wheel_load_n <= 5e5) {
-        return Err(bad("wheel_load_n", format!("wheel load must be above 0 and at most 500000 N, got {} N", input.wheel_load_n)));
+        return Err(bad("wheel_load_n", format!("wheel load must be above 0 and at most 500000 N, got {} N", number_text(input.wheel_load_n))));
     }
     if !(input.traction_creepage.is_finite() && input.traction_creepage.abs() <= 0.1) {
-        return Err(bad("traction_creepage", format!("traction creepage must be within ±0.1, got {}", input.traction_creepage)));
+        return Err(bad("traction_creepage", format!("traction creepage must be within ±0.1, got {}", number_text(input.traction_creepage))));
     }
     for (name, level) in [("roughness_level_db", input.roughness_level_db), ("rail_roughness_db", input.rail_roughness_db)] {
         if let Some(l) = level {
             if !(l.is_finite() && (-60.0..=40.0).contains(&l)) {
-                return Err(bad(name, format!("roughness level must be between -60 and 40 dB re 1 µm, got {l}")));
+                return Err(bad(name, format!("roughness level must be between -60 and 40 dB re 1 µm, got {}", number_text(l))));
             }
         }
     }
@@ -241,12 +241,12 @@ pub fn check_run(input: &SimulationInput) -> Result<(), Errors> {
     }
     if let Some(f) = c.hertz_reference_load_n {
         if !(f.is_finite() && f > 0.0 && f <= 5e5) {
-            return Err(bad("creep", format!("the Hertz reference load must be above 0 and at most 500 kN, got {f} N")));
+            return Err(bad("creep", format!("the Hertz reference load must be above 0 and at most 500 kN, got {} N", number_text(f))));
         }
     }
     if let Coordinates::Modal { max_frequency_hz } = input.coordinates {
         if !(max_frequency_hz.is_finite() && (100.0..=1e5).contains(&max_frequency_hz)) {
-            return Err(bad("coordinates", format!("the highest mode kept must be between 100 and 100000 Hz, got {max_frequency_hz}")));
+            return Err(bad("coordinates", format!("the highest mode kept must be between 100 and 100000 Hz, got {}", number_text(max_frequency_hz))));
         }
     }
     Ok(())
