@@ -148,7 +148,8 @@ pub fn critical_diameter_count(speed_m_s: f64, frequency_hz: f64, min_diameter_m
     let step = critical_diameter_m(speed_m_s, frequency_hz, 1);
     let n_lo = (min_diameter_m / step).ceil().max(1.0);
     let n_hi = (max_diameter_m / step).floor();
-    if n_hi.is_nan() || n_lo.is_nan() {
+    if !(n_lo.is_finite() && n_hi.is_finite()) {
+        // A zero speed or a NaN: as many orders as there are numbers.
         return f64::INFINITY;
     }
     (n_hi - n_lo + 1.0).max(0.0)
@@ -232,6 +233,17 @@ pub fn estimate_frequency(records: &[FieldRecord]) -> Option<FrequencyEstimate> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_count_of_critical_diameters_is_the_rows_made() {
+        for (v, f, lo, hi) in [(300.0 / 3.6, 580.0, 0.83, 0.92), (1.0 / 3.6, 50.0, 0.3, 1.5), (100.0, 5000.0, 0.9, 0.91), (600.0 / 3.6, 50.0, 0.3, 0.31)] {
+            let n = critical_diameters(v, f, 0.0, lo, hi).len();
+            assert_eq!(critical_diameter_count(v, f, lo, hi), n as f64, "{v} m/s, {f} Hz");
+        }
+        assert_eq!(critical_diameter_count(0.0, 580.0, 0.83, 0.92), f64::INFINITY);
+        assert_eq!(critical_diameter_count(f64::NAN, 580.0, 0.83, 0.92), f64::INFINITY);
+        assert!(critical_diameter_count(1e-300, 5000.0, 0.3, 1.5) > 1e300);
+    }
     use crate::units::kmh_to_m_s;
 
     #[test]

@@ -166,6 +166,17 @@ fn options_are_checked_in_the_unit_typed() {
     assert!(!e.contains(" N") && !e.contains("--wheel-load-n"), "{e}");
     refused(&["wear", &m, "--speed-kmh", "262", "--time-step-s", "NaN"], &["--time-step-s: ", "between 1e-7 and 0.001 s", "got NaN"]);
     refused(&["transient", &m, "--speed-kmh", "300", "--duration-s", "x"], &["--duration-s: ", "above 0 and at most 20 s"]);
+    // Every wear option gives its range, and echoes a huge value compactly.
+    for (option, value, range) in [
+        ("--distance-km", "NaN", "above 0 and at most 2000000 km"),
+        ("--step-km", "-1", "above 0 and at most 2000000 km"),
+        ("--traction-creepage", "1e308", "between -0.1 and 0.1, got 1e308"),
+        ("--rail-roughness-db", "1e308", "between -60 and 40 dB re 1 µm, got 1e308"),
+        ("--initial-roughness-db", "x", "between -60 and 40 dB re 1 µm"),
+        ("--revolutions", "2.5", "whole number between 1 and 400"),
+    ] {
+        refused(&["wear", &m, "--speed-kmh", "262", "--mode", "feedback", option, value], &[&format!("{option}: "), range]);
+    }
 }
 
 #[test]

@@ -9,10 +9,12 @@ use wheel_polygon::app::transient::{
     eccentricity_m_from_mm, transient_report, wheel_load_n_from_kn, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB,
 };
 use wheel_polygon::app::wear::{self as app_wear, WearInput};
-use wheel_polygon::limits::{DIAMETER_MM, DURATION_S, ECCENTRICITY_MM, SPEED_KMH, TIME_STEP_S, WHEEL_LOAD_KN};
+use wheel_polygon::limits::{
+    DIAMETER_MM, DISTANCE_KM, DURATION_S, ECCENTRICITY_MM, REVOLUTIONS, ROUGHNESS_DB, SPEED_KMH, TIME_STEP_S, TRACTION_CREEPAGE, WHEEL_LOAD_KN,
+};
 use wheel_polygon::wear;
 
-use crate::common::{emit, model, number, optional, required, to_json, whole, with_default, Failure};
+use crate::common::{emit, model, optional, required, to_json, whole, with_default, Failure};
 
 // Declared here rather than in main.rs, which this change leaves alone.
 #[path = "progress.rs"]
@@ -67,14 +69,13 @@ impl Transient {
     pub fn run(&self) -> Result<(), Failure> {
         let model = model("transient", self.model.as_deref())?;
         let d = SimulationInput::transient_run();
-        let num = |name: &str, text: &Option<String>, default: f64| Ok::<f64, Failure>(number(name, text.as_deref())?.unwrap_or(default));
         let mut input = SimulationInput {
             speed_kmh: required("transient", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?,
             diameter_mm: optional("diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref(), d.diameter_mm)?,
             duration_s: optional("duration-s", &DURATION_S, self.duration_s.as_deref(), d.duration_s)?,
             time_step_s: optional("time-step-s", &TIME_STEP_S, self.time_step_s.as_deref(), d.time_step_s)?,
             eccentricity_m: eccentricity_m_from_mm(optional("eccentricity-mm", &ECCENTRICITY_MM, self.eccentricity_mm.as_deref(), RUN_ECCENTRICITY_MM)?)?,
-            rail_roughness_db: Some(num("rail-roughness-db", &self.rail_roughness_db, d.rail_roughness_db.unwrap_or(RUN_RAIL_ROUGHNESS_DB))?),
+            rail_roughness_db: Some(optional("rail-roughness-db", &ROUGHNESS_DB, self.rail_roughness_db.as_deref(), d.rail_roughness_db.unwrap_or(RUN_RAIL_ROUGHNESS_DB))?),
             wheel_load_n: wheel_load_n_from_kn(optional("wheel-load-kn", &WHEEL_LOAD_KN, self.wheel_load_kn.as_deref(), d.wheel_load_n * 1e-3)?)?,
             ..d
         };
@@ -178,17 +179,17 @@ impl WearOptions {
             return Err(Failure::new("give --distance-km or --revolutions, not both"));
         }
         w.simulation.diameter_mm = optional("diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref(), w.simulation.diameter_mm)?;
-        if let Some(d) = number("distance-km", self.distance_km.as_deref())? {
-            w.distance_km = Some(d);
+        if let Some(d) = self.distance_km.as_deref() {
+            w.distance_km = Some(DISTANCE_KM.parse("distance-km", d)?);
         }
-        if let Some(k) = whole("revolutions", self.revolutions.as_deref())? {
-            w.revolutions = k;
+        if let Some(k) = self.revolutions.as_deref() {
+            w.revolutions = REVOLUTIONS.parse_integer("revolutions", k)? as usize;
             if w.mode == wear::Evolution::Paper {
                 w.distance_km = None;
             }
         }
-        if let Some(s) = number("step-km", self.step_km.as_deref())? {
-            w.step_km = s;
+        if let Some(s) = self.step_km.as_deref() {
+            w.step_km = DISTANCE_KM.parse("step-km", s)?;
         }
         if let Some(e) = self.eccentricity_mm.as_deref() {
             w.simulation.eccentricity_m = eccentricity_m_from_mm(ECCENTRICITY_MM.parse("eccentricity-mm", e)?)?;
@@ -196,14 +197,14 @@ impl WearOptions {
         if let Some(dt) = self.time_step_s.as_deref() {
             w.simulation.time_step_s = TIME_STEP_S.parse("time-step-s", dt)?;
         }
-        if let Some(l) = number("initial-roughness-db", self.initial_roughness_db.as_deref())? {
-            w.initial_roughness_db = Some(l);
+        if let Some(l) = self.initial_roughness_db.as_deref() {
+            w.initial_roughness_db = Some(ROUGHNESS_DB.parse("initial-roughness-db", l)?);
         }
-        if let Some(l) = number("rail-roughness-db", self.rail_roughness_db.as_deref())? {
-            w.simulation.rail_roughness_db = Some(l);
+        if let Some(l) = self.rail_roughness_db.as_deref() {
+            w.simulation.rail_roughness_db = Some(ROUGHNESS_DB.parse("rail-roughness-db", l)?);
         }
-        if let Some(x) = number("traction-creepage", self.traction_creepage.as_deref())? {
-            w.simulation.traction_creepage = x;
+        if let Some(x) = self.traction_creepage.as_deref() {
+            w.simulation.traction_creepage = TRACTION_CREEPAGE.parse("traction-creepage", x)?;
         }
         if let Some(n) = whole("max-order", self.max_order.as_deref())? {
             w.max_order = n.min(u32::MAX as usize) as u32;
