@@ -801,6 +801,22 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_critical_diameter_table_is_counted_before_it_is_made() {
+        // The README's table: orders 19 and 20. At the minimum speed and 5000 Hz, 67,859: refused.
+        assert_eq!(critical_diameters(300.0, &[580.0], 5.0, (830.0, 920.0)).unwrap().len(), 2);
+        let e = critical_diameters(1.0, &[5000.0], 5.0, (300.0, 1500.0)).unwrap_err();
+        assert_eq!(e.0[0].field, "diameter_range_mm");
+        assert!(e.0[0].message.contains("67,859 critical diameters") && e.0[0].message.contains("1,600"), "{}", e.0[0].message);
+        // Eight frequencies of 200 orders each is the largest table allowed.
+        assert!(check_diameter_rows("f", 300.0, &[580.0; 8], (300.0, 1500.0)).is_ok());
+        // The calculator refuses the same on its cruise speed, with every other error.
+        let slow = CalculatorInput { speed_kmh: 1.0, frequencies_hz: vec![5000.0], ..Default::default() };
+        let e = slow.validate().unwrap_err();
+        assert!(e.0.iter().any(|x| x.field == "speed_kmh" && x.message.contains("critical diameters")), "{e:?}");
+        assert!(CalculatorInput::default().validate().is_ok());
+    }
+
+    #[test]
     fn the_fields_are_the_form_keys_and_read_back_as_the_defaults() {
         let f = fields();
         assert_eq!(f.iter().map(|x| x.key).collect::<Vec<_>>(), FORM_KEYS);

@@ -808,6 +808,38 @@ mod tests {
     }
 
     #[test]
+    fn a_plan_is_the_run_it_plans() {
+        let m = WheelsetParameters::default().model();
+        for coordinates in [Coordinates::default(), Coordinates::Full, Coordinates::Modal { max_frequency_hz: 1000.0 }] {
+            let run = SimulationInput { coordinates, ..input(0.01) };
+            let p = plan(&m, coordinates).unwrap();
+            let track = WheelTrack::new(&m, &run).unwrap();
+            assert_eq!(p.coordinates, track.coordinates(), "{coordinates:?}");
+            assert_eq!(p.wheels, track.wheel_nodes().len());
+            assert_eq!(p.dof, assemble(&m).unwrap().dof());
+            // The highest mode kept: the standstill modes on the track below the cutoff.
+            let b = crate::rotor::modal::standstill_basis(&assemble(&m).unwrap()).unwrap();
+            let cutoff = match coordinates {
+                Coordinates::Modal { max_frequency_hz } => max_frequency_hz,
+                Coordinates::Full => DEFAULT_MODAL_CUTOFF_HZ,
+            };
+            let top = b.omega_sq.iter().map(|w2| w2.max(0.0).sqrt() / (2.0 * PI)).filter(|&f| f <= cutoff).fold(0.0, f64::max);
+            assert_eq!(p.top_mode_hz, top);
+            assert!(top > 0.0 && top <= cutoff, "{top} Hz under a {cutoff} Hz cutoff");
+        }
+        // The work counts (docs/hardening.md): 6 r² + 50 w a step, 8 × 400 more per wheel on rough rails; 10 n³ to set up.
+        let p = RunPlan { dof: 60, coordinates: 16, wheels: 2, top_mode_hz: 2940.0 };
+        assert_eq!(step_operations(&p, false), 6.0 * 256.0 + 100.0);
+        assert_eq!(step_operations(&p, true), 6.0 * 256.0 + 100.0 + 6400.0);
+        assert_eq!(setup_operations(&p), 2.16e6);
+        assert_eq!(max_time_step_s(5000.0), 2e-5);
+        // A model without a wheel on the track is refused by the plan as by the run.
+        let mut bare = m.clone();
+        bare.supports.clear();
+        assert!(plan(&bare, Coordinates::default()).is_err());
+    }
+
+    #[test]
     fn at_rest_on_a_smooth_track_nothing_moves() {
         // Static load balanced by the precompression: the wheels stay at 0.
         let m = WheelsetParameters::default().model();
