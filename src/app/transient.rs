@@ -13,7 +13,7 @@ use crate::app::wheelset::CONSTANT_FREQUENCY_MODE;
 use crate::rotor::RotorModel;
 use crate::units::{kmh_to_m_s, mm_to_m};
 use crate::wheel_rail::contact::CreepLaw;
-use crate::wheel_rail::{self, simulate, Coordinates, RunPlan, Start};
+use crate::wheel_rail::{self, Coordinates, RunPlan, Start};
 
 /// The wheel–track run as people give it: speed in km/h and diameter in mm (the
 /// rest in SI, as the core takes it), with the defaults of docs/transient.md.
@@ -289,17 +289,26 @@ pub const SPECTRUM_MAX_HZ: f64 = 2000.0;
 /// largest peak within ±10 % of the model's constant-frequency mode, or the
 /// largest above 5 f2 when the model has no such mode).
 pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<TransientReport, Errors> {
+    transient_report_with_progress(model, input, &mut |_| {})
+}
+
+/// As [`transient_report`], calling `progress` with the fraction of the run done.
+pub fn transient_report_with_progress(model: &RotorModel, input: &SimulationInput, progress: &mut dyn FnMut(f64)) -> Result<TransientReport, Errors> {
     input.check()?;
     let plan = wheel_rail::plan(model, input.coordinates)?;
-    transient_report_planned(model, input, &plan, &TRANSIENT_BUDGET)
+    report_planned(model, input, &plan, &TRANSIENT_BUDGET, progress)
 }
 
 /// As [`transient_report`] for a run planned as `plan` (a job of several runs
 /// plans once), its work checked against `budget`.
 pub(crate) fn transient_report_planned(model: &RotorModel, input: &SimulationInput, plan: &RunPlan, budget: &Budget) -> Result<TransientReport, Errors> {
+    report_planned(model, input, plan, budget, &mut |_| {})
+}
+
+fn report_planned(model: &RotorModel, input: &SimulationInput, plan: &RunPlan, budget: &Budget, progress: &mut dyn FnMut(f64)) -> Result<TransientReport, Errors> {
     input.check()?;
     input.check_planned(plan, budget)?;
-    let r = simulate(model, &input.to_core())?;
+    let r = wheel_rail::simulate_with_progress(model, &input.to_core(), progress)?;
     let s = crate::spectrum::amplitude_spectrum(&r.vertical_m[0], r.time_step_s)?;
     let f2 = r.rotation_frequency_hz;
     let mut peaks = Vec::new();
@@ -380,7 +389,7 @@ mod tests {
         for dt in [2e-5, 3e-5] {
             let s = SimulationInput { duration_s: 0.01, time_step_s: dt, ..SimulationInput::default() };
             let plan = wheel_rail::plan(&m, s.coordinates).unwrap();
-            let r = simulate(&m, &s.to_core()).unwrap();
+            let r = wheel_rail::simulate(&m, &s.to_core()).unwrap();
             // One sample at the start, then one per step.
             assert_eq!(s.steps() as usize + 1, r.vertical_m[0].len(), "{dt} s");
             assert_eq!(plan.coordinates, r.coordinates);

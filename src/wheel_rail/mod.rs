@@ -751,6 +751,12 @@ impl WheelTrack {
 
 /// Runs the transient simulation and records the histories at the wheels.
 pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<SimulationResult, Errors> {
+    simulate_with_progress(model, input, &mut |_| {})
+}
+
+/// As [`simulate`], calling `progress` with the fraction of the steps done every
+/// 4096 steps (the run itself is the same).
+pub fn simulate_with_progress(model: &RotorModel, input: &SimulationInput, progress: &mut dyn FnMut(f64)) -> Result<SimulationResult, Errors> {
     check_input(input)?;
     let steps = (input.duration_s / input.time_step_s).round() as usize;
     if steps > 2_000_000 {
@@ -772,7 +778,14 @@ pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<Simulatio
         coordinates: track.coordinates(),
     };
     let mut state = track.initial_state();
+    let mut samples = 0usize;
     out.contact_losses = track.run(&mut state, None, steps, |s| {
+        if s.wheel == 0 {
+            samples += 1;
+            if samples % 4096 == 0 {
+                progress(samples as f64 / (steps + 1) as f64);
+            }
+        }
         out.vertical_m[s.wheel].push(s.vertical_m);
         out.longitudinal_m[s.wheel].push(s.longitudinal_m);
         out.normal_force_n[s.wheel].push(s.normal_force_n);

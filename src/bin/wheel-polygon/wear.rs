@@ -6,7 +6,7 @@ use std::fmt::Display;
 
 use clap::Args;
 use wheel_polygon::app::transient::{
-    eccentricity_m_from_mm, transient_report, wheel_load_n_from_kn, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB,
+    eccentricity_m_from_mm, transient_report_with_progress, wheel_load_n_from_kn, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB,
 };
 use wheel_polygon::app::wear::{self as app_wear, WearInput};
 use wheel_polygon::limits::{
@@ -80,7 +80,11 @@ impl Transient {
             ..d
         };
         input.creep = contact(self.contact.as_deref())?.creep_law(input.diameter_mm, input.wheel_load_n)?;
-        let report = transient_report(&model, &input)?;
+        let mut progress = Progress::new(format!("wheel–track run at {} km/h", input.speed_kmh));
+        let report = transient_report_with_progress(&model, &input, &mut |f| {
+            progress.update(f);
+        })?;
+        drop(progress);
         if let Some(path) = self.csv.as_deref() {
             std::fs::write(path, report.csv.as_bytes()).map_err(|e| Failure(format!("--csv: cannot write '{path}': {e}")))?;
         }
