@@ -168,7 +168,7 @@ pub fn check_time_step(time_step_s: f64, plan: &RunPlan, orders: Option<(u32, f6
     let modes_hz = plan.top_mode_hz;
     let orders_hz = orders.map_or(0.0, |(n, f2, _)| f64::from(n) * f2);
     let need_hz = modes_hz.max(orders_hz);
-    if !(need_hz > 0.0) {
+    if need_hz.is_nan() || need_hz <= 0.0 {
         return Ok(());
     }
     let dt_max = wheel_rail::max_time_step_s(need_hz);

@@ -255,10 +255,13 @@ pub fn check_run(input: &SimulationInput) -> Result<(), Errors> {
 /// The model with the track's vertical springs taken out at the wheels, and the
 /// contacts found: (node, contact spring k_R, wheel mass) for every node with a
 /// wheel disk and a support; the support's vertical spring becomes k_R.
-fn contacts_of(model: &RotorModel) -> Result<(RotorModel, Vec<(usize, f64, f64)>), Errors> {
+/// (node, contact spring k_R, wheel mass) of each wheel on the track.
+type Found = Vec<(usize, f64, f64)>;
+
+fn contacts_of(model: &RotorModel) -> Result<(RotorModel, Found), Errors> {
     model.validate()?;
     let mut free = model.clone();
-    let mut found: Vec<(usize, f64, f64)> = Vec::new();
+    let mut found: Found = Vec::new();
     for s in free.supports.iter_mut() {
         if let Some(d) = model.disks.iter().find(|d| d.node == s.node) {
             if s.stiffness_vertical_n_m > 0.0 {
