@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::critical::{self, OrderAnalysis};
 use crate::error::{Error, Errors};
-use crate::limits::{check_frequencies, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
+use crate::limits::{check_frequencies, count_text, number_text, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, MAX_CRITICAL_DIAMETER_ROWS, ORDER, SPEED_KMH, TOLERANCE_HZ};
 use crate::app::records::{self, RecordInput};
 use crate::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
 
@@ -283,7 +283,7 @@ impl CalculatorInput {
                     "diameter_limit_mm",
                     format!(
                         "limit diameter must be smaller than the new-wheel diameter ({} mm), got {} mm",
-                        self.diameter_new_mm, self.diameter_limit_mm
+                        number_text(self.diameter_new_mm), number_text(self.diameter_limit_mm)
                     ),
                 );
             }
@@ -292,7 +292,7 @@ impl CalculatorInput {
                     "speed_max_kmh",
                     format!(
                         "highest speed must be above the lowest speed ({} km/h), got {} km/h",
-                        self.speed_min_kmh, self.speed_max_kmh
+                        number_text(self.speed_min_kmh), number_text(self.speed_max_kmh)
                     ),
                 );
             }
@@ -302,6 +302,11 @@ impl CalculatorInput {
                         "order_max",
                         format!("highest order must be at least the lowest order ({lo}), got {hi}"),
                     );
+                }
+            }
+            if self.diameter_limit_mm < self.diameter_new_mm {
+                if let Err(e) = check_diameter_rows("speed_kmh", self.speed_kmh, &freqs, (self.diameter_limit_mm, self.diameter_new_mm)) {
+                    c.0.push(e);
                 }
             }
             if let Some(&fmin) = freqs.iter().min_by(|a, b| a.total_cmp(b)) {
@@ -419,6 +424,36 @@ fn speed_rows(diameter_mm: f64, spans: &[OrderSpan], tol: f64) -> Vec<CriticalSp
     rows
 }
 
+/// Refuses a critical-diameter table of more than [`MAX_CRITICAL_DIAMETER_ROWS`]
+/// rows, counted before any is made: at a low speed or a high frequency a range of
+/// diameters holds a critical diameter for each of thousands of orders (D_N =
+/// N v / (π f1) are v / (π f1) apart), far more than anyone reads. `field` names
+/// what the error is put on.
+pub fn check_diameter_rows(field: &str, speed_kmh: f64, freqs: &[f64], range_mm: (f64, f64)) -> Result<(), Error> {
+    let v = kmh_to_m_s(speed_kmh);
+    let (d0, d1) = (mm_to_m(range_mm.0.min(range_mm.1)), mm_to_m(range_mm.0.max(range_mm.1)));
+    let rows: f64 = freqs.iter().map(|&f| critical::critical_diameter_count(v, f, d0, d1)).sum();
+    if rows <= MAX_CRITICAL_DIAMETER_ROWS as f64 {
+        return Ok(());
+    }
+    let fmax = freqs.iter().fold(0.0f64, |a, &f| a.max(f));
+    Err(Error::limit(
+        field,
+        format!(
+            "at {} km/h and up to {} Hz the diameters from {} to {} mm hold about {} critical diameters (orders up to {}), more than the {} a table may list; narrow the diameter range or give a higher speed",
+            crate::app::fields::text(speed_kmh),
+            crate::app::fields::text(fmax),
+            crate::app::fields::text(range_mm.0.min(range_mm.1)),
+            crate::app::fields::text(range_mm.0.max(range_mm.1)),
+            count_text(rows),
+            count_text((PI_F * d1 * fmax / v).floor()),
+            count_text(MAX_CRITICAL_DIAMETER_ROWS as f64)
+        ),
+    ))
+}
+
+const PI_F: f64 = std::f64::consts::PI;
+
 fn diameter_rows(
     speed_kmh: f64,
     freqs: &[f64],
@@ -535,6 +570,7 @@ pub fn critical_diameters(
     } else {
         (range_mm.1, range_mm.0)
     };
+    check_diameter_rows("diameter_range_mm", speed_kmh, &freqs, (lo, hi))?;
     Ok(diameter_rows(speed_kmh, &freqs, tolerance_hz, (lo, hi)))
 }
 
@@ -763,6 +799,22 @@ pub fn estimate_csv(text: &str) -> Result<EstimateReport, Errors> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_critical_diameter_table_is_counted_before_it_is_made() {
+        // The README's table: orders 19 and 20. At the minimum speed and 5000 Hz, 67,859: refused.
+        assert_eq!(critical_diameters(300.0, &[580.0], 5.0, (830.0, 920.0)).unwrap().len(), 2);
+        let e = critical_diameters(1.0, &[5000.0], 5.0, (300.0, 1500.0)).unwrap_err();
+        assert_eq!(e.0[0].field, "diameter_range_mm");
+        assert!(e.0[0].message.contains("67,859 critical diameters") && e.0[0].message.contains("1,600"), "{}", e.0[0].message);
+        // Eight frequencies of 200 orders each is the largest table allowed.
+        assert!(check_diameter_rows("f", 300.0, &[580.0; 8], (300.0, 1500.0)).is_ok());
+        // The calculator refuses the same on its cruise speed, with every other error.
+        let slow = CalculatorInput { speed_kmh: 1.0, frequencies_hz: vec![5000.0], ..Default::default() };
+        let e = slow.validate().unwrap_err();
+        assert!(e.0.iter().any(|x| x.field == "speed_kmh" && x.message.contains("critical diameters")), "{e:?}");
+        assert!(CalculatorInput::default().validate().is_ok());
+    }
 
     #[test]
     fn the_fields_are_the_form_keys_and_read_back_as_the_defaults() {

@@ -12,15 +12,15 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 
 use super::fields::{text, Choice, Field};
-use super::transient::{transient_report, Contact, PeakKind, TransientReport};
+use super::transient::{Contact, PeakKind, TransientReport};
 use super::wear::{speeds_by_step, SweepInput};
 use crate::error::{Error, Errors};
-use crate::limits::{
+use crate::limits::{POLYGONS_BUDGET, TRANSIENT_BUDGET, WEAR_BUDGET, 
     clip, Limit, BAND_WIDTH_MM, DIAMETER_MM, DISTANCE_KM, ECCENTRICITY_MM, REVOLUTIONS, ROUGHNESS_DB, SPEED_KMH,
     TRACTION_CREEPAGE, WEAR_COEFFICIENT,
 };
 use crate::rotor::RotorModel;
-use super::prediction::{predict_with_progress, WearInput, WearReport};
+use super::prediction::{WearInput, WearReport};
 use crate::wear::{Engine, Evolution, WearForm as LawForm};
 use crate::wheel_rail::Start;
 
@@ -248,6 +248,9 @@ impl WearForm {
             return Err(Errors(r.errors));
         }
         wear.simulation.creep = contact.creep_law(diameter_mm, wear.simulation.wheel_load_n).map_err(in_form_terms)?;
+        // The form has no time step: the default one, refined if a small wheel at a
+        // high speed needs it for the highest order (docs/hardening.md, "Time steps").
+        wear.refine_time_step(&speeds_kmh);
         let mut probe = wear.clone();
         probe.simulation.speed_kmh = speeds_kmh[0];
         probe.check().map_err(in_form_terms)?;
@@ -281,7 +284,10 @@ pub fn sweep_speeds(form: &BTreeMap<String, String>) -> Result<Vec<f64>, Errors>
 /// errors and the prediction's, all at once.
 pub fn sweep_input(form: &BTreeMap<String, String>, diameter_mm: f64) -> Result<SweepInput, Errors> {
     match (sweep_speeds(form), WearForm::read(form, diameter_mm)) {
-        (Ok(speeds_kmh), Ok(w)) => Ok(SweepInput { speeds_kmh, wear: w.wear }),
+        (Ok(speeds_kmh), Ok(mut w)) => {
+            w.wear.refine_time_step(&speeds_kmh);
+            Ok(SweepInput { speeds_kmh, wear: w.wear })
+        }
         (Err(mut a), Err(b)) => {
             a.0.extend(b.0);
             Err(a)
@@ -336,10 +342,31 @@ pub fn short(x: f64) -> String {
     }
 }
 
+/// Checks the polygons job before it runs: at each speed the prediction (its time
+/// step, its work within [`WEAR_BUDGET`]) and the run beside it (within
+/// [`TRANSIENT_BUDGET`]), and their work in all against [`POLYGONS_BUDGET`]
+/// (docs/hardening.md, "Work per job"). The plan, made once for every speed.
+fn check_job(model: &RotorModel, form: &WearForm) -> Result<crate::wheel_rail::RunPlan, Errors> {
+    let plan = crate::wheel_rail::plan(model, form.wear.simulation.coordinates)?;
+    let mut total = 0.0;
+    for &v in &form.speeds_kmh {
+        let mut w = form.wear.clone();
+        w.simulation.speed_kmh = v;
+        total += w.check_planned(&plan, &WEAR_BUDGET)?.operations;
+        let run = form.spectrum_run(v);
+        run.check_planned(&plan, &TRANSIENT_BUDGET)?;
+        total += run.operations(&plan);
+    }
+    let what = format!("the polygons at {} speeds, each a wear prediction and a wheel–track run", form.speeds_kmh.len());
+    POLYGONS_BUDGET.check("wear_speeds_kmh", total, &what, "give fewer speeds or simulate fewer revolutions")?;
+    Ok(plan)
+}
+
 /// The polygons at the form's speeds, one speed per [`Polygons::step`].
 pub struct Polygons {
     model: RotorModel,
     form: WearForm,
+    plan: crate::wheel_rail::RunPlan,
     reports: Vec<WearReport>,
     runs: Vec<TransientReport>,
 }
@@ -347,7 +374,8 @@ pub struct Polygons {
 impl Polygons {
     pub fn new(model: &RotorModel, form: WearForm) -> Result<Self, Errors> {
         model.validate()?;
-        Ok(Self { model: model.clone(), form, reports: Vec::new(), runs: Vec::new() })
+        let plan = check_job(model, &form).map_err(in_form_terms)?;
+        Ok(Self { model: model.clone(), form, plan, reports: Vec::new(), runs: Vec::new() })
     }
 
     pub fn len(&self) -> usize {
@@ -374,8 +402,9 @@ impl Polygons {
         let (i, n) = (self.done() as f64, self.len() as f64);
         let mut w = self.form.wear.clone();
         w.simulation.speed_kmh = v;
-        let r = predict_with_progress(&self.model, &w, &mut |f| progress((i + 0.8 * f) / n)).map_err(in_form_terms)?;
-        let mut t = transient_report(&self.model, &self.form.spectrum_run(v)).map_err(in_form_terms)?;
+        let r = super::prediction::predict_planned(&self.model, &w, &self.plan, &mut |f| progress((i + 0.8 * f) / n)).map_err(in_form_terms)?;
+        let mut t = super::transient::transient_report_planned(&self.model, &self.form.spectrum_run(v), &self.plan, &TRANSIENT_BUDGET)
+            .map_err(in_form_terms)?;
         // Histories only for the first speed: they are large (one row per time step).
         if !self.runs.is_empty() {
             t.csv.clear();
@@ -486,7 +515,7 @@ mod tests {
         assert_eq!(keys, ["wear_speeds_kmh", "wear_eccentricity_mm", "wear_revolutions", "wear_step_km", "wear_traction"], "{e:?}");
         assert!(e.0[1].message.contains("eccentricity must be between 0 and 10 mm, got -3"), "{}", e.0[1].message);
         assert!(e.0[2].message.contains("whole number"), "{}", e.0[2].message);
-        assert!(e.0[0].message.contains("speed must be above 0 and at most 600 km/h, got 700"), "{}", e.0[0].message);
+        assert!(e.0[0].message.contains("speed must be between 1 and 600 km/h, got 700"), "{}", e.0[0].message);
         let too_many = BTreeMap::from([("wear_speeds_kmh".to_string(), "1,2,3,4,5,6,7,8,9".to_string())]);
         let e = WearForm::read(&too_many, 920.0).unwrap_err();
         assert!(e.0.iter().any(|x| x.field == "wear_speeds_kmh" && x.message.contains("1 to 8 speeds")), "{e:?}");

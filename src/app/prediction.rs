@@ -13,7 +13,8 @@ use crate::measured::{wavelength_mm, OrderLevel};
 use crate::rotor::RotorModel;
 use crate::units::{km_to_m, m_to_km};
 use crate::wear::{self, Engine, Evolution, Progress, WearForm, WearLaw, WheelWear, MAX_STEPS, WEAR_TRACTION_CREEPAGE};
-use crate::wheel_rail::Start;
+use crate::wheel_rail::{self, RunPlan, Start};
+use crate::limits::{count_text, number_text, Budget, SWEEP_BUDGET, WEAR_BUDGET};
 
 /// Angular bins around the circumference by default (0.5°).
 pub const DEFAULT_BINS: usize = 720;
@@ -135,24 +136,164 @@ impl WearInput {
     pub fn check(&self) -> Result<(), Errors> {
         check_law(&self.law)?;
         SimulationInput { duration_s: 1.0, ..self.simulation.clone() }.check()?;
+        if let Some(l) = self.initial_roughness_db {
+            crate::limits::ROUGHNESS_DB.check("initial_roughness_db", l)?;
+        }
         let core = self.to_core();
         core.check_runs()?;
         if let Some(d) = self.distance_km {
             if !(d.is_finite() && d > 0.0 && d <= MAX_DISTANCE_KM) {
-                return Err(bad("distance_km", format!("distance must be above 0 and at most {MAX_DISTANCE_KM} km, got {d}")));
+                return Err(bad("distance_km", format!("distance must be above 0 and at most {MAX_DISTANCE_KM} km, got {}", number_text(d))));
             }
         }
         if self.mode == Evolution::Feedback {
             if !(self.step_km.is_finite() && self.step_km > 0.0) {
-                return Err(bad("step_km", format!("distance step must be above 0 km, got {}", self.step_km)));
+                return Err(bad("step_km", format!("distance step must be above 0 km, got {}", number_text(self.step_km))));
             }
             let steps = (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil();
             if steps > MAX_STEPS as f64 {
-                return Err(Error::limit("step_km", format!("{steps} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance")).into());
+                return Err(Error::limit("step_km", format!("{} distance steps is more than the {MAX_STEPS} allowed: lengthen the step or shorten the distance", count_text(steps))).into());
             }
         }
         core.check_engine()?;
         core.check_orders()
+    }
+
+    /// The engine that runs: the time domain in paper mode.
+    pub fn engine_run(&self) -> Engine {
+        if self.mode == Evolution::Paper { Engine::TimeDomain } else { self.engine }
+    }
+
+    /// Distance steps of the feedback loop (1 in paper mode), as the core counts them.
+    pub fn distance_steps(&self) -> f64 {
+        match self.mode {
+            Evolution::Paper => 1.0,
+            Evolution::Feedback => (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil().max(1.0),
+        }
+    }
+
+    /// Wheel revolutions the run integrates: settling and counted ones, over every
+    /// distance step in the time-domain feedback loop; none in the frequency engine.
+    pub fn revolutions_run(&self) -> f64 {
+        let (settle, revs) = (self.settle_revolutions as f64, self.revolutions as f64);
+        match (self.mode, self.engine_run()) {
+            (Evolution::Paper, _) => settle + revs,
+            (Evolution::Feedback, Engine::TimeDomain) => settle + self.distance_steps() * revs,
+            (Evolution::Feedback, Engine::Frequency) => 0.0,
+        }
+    }
+
+    /// Rotation frequency f2 = v / (π D) of the run, Hz.
+    pub fn rotation_frequency_hz(&self) -> f64 {
+        crate::critical::rotation_frequency_hz(crate::units::kmh_to_m_s(self.simulation.speed_kmh), crate::units::mm_to_m(self.simulation.diameter_mm))
+    }
+
+    /// Time steps in one revolution, as the run rounds them.
+    pub fn steps_per_revolution(&self) -> f64 {
+        (1.0 / (self.rotation_frequency_hz() * self.simulation.time_step_s)).round().max(1.0)
+    }
+
+    /// The default time step made fine enough for the highest order asked at the
+    /// fastest of `speeds_kmh` (each lobe of order max_order with
+    /// [`wheel_rail::STEPS_PER_PERIOD`] steps, docs/hardening.md, "Time steps"),
+    /// rounded down to three significant digits; unchanged when it already is, or
+    /// in the frequency engine. For a step nobody typed (the page has no field for
+    /// it, the command line's default): a step that was typed is checked instead
+    /// and refused when too coarse. The new step, if it changed.
+    pub fn refine_time_step(&mut self, speeds_kmh: &[f64]) -> Option<f64> {
+        if self.engine_run() != Engine::TimeDomain {
+            return None;
+        }
+        let fastest = speeds_kmh.iter().fold(0.0f64, |a, &v| a.max(v));
+        let f2 = crate::critical::rotation_frequency_hz(crate::units::kmh_to_m_s(fastest), crate::units::mm_to_m(self.simulation.diameter_mm));
+        let need = wheel_rail::max_time_step_s(f64::from(self.max_order) * f2);
+        if !(need.is_finite() && need > 0.0) || self.simulation.time_step_s <= need {
+            return None;
+        }
+        let e = 10f64.powf(need.log10().floor() - 2.0);
+        let dt = ((need / e).floor() * e).max(crate::limits::TIME_STEP_S.min);
+        self.simulation.time_step_s = dt;
+        Some(dt)
+    }
+
+    /// The work of this prediction in a run planned as `plan`, estimated before it
+    /// starts (docs/hardening.md, "Work per job").
+    pub fn work(&self, plan: &RunPlan) -> WearWork {
+        let time_steps = self.steps_per_revolution() * self.revolutions_run();
+        let rough = self.simulation.rail_roughness_db.is_some();
+        let mut operations = wheel_rail::setup_operations(plan) + time_steps * wheel_rail::step_operations(plan, rough);
+        if self.engine_run() == Engine::Frequency {
+            // Per order: a complex r × r factorisation and one solve per wheel; per
+            // distance step and order, a matrix exponential of (wheels + 1)²; the
+            // Fourier analysis and synthesis of each wheel's profile.
+            let (r, w, n) = (plan.coordinates as f64, plan.wheels as f64, self.max_order as f64);
+            operations += n * (3.0 * r.powi(3) + 10.0 * r * r * (w + 1.0))
+                + self.distance_steps() * n * 200.0 * (w + 1.0).powi(3)
+                + 16.0 * self.bins as f64 * n * w;
+        }
+        WearWork { time_steps, operations }
+    }
+
+    /// The field whose value makes this prediction's work largest, against the
+    /// mode's defaults: the one a refusal names.
+    fn work_field(&self) -> &'static str {
+        let d = match self.mode {
+            Evolution::Paper => Self::paper(),
+            Evolution::Feedback => Self::feedback(),
+        };
+        let s = &self.simulation;
+        let speed = (d.simulation.speed_kmh / s.speed_kmh) * (s.diameter_mm / d.simulation.diameter_mm);
+        let step = d.simulation.time_step_s / s.time_step_s;
+        let revs = (self.revolutions as f64 + self.settle_revolutions as f64) / (d.revolutions as f64 + d.settle_revolutions as f64);
+        let distance = self.distance_steps() / d.distance_steps();
+        let candidates = [("speed_kmh", speed), ("time_step_s", step), ("revolutions", revs), ("distance_km", distance)];
+        candidates.iter().fold(("revolutions", 0.0), |best, c| if c.1 > best.1 { *c } else { best }).0
+    }
+
+    /// Checks the time step and the work of this prediction against `plan` (made
+    /// once per model: [`wheel_rail::plan`]) and `budget`; the work on success.
+    pub fn check_planned(&self, plan: &RunPlan, budget: &Budget) -> Result<WearWork, Errors> {
+        if self.engine_run() == Engine::TimeDomain {
+            crate::app::transient::check_time_step(
+                self.simulation.time_step_s,
+                plan,
+                Some((self.max_order, self.rotation_frequency_hz(), self.dominant_min_order)),
+            )?;
+        }
+        let w = self.work(plan);
+        let what = match self.engine_run() {
+            Engine::TimeDomain => format!(
+                "this wear prediction at {} km/h integrates {} wheel revolutions of {} time steps each ({} steps of {} coordinates)",
+                crate::app::fields::text(self.simulation.speed_kmh),
+                count_text(self.revolutions_run()),
+                count_text(self.steps_per_revolution()),
+                count_text(w.time_steps),
+                plan.coordinates
+            ),
+            Engine::Frequency => format!(
+                "this wear prediction at {} km/h follows {} orders over {} distance steps",
+                crate::app::fields::text(self.simulation.speed_kmh),
+                self.max_order,
+                count_text(self.distance_steps())
+            ),
+        };
+        let advice = match (self.mode, self.engine_run()) {
+            (Evolution::Feedback, Engine::TimeDomain) => {
+                "simulate fewer revolutions per step, take fewer distance steps (a longer step or a shorter distance), a larger time step or a higher speed, or use the frequency engine"
+            }
+            _ => "simulate fewer revolutions, or use a larger time step or a higher speed",
+        };
+        budget.check(self.work_field(), w.operations, &what, advice)?;
+        Ok(w)
+    }
+
+    /// Checks the input ([`WearInput::check`]), plans the run on `model` and checks
+    /// the time step and the work against [`WEAR_BUDGET`], before anything runs.
+    pub fn check_job(&self, model: &RotorModel) -> Result<RunPlan, Errors> {
+        self.check()?;
+        let plan = wheel_rail::plan(model, self.simulation.coordinates)?;
+        self.check_planned(&plan, &WEAR_BUDGET)?;
+        Ok(plan)
     }
 
     /// A distance from the core in km: as typed when it is the distance asked for.
@@ -243,13 +384,13 @@ impl WearInput {
 pub fn check_law(law: &WearLaw) -> Result<(), Errors> {
     let ok = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
     if !ok(law.coefficient_kg_per_n_m, 0.0, 1e-3) {
-        return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", law.coefficient_kg_per_n_m)));
+        return Err(bad("wear_coefficient", format!("wear coefficient K_w must be above 0 and at most 1e-3 kg/(N·m), got {}", number_text(law.coefficient_kg_per_n_m))));
     }
     if !ok(law.band_width_m, 0.0, 0.2) {
-        return Err(bad("band_width_mm", format!("wear band width must be above 0 and at most 200 mm, got {} mm", law.band_width_m * 1e3)));
+        return Err(bad("band_width_mm", format!("wear band width must be above 0 and at most 200 mm, got {} mm", number_text(law.band_width_m * 1e3))));
     }
     if !ok(law.density_kg_m3, 100.0, 30000.0) {
-        return Err(bad("density", format!("density must be between 100 and 30000 kg/m³, got {}", law.density_kg_m3)));
+        return Err(bad("density", format!("density must be between 100 and 30000 kg/m³, got {}", number_text(law.density_kg_m3))));
     }
     Ok(())
 }
@@ -298,14 +439,65 @@ pub struct WearReport {
     pub notes: Vec<String>,
 }
 
+/// Checks a sweep of `wear` over `speeds_kmh` before it runs: each speed's time
+/// step and work ([`WearInput::check_planned`] against [`WEAR_BUDGET`]) and the
+/// sweep's work in all against [`SWEEP_BUDGET`]. The plan, made once for every speed.
+pub fn check_sweep(model: &RotorModel, wear: &WearInput, speeds_kmh: &[f64]) -> Result<RunPlan, Errors> {
+    let plan = wheel_rail::plan(model, wear.simulation.coordinates)?;
+    let mut total = 0.0;
+    let mut steps = 0.0;
+    for &v in speeds_kmh {
+        let mut w = wear.clone();
+        w.simulation.speed_kmh = v;
+        let work = w.check_planned(&plan, &WEAR_BUDGET)?;
+        total += work.operations;
+        steps += work.time_steps;
+    }
+    let what = match wear.engine_run() {
+        Engine::TimeDomain => format!(
+            "this sweep of {} speeds integrates {} time steps of {} coordinates in all",
+            speeds_kmh.len(),
+            count_text(steps),
+            plan.coordinates
+        ),
+        Engine::Frequency => format!("this sweep of {} speeds follows {} orders at each", speeds_kmh.len(), wear.max_order),
+    };
+    let advice = match (wear.mode, wear.engine_run()) {
+        (Evolution::Feedback, Engine::TimeDomain) => "sweep fewer speeds, or use the frequency engine (--engine frequency)",
+        _ => "sweep fewer speeds or simulate fewer revolutions",
+    };
+    SWEEP_BUDGET.check("speeds_kmh", total, &what, advice)?;
+    Ok(plan)
+}
+
+/// A prediction's work, estimated before it runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WearWork {
+    /// Time steps integrated (none in the frequency engine).
+    pub time_steps: f64,
+    /// Operations in all, setup included (docs/hardening.md, "Work per job").
+    pub operations: f64,
+}
+
 /// Predicts the wheels' profiles at one speed.
 pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, Errors> {
     predict_with_progress(model, input, &mut |_| true)
 }
 
 /// As [`predict`], calling `progress` with the fraction done (false cancels).
+/// The job is checked first ([`WearInput::check_job`]): a time step too coarse for
+/// the run or work above [`WEAR_BUDGET`] is refused before anything runs.
 pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, Errors> {
+    input.check_job(model)?;
+    let p = wear::predict_with_progress(model, &input.to_core(), progress)?;
+    Ok(input.report(p))
+}
+
+/// As [`predict_with_progress`] for a job planned once for several speeds (a
+/// sweep, the polygons): the input checked against `plan` and [`WEAR_BUDGET`].
+pub(crate) fn predict_planned(model: &RotorModel, input: &WearInput, plan: &RunPlan, progress: Progress) -> Result<WearReport, Errors> {
     input.check()?;
+    input.check_planned(plan, &WEAR_BUDGET)?;
     let p = wear::predict_with_progress(model, &input.to_core(), progress)?;
     Ok(input.report(p))
 }
@@ -313,6 +505,82 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_estimated_steps_are_the_steps_the_engine_takes() {
+        let model = crate::rotor::wheelset::WheelsetParameters::default().model();
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
+        let paper = WearInput { revolutions: 2, settle_revolutions: 1, distance_km: None, ..WearInput::paper() };
+        let mut feedback = WearInput::feedback();
+        feedback.revolutions = 1;
+        feedback.settle_revolutions = 1;
+        feedback.distance_km = Some(3.0 * feedback.step_km);
+        for (mut w, speed) in [(paper, 300.0), (feedback, 350.0)] {
+            w.simulation.speed_kmh = speed;
+            let est = w.check_planned(&plan, &WEAR_BUDGET).unwrap();
+            let r = predict(&model, &w).unwrap();
+            let track = wheel_rail::WheelTrack::new(&model, &w.simulation.to_core()).unwrap();
+            assert_eq!(est.time_steps, (r.revolutions_simulated * track.steps_per_revolution()) as f64, "{:?}", w.mode);
+            assert_eq!(w.revolutions_run(), r.revolutions_simulated as f64);
+            assert_eq!(plan.coordinates, r.coordinates);
+        }
+        // The frequency engine integrates no time steps.
+        let mut f = WearInput::feedback();
+        f.engine = Engine::Frequency;
+        assert_eq!(f.work(&plan).time_steps, 0.0);
+        assert!(f.work(&plan).operations > 0.0);
+    }
+
+    #[test]
+    fn a_default_step_is_refined_for_the_highest_order_and_then_passes() {
+        let model = crate::rotor::wheelset::WheelsetParameters::default().model();
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
+        let mut w = WearInput::paper();
+        w.simulation.speed_kmh = 262.0;
+        assert_eq!(w.refine_time_step(&[262.0]), None, "the paper's case is resolved already");
+        // 600 km/h on a 300 mm wheel: order 60 passes at 10.6 kHz.
+        w.simulation.speed_kmh = 600.0;
+        w.simulation.diameter_mm = 300.0;
+        assert_eq!(w.check_planned(&plan, &WEAR_BUDGET).unwrap_err().0[0].field, "time_step_s");
+        let dt = w.refine_time_step(&[600.0]).unwrap();
+        assert!(dt <= 9.43e-6 && dt > 9.3e-6, "{dt}");
+        assert!(w.check_planned(&plan, &WEAR_BUDGET).is_ok());
+        assert_eq!(w.refine_time_step(&[600.0]), None);
+    }
+
+    #[test]
+    fn the_defaults_fit_their_budgets_and_the_issue_cases_do_not() {
+        let model = crate::rotor::wheelset::WheelsetParameters::default().model();
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
+        let at = |mut w: WearInput, v: f64| {
+            w.simulation.speed_kmh = v;
+            w
+        };
+        for w in [at(WearInput::paper(), 262.0), at(WearInput::feedback(), 263.0)] {
+            let ops = w.check_planned(&plan, &WEAR_BUDGET).unwrap().operations;
+            assert!(ops < WEAR_BUDGET.max_operations / 4.0, "{ops:e}");
+        }
+        let mut fb = at(WearInput::feedback(), 263.0);
+        fb.distance_km = Some(50_000.0);
+        assert!(fb.check_planned(&plan, &WEAR_BUDGET).is_ok(), "the README's feedback run");
+        fb.distance_km = Some(1e6);
+        fb.revolutions = 400;
+        let e = fb.check_planned(&plan, &WEAR_BUDGET).unwrap_err();
+        assert_eq!(e.0[0].field, "revolutions");
+        let e = at(WearInput::paper(), 1.0).check_planned(&plan, &WEAR_BUDGET).unwrap_err();
+        assert_eq!(e.0[0].field, "speed_kmh");
+        // The README's sweep: in the frequency engine within the budget, not in the time domain.
+        let speeds = crate::app::wear::parse_speed_range("240:350:111").unwrap();
+        let mut sweep = WearInput::feedback();
+        sweep.engine = Engine::Frequency;
+        assert!(check_sweep(&model, &sweep, &speeds).is_ok());
+        sweep.engine = Engine::TimeDomain;
+        assert_eq!(check_sweep(&model, &sweep, &speeds).unwrap_err().0[0].field, "speeds_kmh");
+        // The page's default sweep (paper mode, 111 speeds) at the largest wheel.
+        let mut page = WearInput::paper();
+        page.simulation.diameter_mm = 1500.0;
+        assert!(check_sweep(&model, &page, &speeds).is_ok());
+    }
 
     #[test]
     fn defaults_convert_to_si() {

@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Errors};
+use crate::limits::number_text;
 use crate::rotor::RotorModel;
 use crate::wear::{Engine, Evolution};
 
@@ -57,10 +58,10 @@ pub fn speeds_by_step(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f
     crate::limits::SPEED_KMH.check("sweep_from_kmh", from_kmh)?;
     crate::limits::SPEED_KMH.check("sweep_to_kmh", to_kmh)?;
     if to_kmh <= from_kmh {
-        return Err(bad("sweep_to_kmh", format!("the sweep must end above where it starts ({from_kmh} km/h), got {to_kmh} km/h")));
+        return Err(bad("sweep_to_kmh", format!("the sweep must end above where it starts ({} km/h), got {} km/h", number_text(from_kmh), number_text(to_kmh))));
     }
     if !(step_kmh.is_finite() && step_kmh > 0.0) {
-        return Err(bad("sweep_step_kmh", format!("the speed step must be above 0 km/h, got {step_kmh}")));
+        return Err(bad("sweep_step_kmh", format!("the speed step must be above 0 km/h, got {}", number_text(step_kmh))));
     }
     let n = ((to_kmh - from_kmh) / step_kmh + 1e-9).floor() as usize + 1;
     if n > MAX_SWEEP_SPEEDS {
@@ -113,6 +114,7 @@ pub fn sweep_csv(r: &SweepReport) -> String {
 pub struct Sweep {
     model: RotorModel,
     input: SweepInput,
+    plan: crate::wheel_rail::RunPlan,
     next: usize,
     report: SweepReport,
 }
@@ -128,10 +130,12 @@ impl Sweep {
         }
         model.validate()?;
         input.wear.check()?;
+        let plan = crate::app::prediction::check_sweep(model, &input.wear, &input.speeds_kmh)?;
         let w = &input.wear;
         Ok(Self {
             model: model.clone(),
             input: input.clone(),
+            plan,
             next: 0,
             report: SweepReport {
                 speeds_kmh: input.speeds_kmh.clone(),
@@ -167,7 +171,7 @@ impl Sweep {
         let Some(&v) = self.input.speeds_kmh.get(self.next) else { return Ok(false) };
         let mut w = self.input.wear.clone();
         w.simulation.speed_kmh = v;
-        let r = predict(&self.model, &w)?;
+        let r = crate::app::prediction::predict_planned(&self.model, &w, &self.plan, &mut |_| true)?;
         self.report.dominant_order.push(r.dominant_order);
         self.report.dominant_amplitude_um.push(r.dominant_amplitude_um);
         self.report.amplitudes_um.push(r.orders.iter().map(|o| o.amplitude_um).collect());

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::app::calculator::DEFAULT_FREQUENCY_HZ;
 use crate::error::{Error, Errors};
-use crate::limits::{Limit, DIAMETER_MM, SPEED_KMH};
+use crate::limits::{Limit, CAMPBELL_BUDGET, DIAMETER_MM, SPEED_KMH};
 use crate::rotor::modal::{self, Family, ModalSolver, ModeKey, Plane, Solver, Whirl};
 use crate::rotor::{assemble, Assembled, RotorModel, U, V};
 use crate::units::{kmh_to_m_s, mm_to_m};
@@ -241,6 +241,19 @@ pub fn campbell(model: &RotorModel, speeds_rpm: &[f64], count: usize) -> Result<
     Wheelset::new(model.clone())?.campbell(speeds_rpm, count)
 }
 
+/// Work of a Campbell diagram, in operations (docs/hardening.md, "Work per job"):
+/// the standstill eigen-solve of the `dof`-DOF model (about 10 n³) and, at each of
+/// `speeds` speeds, the eigen-solve of the 2r-state reduced problem in a basis of
+/// r = `basis` modes (about 2 (2r)³), each of the `count` modes' vectors (about
+/// 0.6 r³) brought onto the model's DOFs and matched (about 2 n r + 2 n count).
+/// The factors are fitted to release timings on this project's machine: 60 modes
+/// of a 60-element model (r = 182) take 0.19 s a speed, 3.1e8 operations; 8 modes
+/// of the default wheelset 0.18 ms.
+pub fn campbell_operations(dof: usize, basis: usize, count: usize, speeds: usize) -> f64 {
+    let (n, r, c) = (dof as f64, basis as f64, count as f64);
+    10.0 * n.powi(3) + speeds as f64 * (2.0 * (2.0 * r).powi(3) + c * (0.6 * r.powi(3) + 2.0 * n * r + 2.0 * n * c))
+}
+
 impl Wheelset {
     /// See [`campbell`].
     pub fn campbell(&self, speeds_rpm: &[f64], count: usize) -> Result<CampbellReport, Errors> {
@@ -256,6 +269,15 @@ impl Wheelset {
         let lead = if first != 0.0 { LEAD_IN } else { 0 };
         rad.extend((0..lead).map(|i| first * i as f64 / lead as f64 / RPM_PER_RAD_S));
         rad.extend(speeds_rpm.iter().map(|r| r / RPM_PER_RAD_S));
+        let fastest = rad.iter().fold(0.0f64, |a, w| a.max(w.abs()));
+        let basis = solver.converged_basis_size(fastest, count, usize::MAX)?;
+        let operations = campbell_operations(self.asm.dof(), basis, count, rad.len());
+        let what = format!(
+            "this Campbell diagram follows {count} modes over {} speeds in a basis of {basis} modes of the {}-DOF model",
+            speeds_rpm.len(),
+            self.asm.dof()
+        );
+        CAMPBELL_BUDGET.check("count", operations, &what, "give fewer speeds or fewer modes (--count)")?;
         let tracks = modal::campbell(&solver, &rad, count, Solver::Reduced(usize::MAX))?;
         Ok(CampbellReport {
             speeds_rpm: speeds_rpm.to_vec(),
@@ -440,7 +462,7 @@ mod tests {
         assert_eq!(q.campbell.crossings, p.campbell.crossings);
         let e = w.panel(&PanelView { speed_max_kmh: 700.0, ..view.clone() }).err().unwrap();
         assert_eq!(e.0[0].field, "speed_max_kmh", "{e:?}");
-        assert!(e.0[0].message.ends_with("at most 600 km/h, got 700"), "{e:?}");
+        assert!(e.0[0].message.ends_with("between 1 and 600 km/h, got 700"), "{e:?}");
     }
 
     use super::*;

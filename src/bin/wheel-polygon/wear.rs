@@ -5,13 +5,21 @@
 use std::fmt::Display;
 
 use clap::Args;
-use wheel_polygon::app::transient::{transient_report, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB};
+use wheel_polygon::app::transient::{
+    eccentricity_m_from_mm, transient_report_with_progress, wheel_load_n_from_kn, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB,
+};
 use wheel_polygon::app::wear::{self as app_wear, WearInput};
-use wheel_polygon::limits::{DIAMETER_MM, SPEED_KMH};
-use wheel_polygon::units::mm_to_m;
+use wheel_polygon::limits::{
+    DIAMETER_MM, DISTANCE_KM, DURATION_S, ECCENTRICITY_MM, REVOLUTIONS, ROUGHNESS_DB, SPEED_KMH, TIME_STEP_S, TRACTION_CREEPAGE, WHEEL_LOAD_KN,
+};
 use wheel_polygon::wear;
 
-use crate::common::{emit, model, number, optional, required, to_json, whole, with_default, Failure};
+use crate::common::{emit, model, optional, required, to_json, whole, with_default, Failure};
+
+// Declared here rather than in main.rs, which this change leaves alone.
+#[path = "progress.rs"]
+mod progress;
+use progress::Progress;
 
 const CONTACT_HELP: &str =
     "Contact patch: 'paper' (a 10 mm, b 5 mm, C11 5.10) or 'hertz' (from the wheel load) [default: paper]";
@@ -29,7 +37,7 @@ pub struct Transient {
     /// The wheelset model file (JSON, SI units)
     #[arg(value_name = "MODEL.json")]
     model: Option<String>,
-    /// Train speed, km/h (above 0, at most 600) [required]
+    /// Train speed, km/h (1 to 600) [required]
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     speed_kmh: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
@@ -61,19 +69,22 @@ impl Transient {
     pub fn run(&self) -> Result<(), Failure> {
         let model = model("transient", self.model.as_deref())?;
         let d = SimulationInput::transient_run();
-        let num = |name: &str, text: &Option<String>, default: f64| Ok::<f64, Failure>(number(name, text.as_deref())?.unwrap_or(default));
         let mut input = SimulationInput {
             speed_kmh: required("transient", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?,
             diameter_mm: optional("diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref(), d.diameter_mm)?,
-            duration_s: num("duration-s", &self.duration_s, d.duration_s)?,
-            time_step_s: num("time-step-s", &self.time_step_s, d.time_step_s)?,
-            eccentricity_m: mm_to_m(num("eccentricity-mm", &self.eccentricity_mm, RUN_ECCENTRICITY_MM)?),
-            rail_roughness_db: Some(num("rail-roughness-db", &self.rail_roughness_db, d.rail_roughness_db.unwrap_or(RUN_RAIL_ROUGHNESS_DB))?),
-            wheel_load_n: num("wheel-load-kn", &self.wheel_load_kn, d.wheel_load_n * 1e-3)? * 1e3,
+            duration_s: optional("duration-s", &DURATION_S, self.duration_s.as_deref(), d.duration_s)?,
+            time_step_s: optional("time-step-s", &TIME_STEP_S, self.time_step_s.as_deref(), d.time_step_s)?,
+            eccentricity_m: eccentricity_m_from_mm(optional("eccentricity-mm", &ECCENTRICITY_MM, self.eccentricity_mm.as_deref(), RUN_ECCENTRICITY_MM)?)?,
+            rail_roughness_db: Some(optional("rail-roughness-db", &ROUGHNESS_DB, self.rail_roughness_db.as_deref(), d.rail_roughness_db.unwrap_or(RUN_RAIL_ROUGHNESS_DB))?),
+            wheel_load_n: wheel_load_n_from_kn(optional("wheel-load-kn", &WHEEL_LOAD_KN, self.wheel_load_kn.as_deref(), d.wheel_load_n * 1e-3)?)?,
             ..d
         };
         input.creep = contact(self.contact.as_deref())?.creep_law(input.diameter_mm, input.wheel_load_n)?;
-        let report = transient_report(&model, &input)?;
+        let mut progress = Progress::new(format!("wheel–track run at {} km/h", input.speed_kmh));
+        let report = transient_report_with_progress(&model, &input, &mut |f| {
+            progress.update(f);
+        })?;
+        drop(progress);
         if let Some(path) = self.csv.as_deref() {
             std::fs::write(path, report.csv.as_bytes()).map_err(|e| Failure(format!("--csv: cannot write '{path}': {e}")))?;
         }
@@ -128,7 +139,7 @@ pub struct WearOptions {
           help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", by_mode(|w| w.simulation.eccentricity_m * 1e3)))]
     eccentricity_mm: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
-          help = with_default("Integration time step, s (1e-7 to 1e-3)", by_mode(|w| format!("{:e}", w.simulation.time_step_s))))]
+          help = with_default("Integration time step, s (1e-7 to 1e-3, and at least 10 steps per period of the highest mode kept and per lobe of --max-order; the default is made finer when a small wheel at a high speed needs it)", by_mode(|w| format!("{:e}", w.simulation.time_step_s))))]
     time_step_s: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
           help = with_default("Initial wheel roughness per order, dB re 1 µm (-60 to 40)", by_mode(|w| or_none(w.initial_roughness_db))))]
@@ -172,32 +183,32 @@ impl WearOptions {
             return Err(Failure::new("give --distance-km or --revolutions, not both"));
         }
         w.simulation.diameter_mm = optional("diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref(), w.simulation.diameter_mm)?;
-        if let Some(d) = number("distance-km", self.distance_km.as_deref())? {
-            w.distance_km = Some(d);
+        if let Some(d) = self.distance_km.as_deref() {
+            w.distance_km = Some(DISTANCE_KM.parse("distance-km", d)?);
         }
-        if let Some(k) = whole("revolutions", self.revolutions.as_deref())? {
-            w.revolutions = k;
+        if let Some(k) = self.revolutions.as_deref() {
+            w.revolutions = REVOLUTIONS.parse_integer("revolutions", k)? as usize;
             if w.mode == wear::Evolution::Paper {
                 w.distance_km = None;
             }
         }
-        if let Some(s) = number("step-km", self.step_km.as_deref())? {
-            w.step_km = s;
+        if let Some(s) = self.step_km.as_deref() {
+            w.step_km = DISTANCE_KM.parse("step-km", s)?;
         }
-        if let Some(e) = number("eccentricity-mm", self.eccentricity_mm.as_deref())? {
-            w.simulation.eccentricity_m = e * 1e-3;
+        if let Some(e) = self.eccentricity_mm.as_deref() {
+            w.simulation.eccentricity_m = eccentricity_m_from_mm(ECCENTRICITY_MM.parse("eccentricity-mm", e)?)?;
         }
-        if let Some(dt) = number("time-step-s", self.time_step_s.as_deref())? {
-            w.simulation.time_step_s = dt;
+        if let Some(dt) = self.time_step_s.as_deref() {
+            w.simulation.time_step_s = TIME_STEP_S.parse("time-step-s", dt)?;
         }
-        if let Some(l) = number("initial-roughness-db", self.initial_roughness_db.as_deref())? {
-            w.initial_roughness_db = Some(l);
+        if let Some(l) = self.initial_roughness_db.as_deref() {
+            w.initial_roughness_db = Some(ROUGHNESS_DB.parse("initial-roughness-db", l)?);
         }
-        if let Some(l) = number("rail-roughness-db", self.rail_roughness_db.as_deref())? {
-            w.simulation.rail_roughness_db = Some(l);
+        if let Some(l) = self.rail_roughness_db.as_deref() {
+            w.simulation.rail_roughness_db = Some(ROUGHNESS_DB.parse("rail-roughness-db", l)?);
         }
-        if let Some(x) = number("traction-creepage", self.traction_creepage.as_deref())? {
-            w.simulation.traction_creepage = x;
+        if let Some(x) = self.traction_creepage.as_deref() {
+            w.simulation.traction_creepage = TRACTION_CREEPAGE.parse("traction-creepage", x)?;
         }
         if let Some(n) = whole("max-order", self.max_order.as_deref())? {
             w.max_order = n.min(u32::MAX as usize) as u32;
@@ -213,7 +224,7 @@ pub struct Wear {
     /// The wheelset model file (JSON, SI units)
     #[arg(value_name = "MODEL.json")]
     model: Option<String>,
-    /// Train speed, km/h (above 0, at most 600) [required]
+    /// Train speed, km/h (1 to 600) [required]
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     speed_kmh: Option<String>,
     #[command(flatten)]
@@ -225,7 +236,13 @@ impl Wear {
         let model = model("wear", self.model.as_deref())?;
         let mut w = self.options.input()?;
         w.simulation.speed_kmh = required("wear", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?;
-        emit(&app_wear::predict(&model, &w)?)
+        if self.options.time_step_s.is_none() {
+            w.refine_time_step(&[w.simulation.speed_kmh]);
+        }
+        let mut progress = Progress::new(format!("wear at {} km/h", w.simulation.speed_kmh));
+        let report = app_wear::predict_with_progress(&model, &w, &mut |f| progress.update(f))?;
+        drop(progress);
+        emit(&report)
     }
 }
 
@@ -249,6 +266,16 @@ impl WearSweep {
             Failure::new("--speeds-kmh is missing: 'wear-sweep' needs START:STOP:COUNT in km/h, for example 240:350:111")
         })?;
         let speeds_kmh = app_wear::parse_speed_range(text)?;
-        emit(&app_wear::sweep(&model, &app_wear::SweepInput { speeds_kmh, wear })?)
+        let mut wear = wear;
+        if self.options.time_step_s.is_none() {
+            wear.refine_time_step(&speeds_kmh);
+        }
+        let mut sweep = app_wear::Sweep::new(&model, &app_wear::SweepInput { speeds_kmh, wear })?;
+        let mut progress = Progress::new(format!("wear sweep of {} speeds", sweep.len()));
+        while sweep.step()? {
+            progress.update(sweep.done() as f64 / sweep.len() as f64);
+        }
+        drop(progress);
+        emit(sweep.report())
     }
 }
