@@ -170,8 +170,11 @@ fn a_value_that_is_not_a_number_is_answered_with_the_options_range() {
     let d = dir("nan");
     let good = model(&d, "good.json", |_| {});
     let line = refused(&["wear", &good, "--speed-kmh", "300", "--time-step-s", "NaN"]);
-    assert!(line.contains("--time-step-s must be a number, got 'NaN'"), "{line}");
-    assert!(line.contains("1e-7 to 1e-3"), "the range: {line}");
+    assert!(line.contains("--time-step-s") && line.contains("NaN"), "{line}");
+    assert!(line.contains("between 1e-7 and 0.001 s"), "the range: {line}");
+    let line = refused(&["wear", &good, "--speed-kmh", "300", "--max-order", "many"]);
+    assert!(line.contains("--max-order must be a whole number, got 'many'"), "{line}");
+    assert!(line.contains("1 to 120"), "the range: {line}");
     let line = refused(&["modes", &good, "--count", "many"]);
     assert!(line.contains("--count: number of modes must be a whole number between 1 and 60, got 'many'"), "{line}");
 }
@@ -202,4 +205,77 @@ fn help_of_a_command_is_its_help_not_an_unknown_option() {
         assert_eq!(code, 0, "{command}: {err}");
         assert!(out.contains("Usage: wheel-polygon"), "{command}: {out}");
     }
+}
+
+/// The long options of `command` that take a number, by their value's name in `--help`.
+fn numeric_options(command: &str) -> Vec<String> {
+    const NUMERIC: [&str; 13] = ["<MM>", "<KMH>", "<HZ>", "<S>", "<K>", "<N>", "<DB>", "<XI>", "<KM>", "<KN>", "<RPM>", "<M>", "<ORDER>"];
+    let (_, out, _) = run(&[command, "--help"]);
+    out.lines()
+        .filter_map(|l| {
+            let mut words = l.split_whitespace();
+            let option = words.find(|w| w.starts_with("--"))?;
+            let value = words.next()?;
+            NUMERIC.contains(&value).then(|| option.to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn every_number_option_answers_a_non_number_with_its_range() {
+    let d = dir("ranges");
+    let good = model(&d, "good.json", |_| {});
+    let mut profile = String::from("angle_deg,deviation_um\n");
+    for i in 0..360 {
+        profile.push_str(&format!("{i},{}\n", (f64::from(i).to_radians() * 20.0).sin() * 10.0));
+    }
+    let profile = file(&d, "profile.csv", &profile);
+    let fleet = file(&d, "fleet.csv", "wheel_id,diameter_mm,speed_kmh\nA,880,300\n");
+    // (command, valid arguments, the options tested with them: all when empty)
+    let bases: Vec<(&str, Vec<&str>, Vec<&str>)> = vec![
+        ("order", vec!["--diameter-mm", "880", "--speed-kmh", "300"], vec![]),
+        ("critical-speeds", vec!["--diameter-mm", "880"], vec![]),
+        ("critical-diameters", vec!["--speed-kmh", "300"], vec![]),
+        ("modes", vec![&good, "--speed-kmh", "300", "--diameter-mm", "880"], vec!["--speed-kmh", "--diameter-mm", "--count"]),
+        ("modes", vec![&good], vec!["--speed-rpm"]),
+        ("campbell", vec![&good, "--speeds-kmh", "250:300:3", "--diameter-mm", "880"], vec![]),
+        ("spectrum", vec![&profile], vec![]),
+        ("fleet", vec![&fleet], vec![]),
+        ("transient", vec![&good, "--speed-kmh", "300"], vec![]),
+        ("wear", vec![&good, "--speed-kmh", "300"], vec![]),
+        ("wear-sweep", vec![&good, "--speeds-kmh", "250:300:6"], vec![]),
+    ];
+    let range = |line: &str| {
+        let l = line.to_lowercase();
+        l.contains(" to ") || l.contains("between") || l.contains("at most") || l.contains("within") || l.contains("up to")
+    };
+    let mut missing = Vec::new();
+    let mut checked = 0;
+    for (command, base, only) in &bases {
+        for option in numeric_options(command) {
+            if !only.is_empty() && !only.contains(&option.as_str()) {
+                continue;
+            }
+            let mut args: Vec<&str> = vec![command];
+            // The base's own value of this option is dropped, so the bad one is the only one.
+            let mut i = 0;
+            while i < base.len() {
+                if base[i] == option {
+                    i += 2;
+                } else {
+                    args.push(base[i]);
+                    i += 1;
+                }
+            }
+            args.push(&option);
+            args.push("abc");
+            let line = refused(&args);
+            checked += 1;
+            if !line.contains(&option) || !range(&line) {
+                missing.push(format!("{command} {option}: {line}"));
+            }
+        }
+    }
+    assert!(checked >= 30, "only {checked} number options found");
+    assert!(missing.is_empty(), "{} messages without the option or its range:\n{}", missing.len(), missing.join("\n"));
 }

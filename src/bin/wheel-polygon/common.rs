@@ -24,7 +24,7 @@ impl Failure {
 pub const MAX_ERRORS: usize = 5;
 /// Longest single message on the line, in characters (a value echoed back is
 /// clipped by the validators already; this bounds anything else).
-pub const MAX_MESSAGE_CHARS: usize = 400;
+pub const MAX_MESSAGE_CHARS: usize = 800;
 
 impl From<Errors> for Failure {
     fn from(e: Errors) -> Self {
@@ -185,18 +185,6 @@ pub fn optional(name: &str, limit: &Limit, text: Option<&str>, default: f64) -> 
     match text {
         Some(t) => Ok(limit.parse(name, t)?),
         None => Ok(default),
-    }
-}
-
-/// A finite number whose range the application layer checks (a decimal point or
-/// comma, [`wheel_polygon::limits::parse_number`]).
-pub fn number(name: &str, text: Option<&str>) -> Result<Option<f64>, Failure> {
-    match text {
-        Some(t) => wheel_polygon::limits::parse_number(t)
-            .filter(|x| x.is_finite())
-            .map(Some)
-            .ok_or_else(|| not_a(name, "a number", t)),
-        None => Ok(None),
     }
 }
 

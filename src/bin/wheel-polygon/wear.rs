@@ -148,7 +148,7 @@ pub struct WearOptions {
           help = with_default("Mean longitudinal traction creepage, dimensionless (within ±0.1)", by_mode(|w| format!("{:e}", w.simulation.traction_creepage))))]
     traction_creepage: Option<String>,
     #[arg(long, value_name = "N", allow_hyphen_values = true,
-          help = with_default("Highest polygon order reported", by_mode(|w| w.max_order)))]
+          help = with_default(&format!("Highest polygon order reported (1 to {})", wheel_polygon::wear::MAX_ORDER), by_mode(|w| w.max_order)))]
     max_order: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
           help = with_default("Rail roughness level per order, dB re 1 µm", by_mode(|w| or_none(w.simulation.rail_roughness_db))))]
