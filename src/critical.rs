@@ -199,11 +199,12 @@ pub struct FieldRecord {
 }
 
 /// f1 estimated from field records: the implied frequency of each record, their
-/// mean and their sample standard deviation (n − 1; zero for a single record).
+/// mean and their sample standard deviation (n − 1; none for a single record, which
+/// has no spread to measure).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyEstimate {
     pub frequency_hz: f64,
-    pub std_hz: f64,
+    pub std_hz: Option<f64>,
     pub per_record_hz: Vec<f64>,
 }
 
@@ -218,11 +219,7 @@ pub fn estimate_frequency(records: &[FieldRecord]) -> Option<FrequencyEstimate> 
         .collect();
     let n = per.len() as f64;
     let mean = per.iter().sum::<f64>() / n;
-    let std = if per.len() > 1 {
-        (per.iter().map(|f| (f - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
-    } else {
-        0.0
-    };
+    let std = (per.len() > 1).then(|| (per.iter().map(|f| (f - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt());
     Some(FrequencyEstimate {
         frequency_hz: mean,
         std_hz: std,
@@ -280,5 +277,20 @@ mod tests {
     #[test]
     fn empty_records_give_none() {
         assert!(estimate_frequency(&[]).is_none());
+    }
+
+    #[test]
+    fn one_record_has_no_spread_and_two_have_the_closed_form_one() {
+        // f = N v / (π D): 20 × (300/3.6) / (π 0.88) = 602.9 Hz.
+        let a = FieldRecord { diameter_m: 0.88, speed_m_s: 300.0 / 3.6, order: 20 };
+        let one = estimate_frequency(&[a]).unwrap();
+        assert_eq!(one.std_hz, None);
+        assert!((one.frequency_hz - 20.0 * 300.0 / 3.6 / (PI * 0.88)).abs() < 1e-9);
+        // Two records: the sample standard deviation (n − 1) is |f1 − f2| / √2.
+        let b = FieldRecord { order: 19, ..a };
+        let two = estimate_frequency(&[a, b]).unwrap();
+        let (fa, fb) = (two.per_record_hz[0], two.per_record_hz[1]);
+        assert!((two.std_hz.unwrap() - (fa - fb).abs() / 2f64.sqrt()).abs() < 1e-9);
+        assert!((two.frequency_hz - (fa + fb) / 2.0).abs() < 1e-9);
     }
 }

@@ -123,6 +123,12 @@ fn estimate_frequency_form() {
     assert!(close(&v["std_hz"], 2.438, 0.001));
     let recs = v["records"].as_array().unwrap();
     assert_eq!(recs.len(), 3);
+    // One record has no spread: null, not a measured 0 Hz.
+    let one = dir.join("one-record.csv");
+    std::fs::write(&one, "diameter_mm,speed_kmh,order\n915,300,20\n").unwrap();
+    let w = json(&["estimate-frequency", "--records", one.to_str().unwrap()]);
+    assert!(w["std_hz"].is_null(), "{w}");
+    assert!(close(&w["frequency_hz"], 579.80, 0.005), "{w}");
     for (r, f) in recs.iter().zip([579.80, 575.99, 575.26]) {
         assert!(close(&r["frequency_hz"], f, 0.005), "{r}");
         assert!(

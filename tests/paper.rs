@@ -39,7 +39,8 @@ fn table_1_exact_frequencies() {
         "{}",
         est.frequency_hz
     );
-    assert!((est.std_hz - 2.438).abs() < 0.001, "{}", est.std_hz);
+    let std = est.std_hz.unwrap();
+    assert!((std - 2.438).abs() < 0.001, "{std}");
 }
 
 #[test]

@@ -221,8 +221,10 @@ function estimate() {
   }
   const summary = document.createElement('p');
   summary.className = 'estimate';
-  summary.textContent = `Estimated f1 = ${fmt(e.frequency_hz, 1)} Hz, standard deviation ${fmt(e.std_hz, 1)} Hz `
-    + `(${e.records.length} record${e.records.length === 1 ? '' : 's'}; sample standard deviation, n − 1).`;
+  summary.textContent = e.std_hz == null
+    ? `Estimated f1 = ${fmt(e.frequency_hz, 1)} Hz from one record (no spread: a standard deviation needs at least two).`
+    : `Estimated f1 = ${fmt(e.frequency_hz, 1)} Hz, standard deviation ${fmt(e.std_hz, 1)} Hz `
+      + `(${e.records.length} records; sample standard deviation, n − 1).`;
   out.replaceChildren(summary, table);
   $('use-estimate').disabled = false;
   $('use-estimate').textContent = `Use ${fmt(e.frequency_hz, 1)} Hz as f1`;

@@ -742,8 +742,8 @@ pub struct RecordEstimate {
 pub struct EstimateReport {
     /// Mean of the per-record frequencies.
     pub frequency_hz: f64,
-    /// Sample standard deviation (n − 1), zero for one record.
-    pub std_hz: f64,
+    /// Sample standard deviation (n − 1); null for one record, which has no spread.
+    pub std_hz: Option<f64>,
     pub records: Vec<RecordEstimate>,
 }
 
