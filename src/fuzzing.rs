@@ -35,11 +35,14 @@ fn text(data: &[u8]) -> Option<&str> {
     std::str::from_utf8(data).ok()
 }
 
-/// Bytes → UTF-8 → `RotorModel::from_json` → validate → assemble → the lowest
+/// Bytes → `model_table::read_model_file` (its decoding: a byte-order mark, UTF-16)
+/// → `RotorModel::from_json` → validate → assemble → the lowest
 /// modes at standstill and at speed, as the page's model tab runs them.
 pub fn model_file(data: &[u8]) {
-    let Some(t) = text(data) else { return };
-    let Ok(model) = RotorModel::from_json(t) else { return };
+    if let Some(t) = text(data) {
+        let _ = RotorModel::from_json(t);
+    }
+    let Ok(model) = crate::app::model_table::read_model_file(data) else { return };
     let _ = model.validate();
     let _ = model.to_json();
     let table = crate::app::model_table::ModelTable::from_model(&model);
@@ -57,13 +60,12 @@ pub fn model_file(data: &[u8]) {
     }
 }
 
-/// Bytes → UTF-8 → `profile::parse_csv` (angles alone, and with a diameter for
+/// Bytes → `profile::parse_csv` (the bytes as a file gives them: any encoding; angles alone, and with a diameter for
 /// arc lengths) → `profile::spectrum` at a low and the highest order.
 pub fn profile_csv(data: &[u8]) {
     use crate::app::measured::{parse_csv, spectrum, MAX_ORDER};
-    let Some(t) = text(data) else { return };
     for diameter in [None, Some(920.0)] {
-        let Ok(p) = parse_csv(t, diameter) else { continue };
+        let Ok(p) = parse_csv(data, diameter) else { continue };
         for max_order in [30, MAX_ORDER] {
             if let Ok(report) = spectrum(&p, max_order, diameter) {
                 let _ = report.orders_csv();
@@ -72,10 +74,9 @@ pub fn profile_csv(data: &[u8]) {
     }
 }
 
-/// Bytes → UTF-8 → `records::parse_csv` → each record's checks → the f1 estimate.
+/// Bytes → `records::parse_csv` (any encoding) → each record's checks → the f1 estimate.
 pub fn records_csv(data: &[u8]) {
-    let Some(t) = text(data) else { return };
-    let Ok(records) = crate::app::records::parse_csv("records", t) else { return };
+    let Ok(records) = crate::app::records::parse_csv("records", data) else { return };
     for (i, r) in records.iter().enumerate() {
         let _ = r.validate("records", &format!("record {}: ", i + 1));
         let _ = r.to_si();
@@ -83,18 +84,51 @@ pub fn records_csv(data: &[u8]) {
     let _ = crate::app::calculator::estimate(&records);
 }
 
-/// Bytes → UTF-8 → `fleet::parse_csv` → `fleet::fleet` → sorted, filtered views and the CSV.
+/// Bytes → `fleet::parse_csv` (any encoding) → `fleet::fleet` → sorted, filtered
+/// views and the CSV, which must read back to the same wheels.
 pub fn fleet_csv(data: &[u8]) {
-    let Some(t) = text(data) else { return };
-    let Ok(wheels) = crate::app::fleet::parse_csv(t) else { return };
+    let Ok(wheels) = crate::app::fleet::parse_csv(data) else { return };
     for f1 in [580.0, 5000.0] {
         let Ok(report) = crate::app::fleet::fleet(&wheels, f1) else { continue };
         for key in ["risk", "wheel_id", "margin_mm", "next_critical_diameter_mm", "order"] {
             let _ = report.view(key, true, "", 50);
         }
         let _ = report.view("risk", false, "a", 10);
-        let _ = report.to_csv();
+        let csv = report.to_csv();
+        let mut back = crate::app::fleet::parse_csv(&csv).expect("the fleet's export reads back");
+        let mut ranked: Vec<crate::app::fleet::WheelInput> = report
+            .wheels
+            .iter()
+            .map(|w| crate::app::fleet::WheelInput {
+                wheel_id: w.wheel_id.clone(),
+                diameter_mm: w.diameter_mm,
+                speed_kmh: w.speed_kmh,
+                measured_order: w.measured_order,
+                measured_level_db: w.measured_level_db,
+            })
+            .collect();
+        back.sort_by(|a, b| a.wheel_id.cmp(&b.wheel_id));
+        ranked.sort_by(|a, b| a.wheel_id.cmp(&b.wheel_id));
+        assert_eq!(back, ranked, "the fleet's export reads back unchanged");
     }
+}
+
+/// Bytes → `table::parse` (decoding, delimiter, quotes, units row) → every
+/// column looked up by name, every cell read as a number, the errors finished.
+pub fn table_bytes(data: &[u8]) {
+    let Ok((t, mut problems)) = crate::app::table::parse("table", "table", data) else { return };
+    for c in &t.columns {
+        let _ = t.column(c);
+    }
+    let _ = t.require(&["angle_deg", "deviation_um"], "angle_deg,deviation_um");
+    for row in &t.rows {
+        for (i, c) in row.cells.iter().enumerate() {
+            if crate::limits::parse_number(c).is_none() {
+                problems.cell(row.line, &t.columns[i], c, "not a number");
+            }
+        }
+    }
+    let _ = problems.finish(&t);
 }
 
 fn default_model() -> &'static RotorModel {
@@ -150,7 +184,7 @@ mod tests {
 
     #[test]
     fn harnesses_take_garbage_and_good_input() {
-        for f in [model_file, profile_csv, records_csv, fleet_csv, wear_input_json] {
+        for f in [model_file, profile_csv, records_csv, fleet_csv, wear_input_json, table_bytes] {
             f(b"");
             f(b"\xff\xfe");
             f(b"{}");

@@ -222,11 +222,12 @@ pub fn order(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64) -> Result<JsVa
     to_js(&calculator::order(diameter_mm, speed_kmh, frequency_hz).map_err(|e| js_error(&e))?)
 }
 
-/// f1 estimated from field records given as CSV text (header `diameter_mm,speed_kmh,order`).
+/// f1 estimated from field records given as CSV text or bytes (header `diameter_mm,speed_kmh,order`).
 #[wasm_bindgen(js_name = estimateFrequencyCsv)]
 pub fn estimate_frequency_csv(text: JsValue) -> Result<JsValue, JsValue> {
-    let text = &text_arg("text", text)?;
-    to_js(&calculator::estimate_csv(text).map_err(|e| js_error(&e))?)
+    let bytes = file_arg(text)?;
+    let (text, _) = crate::app::table::decode("records", "field records", &bytes).map_err(|e| js_error(&e))?;
+    to_js(&calculator::estimate_csv(&text).map_err(|e| js_error(&e))?)
 }
 
 /// f1 estimated from an array of records `[{diameter_mm, speed_kmh, order}, …]`.
@@ -268,6 +269,22 @@ use crate::rotor::RotorModel;
 fn text_arg(field: &str, value: JsValue) -> Result<String, JsValue> {
     let what = if field == "text" { "the file's text".to_string() } else { field.replace('_', " ") };
     value.as_string().ok_or_else(|| js_error(&Error::new(field, format!("{what} must be text (a string)")).into()))
+}
+
+/// A file's content from JavaScript: its bytes (a Uint8Array or ArrayBuffer, as
+/// `new Uint8Array(await file.arrayBuffer())` gives them, so the reader decodes
+/// UTF-16 and Windows-1252 itself) or its text (a string, read as UTF-8).
+fn file_arg(value: JsValue) -> Result<Vec<u8>, JsValue> {
+    if let Some(t) = value.as_string() {
+        return Ok(t.into_bytes());
+    }
+    if value.is_instance_of::<js_sys::Uint8Array>() {
+        return Ok(js_sys::Uint8Array::from(value).to_vec());
+    }
+    if value.is_instance_of::<js_sys::ArrayBuffer>() {
+        return Ok(js_sys::Uint8Array::new(&value).to_vec());
+    }
+    Err(js_error(&Error::new("text", "the file must be given as its bytes (a Uint8Array) or its text (a string)").into()))
 }
 
 /// A list of numbers from JavaScript (an Array or Float64Array), at most `max` long.
@@ -318,11 +335,11 @@ pub fn model_columns() -> Result<JsValue, JsValue> {
     to_js(&model_table::columns())
 }
 
-/// Reads a model file (JSON text) into the editing table; errors name the field.
+/// Reads a model file (JSON: its bytes or its text) into the editing table; errors name the field.
 #[wasm_bindgen(js_name = modelTableFromJson)]
 pub fn model_table_from_json(text: JsValue) -> Result<JsValue, JsValue> {
-    let text = &text_arg("text", text)?;
-    let m = model_table::read_model_file(text).map_err(errs)?;
+    let bytes = file_arg(text)?;
+    let m = model_table::read_model_file(&bytes).map_err(errs)?;
     to_js(&ModelTable::from_model(&m))
 }
 
@@ -350,6 +367,17 @@ pub fn check_table_file_size(bytes: f64, kind: JsValue) -> Result<(), JsValue> {
         }
     };
     crate::app::table::check_size(&kind, what, bytes).map_err(|e| errs(e.into()))
+}
+
+/// A table file's bytes (a Uint8Array) as text, decoded as the readers decode
+/// them (UTF-8 with or without a byte-order mark, UTF-16, Windows-1252), for the
+/// page's editable fleet box. `kind` as [`check_table_file_size`]'s.
+#[wasm_bindgen(js_name = decodeTableFile)]
+pub fn decode_table_file(bytes: JsValue, kind: JsValue) -> Result<String, JsValue> {
+    let kind = if kind.is_undefined() || kind.is_null() { "profile".to_string() } else { text_arg("kind", kind)? };
+    let bytes = file_arg(bytes)?;
+    let (text, _) = crate::app::table::decode(&kind, &format!("the {kind}"), &bytes).map_err(errs)?;
+    Ok(text.into_owned())
 }
 
 /// The editing table as a model file (JSON text, SI units) to save.
@@ -526,14 +554,14 @@ pub fn measured_fields(diameter_mm: Option<f64>) -> Result<JsValue, JsValue> {
     to_js(&profile::fields(d))
 }
 
-/// Reads a measured profile (CSV text, never uploaded) with the measured-wheel form
+/// Reads a measured profile (the CSV file's bytes or text, never uploaded) with the measured-wheel form
 /// (`profile_diameter_mm`, `profile_max_order`, `profile_alarms`, as typed) and
 /// returns its spectrum, the calculator's predicted orders for this wheel (`form`
 /// is the calculator's form), the alarms and their exceedances, and the charts as
 /// SVG. Errors name the form's keys.
 #[wasm_bindgen(js_name = measuredWheel)]
 pub fn measured_wheel(text: JsValue, profile_form: JsValue, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
-    let text = text_arg("text", text)?;
+    let text = file_arg(text)?;
     let keys = [profile::FORM_DIAMETER, profile::FORM_MAX_ORDER, profile::FORM_ALARMS];
     let pf = profile::ProfileForm::read(&form_keys_from_js(profile_form, &keys)?).map_err(errs)?;
     measured_out(&text, &pf, form, width_px)
@@ -543,7 +571,7 @@ pub fn measured_wheel(text: JsValue, profile_form: JsValue, form: JsValue, width
 /// arguments (numbers or text), as the module has always taken them.
 #[wasm_bindgen(js_name = measuredProfile)]
 pub fn measured_profile(text: JsValue, diameter_mm: JsValue, max_order: JsValue, alarms: JsValue, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
-    let text = text_arg("text", text)?;
+    let text = file_arg(text)?;
     let alarms = text_arg("alarms", alarms)?;
     let o = js_sys::Object::new();
     for (k, v) in [(profile::FORM_DIAMETER, diameter_mm), (profile::FORM_MAX_ORDER, max_order), (profile::FORM_ALARMS, JsValue::from_str(&alarms))] {
@@ -554,7 +582,7 @@ pub fn measured_profile(text: JsValue, diameter_mm: JsValue, max_order: JsValue,
     measured_out(&text, &pf, form, width_px)
 }
 
-fn measured_out(text: &str, pf: &profile::ProfileForm, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
+fn measured_out(text: &[u8], pf: &profile::ProfileForm, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
     let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(errs)?;
     let a = profile::analyse(text, pf, &input).map_err(errs)?;
     let p = &a.spectrum.tracks[0].profile_um;
@@ -604,7 +632,7 @@ impl FleetTable {
     /// given, the calculator's default f1).
     #[wasm_bindgen(constructor)]
     pub fn new(text: JsValue, frequency_hz: Option<f64>) -> Result<FleetTable, JsValue> {
-        let text = &text_arg("text", text)?;
+        let text = &file_arg(text)?;
         let wheels = fleet::parse_csv(text).map_err(errs)?;
         let f1 = frequency_hz.unwrap_or(crate::app::calculator::DEFAULT_FREQUENCY_HZ);
         Ok(FleetTable { report: fleet::fleet(&wheels, f1).map_err(errs)? })
@@ -626,7 +654,7 @@ impl FleetTable {
 /// The fleet table from CSV text at constant frequency `frequency_hz`, ranked by risk.
 #[wasm_bindgen(js_name = fleetTable)]
 pub fn fleet_table(text: JsValue, frequency_hz: f64) -> Result<JsValue, JsValue> {
-    let text = &text_arg("text", text)?;
+    let text = &file_arg(text)?;
     let wheels = fleet::parse_csv(text).map_err(errs)?;
     to_js(&fleet::fleet(&wheels, frequency_hz).map_err(errs)?)
 }
@@ -634,7 +662,7 @@ pub fn fleet_table(text: JsValue, frequency_hz: f64) -> Result<JsValue, JsValue>
 /// The fleet table as CSV text for export.
 #[wasm_bindgen(js_name = fleetCsv)]
 pub fn fleet_csv(text: JsValue, frequency_hz: f64) -> Result<String, JsValue> {
-    let text = &text_arg("text", text)?;
+    let text = &file_arg(text)?;
     let wheels = fleet::parse_csv(text).map_err(errs)?;
     Ok(fleet::fleet(&wheels, frequency_hz).map_err(errs)?.to_csv())
 }

@@ -13,6 +13,9 @@ use crate::units::{kmh_to_m_s, m_to_mm, mm_to_m};
 
 /// Most wheels in one table.
 pub const MAX_WHEELS: usize = 100_000;
+/// Longest wheel ID kept, characters. A longer one is refused, never cut: two
+/// wheels cut to one ID would be one wheel in the ranking and the export.
+pub const MAX_WHEEL_ID_CHARS: usize = 100;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct WheelInput {
@@ -91,30 +94,44 @@ pub const HEADER: &str = "wheel_id,diameter_mm,speed_kmh (optional: measured_ord
 /// The measured level a fleet file may give, dB re 1 µm.
 const MEASURED_LEVEL_DB: Limit = Limit { what: "measured level", unit: "dB", min: -60.0, max: 100.0, min_inclusive: true };
 
-/// Parses a fleet CSV (a spreadsheet's export too: [`table`]). A file that fails,
-/// or holds no wheel, is an error under the field `fleet`: at most
+/// Parses a fleet CSV file's bytes (or text), a spreadsheet's export too
+/// ([`table`]): the columns by name in any order, the wheel ID kept whole (at most
+/// [`MAX_WHEEL_ID_CHARS`] characters, quotes and commas in it as RFC 4180 writes
+/// them), a wheel ID given twice an error naming both lines. A file that fails, or
+/// holds no wheel, is an error under the field `fleet`: at most
 /// [`table::MAX_LINE_ERRORS`] line errors, the count of the rest and the likely cause.
-pub fn parse_csv(text: &str) -> Result<Vec<WheelInput>, Errors> {
+pub fn parse_csv(bytes: impl AsRef<[u8]>) -> Result<Vec<WheelInput>, Errors> {
     let field = "fleet";
-    let (t, mut problems) = table::parse(field, "fleet", text)?;
+    let (t, mut problems) = table::parse(field, "fleet", bytes)?;
     let cols = t.require(&["wheel_id", "diameter_mm", "speed_kmh"], HEADER)?;
     let (iid, idm, iv) = (cols[0], cols[1], cols[2]);
-    let io = t.find("measured_order");
-    let il = t.find("measured_level_db");
+    let io = t.column("measured_order")?;
+    let il = t.column("measured_level_db")?;
     if t.rows.len() > MAX_WHEELS {
         return Err(Error::limit(field, format!("at most {MAX_WHEELS} wheels at once, got {}", t.rows.len())).into());
     }
     let mut out = Vec::with_capacity(t.rows.len());
+    let mut seen: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
     for row in &t.rows {
         let id = row.cells[iid].trim();
         if id.is_empty() {
             problems.line(row.line, "wheel_id is empty");
             continue;
         }
+        let chars = id.chars().count();
+        if chars > MAX_WHEEL_ID_CHARS {
+            problems.line(row.line, format!("wheel_id '{}' is {chars} characters long; the limit is {MAX_WHEEL_ID_CHARS}", clip(id)));
+            continue;
+        }
+        if let Some(first) = seen.get(id) {
+            problems.line(row.line, format!("wheel_id '{}' is given twice (lines {first} and {}): each wheel once", clip(id), row.line));
+            continue;
+        }
+        seen.insert(id.to_string(), row.line);
         let opt = |i: Option<usize>| i.filter(|&i| !row.cells[i].is_empty());
         let read = || -> Result<WheelInput, (usize, Error)> {
             Ok(WheelInput {
-                wheel_id: clip(id),
+                wheel_id: id.to_string(),
                 diameter_mm: DIAMETER_MM.parse(field, &row.cells[idm]).map_err(|e| (idm, e))?,
                 speed_kmh: SPEED_KMH.parse(field, &row.cells[iv]).map_err(|e| (iv, e))?,
                 measured_order: opt(io).map(|i| ORDER.parse_integer(field, &row.cells[i]).map_err(|e| (i, e))).transpose()?,
@@ -224,31 +241,42 @@ impl FleetReport {
         }
     }
 
-    /// All wheels as CSV, in the fleet's order ([`rank`]).
+    /// All wheels as CSV, in the fleet's order ([`rank`]), written by the `csv`
+    /// crate (RFC 4180: an ID with a comma, a quote or a leading '#' is quoted),
+    /// so that [`parse_csv`] reads it back to the same wheels: the diameter, the
+    /// speed and the measured level at full precision.
     pub fn to_csv(&self) -> String {
-        let mut s = format!(
-            "# fleet at f1 = {} Hz; risk 0-100 (docs/measured.md)\nwheel_id,diameter_mm,speed_kmh,order,nearest_order,detuning_orders,next_critical_diameter_mm,next_critical_order,margin_mm,risk,measured_order,measured_level_db\n",
-            self.frequency_hz
-        );
+        let head = format!("# fleet at f1 = {} Hz; risk 0-100 (docs/measured.md)\n", self.frequency_hz);
+        let mut w = csv::WriterBuilder::new().comment(Some(b'#')).from_writer(head.into_bytes());
         let o = |x: Option<f64>| x.map(|v| format!("{v:.2}")).unwrap_or_default();
-        for w in &self.wheels {
-            let id = if w.wheel_id.contains([',', '"']) { format!("\"{}\"", w.wheel_id.replace('"', "\"\"")) } else { w.wheel_id.clone() };
-            s.push_str(&format!(
-                "{id},{},{},{:.3},{},{:.3},{},{},{},{:.1},{},{}\n",
-                w.diameter_mm,
-                w.speed_kmh,
-                w.order,
-                w.nearest_order,
-                w.detuning_orders,
-                o(w.next_critical_diameter_mm),
-                w.next_critical_order.map(|n| n.to_string()).unwrap_or_default(),
-                o(w.margin_mm),
-                w.risk,
-                w.measured_order.map(|n| n.to_string()).unwrap_or_default(),
-                o(w.measured_level_db),
-            ));
+        let n = |x: Option<u32>| x.map(|v| v.to_string()).unwrap_or_default();
+        let mut rows: Vec<[String; 12]> = vec![[
+            "wheel_id", "diameter_mm", "speed_kmh", "order", "nearest_order", "detuning_orders", "next_critical_diameter_mm",
+            "next_critical_order", "margin_mm", "risk", "measured_order", "measured_level_db",
+        ]
+        .map(String::from)];
+        for x in &self.wheels {
+            rows.push([
+                x.wheel_id.clone(),
+                x.diameter_mm.to_string(),
+                x.speed_kmh.to_string(),
+                format!("{:.3}", x.order),
+                x.nearest_order.to_string(),
+                format!("{:.3}", x.detuning_orders),
+                o(x.next_critical_diameter_mm),
+                n(x.next_critical_order),
+                o(x.margin_mm),
+                format!("{:.1}", x.risk),
+                n(x.measured_order),
+                x.measured_level_db.map(|v| v.to_string()).unwrap_or_default(),
+            ]);
         }
-        s
+        for r in &rows {
+            // Writing to memory cannot fail.
+            let _ = w.write_record(r);
+        }
+        let bytes = w.into_inner().map(|b| b).unwrap_or_default();
+        String::from_utf8(bytes).unwrap_or_default()
     }
 }
 

@@ -23,6 +23,12 @@ use crate::limits::{clip, parse_number, split_list, Limit, DIAMETER_MM};
 use crate::app::table;
 
 pub const MAX_REVOLUTIONS: usize = 100;
+/// Largest radial deviation a profile may hold, µm (±10 mm): ten times the deepest
+/// wheel flat a vehicle keeps running with, far beyond any out-of-roundness, and
+/// small enough that no sum of a profile overflows (docs/inputs.md, "Profile").
+pub const MAX_DEVIATION_UM: f64 = 10_000.0;
+/// Most degrees a profile's positions may span: [`MAX_REVOLUTIONS`] turns.
+pub const MAX_SPAN_DEG: f64 = 360.0 * MAX_REVOLUTIONS as f64;
 const FIELD: &str = "profile";
 
 /// How the position around the wheel is given.
@@ -30,7 +36,18 @@ const FIELD: &str = "profile";
 #[serde(rename_all = "snake_case")]
 pub enum Position {
     AngleDeg,
+    AngleRad,
     ArcMm,
+}
+
+impl Position {
+    fn column(self) -> &'static str {
+        match self {
+            Position::AngleDeg => "angle_deg",
+            Position::AngleRad => "angle_rad",
+            Position::ArcMm => "arc_mm",
+        }
+    }
 }
 
 /// A measured profile as read: positions in degrees and one series per track.
@@ -38,12 +55,16 @@ pub enum Position {
 pub struct MeasuredProfile {
     pub position: Position,
     pub tracks: Vec<String>,
-    /// Angle of each sample, degrees from the first revolution's zero.
+    /// Angle of each sample, degrees, as the file gives it (converted from
+    /// radians or arc length; it may start below zero: −180 … 180).
     pub angles_deg: Vec<f64>,
-    /// deviations_um[track][sample].
+    /// deviations_um[track][sample], µm (a `…_mm` column converted).
     pub deviations_um: Vec<Vec<f64>>,
     /// Things the reader did that a user should know (e.g. a closing point).
     pub notes: Vec<String>,
+    /// The wheel diameter arc lengths were turned into angles with, mm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arc_diameter_mm: Option<f64>,
 }
 
 fn bad(msg: String) -> Errors {
@@ -51,25 +72,99 @@ fn bad(msg: String) -> Errors {
 }
 
 /// The header a profile file is asked for in messages.
-const PROFILE_HEADER: &str = "angle_deg,deviation_um (or arc_mm,deviation_um; further columns are further tracks)";
+const PROFILE_HEADER: &str =
+    "angle_deg,deviation_um (or angle_rad / arc_mm for the position, deviation_mm for millimetres; every further column with a unit µm or mm is a further track)";
 
-/// Parses a profile CSV. `diameter_mm` is needed when positions are arc lengths.
-/// Spreadsheet exports are read as [`table`] describes (semicolons or tabs with
-/// decimal commas, quotes, a units row); a file that fails gives at most
+/// Names of a deviation column that lacks its unit: such a column is an error, not ignored.
+const DEVIATION_WORDS: [&str; 6] = ["deviation", "dev", "track", "runout", "radius", "r"];
+
+/// Lengths that are not a deviation (a constant diameter column of a device's
+/// export): ignored with a note even with a unit µm or mm.
+const NOT_DEVIATIONS: [&str; 4] = ["diameter", "wheel_diameter", "circumference", "wavelength"];
+
+/// The unit of a deviation column's name: µm (1) or mm (1000 µm), or None.
+fn deviation_scale(key: &str) -> Option<f64> {
+    let unit = key.rsplit('_').next().unwrap_or(key);
+    if key == unit {
+        return None;
+    }
+    match unit {
+        "um" | "micron" | "microns" => Some(1.0),
+        "mm" => Some(1000.0),
+        _ => None,
+    }
+}
+
+/// Parses a profile CSV file's bytes (or text: anything that is bytes).
+/// `diameter_mm` is needed when positions are arc lengths. Spreadsheet exports are
+/// read as [`table`] describes (encodings, semicolons or tabs with decimal
+/// commas, quotes, a units row); a file that fails gives at most
 /// [`table::MAX_LINE_ERRORS`] line errors, the count of the rest and the likely
 /// cause, all under the field `profile`.
-pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile, Errors> {
-    let (t, mut problems) = table::parse(FIELD, "profile", text)?;
-    let (position, pos_col) = if let Some(i) = t.find("angle_deg") {
-        (Position::AngleDeg, i)
-    } else if let Some(i) = t.find("arc_mm") {
-        (Position::ArcMm, i)
-    } else {
-        return Err(t.missing("position column 'angle_deg' or 'arc_mm'", &["angle_deg", "arc_mm", "deviation_um"], PROFILE_HEADER));
+///
+/// Columns are chosen by name (docs/inputs.md, "Profile"): the position is
+/// `angle_deg`, `angle_rad` or `arc_mm` (the first of these the header has; the
+/// others are ignored with a note); every other column whose name ends in a
+/// length unit, µm (`deviation_um`, `Deviation (µm)`) or mm (`deviation_mm`,
+/// read ×1000), is a measuring track; a deviation-like name without a unit
+/// (`deviation`) is an error asking for the unit; any other column (`sample`,
+/// `temperature_c`) is ignored with a note.
+pub fn parse_csv(bytes: impl AsRef<[u8]>, diameter_mm: Option<f64>) -> Result<MeasuredProfile, Errors> {
+    let (t, mut problems) = table::parse(FIELD, "profile", bytes)?;
+    let mut notes = t.notes.clone();
+    let positions = [Position::AngleDeg, Position::AngleRad, Position::ArcMm];
+    let mut found = Vec::new();
+    for p in positions {
+        if let Some(i) = t.column(p.column())? {
+            found.push((p, i));
+        }
+    }
+    let Some(&(position, pos_col)) = found.first() else {
+        if let Some(i) = t.keys.iter().position(|k| k == "angle" || k == "arc" || k == "position") {
+            return Err(bad(format!(
+                "line {}: column '{}' has no unit: name it angle_deg (degrees), angle_rad (radians) or arc_mm (arc length, mm)",
+                t.header_line,
+                clip(&t.columns[i])
+            )));
+        }
+        return Err(t.missing("position column 'angle_deg', 'angle_rad' or 'arc_mm'", &["angle_deg", "arc_mm", "deviation_um"], PROFILE_HEADER));
     };
-    let track_cols: Vec<usize> = (0..t.columns.len()).filter(|&i| i != pos_col).collect();
+    for &(p, i) in &found[1..] {
+        notes.push(format!("column '{}' ({}) is ignored: the position is read from '{}'", clip(&t.columns[i]), p.column(), clip(&t.columns[pos_col])));
+    }
+    let mut track_cols: Vec<(usize, f64)> = Vec::new();
+    for (i, key) in t.keys.iter().enumerate() {
+        if found.iter().any(|&(_, c)| c == i) {
+            continue;
+        }
+        let other = NOT_DEVIATIONS.iter().any(|w| key.starts_with(w));
+        if let Some(scale) = deviation_scale(key).filter(|_| !other) {
+            t.unique(i)?;
+            track_cols.push((i, scale));
+        } else if DEVIATION_WORDS.contains(&key.as_str()) || key.starts_with("deviation") || key.starts_with("track") {
+            return Err(bad(format!(
+                "line {}: column '{}' has no unit: name it {key}_um (µm) or {key}_mm (mm), or add a units row under the header",
+                t.header_line,
+                clip(&t.columns[i])
+            )));
+        } else if !key.is_empty() {
+            notes.push(format!(
+                "column '{}' is ignored: neither a position (angle_deg, angle_rad, arc_mm) nor a deviation with a unit (…_um, …_mm)",
+                clip(&t.columns[i])
+            ));
+        }
+    }
     if track_cols.is_empty() {
-        return Err(bad(format!("line {}: the header has no deviation column (for example 'deviation_um')", t.header_line)));
+        return Err(bad(format!(
+            "line {}: the header has no deviation column with a unit (found: {}): name it deviation_um (µm) or deviation_mm (mm)",
+            t.header_line,
+            clip(&t.columns.join(","))
+        )));
+    }
+    for &(i, scale) in &track_cols {
+        if scale != 1.0 {
+            notes.push(format!("column '{}' is in mm: read as µm (×1000)", clip(&t.columns[i])));
+        }
     }
     let circumference_mm = match (position, diameter_mm) {
         (Position::ArcMm, None) => {
@@ -81,9 +176,26 @@ pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile
     if t.rows.is_empty() && problems.is_empty() {
         return Err(bad("the profile has a header but no rows".into()));
     }
+    let unit = match position {
+        Position::AngleDeg => "°",
+        Position::AngleRad => " rad",
+        Position::ArcMm => " mm",
+    };
+    let to_deg = |pos: f64| match (position, circumference_mm) {
+        (Position::ArcMm, Some(c)) => pos / c * 360.0,
+        (Position::AngleRad, _) => pos.to_degrees(),
+        _ => pos,
+    };
+    let from_deg = |deg: f64| match (position, circumference_mm) {
+        (Position::ArcMm, Some(c)) => deg / 360.0 * c,
+        (Position::AngleRad, _) => deg.to_radians(),
+        _ => deg,
+    };
+    let (lo, hi) = (from_deg(-360.0), from_deg(MAX_SPAN_DEG));
     let mut angles = Vec::with_capacity(t.rows.len());
     let mut devs = vec![Vec::with_capacity(t.rows.len()); track_cols.len()];
     let mut seen: std::collections::HashMap<u64, u64> = std::collections::HashMap::new();
+    let mut first_angle: Option<f64> = None;
     'rows: for row in &t.rows {
         let mut num = |i: usize| -> Option<f64> {
             let c = row.cells[i].as_str();
@@ -102,37 +214,68 @@ pub fn parse_csv(text: &str, diameter_mm: Option<f64>) -> Result<MeasuredProfile
         };
         let Some(pos) = num(pos_col) else { continue };
         let mut vals = Vec::with_capacity(track_cols.len());
-        for &c in &track_cols {
-            match num(c) {
-                Some(v) => vals.push(v),
-                None => continue 'rows,
+        for &(c, scale) in &track_cols {
+            let Some(v) = num(c) else { continue 'rows };
+            let um = v * scale;
+            if um.abs() > MAX_DEVIATION_UM {
+                let shown = if scale == 1.0 { format!("{} µm", clip(&row.cells[c])) } else { format!("{} mm", clip(&row.cells[c])) };
+                problems.line(
+                    row.line,
+                    format!(
+                        "column '{}': a deviation must lie within ±{} mm (±{MAX_DEVIATION_UM} µm), got {shown}: is it the radius itself, or in another unit than the column's name says?",
+                        t.columns[c],
+                        MAX_DEVIATION_UM / 1000.0
+                    ),
+                );
+                continue 'rows;
             }
+            vals.push(um);
         }
-        let angle = match circumference_mm {
-            Some(c) if position == Position::ArcMm => pos / c * 360.0,
-            _ => pos,
-        };
-        if angle < 0.0 {
-            problems.line(row.line, format!("the position must be 0 or more, got {pos}"));
-        } else if angle >= 360.0 * MAX_REVOLUTIONS as f64 + 1e-9 {
-            problems.line(row.line, format!("position {pos} is beyond {MAX_REVOLUTIONS} revolutions, the limit"));
-        } else if let Some(first) = seen.insert(angle.to_bits(), row.line) {
-            problems.line(row.line, format!("position {pos} repeats line {first}"));
-        } else {
-            angles.push(angle);
-            for (k, v) in vals.into_iter().enumerate() {
-                devs[k].push(v);
-            }
+        // −0 and 0 are the same place.
+        let angle = to_deg(pos) + 0.0;
+        if !(-360.0..=MAX_SPAN_DEG).contains(&angle) || !angle.is_finite() {
+            problems.line(
+                row.line,
+                format!("position {}{unit} is outside {}{unit} … {}{unit} (−1 to {MAX_REVOLUTIONS} revolutions)", clip(&row.cells[pos_col]), fmt_g(lo), fmt_g(hi)),
+            );
+            continue;
+        }
+        if let Some(first) = seen.insert(angle.to_bits(), row.line) {
+            problems.line(row.line, format!("position {} repeats line {first} (the same place twice): delete one of the rows", clip(&row.cells[pos_col])));
+            continue;
+        }
+        first_angle = Some(first_angle.map_or(angle, |a: f64| a.min(angle)));
+        angles.push(angle);
+        for (k, v) in vals.into_iter().enumerate() {
+            devs[k].push(v);
         }
     }
     problems.finish(&t)?;
+    if let Some(min) = first_angle {
+        let max = angles.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        if max - min > MAX_SPAN_DEG + 1e-9 {
+            return Err(bad(format!(
+                "the positions span {}{unit} ({:.0}°), more than {MAX_REVOLUTIONS} revolutions, the limit",
+                fmt_g(from_deg(max) - from_deg(min)),
+                max - min
+            )));
+        }
+    }
     Ok(MeasuredProfile {
         position,
-        tracks: track_cols.iter().map(|&i| t.columns[i].clone()).collect(),
+        tracks: track_cols.iter().map(|&(i, _)| t.columns[i].clone()).collect(),
         angles_deg: angles,
         deviations_um: devs,
-        notes: t.notes.clone(),
+        notes,
+        arc_diameter_mm: if position == Position::ArcMm { diameter_mm } else { None },
     })
+}
+
+/// A number as a message shows it: at most 4 significant decimals, no trailing zeros.
+fn fmt_g(x: f64) -> String {
+    let s = format!("{x:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.to_string() }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -161,6 +304,36 @@ pub struct SpectrumReport {
     pub notes: Vec<String>,
 }
 
+/// The widest gap between the samples of one revolution, degrees.
+struct Gap {
+    deg: f64,
+    from: f64,
+    to: f64,
+    /// The typical spacing of the revolution's samples.
+    median_step: f64,
+}
+
+/// What a profile that does not cover its revolution suggests about its positions.
+fn coverage_hint(profile: &MeasuredProfile, a0: f64) -> String {
+    let a1 = profile.angles_deg.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    match (profile.position, profile.arc_diameter_mm) {
+        (Position::ArcMm, Some(d)) => {
+            let c = std::f64::consts::PI * d;
+            format!(
+                " (the arc lengths run from {} to {} mm; at the diameter given, {} mm, one revolution is {} mm: check the diameter)",
+                fmt_g(a0 / 360.0 * c),
+                fmt_g(a1 / 360.0 * c),
+                fmt_g(d),
+                fmt_g(c)
+            )
+        }
+        (Position::AngleDeg, _) if a1 - a0 <= 6.3 && a1 > 3.0 => {
+            format!(" (the angles run from {} to {} only: are they radians? name the column angle_rad)", fmt_g(a0), fmt_g(a1))
+        }
+        _ => String::new(),
+    }
+}
+
 /// Spectrum of every track of a measured profile.
 pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f64>) -> Result<SpectrumReport, Errors> {
     if !(1..=MAX_ORDER).contains(&max_order) {
@@ -170,21 +343,63 @@ pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f
         DIAMETER_MM.check("diameter_mm", d)?;
     }
     let mut notes = profile.notes.clone();
-    // Revolution k holds angles in [360 k, 360 (k + 1)); a lone last point at
-    // exactly 360 k closes revolution k − 1 (the same place on the wheel).
-    let mut revs = profile.angles_deg.iter().map(|a| (a / 360.0).floor() as usize).max().unwrap_or(0) + 1;
-    let last_start = 360.0 * (revs - 1) as f64;
-    let lone_closing = revs > 1 && profile.angles_deg.iter().filter(|&&a| a >= last_start).all(|&a| a == last_start);
-    if lone_closing {
-        revs -= 1;
-        notes.push(format!("the sample at {last_start}° closes revolution {revs} and is counted there"));
+    if profile.angles_deg.is_empty() || profile.deviations_um.iter().any(|d| d.len() != profile.angles_deg.len()) {
+        return Err(bad("the profile has no samples".into()));
     }
-    let need = (2 * max_order as usize + 1).max(8);
+    // Revolution k holds the angles a0 + [360 k, 360 (k + 1)), a0 the smallest
+    // angle (0 for most files, −180 for a −180 … 180 export).
+    let a0 = profile.angles_deg.iter().copied().fold(f64::INFINITY, f64::min);
+    let rev_of = |a: f64| ((a - a0) / 360.0).floor().clamp(0.0, MAX_REVOLUTIONS as f64 + 1.0) as usize;
+    let mut revs = profile.angles_deg.iter().map(|&a| rev_of(a)).max().unwrap_or(0) + 1;
     let mut per_rev: Vec<Vec<usize>> = vec![Vec::new(); revs];
     for (i, &a) in profile.angles_deg.iter().enumerate() {
-        let k = ((a / 360.0).floor() as usize).min(revs - 1);
-        per_rev[k].push(i);
+        per_rev[rev_of(a)].push(i);
     }
+    // The place on the wheel, 0 ≤ θ < 360°, and the widest gap between the places
+    // of a revolution's samples (the wrap from the last to the first included).
+    let place = |a: f64| {
+        let p = a.rem_euclid(360.0);
+        if p >= 360.0 { 0.0 } else { p }
+    };
+    let gap_of = |idx: &[usize]| -> Gap {
+        let mut p: Vec<f64> = idx.iter().map(|&i| place(profile.angles_deg[i])).collect();
+        p.sort_by(f64::total_cmp);
+        let mut g = Gap { deg: 360.0 + p[0] - p[p.len() - 1], from: p[p.len() - 1], to: p[0], median_step: 0.0 };
+        let mut steps: Vec<f64> = p.windows(2).map(|w| w[1] - w[0]).collect();
+        for w in p.windows(2) {
+            if w[1] - w[0] > g.deg {
+                g = Gap { deg: w[1] - w[0], from: w[0], to: w[1], median_step: 0.0 };
+            }
+        }
+        steps.push(360.0 + p[0] - p[p.len() - 1]);
+        steps.sort_by(f64::total_cmp);
+        g.median_step = steps[steps.len() / 2];
+        g
+    };
+    // Resolving order N needs no gap wider than half its wavelength, 180°/N.
+    let max_gap = 180.0 / f64::from(max_order);
+    // A last revolution that does not cover the wheel repeats the start of the
+    // first (a device's overlap past 360°, a closing point): dropped, with a note.
+    if revs > 1 && gap_of(&per_rev[revs - 1]).deg > max_gap {
+        let last = per_rev.pop().unwrap_or_default();
+        revs -= 1;
+        let start = a0 + 360.0 * revs as f64;
+        let (lo, hi) = last.iter().map(|&i| profile.angles_deg[i]).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), a| (l.min(a), h.max(a)));
+        if last.len() == 1 && lo == start {
+            notes.push(format!("the sample at {}° closes revolution {revs}: the same place as {}°, not counted again", fmt_g(start), fmt_g(a0)));
+        } else {
+            let s = if last.len() == 1 { "" } else { "s" };
+            notes.push(format!(
+                "the {} sample{s} from {}° to {}° go on past {revs} whole revolution{} (the same places as from {}°: a measuring device's overlap) and are dropped",
+                last.len(),
+                fmt_g(lo),
+                fmt_g(hi),
+                if revs == 1 { "" } else { "s" },
+                fmt_g(a0)
+            ));
+        }
+    }
+    let need = (2 * max_order as usize + 1).max(8);
     for (k, idx) in per_rev.iter().enumerate() {
         if idx.len() < need {
             return Err(bad(format!(
@@ -193,23 +408,39 @@ pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f
                 idx.len()
             )));
         }
+        let g = gap_of(idx);
+        if g.deg > max_gap {
+            let can = (180.0 / g.deg).floor();
+            let lower = if can >= 1.0 { format!(", or analyse orders up to {can} only") } else { String::new() };
+            return Err(bad(format!(
+                "revolution {} does not cover the wheel: its samples cover {}° of 360°, the largest gap is {}° (from {}° to {}°); resolving order {max_order} needs no gap wider than {}° (half its wavelength){}: give a whole revolution{lower}",
+                k + 1,
+                fmt_g(360.0 - g.deg),
+                fmt_g(g.deg),
+                fmt_g(g.from),
+                fmt_g(g.to),
+                fmt_g(max_gap),
+                coverage_hint(profile, a0)
+            )));
+        }
+        if g.deg > 3.0 * g.median_step && g.deg > 1.0 {
+            notes.push(format!(
+                "revolution {} has a gap of {}° from {}° to {}° (the samples are otherwise {}° apart): interpolated across",
+                k + 1,
+                fmt_g(g.deg),
+                fmt_g(g.from),
+                fmt_g(g.to),
+                fmt_g(g.median_step)
+            ));
+        }
     }
-    // Each revolution's samples, angles within the revolution, sorted.
+    // Each revolution's samples, by their place on the wheel, sorted.
     let rev_samples = |t: usize| -> Vec<Vec<(f64, f64)>> {
         per_rev
             .iter()
-            .enumerate()
-            .map(|(k, idx)| {
-                let mut s: Vec<(f64, f64)> =
-                    idx.iter().map(|&i| (profile.angles_deg[i] - 360.0 * k as f64, profile.deviations_um[t][i])).collect();
-                // The closing sample sits at 360° of its revolution: the same place as 0°.
-                for p in s.iter_mut() {
-                    if p.0 >= 360.0 {
-                        p.0 -= 360.0;
-                    }
-                }
+            .map(|idx| {
+                let mut s: Vec<(f64, f64)> = idx.iter().map(|&i| (place(profile.angles_deg[i]), profile.deviations_um[t][i])).collect();
                 s.sort_by(|a, b| a.0.total_cmp(&b.0));
-                s.dedup_by(|a, b| a.0 == b.0);
                 s
             })
             .collect()
@@ -318,6 +549,27 @@ pub fn parse_alarms(text: &str) -> Result<Vec<Alarm>, Errors> {
         out.push(Alarm { order_min: a, order_max: b, level_db: level });
     }
     Ok(out)
+}
+
+/// Refuses alarms on orders the analysis does not reach: an alarm on orders above
+/// `max_order` would never sound, so its silence would read as "no exceedance".
+/// `max_order_name` names the input that sets the highest order
+/// (`--max-order`, "the highest order").
+pub fn check_alarms(alarms: &[Alarm], max_order: u32, max_order_name: &str) -> Result<(), Error> {
+    match alarms.iter().find(|a| a.order_max > max_order) {
+        None => Ok(()),
+        Some(a) => {
+            let orders = if a.order_min == a.order_max { format!("order {}", a.order_min) } else { format!("orders {}-{}", a.order_min, a.order_max) };
+            Err(Error::new(
+                "alarms",
+                format!(
+                    "the alarm on {orders} ({} dB) reaches above the orders analysed, 1 to {max_order} ({max_order_name} {max_order}): raise {max_order_name} to at least {} (at most {MAX_ORDER}) or keep the alarm's orders within 1-{max_order}",
+                    fmt_g(a.level_db),
+                    a.order_max
+                ),
+            ))
+        }
+    }
 }
 
 /// Orders whose level is above the operator's alarm for them.
@@ -440,7 +692,12 @@ impl ProfileForm {
             }),
         };
         let alarms = match parse_alarms(&get(FORM_ALARMS).unwrap_or_else(|| DEFAULT_ALARMS.to_string())) {
-            Ok(a) => a,
+            Ok(a) => {
+                if let Err(e) = check_alarms(&a, max_order, "the highest order") {
+                    errors.push(Error { field: FORM_ALARMS.to_string(), ..e });
+                }
+                a
+            }
             Err(e) => {
                 errors.extend(e.0.into_iter().map(|x| Error { field: FORM_ALARMS.to_string(), ..x }));
                 Vec::new()
@@ -465,10 +722,10 @@ pub struct ProfileAnalysis {
     pub orders_csv: String,
 }
 
-/// The measured-wheel job: the profile file's text (at most [`table::MAX_BYTES`], checked by the reader),
+/// The measured-wheel job: the profile file's bytes (at most [`table::MAX_BYTES`], checked by the reader),
 /// the form, and the calculator's input for the predicted orders.
-pub fn analyse(text: &str, form: &ProfileForm, calculator: &crate::app::calculator::CalculatorInput) -> Result<ProfileAnalysis, Errors> {
-    let measured = parse_csv(text, Some(form.diameter_mm))?;
+pub fn analyse(bytes: impl AsRef<[u8]>, form: &ProfileForm, calculator: &crate::app::calculator::CalculatorInput) -> Result<ProfileAnalysis, Errors> {
+    let measured = parse_csv(bytes, Some(form.diameter_mm))?;
     let spectrum = spectrum(&measured, form.max_order, Some(form.diameter_mm))?;
     let predicted = predicted_orders(calculator, form.diameter_mm)?;
     let exceedances = exceedances(&spectrum.orders, &form.alarms);

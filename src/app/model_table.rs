@@ -187,7 +187,15 @@ impl ModelTable {
 /// JSON does not parse on a line with a number written with a decimal comma
 /// (`"length_m": 0,5`), that cause. Every error's field is the model's path
 /// (`shaft[3].length_m`) or `model`.
-pub fn read_model_file(text: &str) -> Result<RotorModel, Errors> {
+///
+/// The file's bytes (or text) are decoded as the tables' are ([`table::decode`]):
+/// UTF-8 with or without a byte-order mark, UTF-16 with one; at most
+/// [`crate::limits::MAX_MODEL_FILE_BYTES`].
+pub fn read_model_file(bytes: impl AsRef<[u8]>) -> Result<RotorModel, Errors> {
+    let bytes = bytes.as_ref();
+    crate::limits::check_model_file_size(bytes.len() as f64)?;
+    let (text, _) = table::decode("model", "model", bytes)?;
+    let text: &str = &text;
     RotorModel::from_json(text).map_err(|e| {
         let mut e = table::capped("model", "model", e);
         if let Err(json) = serde_json::from_str::<serde_json::Value>(text) {

@@ -37,11 +37,12 @@ impl RecordInput {
     }
 }
 
-/// Parses a records CSV (a spreadsheet's export too: [`table`]). A file that
-/// fails gives at most [`table::MAX_LINE_ERRORS`] line errors, the count of the
-/// rest and the likely cause, each under `field`.
-pub fn parse_csv(field: &str, text: &str) -> Result<Vec<RecordInput>, Errors> {
-    let (t, mut problems) = table::parse(field, "field records", text)?;
+/// Parses a records CSV file's bytes (or text), a spreadsheet's export too
+/// ([`table`]); two columns of one name (`order` and `Order`) are an error naming
+/// both. A file that fails gives at most [`table::MAX_LINE_ERRORS`] line errors,
+/// the count of the rest and the likely cause, each under `field`.
+pub fn parse_csv(field: &str, bytes: impl AsRef<[u8]>) -> Result<Vec<RecordInput>, Errors> {
+    let (t, mut problems) = table::parse(field, "field records", bytes)?;
     let cols = t.require(&["diameter_mm", "speed_kmh", "order"], HEADER)?;
     let (id, iv, io) = (cols[0], cols[1], cols[2]);
     if t.rows.is_empty() && problems.is_empty() {

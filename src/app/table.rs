@@ -1,30 +1,40 @@
 //! Reading the small numeric CSV files people bring (profiles, fleets, field
-//! records), and the one way a file that fails is reported.
+//! records), and the one way a file that fails is reported (docs/inputs.md).
 //!
-//! **What is read.** A header line naming the columns, then rows. The columns
-//! are separated by commas, semicolons or tabs: the one of the three the header
-//! holds most often (ties: tab, then semicolon), or the one an Excel `sep=;`
-//! first line names. Cells may be wrapped in double quotes (`""` is a quote; a
-//! delimiter inside quotes belongs to the cell). A number may have a decimal
-//! comma instead of a point (`0,5`, [`crate::limits::parse_number`]): in a
-//! semicolon or tab file, and in a quoted cell of a comma file; an unquoted
-//! `0,5` in a comma file is two cells, and the report says so. Accepted as a
-//! spreadsheet writes them: a UTF-8 byte-order mark, CRLF or CR line ends,
-//! blank lines and lines of empty cells (`;;`), lines starting with `#`,
-//! trailing empty columns (`;;` at the end of every line), and one units row
-//! right after the header (`deg;µm`: no number in it, every cell a unit),
-//! which is skipped and noted. Column names are matched ignoring case, and
-//! spaces, hyphens and brackets around a unit: `Diameter [mm]` is `diameter_mm`,
-//! `Speed (km/h)` is `speed_kmh`, `Angle [°]` is `angle_deg`, `µm` is `um`.
+//! **Bytes to text** ([`decode`]). The readers take the file's bytes: UTF-8 with
+//! or without a byte-order mark, UTF-16 with its mark (little- or big-endian;
+//! without one when every other byte of the start is zero), and a file that is
+//! not valid UTF-8 as Windows-1252 (which holds Latin-1: `°`, `µ` of an old
+//! Excel or a measuring device's export), with a note saying so. CR, LF and CRLF
+//! line ends all count as line ends, and line numbers are the file's.
+//!
+//! **What is read.** A header line naming the columns, then rows, read by the
+//! `csv` crate (RFC 4180: a cell in double quotes may hold the delimiter, `""` is
+//! a quote, a quoted cell may span lines). The columns are separated by commas,
+//! semicolons or tabs: the one of the three the header holds most often outside
+//! quotes (ties: tab, then semicolon), or the one an Excel `sep=;` first line
+//! names. A number may have a decimal comma instead of a point (`0,5`,
+//! [`crate::limits::parse_number`]): in a semicolon or tab file, and in a quoted
+//! cell of a comma file; an unquoted `0,5` in a comma file is two cells, and the
+//! report says so. Accepted as a spreadsheet writes them: blank lines and lines
+//! of empty cells (`;;`), lines starting with `#`, trailing empty columns (`;;`
+//! at the end of every line), and one units row right after the header
+//! (`deg;µm`: no number in it, every cell a unit), which is skipped and noted,
+//! its units added to the names of the columns that have none (`Angle` over `°`
+//! is `angle_deg`). Column names are matched ignoring case, and spaces, hyphens
+//! and brackets around a unit: `Diameter [mm]` is `diameter_mm`, `Speed (km/h)`
+//! is `speed_kmh`, `Angle [°]` is `angle_deg`, `µm` is `um`. Two columns of the
+//! same matched name are an error when the reader uses that name
+//! ([`Table::column`]): never the first of them silently.
 //!
 //! **What a failed file says** ([`FileErrors`]): at most [`MAX_LINE_ERRORS`]
 //! line errors (the first, with the file's own 1-based line numbers), then
 //! "… and N more lines with errors", then one sentence on the likely cause when
 //! the errors show one: decimal commas in a comma file, a thousands separator,
 //! units in the cells, text in a numeric column, empty cells, rows that do not
-//! match the header, a missing or misspelt header, columns separated by spaces,
-//! a UTF-16 file. Every error carries the reader's field (`profile`, `fleet`,
-//! `records`), so the page shows them under the file.
+//! match the header, a missing or misspelt header, columns separated by spaces.
+//! Every error carries the reader's field (`profile`, `fleet`, `records`), so the
+//! page shows them under the file.
 
 use crate::error::{Error, Errors};
 use crate::limits::{clip, parse_number};
@@ -41,12 +51,16 @@ pub const MAX_LINE_ERRORS: usize = 5;
 #[derive(Debug, Clone)]
 pub struct Table {
     pub columns: Vec<String>,
+    /// The columns' names as compared ([`normalise`]), with a units row's unit
+    /// added to a name that has none.
+    pub keys: Vec<String>,
     pub rows: Vec<Row>,
     /// The column delimiter found: ',', ';' or '\t'.
     pub delimiter: char,
     /// The header's line in the file.
     pub header_line: u64,
-    /// What the reader did that a user should know (a units row skipped).
+    /// What the reader did that a user should know (a units row skipped, the
+    /// file read as Windows-1252).
     pub notes: Vec<String>,
     field: String,
     /// Values in the first row that did not match the header's width, if any.
@@ -62,7 +76,7 @@ pub struct Row {
 /// A column name as compared: lower case; spaces, hyphens, dots and brackets
 /// as one '_'; '/' dropped; µ as u, ° as deg. `Diameter [mm]` is `diameter_mm`,
 /// `Speed (km/h)` is `speed_kmh`, `Angle [°]` is `angle_deg`.
-fn normalise(name: &str) -> String {
+pub fn normalise(name: &str) -> String {
     let mut out = String::new();
     for c in name.chars() {
         match c {
@@ -95,17 +109,61 @@ fn distance(a: &str, b: &str) -> usize {
 }
 
 impl Table {
-    /// Index of a column by name (see [`normalise`]), if the header has it.
+    /// Index of a column by name (see [`normalise`]), if the header has it (the
+    /// first, when two have the name: [`Table::column`] refuses that).
     pub fn find(&self, name: &str) -> Option<usize> {
         let want = normalise(name);
-        self.columns.iter().position(|c| c == name).or_else(|| self.columns.iter().position(|c| normalise(c) == want))
+        self.columns.iter().position(|c| c == name).or_else(|| self.keys.iter().position(|c| *c == want))
+    }
+
+    /// Index of the column named `name`, if any; an error naming both columns when
+    /// two have that name once normalised (`Order` and `order`, `diameter_mm` and
+    /// `Diameter [mm]`): the reader cannot tell which one is meant.
+    pub fn column(&self, name: &str) -> Result<Option<usize>, Errors> {
+        let Some(i) = self.find(name) else { return Ok(None) };
+        self.unique(i)?;
+        Ok(Some(i))
+    }
+
+    /// Ok when no other column has column `i`'s name; otherwise the error naming both.
+    pub fn unique(&self, i: usize) -> Result<(), Errors> {
+        match (0..self.keys.len()).find(|&j| j != i && !self.keys[i].is_empty() && self.keys[j] == self.keys[i]) {
+            None => Ok(()),
+            Some(j) => {
+                let (a, b) = (i.min(j), i.max(j));
+                Err(Error::new(
+                    &self.field,
+                    format!(
+                        "line {}: columns {} ('{}') and {} ('{}') both name '{}': delete or rename one (the file does not say which to use)",
+                        self.header_line,
+                        a + 1,
+                        clip(&self.columns[a]),
+                        b + 1,
+                        clip(&self.columns[b]),
+                        clip(&self.keys[a])
+                    ),
+                )
+                .into())
+            }
+        }
+    }
+
+    /// A units row's cells: each unit is added to the name of a column that does
+    /// not end in it already (`angle` over `°` is `angle_deg`).
+    fn apply_units(&mut self, units: &[String]) {
+        for (key, unit) in self.keys.iter_mut().zip(units) {
+            let u = normalise(unit);
+            if !u.is_empty() && *key != u && !key.ends_with(&format!("_{u}")) {
+                *key = if key.is_empty() { u } else { format!("{key}_{u}") };
+            }
+        }
     }
 
     /// Indices of required columns, or one error naming every missing one, what the
     /// header has, `expected` (the header wanted, "wheel_id,diameter_mm,speed_kmh")
     /// and the likely cause.
     pub fn require(&self, names: &[&str], expected: &str) -> Result<Vec<usize>, Errors> {
-        let found: Vec<Option<usize>> = names.iter().map(|n| self.find(n)).collect();
+        let found: Vec<Option<usize>> = names.iter().map(|n| self.column(n)).collect::<Result<_, _>>()?;
         if found.iter().all(Option::is_some) {
             return Ok(found.into_iter().flatten().collect());
         }
@@ -210,39 +268,109 @@ fn delimiter_of(header: &str) -> char {
     }
 }
 
-/// The cells of one line, trimmed, quotes removed.
-fn split_cells(line: &str, delimiter: char) -> Vec<String> {
-    let mut cells = Vec::new();
-    let mut cur = String::new();
-    let mut quoted = false;
-    let mut was_quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        if quoted {
-            if c == '"' {
-                if chars.peek() == Some(&'"') {
-                    chars.next();
-                    cur.push('"');
-                } else {
-                    quoted = false;
-                }
-            } else {
-                cur.push(c);
-            }
-        } else if c == delimiter {
-            cells.push(cur.trim().to_string());
-            cur.clear();
-            was_quoted = false;
-        } else if c == '"' && !was_quoted && cur.trim().is_empty() {
-            quoted = true;
-            was_quoted = true;
-            cur.clear();
-        } else {
-            cur.push(c);
-        }
+/// Windows-1252's characters for the bytes 0x80–0x9F, as the WHATWG Encoding
+/// Standard maps them (index-windows-1252; the five bytes it leaves undefined map
+/// to the C1 control of the same number, as browsers do). Every other byte is
+/// the Unicode character of the same number (ISO-8859-1).
+const WINDOWS_1252_80_9F: [char; 32] = [
+    '\u{20AC}', '\u{0081}', '\u{201A}', '\u{0192}', '\u{201E}', '\u{2026}', '\u{2020}', '\u{2021}', '\u{02C6}', '\u{2030}', '\u{0160}',
+    '\u{2039}', '\u{0152}', '\u{008D}', '\u{017D}', '\u{008F}', '\u{0090}', '\u{2018}', '\u{2019}', '\u{201C}', '\u{201D}', '\u{2022}',
+    '\u{2013}', '\u{2014}', '\u{02DC}', '\u{2122}', '\u{0161}', '\u{203A}', '\u{0153}', '\u{009D}', '\u{017E}', '\u{0178}',
+];
+
+/// Bytes read as Windows-1252 (which includes Latin-1's printable characters).
+fn windows_1252(bytes: &[u8]) -> String {
+    bytes
+        .iter()
+        .map(|&b| if (0x80..0xA0).contains(&b) { WINDOWS_1252_80_9F[usize::from(b - 0x80)] } else { char::from(b) })
+        .collect()
+}
+
+/// UTF-16 code units, little- or big-endian; an unpaired surrogate or an odd last
+/// byte reads as U+FFFD (a cell holding it is then "not a number").
+fn utf16(bytes: &[u8], little_endian: bool) -> String {
+    let units = bytes.chunks(2).map(|c| match (c, little_endian) {
+        ([a, b], true) => u16::from_le_bytes([*a, *b]),
+        ([a, b], false) => u16::from_be_bytes([*a, *b]),
+        _ => 0xFFFD,
+    });
+    char::decode_utf16(units).map(|r| r.unwrap_or('\u{FFFD}')).collect()
+}
+
+/// Whether bytes without a byte-order mark look like UTF-16 text: among the first
+/// 200 bytes, every other one zero (ASCII text in UTF-16). Some(true) little-endian.
+fn utf16_without_bom(bytes: &[u8]) -> Option<bool> {
+    let head = &bytes[..bytes.len().min(200) & !1];
+    if head.len() < 4 {
+        return None;
     }
-    cells.push(cur.trim().to_string());
-    cells
+    let zeros = |odd: usize| head.iter().skip(odd).step_by(2).filter(|&&b| b == 0).count();
+    let half = head.len() / 2;
+    if zeros(1) * 10 >= half * 9 && zeros(0) == 0 {
+        Some(true)
+    } else if zeros(0) * 10 >= half * 9 && zeros(1) == 0 {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// A file's bytes as text, and how they were read when it was not plain UTF-8:
+/// UTF-8 with or without a byte-order mark; UTF-16 little- or big-endian with its
+/// mark (Excel's "Unicode text"), or without one when every other byte of its
+/// start is zero; anything else that is not valid UTF-8 as Windows-1252, the
+/// Western-European code page Excel and older measuring software write (its
+/// printable characters include all of Latin-1's: ° µ ä é). No library: the
+/// standard library's UTF-8 and UTF-16 decoders and the 32-entry WHATWG table
+/// above (docs/inputs.md, "Encodings"). `what` names the file ("profile"), and
+/// the error is under `field`. Too large a file is refused before it is decoded.
+pub fn decode<'a>(field: &str, what: &str, bytes: &'a [u8]) -> Result<(std::borrow::Cow<'a, str>, Option<String>), Errors> {
+    use std::borrow::Cow;
+    check_size(field, what, bytes.len() as f64)?;
+    let (text, note): (Cow<str>, Option<String>) = if let Some(rest) = bytes.strip_prefix(b"\xEF\xBB\xBF") {
+        match std::str::from_utf8(rest) {
+            Ok(t) => (Cow::Borrowed(t), None),
+            Err(e) => {
+                return Err(Error::new(
+                    field,
+                    format!(
+                        "the {what} file starts with UTF-8's byte-order mark but byte {} is not UTF-8: save it again as 'CSV UTF-8'",
+                        e.valid_up_to() + 4
+                    ),
+                )
+                .into())
+            }
+        }
+    } else if let Some(rest) = bytes.strip_prefix(b"\xFF\xFE") {
+        (Cow::Owned(utf16(rest, true)), Some("the file is UTF-16 (little-endian) text: read as such".to_string()))
+    } else if let Some(rest) = bytes.strip_prefix(b"\xFE\xFF") {
+        (Cow::Owned(utf16(rest, false)), Some("the file is UTF-16 (big-endian) text: read as such".to_string()))
+    } else if let Some(le) = utf16_without_bom(bytes) {
+        let order = if le { "little" } else { "big" };
+        (Cow::Owned(utf16(bytes, le)), Some(format!("the file is UTF-16 ({order}-endian) text without a byte-order mark: read as such")))
+    } else {
+        match std::str::from_utf8(bytes) {
+            Ok(t) => (Cow::Borrowed(t), None),
+            Err(e) => (
+                Cow::Owned(windows_1252(bytes)),
+                Some(format!("the file is not UTF-8 (byte {} is not): read as Windows-1252 (Latin-1)", e.valid_up_to() + 1)),
+            ),
+        }
+    };
+    let text = match text {
+        Cow::Borrowed(t) => Cow::Borrowed(t.strip_prefix('\u{feff}').unwrap_or(t)),
+        Cow::Owned(t) => Cow::Owned(t.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(t)),
+    };
+    // UTF-16 bytes that reached here as text already decoded as UTF-8 (a caller's
+    // `file.text()`): the mark became two U+FFFD and every other character a NUL.
+    if text.starts_with("\u{fffd}\u{fffd}") || text.chars().take(200).filter(|&c| c == '\0').count() > 2 {
+        return Err(Error::new(
+            field,
+            format!("the {what} file is UTF-16 text (Excel's 'Unicode text') read as UTF-8: give the file's bytes, or save it as 'CSV UTF-8' or 'CSV (semicolon separated)'"),
+        )
+        .into());
+    }
+    Ok((text, note))
 }
 
 /// Whether a cell reads as a unit: `mm`, `[deg]`, `(µm)`, `km/h`, `°`, `dB`, `m/s²`
@@ -256,60 +384,91 @@ fn looks_like_unit(cell: &str) -> bool {
         && c.chars().all(|x| x.is_ascii_alphabetic() || "µμΩ°%/·*^²³-_ .123".contains(x))
 }
 
-/// Parses CSV text (see the module's notes). `what` names the file in messages
-/// ("field records"). Rows whose width does not match the header are left out of
-/// the table and reported in the returned [`FileErrors`], where the reader adds
-/// its own complaints before [`FileErrors::finish`]. A file that cannot be read at
-/// all (empty, too large, UTF-16) is an error at once.
-pub fn parse(field: &str, what: &str, text: &str) -> Result<(Table, FileErrors), Errors> {
-    check_size(field, what, text.len() as f64)?;
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    if text.starts_with("\u{fffd}\u{fffd}") || text.chars().take(200).filter(|&c| c == '\0').count() > 2 {
-        return Err(Error::new(
-            field,
-            format!("the {what} file is UTF-16 text (Excel's 'Unicode text'): save it as 'CSV UTF-8' or 'CSV (semicolon separated)'"),
-        )
-        .into());
-    }
+/// Parses a CSV file's bytes (see the module's notes). `what` names the file in
+/// messages ("field records"). Rows whose width does not match the header are
+/// left out of the table and reported in the returned [`FileErrors`], where the
+/// reader adds its own complaints before [`FileErrors::finish`]. A file that
+/// cannot be read at all (empty, too large) is an error at once.
+pub fn parse(field: &str, what: &str, bytes: impl AsRef<[u8]>) -> Result<(Table, FileErrors), Errors> {
+    let (text, encoding_note) = decode(field, what, bytes.as_ref())?;
+    // One line end, so that the CSV reader's line numbers are the file's whatever
+    // ends it uses (it counts '\n' only): CRLF and a lone CR become LF.
+    let text = text.replace("\r\n", "\n").replace('\r', "\n");
+    let mut lines: Vec<&str> = text.split('\n').collect();
     let mut problems = FileErrors::new(field, what);
-    let mut table: Option<Table> = None;
+    // Comments and the Excel `sep=` line are blanked (the reader skips empty lines
+    // and the numbering stays the file's); the header line gives the delimiter.
     let mut forced: Option<char> = None;
+    let mut header_raw: Option<&str> = None;
+    let mut blanked = vec![false; lines.len()];
+    for (i, raw) in lines.iter().enumerate() {
+        let body = raw.trim_matches(|c: char| c.is_whitespace() && c != '\t');
+        if body.starts_with('#') {
+            blanked[i] = true;
+            continue;
+        }
+        if body.trim().is_empty() || header_raw.is_some() {
+            continue;
+        }
+        if forced.is_none() {
+            if let Some(d) = body.strip_prefix("sep=").and_then(|d| d.chars().next()) {
+                forced = Some(d);
+                blanked[i] = true;
+                continue;
+            }
+        }
+        header_raw = Some(body);
+    }
+    let Some(header_raw) = header_raw else {
+        return Err(Error::new(field, format!("the {what} file is empty: expected a header line and rows")).into());
+    };
+    let delimiter = forced.unwrap_or_else(|| delimiter_of(header_raw));
+    for (l, b) in lines.iter_mut().zip(&blanked) {
+        if *b {
+            *l = "";
+        }
+    }
+    let cleaned = lines.join("\n");
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .delimiter(u8::try_from(delimiter).unwrap_or(b','))
+        .from_reader(cleaned.as_bytes());
+    let mut table: Option<Table> = None;
     let mut units_checked = false;
-    let lines: Box<dyn Iterator<Item = &str>> =
-        if text.contains('\n') { Box::new(text.split('\n')) } else { Box::new(text.split('\r')) };
-    for (i, raw) in lines.enumerate() {
-        let line = i as u64 + 1;
-        let body = raw.trim_matches(|c: char| c == '\r' || c.is_whitespace() && c != '\t');
-        if body.trim().is_empty() || body.starts_with('#') {
+    let mut record = csv::StringRecord::new();
+    loop {
+        match reader.read_record(&mut record) {
+            Ok(true) => {}
+            Ok(false) => break,
+            // The text is UTF-8 already and held in memory: nothing is expected here.
+            Err(e) => return Err(Error::new(field, format!("the {what} file cannot be read as CSV: {e}")).into()),
+        }
+        let line = record.position().map_or(0, csv::Position::line);
+        let mut cells: Vec<String> = record.iter().map(|c| c.trim().to_string()).collect();
+        if cells.iter().all(String::is_empty) {
             continue;
         }
         let Some(t) = table.as_mut() else {
-            if forced.is_none() {
-                if let Some(d) = body.strip_prefix("sep=").and_then(|d| d.chars().next()) {
-                    forced = Some(d);
-                    continue;
-                }
-            }
-            let delimiter = forced.unwrap_or_else(|| delimiter_of(body));
-            let mut columns: Vec<String> = split_cells(body, delimiter).into_iter().map(|c| c.to_lowercase()).collect();
+            let mut columns: Vec<String> = cells.into_iter().map(|c| c.to_lowercase()).collect();
             while columns.len() > 1 && columns.last().is_some_and(String::is_empty) {
                 columns.pop();
             }
+            let keys = columns.iter().map(|c| normalise(c)).collect();
+            let mut notes = Vec::new();
+            notes.extend(encoding_note.clone());
             table = Some(Table {
                 columns,
+                keys,
                 rows: Vec::new(),
                 delimiter,
                 header_line: line,
-                notes: Vec::new(),
+                notes,
                 field: field.to_string(),
                 first_row_width: None,
             });
             continue;
         };
-        let mut cells = split_cells(body, t.delimiter);
-        if cells.iter().all(String::is_empty) {
-            continue;
-        }
         let width = t.columns.len();
         if cells.len() > width && cells[width..].iter().all(String::is_empty) {
             cells.truncate(width);
@@ -318,11 +477,13 @@ pub fn parse(field: &str, what: &str, text: &str) -> Result<(Table, FileErrors),
             units_checked = true;
             if cells.len() == width && cells.iter().all(|c| c.is_empty() || looks_like_unit(c)) {
                 t.notes.push(format!("line {line} ({}) is read as a units row and skipped", clip(&cells.join(" "))));
+                t.apply_units(&cells);
                 continue;
             }
         }
         if cells.len() != width {
             t.first_row_width.get_or_insert(cells.len());
+            let body = lines.get((line as usize).wrapping_sub(1)).copied().unwrap_or_default();
             problems.width(line, &t.columns, t.delimiter, &cells, body);
             continue;
         }

@@ -153,7 +153,7 @@ impl CriticalDiameters {
 
 #[derive(Args)]
 pub struct EstimateFrequency {
-    /// Field records: a CSV file with the header diameter_mm,speed_kmh,order (mm, km/h, lobes) [required]
+    /// Field records: a CSV file with the header diameter_mm,speed_kmh,order (mm, km/h, lobes), or - for standard input [required]
     #[arg(long, value_name = "FILE.csv", allow_hyphen_values = true)]
     records: Option<String>,
 }
@@ -163,8 +163,9 @@ impl EstimateFrequency {
         let path = self.records.as_deref().ok_or_else(|| {
             Failure::new("--records is missing: give a CSV file with the header diameter_mm,speed_kmh,order")
         })?;
-        let bytes = std::fs::read(path).map_err(|e| Failure(format!("--records: cannot read '{path}': {e}")))?;
-        let text = String::from_utf8(bytes).map_err(|_| Failure(format!("--records: '{path}' is not UTF-8 text")))?;
+        let bytes = crate::common::read_limited("--records: ", "field records", path, wheel_polygon::app::table::MAX_BYTES)?;
+        let (text, _) = wheel_polygon::app::table::decode("records", "field records", &bytes)
+            .map_err(|e| Failure(format!("--records: {path}: {e}")))?;
         let report = calculator::estimate_csv(&text).map_err(|e| Failure(format!("--records: {path}: {e}")))?;
         emit(&report)
     }

@@ -85,22 +85,82 @@ pub fn print_line(text: &str) {
     let _ = writeln!(std::io::stdout().lock(), "{text}");
 }
 
-/// The text of the `what` file (profile, fleet) named as `command`'s positional argument.
-pub fn read_text(command: &str, what: &str, path: Option<&str>) -> Result<(String, String), Failure> {
-    let path = path.ok_or_else(|| Failure(format!("'{command}' needs a {what} file")))?;
-    let bytes = std::fs::read(path).map_err(|e| Failure(format!("cannot read {what} file '{path}': {e}")))?;
-    let text = String::from_utf8(bytes).map_err(|_| Failure(format!("{what} file '{path}' is not UTF-8 text")))?;
-    Ok((path.to_string(), text))
+/// The file a command-line argument names. The arguments reach the commands as
+/// text (main.rs converts them, a byte that is not UTF-8 becoming U+FFFD), so a
+/// name that does not exist as typed is looked up among the process's own
+/// arguments: the one that converts to `typed` (or `--option=typed`) is the
+/// file's true name, whatever its bytes.
+fn file_path(typed: &str) -> std::path::PathBuf {
+    let path = std::path::PathBuf::from(typed);
+    if !typed.contains('\u{fffd}') || path.exists() {
+        return path;
+    }
+    for arg in std::env::args_os().skip(1) {
+        if arg.to_string_lossy() == typed {
+            return arg.into();
+        }
+        #[cfg(unix)]
+        {
+            use std::os::unix::ffi::{OsStrExt, OsStringExt};
+            let bytes = arg.as_bytes();
+            if let Some(eq) = bytes.iter().position(|&b| b == b'=') {
+                if bytes.starts_with(b"--") && String::from_utf8_lossy(&bytes[eq + 1..]) == typed {
+                    return std::ffi::OsString::from_vec(bytes[eq + 1..].to_vec()).into();
+                }
+            }
+        }
+    }
+    path
 }
 
-/// The model file named as `command`'s positional argument, read and checked.
+/// The bytes of the `what` file at `path` (`-`: standard input), at most `limit`
+/// bytes: only `limit` + 1 bytes are ever read, so a 3 GB file or `/dev/zero` is
+/// refused at once, with the limit. The error names `path` (prefixed by `label`,
+/// the option that named the file, when there is one).
+pub fn read_limited(label: &str, what: &str, path: &str, limit: usize) -> Result<Vec<u8>, Failure> {
+    use std::io::Read;
+    let name = if path == "-" { "standard input".to_string() } else { format!("'{path}'") };
+    let fail = |m: String| Failure(format!("{label}{m}"));
+    let mut bytes = Vec::new();
+    let read = if path == "-" {
+        std::io::stdin().lock().take(limit as u64 + 1).read_to_end(&mut bytes)
+    } else {
+        let p = file_path(path);
+        if p.is_dir() {
+            return Err(fail(format!("cannot read {what} file {name}: it is a folder")));
+        }
+        std::fs::File::open(&p).and_then(|f| f.take(limit as u64 + 1).read_to_end(&mut bytes))
+    };
+    read.map_err(|e| fail(format!("cannot read {what} file {name}: {e}")))?;
+    if bytes.len() > limit {
+        return Err(fail(format!(
+            "the {what} file {name} is larger than {limit} bytes ({} MiB), the limit",
+            format_mib(limit)
+        )));
+    }
+    Ok(bytes)
+}
+
+fn format_mib(bytes: usize) -> String {
+    let m = bytes as f64 / (1024.0 * 1024.0);
+    if m.fract() == 0.0 { format!("{m:.0}") } else { format!("{m:.1}") }
+}
+
+/// The bytes of the `what` file (profile, fleet) named as `command`'s positional
+/// argument (`-`: standard input), at most the tables' limit; the readers decode them.
+pub fn read_text(command: &str, what: &str, path: Option<&str>) -> Result<(String, Vec<u8>), Failure> {
+    let path = path.ok_or_else(|| Failure(format!("'{command}' needs a {what} file (a path, or - for standard input)")))?;
+    let bytes = read_limited("", what, path, wheel_polygon::app::table::MAX_BYTES)?;
+    Ok((path.to_string(), bytes))
+}
+
+/// The model file named as `command`'s positional argument (`-`: standard input), read and checked.
 pub fn model(command: &str, path: Option<&str>) -> Result<RotorModel, Failure> {
     let path = path.ok_or_else(|| {
         Failure(format!("'{command}' needs a model file (wheel-polygon default-model > wheelset.json makes one)"))
     })?;
-    let bytes = std::fs::read(path).map_err(|e| Failure(format!("cannot read model file '{path}': {e}")))?;
-    let text = String::from_utf8(bytes).map_err(|_| Failure(format!("model file '{path}' is not UTF-8 text")))?;
-    wheel_polygon::app::model_table::read_model_file(&text).map_err(|e| with_path(path, e))
+    let bytes = read_limited("", "model", path, wheel_polygon::limits::MAX_MODEL_FILE_BYTES)?;
+    wheel_polygon::app::model_table::read_model_file(&bytes).map_err(|e| with_path(path, e))
 }
 
 /// A quantity `command` cannot do without, checked against its limit.

@@ -12,7 +12,7 @@ use crate::common::{emit, optional, read_text, to_json, with_default, with_path,
 
 #[derive(Args)]
 pub struct Spectrum {
-    /// The measured profile: CSV with a column angle_deg or arc_mm, then deviation_um and any further tracks, µm
+    /// The measured profile (- for standard input): CSV with a position column angle_deg, angle_rad or arc_mm and deviation columns by name, deviation_um or deviation_mm (further ones are further tracks)
     #[arg(value_name = "PROFILE.csv")]
     profile: Option<String>,
     #[arg(long, value_name = "N", allow_hyphen_values = true,
@@ -41,8 +41,16 @@ impl Spectrum {
             Some(t) => Some(DIAMETER_MM.parse("diameter-mm", t)?),
             None => None,
         };
-        let (path, text) = read_text("spectrum", "profile", self.profile.as_deref())?;
-        let measured = profile::parse_csv(&text, diameter).map_err(|e| with_path(&path, e))?;
+        let alarms = match self.alarms.as_deref() {
+            Some(a) => {
+                let alarms = profile::parse_alarms(a)?;
+                profile::check_alarms(&alarms, max_order, "--max-order")?;
+                Some(alarms)
+            }
+            None => None,
+        };
+        let (path, bytes) = read_text("spectrum", "profile", self.profile.as_deref())?;
+        let measured = profile::parse_csv(&bytes, diameter).map_err(|e| with_path(&path, e))?;
         let report = profile::spectrum(&measured, max_order, diameter)?;
         let mut out = to_json(&report)?;
         // The resampled profiles (720 points a track) stay out of the command line's answer.
@@ -53,8 +61,7 @@ impl Spectrum {
                 }
             }
         }
-        if let Some(a) = self.alarms.as_deref() {
-            let alarms = profile::parse_alarms(a)?;
+        if let Some(alarms) = alarms {
             out["alarms"] = serde_json::to_value(&alarms).unwrap_or_default();
             out["exceedances"] = serde_json::to_value(profile::exceedances(&report.orders, &alarms)).unwrap_or_default();
         }
@@ -64,7 +71,7 @@ impl Spectrum {
 
 #[derive(Args)]
 pub struct Fleet {
-    /// The fleet table: CSV with the columns wheel_id,diameter_mm,speed_kmh[,measured_order,measured_level_db]
+    /// The fleet table (- for standard input): CSV with the columns wheel_id,diameter_mm,speed_kmh[,measured_order,measured_level_db]
     #[arg(value_name = "FLEET.csv")]
     fleet: Option<String>,
     #[arg(long, value_name = "HZ", allow_hyphen_values = true,
@@ -74,9 +81,9 @@ pub struct Fleet {
 
 impl Fleet {
     pub fn run(&self) -> Result<(), Failure> {
-        let (path, text) = read_text("fleet", "fleet", self.fleet.as_deref())?;
+        let (path, bytes) = read_text("fleet", "fleet", self.fleet.as_deref())?;
         let f = optional("frequency-hz", &FREQUENCY_HZ, self.frequency_hz.as_deref(), DEFAULT_FREQUENCY_HZ)?;
-        let wheels = fleet::parse_csv(&text).map_err(|e| with_path(&path, e))?;
+        let wheels = fleet::parse_csv(&bytes).map_err(|e| with_path(&path, e))?;
         emit(&fleet::fleet(&wheels, f)?)
     }
 }
