@@ -129,7 +129,9 @@ export function initMeasured(wp, calc) {
       fileFailed(file.name);
       return;
     }
-    st.text = await file.text();
+    // The file's bytes: the module decodes them as the command line does (UTF-8 with or
+    // without a byte-order mark, UTF-16, Windows-1252; docs/inputs.md).
+    st.text = new Uint8Array(await file.arrayBuffer());
     st.name = file.name;
     run();
   }
@@ -216,7 +218,13 @@ export function initFleet(wp, calc) {
       showFileErrors($('fleet-err'), `${file.name} was not read.`, messages(err));
       return;
     }
-    $('fleet-text').value = await file.text();
+    try {
+      // Decoded as the command line decodes it (UTF-16, Windows-1252 too), for the editable box.
+      $('fleet-text').value = wp.decodeTableFile(new Uint8Array(await file.arrayBuffer()), 'fleet');
+    } catch (err) {
+      showFileErrors($('fleet-err'), `${file.name} was not read.`, messages(err));
+      return;
+    }
     run();
   });
   $('fleet-export').addEventListener('click', () => { if (st.table) calc.download('fleet.csv', st.table.csv(), 'text/csv'); });

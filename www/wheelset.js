@@ -270,7 +270,7 @@ export function initWheelset(wp, calc) {
     if (!file) return;
     try {
       wp.checkModelFileSize(file.size);
-      st.table = wp.modelTableFromJson(await file.text());
+      st.table = wp.modelTableFromJson(new Uint8Array(await file.arrayBuffer()));
     } catch (err) {
       showModelError(err);
       return;

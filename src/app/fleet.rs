@@ -123,6 +123,10 @@ pub fn parse_csv(bytes: impl AsRef<[u8]>) -> Result<Vec<WheelInput>, Errors> {
             problems.line(row.line, format!("wheel_id '{}' is {chars} characters long; the limit is {MAX_WHEEL_ID_CHARS}", clip(id)));
             continue;
         }
+        if id.chars().any(char::is_control) {
+            problems.line(row.line, format!("wheel_id '{}' holds a line break, a tab or another control character: one line of text per ID", clip(&id.escape_debug().to_string())));
+            continue;
+        }
         if let Some(first) = seen.get(id) {
             problems.line(row.line, format!("wheel_id '{}' is given twice (lines {first} and {}): each wheel once", clip(id), row.line));
             continue;

@@ -17,7 +17,8 @@
 //! [`crate::limits::parse_number`]): in a semicolon or tab file, and in a quoted
 //! cell of a comma file; an unquoted `0,5` in a comma file is two cells, and the
 //! report says so. Accepted as a spreadsheet writes them: blank lines and lines
-//! of empty cells (`;;`), lines starting with `#`, trailing empty columns (`;;`
+//! of empty cells (`;;`), lines starting with `#` (before the header; after it,
+//! only one that is not a row: an unquoted ID `#12` is data), trailing empty columns (`;;`
 //! at the end of every line), and one units row right after the header
 //! (`deg;µm`: no number in it, every cell a unit), which is skipped and noted,
 //! its units added to the names of the columns that have none (`Angle` over `°`
@@ -402,6 +403,9 @@ pub fn parse(field: &str, what: &str, bytes: impl AsRef<[u8]>) -> Result<(Table,
     let mut header_raw: Option<&str> = None;
     let mut blanked = vec![false; lines.len()];
     for (i, raw) in lines.iter().enumerate() {
+        if header_raw.is_some() {
+            break;
+        }
         let body = raw.trim_matches(|c: char| c.is_whitespace() && c != '\t');
         if body.starts_with('#') {
             blanked[i] = true;
@@ -429,6 +433,7 @@ pub fn parse(field: &str, what: &str, bytes: impl AsRef<[u8]>) -> Result<(Table,
         }
     }
     let cleaned = lines.join("\n");
+    let newlines: Vec<usize> = cleaned.bytes().enumerate().filter(|&(_, b)| b == b'\n').map(|(i, _)| i).collect();
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
@@ -444,7 +449,13 @@ pub fn parse(field: &str, what: &str, bytes: impl AsRef<[u8]>) -> Result<(Table,
             // The text is UTF-8 already and held in memory: nothing is expected here.
             Err(e) => return Err(Error::new(field, format!("the {what} file cannot be read as CSV: {e}")).into()),
         }
-        let line = record.position().map_or(0, csv::Position::line);
+        // The record's first line: the reader's own position counts from the end of
+        // the previous record, so the blank lines before this one are skipped here.
+        let line = record.position().map_or(0, |p| {
+            let start = usize::try_from(p.byte()).unwrap_or(usize::MAX).min(cleaned.len());
+            let skip = cleaned.as_bytes()[start..].iter().take_while(|&&b| b == b'\n').count();
+            1 + newlines.partition_point(|&n| n < start + skip) as u64
+        });
         let mut cells: Vec<String> = record.iter().map(|c| c.trim().to_string()).collect();
         if cells.iter().all(String::is_empty) {
             continue;
@@ -472,6 +483,14 @@ pub fn parse(field: &str, what: &str, bytes: impl AsRef<[u8]>) -> Result<(Table,
         let width = t.columns.len();
         if cells.len() > width && cells[width..].iter().all(String::is_empty) {
             cells.truncate(width);
+        }
+        // After the header, a line starting with '#' is a comment only when it is
+        // not a row: a wheel ID '#12' that a CSV writer left unquoted is data.
+        if cells.len() != width && cells.first().is_some_and(|c| c.starts_with('#')) {
+            if !t.notes.iter().any(|n| n.ends_with("skipped as comments")) {
+                t.notes.push(format!("line {line} and any later line that starts with '#' and is not a row are skipped as comments"));
+            }
+            continue;
         }
         if !units_checked {
             units_checked = true;

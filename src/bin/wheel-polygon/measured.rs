@@ -51,7 +51,9 @@ impl Spectrum {
         };
         let (path, bytes) = read_text("spectrum", "profile", self.profile.as_deref())?;
         let measured = profile::parse_csv(&bytes, diameter).map_err(|e| with_path(&path, e))?;
-        let report = profile::spectrum(&measured, max_order, diameter)?;
+        // The coverage of the file's positions is the file's problem: named by its path, not an option.
+        let report = profile::spectrum(&measured, max_order, diameter)
+            .map_err(|e| if e.0.iter().all(|x| x.field == "profile") { with_path(&path, e) } else { e.into() })?;
         let mut out = to_json(&report)?;
         // The resampled profiles (720 points a track) stay out of the command line's answer.
         if let Some(tracks) = out.get_mut("tracks").and_then(|t| t.as_array_mut()) {
