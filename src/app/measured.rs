@@ -27,6 +27,12 @@ pub const MAX_REVOLUTIONS: usize = 100;
 /// wheel flat a vehicle keeps running with, far beyond any out-of-roundness, and
 /// small enough that no sum of a profile overflows (docs/inputs.md, "Profile").
 pub const MAX_DEVIATION_UM: f64 = 10_000.0;
+/// Most degrees a profile's positions may go on past its whole revolutions, the
+/// overlap of a measuring device that records 0–365° (docs/inputs.md): such samples
+/// repeat places already measured and are dropped with a note; more is refused
+/// (half a revolution more is not an overlap but a partial revolution, or arc
+/// lengths on too small a diameter).
+pub const MAX_OVERLAP_DEG: f64 = 45.0;
 /// Most degrees a profile's positions may span: [`MAX_REVOLUTIONS`] turns.
 pub const MAX_SPAN_DEG: f64 = 360.0 * MAX_REVOLUTIONS as f64;
 const FIELD: &str = "profile";
@@ -385,12 +391,23 @@ pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f
         revs -= 1;
         let start = a0 + 360.0 * revs as f64;
         let (lo, hi) = last.iter().map(|&i| profile.angles_deg[i]).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), a| (l.min(a), h.max(a)));
+        let past = hi - start;
+        let hint = if profile.position == Position::ArcMm { coverage_hint(profile, a0) } else { String::new() };
+        if past > MAX_OVERLAP_DEG {
+            return Err(bad(format!(
+                "the positions go on {}° past {revs} whole revolution{} (to {}°, the first at {}°), more than a measuring device's overlap ({MAX_OVERLAP_DEG}° at most){hint}: give whole revolutions",
+                fmt_g(past),
+                if revs == 1 { "" } else { "s" },
+                fmt_g(hi),
+                fmt_g(a0)
+            )));
+        }
         if last.len() == 1 && lo == start {
             notes.push(format!("the sample at {}° closes revolution {revs}: the same place as {}°, not counted again", fmt_g(start), fmt_g(a0)));
         } else {
             let s = if last.len() == 1 { "" } else { "s" };
             notes.push(format!(
-                "the {} sample{s} from {}° to {}° go on past {revs} whole revolution{} (the same places as from {}°: a measuring device's overlap) and are dropped",
+                "the {} sample{s} from {}° to {}° go on past {revs} whole revolution{} (the same places as from {}°: a measuring device's overlap) and are dropped{hint}",
                 last.len(),
                 fmt_g(lo),
                 fmt_g(hi),
