@@ -245,13 +245,14 @@ impl FleetReport {
         }
     }
 
-    /// All wheels as CSV, in the fleet's order ([`rank`]), written by the `csv`
-    /// crate (RFC 4180: an ID with a comma, a quote or a leading '#' is quoted),
+    /// All wheels as CSV, in the fleet's order ([`rank`]), written by `csv-core`,
+    /// the `csv` crate's RFC 4180 writer (an ID with a comma, a quote or a '#' is quoted),
     /// so that [`parse_csv`] reads it back to the same wheels: the diameter, the
     /// speed and the measured level at full precision.
     pub fn to_csv(&self) -> String {
         let head = format!("# fleet at f1 = {} Hz; risk 0-100 (docs/measured.md)\n", self.frequency_hz);
-        let mut w = csv::WriterBuilder::new().comment(Some(b'#')).from_writer(head.into_bytes());
+        let mut w = csv_core::WriterBuilder::new().comment(Some(b'#')).build();
+        let mut out = head.into_bytes();
         let o = |x: Option<f64>| x.map(|v| format!("{v:.2}")).unwrap_or_default();
         let n = |x: Option<u32>| x.map(|v| v.to_string()).unwrap_or_default();
         let mut rows: Vec<[String; 12]> = vec![[
@@ -276,11 +277,34 @@ impl FleetReport {
             ]);
         }
         for r in &rows {
-            // Writing to memory cannot fail.
-            let _ = w.write_record(r);
+            for (i, cell) in r.iter().enumerate() {
+                if i > 0 {
+                    write_all(&mut out, |buf| w.delimiter(buf));
+                }
+                let mut input = cell.as_bytes();
+                write_all(&mut out, |buf| {
+                    let (res, nin, nout) = w.field(input, buf);
+                    input = &input[nin..];
+                    (res, nout)
+                });
+            }
+            write_all(&mut out, |buf| w.terminator(buf));
         }
-        let bytes = w.into_inner().map(|b| b).unwrap_or_default();
-        String::from_utf8(bytes).unwrap_or_default()
+        write_all(&mut out, |buf| w.finish(buf));
+        // UTF-8 in (the IDs and numbers), UTF-8 out: the writer only adds quotes and delimiters.
+        String::from_utf8_lossy(&out).into_owned()
+    }
+}
+
+/// Runs one `csv_core::Writer` step into `out` until it has written all it had.
+fn write_all(out: &mut Vec<u8>, mut step: impl FnMut(&mut [u8]) -> (csv_core::WriteResult, usize)) {
+    let mut buf = [0u8; 256];
+    loop {
+        let (res, n) = step(&mut buf);
+        out.extend_from_slice(&buf[..n]);
+        if res == csv_core::WriteResult::InputEmpty {
+            return;
+        }
     }
 }
 

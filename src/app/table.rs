@@ -434,29 +434,18 @@ pub fn parse(field: &str, what: &str, bytes: impl AsRef<[u8]>) -> Result<(Table,
     }
     let cleaned = lines.join("\n");
     let newlines: Vec<usize> = cleaned.bytes().enumerate().filter(|&(_, b)| b == b'\n').map(|(i, _)| i).collect();
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .delimiter(u8::try_from(delimiter).unwrap_or(b','))
-        .from_reader(cleaned.as_bytes());
+    let mut records = Records::new(cleaned.as_bytes(), u8::try_from(delimiter).unwrap_or(b','));
     let mut table: Option<Table> = None;
     let mut units_checked = false;
-    let mut record = csv::StringRecord::new();
-    loop {
-        match reader.read_record(&mut record) {
-            Ok(true) => {}
-            Ok(false) => break,
-            // The text is UTF-8 already and held in memory: nothing is expected here.
-            Err(e) => return Err(Error::new(field, format!("the {what} file cannot be read as CSV: {e}")).into()),
-        }
-        // The record's first line: the reader's own position counts from the end of
-        // the previous record, so the blank lines before this one are skipped here.
-        let line = record.position().map_or(0, |p| {
-            let start = usize::try_from(p.byte()).unwrap_or(usize::MAX).min(cleaned.len());
+    while let Some((start, record)) = records.next_record() {
+        // The record's first line: the reader starts where the previous record
+        // ended, so the blank lines before this one are skipped here.
+        let line = {
+            let start = start.min(cleaned.len());
             let skip = cleaned.as_bytes()[start..].iter().take_while(|&&b| b == b'\n').count();
             1 + newlines.partition_point(|&n| n < start + skip) as u64
-        });
-        let mut cells: Vec<String> = record.iter().map(|c| c.trim().to_string()).collect();
+        };
+        let mut cells: Vec<String> = record.into_iter().map(|c| c.trim().to_string()).collect();
         if cells.iter().all(String::is_empty) {
             continue;
         }
@@ -515,6 +504,58 @@ pub fn parse(field: &str, what: &str, bytes: impl AsRef<[u8]>) -> Result<(Table,
         return Err(Error::new(field, format!("the {what} file is empty: expected a header line and rows")).into());
     };
     Ok((table, problems))
+}
+
+/// The records of CSV text, read by `csv-core`, the `csv` crate's own RFC 4180
+/// parser (the `csv` crate's reader adds I/O, error types and serde on top of it,
+/// ≈ 20 KB of the page's gzipped module, none of which reading a file held in
+/// memory needs). A cell in quotes may hold the delimiter, a line break or `""`.
+struct Records<'a> {
+    input: &'a [u8],
+    pos: usize,
+    reader: csv_core::Reader,
+    out: Vec<u8>,
+    ends: Vec<usize>,
+}
+
+impl<'a> Records<'a> {
+    fn new(input: &'a [u8], delimiter: u8) -> Self {
+        let reader = csv_core::ReaderBuilder::new().delimiter(delimiter).build();
+        Self { input, pos: 0, reader, out: vec![0; 4096], ends: vec![0; 64] }
+    }
+
+    /// The next record: the byte it starts at (the end of the one before) and its
+    /// cells; None at the end of the text.
+    fn next_record(&mut self) -> Option<(usize, Vec<String>)> {
+        use csv_core::ReadRecordResult::{End, InputEmpty, OutputEndsFull, OutputFull, Record};
+        let start = self.pos;
+        let (mut nout, mut nends) = (0, 0);
+        loop {
+            let (res, nin, o, e) = self.reader.read_record(&self.input[self.pos..], &mut self.out[nout..], &mut self.ends[nends..]);
+            self.pos += nin;
+            nout += o;
+            nends += e;
+            match res {
+                // The text is all there: an empty input next tells the reader it ended.
+                InputEmpty => {}
+                OutputFull => self.out.resize(self.out.len() * 2, 0),
+                OutputEndsFull => self.ends.resize(self.ends.len() * 2, 0),
+                Record => {
+                    let mut from = 0;
+                    let cells = self.ends[..nends]
+                        .iter()
+                        .map(|&end| {
+                            let c = String::from_utf8_lossy(&self.out[from..end]).into_owned();
+                            from = end;
+                            c
+                        })
+                        .collect();
+                    return Some((start, cells));
+                }
+                End => return None,
+            }
+        }
+    }
 }
 
 /// What a cell that failed shows about the file.
