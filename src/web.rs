@@ -376,7 +376,12 @@ pub fn check_table_file_size(bytes: f64, kind: JsValue) -> Result<(), JsValue> {
 pub fn decode_table_file(bytes: JsValue, kind: JsValue) -> Result<String, JsValue> {
     let kind = if kind.is_undefined() || kind.is_null() { "profile".to_string() } else { text_arg("kind", kind)? };
     let bytes = file_arg(bytes)?;
-    let (text, _) = crate::app::table::decode(&kind, &format!("the {kind}"), &bytes).map_err(errs)?;
+    let (field, what) = match kind.as_str() {
+        "fleet" => ("fleet", "fleet"),
+        "records" => ("records", "field records"),
+        _ => ("profile", "profile"),
+    };
+    let (text, _) = crate::app::table::decode(field, what, &bytes).map_err(errs)?;
     Ok(text.into_owned())
 }
 
