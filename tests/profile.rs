@@ -42,7 +42,7 @@ fn synthetic() -> String {
 
 #[test]
 fn known_harmonics_come_back_within_half_a_percent_and_a_tenth_of_a_db() {
-    let p = parse_csv(&synthetic(), None).unwrap();
+    let p = parse_csv(synthetic(), None).unwrap();
     let s = spectrum(&p, 60, Some(920.0)).unwrap();
     assert_eq!(s.revolutions, 2);
     assert_eq!(s.orders.len(), 60);
@@ -68,7 +68,7 @@ fn known_harmonics_come_back_within_half_a_percent_and_a_tenth_of_a_db() {
 fn one_third_octave_bands_hold_the_orders_domain_md_names() {
     // domain.md: on a 920 mm wheel the 158 mm band holds orders 17–20 and the
     // 126 mm band orders 21–25.
-    let p = parse_csv(&synthetic(), None).unwrap();
+    let p = parse_csv(synthetic(), None).unwrap();
     let s = spectrum(&p, 60, Some(920.0)).unwrap();
     let band = |c: f64| s.bands.iter().find(|b| (b.centre_mm - c).abs() / c < 0.01).unwrap();
     assert_eq!(band(158.5).orders, [17, 20]);
@@ -100,11 +100,12 @@ fn malformed_files_give_line_numbered_errors() {
     let cases = [
         ("", "empty"),
         ("angle_deg\n0\n", "no deviation column"),
-        ("deviation_um,x\n1,2\n", "position column 'angle_deg' or 'arc_mm'"),
+        ("deviation_um,x\n1,2\n", "position column 'angle_deg', 'angle_rad' or 'arc_mm'"),
         ("angle_deg,deviation_um\n0,1\n1,abc\n", "line 3: column 'deviation_um': 'abc' is not a number"),
         ("angle_deg,deviation_um\n0,1\n1\n", "line 3: expected 2 values"),
         ("angle_deg,deviation_um\n0,1\n5,2\n5,3\n", "line 4: position 5 repeats line 3"),
-        ("angle_deg,deviation_um\n0,1\n-5,2\n", "line 3: the position must be 0 or more"),
+        // −180 … 180 exports are read (docs/inputs.md); below −360° is not a place on a revolution.
+        ("angle_deg,deviation_um\n0,1\n-365,2\n", "line 3: position -365° is outside -360° … 36000°"),
         ("angle_deg,deviation_um\n0,\n", "line 2: column 'deviation_um' is empty"),
         ("angle_deg,deviation_um\n0,1\n90,2\n180,1\n", "revolution 1 has 3 samples"),
     ];
@@ -119,7 +120,7 @@ fn malformed_files_give_line_numbered_errors() {
 fn a_closing_point_at_360_degrees_belongs_to_the_first_revolution() {
     let mut rows: Vec<String> = (0..=720).map(|k| format!("{},{}", k as f64 * 0.5, 3.0 * (5.0 * (k as f64 * 0.5).to_radians()).cos())).collect();
     rows.push(String::new());
-    let s = spectrum(&parse_csv(&format!("angle_deg,deviation_um\n{}", rows.join("\n")), None).unwrap(), 10, None).unwrap();
+    let s = spectrum(&parse_csv(format!("angle_deg,deviation_um\n{}", rows.join("\n")), None).unwrap(), 10, None).unwrap();
     assert_eq!(s.revolutions, 1);
     assert!(s.notes.iter().any(|n| n.contains("closes revolution 1")));
     assert!((s.orders[4].amplitude_um - 3.0).abs() < 1e-9);

@@ -381,7 +381,7 @@ mod tests {
         for s in m.shaft.iter_mut() {
             s.length_m = -1.0;
         }
-        let e = read_model_file(&m.to_json()).unwrap_err();
+        let e = read_model_file(m.to_json()).unwrap_err();
         assert_eq!(e.0.len(), table::MAX_LINE_ERRORS + 1, "{e}");
         assert_eq!(e.0[0].field, "shaft[0].length_m");
         assert_eq!(e.0[5].message, format!("… and {} more problems in the model file", m.shaft.len() - 5));
@@ -392,7 +392,7 @@ mod tests {
         assert!(e.0[0].message.starts_with("model file is not valid"), "{e}");
         assert!(e.0[1].message.starts_with("Likely cause: a number with a decimal comma on line "), "{e}");
         assert!(e.0.iter().all(|x| x.field == "model"));
-        assert!(read_model_file(&WheelsetParameters::default().model().to_json()).is_ok());
+        assert!(read_model_file(WheelsetParameters::default().model().to_json()).is_ok());
     }
 
     #[test]

@@ -219,7 +219,8 @@ impl Table {
             let want = normalise(n);
             if let Some(c) = self.columns.iter().find(|c| {
                 let have = normalise(c);
-                !have.is_empty() && distance(&have, &want) <= 2.max(want.chars().count() / 5)
+                // A column that is one of the names wanted is not a misspelling of another.
+                !have.is_empty() && !names.iter().any(|m| normalise(m) == have) && distance(&have, &want) <= 2.max(want.chars().count() / 5)
             }) {
                 return Some(format!("Likely cause: a misspelt column name: '{}' for '{n}'?", clip(c)));
             }
@@ -888,6 +889,9 @@ mod tests {
         let m = missing("angel_deg,deviation_um\n0,1\n");
         assert!(m.starts_with("line 1: the header has no column 'angle_deg' (found: angel_deg,deviation_um); expected angle_deg,deviation_um"), "{m}");
         assert!(m.contains("misspelt column name: 'angel_deg' for 'angle_deg'?"), "{m}");
+        // A column that is one of the names wanted is no misspelling ('deviation_um' for 'deviation_um'?).
+        let m = missing("deviation_um,x\n1,2\n");
+        assert!(!m.contains("misspelt"), "{m}");
     }
 
     #[test]
