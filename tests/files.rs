@@ -46,10 +46,10 @@ fn short_answer(e: &Errors, field: &str, more: usize) -> String {
 
 #[test]
 fn a_german_profile_export_reads_as_the_plain_file() {
-    let plain = profile_csv(&plain_profile(), None).unwrap();
+    let plain = profile_csv(plain_profile(), None).unwrap();
     // The file: ';' and decimal commas.
     let rows: String = samples().iter().map(|(a, d)| format!("{};{}\n", de(*a), de(*d))).collect();
-    let semicolons = profile_csv(&format!("angle_deg;deviation_um\n{rows}"), None).unwrap();
+    let semicolons = profile_csv(format!("angle_deg;deviation_um\n{rows}"), None).unwrap();
     assert_eq!(semicolons.angles_deg, plain.angles_deg);
     assert_eq!(semicolons.deviations_um, plain.deviations_um);
     assert_eq!((semicolons.angles_deg[1], semicolons.deviations_um[0][0]), (0.5, 15.5));
@@ -63,7 +63,7 @@ fn a_german_profile_export_reads_as_the_plain_file() {
     assert!(office.notes.iter().any(|n| n.starts_with("line 2 ([°] [µm]) is read as a units row")), "{:?}", office.notes);
     // Tab-separated (Excel's "Text (tab delimited)"), with decimal commas.
     let rows: String = samples().iter().map(|(a, d)| format!("{}\t{}\n", de(*a), de(*d))).collect();
-    let tabs = profile_csv(&format!("angle_deg\tdeviation_um\n{rows}"), None).unwrap();
+    let tabs = profile_csv(format!("angle_deg\tdeviation_um\n{rows}"), None).unwrap();
     assert_eq!(tabs.deviations_um, plain.deviations_um);
     // The same spectrum: order 20 at 14 µm.
     let (s, p) = (spectrum(&office, 30, Some(920.0)).unwrap(), spectrum(&plain, 30, Some(920.0)).unwrap());
@@ -97,31 +97,31 @@ fn a_german_records_export_reads_as_the_plain_file() {
 fn a_profile_failing_on_all_720_lines_gives_five_errors_the_count_and_the_cause() {
     // Decimal commas in a comma file: every number cut in two.
     let rows: String = samples().iter().map(|(a, d)| format!("{},{}\n", de(*a), de(*d))).collect();
-    let e = profile_csv(&format!("angle_deg,deviation_um\n{rows}"), None).unwrap_err();
+    let e = profile_csv(format!("angle_deg,deviation_um\n{rows}"), None).unwrap_err();
     let text = short_answer(&e, "profile", 715);
     assert!(e.0[0].message.starts_with("line 2: expected 2 values (angle_deg,deviation_um) separated by ',', found 4"), "{text}");
     assert!(text.contains("decimal commas and commas between the columns"), "{text}");
     // Thousands separators in a ';' file.
     let rows: String = (0..720).map(|k| format!("{};1.234,5\n", k)).collect();
-    let e = profile_csv(&format!("angle_deg;deviation_um\n{rows}"), None).unwrap_err();
+    let e = profile_csv(format!("angle_deg;deviation_um\n{rows}"), None).unwrap_err();
     let text = short_answer(&e, "profile", 715);
     assert!(e.0[0].message.starts_with("line 2: column 'deviation_um': '1.234,5' is not a number"), "{text}");
     assert!(text.contains("thousands separator"), "{text}");
     // Units in the cells.
     let rows: String = (0..720).map(|k| format!("{k};1,5 µm\n")).collect();
-    let text = short_answer(&profile_csv(&format!("angle_deg;deviation_um\n{rows}"), None).unwrap_err(), "profile", 715);
+    let text = short_answer(&profile_csv(format!("angle_deg;deviation_um\n{rows}"), None).unwrap_err(), "profile", 715);
     assert!(text.contains("unit after the number ('1,5 µm' in column 'deviation_um')"), "{text}");
 }
 
 #[test]
 fn fleet_and_records_files_that_fail_give_the_same_short_answer() {
     let rows: String = (0..720).map(|k| format!("W{k};n/a;300\n")).collect();
-    let e = fleet::parse_csv(&format!("wheel_id;diameter_mm;speed_kmh\n{rows}")).unwrap_err();
+    let e = fleet::parse_csv(format!("wheel_id;diameter_mm;speed_kmh\n{rows}")).unwrap_err();
     let text = short_answer(&e, "fleet", 715);
     assert!(e.0[0].message.starts_with("line 2: wheel diameter must be a number"), "{text}");
     assert!(text.contains("column 'diameter_mm' holds text"), "{text}");
     let rows: String = (0..720).map(|k| format!("{},5,300,20\n", 830 + k % 90)).collect();
-    let e = records::parse_csv("records", &format!("diameter_mm,speed_kmh,order\n{rows}")).unwrap_err();
+    let e = records::parse_csv("records", format!("diameter_mm,speed_kmh,order\n{rows}")).unwrap_err();
     let text = short_answer(&e, "records", 715);
     assert!(text.contains("decimal commas"), "{text}");
 }
