@@ -708,10 +708,14 @@ impl ProfileForm {
                 DEFAULT_MAX_ORDER
             }),
         };
+        // Alarms are checked against the highest order only when it was read.
+        let max_order_read = errors.iter().all(|e| e.field != FORM_MAX_ORDER);
         let alarms = match parse_alarms(&get(FORM_ALARMS).unwrap_or_else(|| DEFAULT_ALARMS.to_string())) {
             Ok(a) => {
                 if let Err(e) = check_alarms(&a, max_order, "the highest order") {
-                    errors.push(Error { field: FORM_ALARMS.to_string(), ..e });
+                    if max_order_read {
+                        errors.push(Error { field: FORM_ALARMS.to_string(), ..e });
+                    }
                 }
                 a
             }
@@ -805,6 +809,15 @@ mod tests {
         let e = ProfileForm::read(&form(&[(FORM_DIAMETER, "900"), (FORM_MAX_ORDER, &(MAX_ORDER + 1).to_string())])).unwrap_err();
         assert_eq!(e.0[0].field, FORM_MAX_ORDER);
         assert!(ProfileForm::read(&form(&[(FORM_MAX_ORDER, "20")])).is_err(), "the diameter has no default");
+        // An alarm above the highest order could never sound: refused under the alarms' key,
+        // but only when the highest order itself was read.
+        let e = ProfileForm::read(&form(&[(FORM_DIAMETER, "900"), (FORM_MAX_ORDER, "10"), (FORM_ALARMS, "15-30: 0")])).unwrap_err();
+        assert_eq!(e.0.len(), 1);
+        assert_eq!(e.0[0].field, FORM_ALARMS);
+        assert!(e.0[0].message.contains("orders 15-30 (0 dB) reaches above the orders analysed, 1 to 10"), "{}", e.0[0].message);
+        let e = ProfileForm::read(&form(&[(FORM_DIAMETER, "900"), (FORM_MAX_ORDER, "x"), (FORM_ALARMS, "15-30: 0")])).unwrap_err();
+        let keys: Vec<&str> = e.0.iter().map(|x| x.field.as_str()).collect();
+        assert_eq!(keys, [FORM_MAX_ORDER]);
     }
 
     #[test]
