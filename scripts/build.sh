@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the wasm package with the profile and into the folder named in wasm-pack.toml ([build]),
-# using only the tools on PATH (wasm-pack --mode no-install never downloads).
+# using only the tools on PATH (nothing is downloaded): cargo, wasm-bindgen, wasm-opt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
@@ -10,12 +10,34 @@ b = tomllib.load(open("wasm-pack.toml", "rb"))["build"]
 print(b["target"], b["out-dir"], b["profile"])
 PY
 )
+# wasm-opt's arguments for the profile, from Cargo.toml's [package.metadata.wasm-pack.profile.*]
+# (custom for a profile of our own, as wasm-pack reads them).
+mapfile -t WASM_OPT_ARGS < <(python3 - "$PROFILE" <<'PY'
+import sys, tomllib
+name = sys.argv[1]
+prof = tomllib.load(open("Cargo.toml", "rb"))["package"]["metadata"]["wasm-pack"]["profile"]
+key = name if name in ("dev", "release", "profiling") else "custom"
+print("\n".join(prof[key]["wasm-opt"]))
+PY
+)
 case "$PROFILE" in
-  dev|release|profiling) PROFILE_ARGS=("--$PROFILE") ;;
-  *) PROFILE_ARGS=(--profile "$PROFILE") ;;
+  dev) CARGO_PROFILE=(); PROFILE_DIR=debug ;;
+  release) CARGO_PROFILE=(--release); PROFILE_DIR=release ;;
+  *) CARGO_PROFILE=(--profile "$PROFILE"); PROFILE_DIR="$PROFILE" ;;
 esac
-echo "[build] wasm-pack build ${PROFILE_ARGS[*]} --target $TARGET --out-dir $OUT_DIR"
-wasm-pack --quiet build "${PROFILE_ARGS[@]}" --target "$TARGET" --out-dir "$OUT_DIR" --mode no-install --no-pack
+# The three steps of `wasm-pack build`, with one difference: the library is linked as a
+# cdylib alone (`cargo rustc --crate-type cdylib`). Cargo.toml's crate-type is
+# ["cdylib", "rlib"] for the native tests and the CLI, and with an rlib among the crate
+# types cargo does not run the profile's LTO (rust-lang/cargo#9672); wasm-pack build cannot
+# pass --crate-type. Linked alone, the module is about 13 % smaller gzipped
+# (docs/architecture.md "Size budget"). The glue (wheel_polygon.js, .d.ts) is wasm-bindgen's
+# own, byte for byte what wasm-pack writes; wasm-pack stays the browser-test runner.
+echo "[build] cargo rustc --lib --crate-type cdylib ${CARGO_PROFILE[*]} --target wasm32-unknown-unknown; wasm-bindgen --target $TARGET; wasm-opt ${WASM_OPT_ARGS[*]}"
+cargo rustc --locked --quiet --lib --crate-type cdylib "${CARGO_PROFILE[@]}" --target wasm32-unknown-unknown
+mkdir -p "$OUT_DIR"
+wasm-bindgen --target "$TARGET" --out-dir "$OUT_DIR" "target/wasm32-unknown-unknown/$PROFILE_DIR/wheel_polygon.wasm"
+wasm-opt "${WASM_OPT_ARGS[@]}" "$OUT_DIR/wheel_polygon_bg.wasm" -o "$OUT_DIR/wheel_polygon_bg.wasm"
+printf '*' > "$OUT_DIR/.gitignore"
 WASM="$OUT_DIR/wheel_polygon_bg.wasm"
 # gzip -9 of stdin: no file name in the header. (The page test's budget check uses Node's
 # zlib at level 9, which gives about 1.5 % more for this module.)

@@ -39,6 +39,12 @@ test('after one visit the page reloads, answers and predicts polygons with no ne
     assert.ok(cached.files.includes(f), `${f} is not kept for offline use (kept: ${cached.files.join(', ')})`);
   }
 
+  // Everything the first visit loads has arrived (the page's Workers fetch the module
+  // themselves, outside the service worker that did not control them yet): only then
+  // the network goes, so no request of the first visit is cut off half-way.
+  await page.waitForFunction(() => window.wheelPolygon?.ready === true,
+    null, { timeout: 30000 });
+  await page.waitForLoadState('networkidle');
   // No network: the server is gone and the browser is offline.
   await env.stopServer();
   await context.setOffline(true);
