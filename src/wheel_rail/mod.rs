@@ -1026,4 +1026,29 @@ mod tests {
         }
         assert_eq!(check_input(&SimulationInput { speed_m_s: -1.0, ..ok }).unwrap_err().0[0].field, "speed_m_s");
     }
+
+    #[test]
+    fn each_run_field_is_refused_just_outside_its_range_and_named() {
+        let ok = input(0.5);
+        let field = |i: &SimulationInput| check_run(i).err().map(|e| e.0[0].field.clone());
+        assert_eq!(field(&ok), None);
+        // Just outside each bound (and NaN) is refused naming the field; the bound itself passes.
+        let cases: [(&str, fn(f64) -> SimulationInput, [f64; 3], [f64; 2]); 3] = [
+            ("duration_s", |x| SimulationInput { duration_s: x, ..input(0.5) }, [0.0, 20.000001, f64::NAN], [1e-9, 20.0]),
+            ("wheel_load_n", |x| SimulationInput { wheel_load_n: x, ..input(0.5) }, [0.0, 500_000.1, f64::NAN], [1e-9, 500_000.0]),
+            ("time_step_s", |x| SimulationInput { time_step_s: x, ..input(0.5) }, [0.99e-7, 1.0001e-3, f64::NAN], [1e-7, 1e-3]),
+        ];
+        for (name, make, bad, good) in cases {
+            for x in bad {
+                assert_eq!(field(&make(x)).as_deref(), Some(name), "{name} = {x}");
+            }
+            for x in good {
+                // A bound may fail a later rule (a 1e-3 s step for a long run is fine here), never its own.
+                assert_ne!(field(&make(x)).as_deref(), Some(name), "{name} = {x}");
+            }
+        }
+        // Negative values too (the && of the two comparisons, not an ||).
+        assert_eq!(field(&SimulationInput { duration_s: -1.0, ..input(0.5) }).as_deref(), Some("duration_s"));
+        assert_eq!(field(&SimulationInput { wheel_load_n: -1.0, ..input(0.5) }).as_deref(), Some("wheel_load_n"));
+    }
 }
