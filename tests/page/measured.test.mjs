@@ -119,3 +119,40 @@ test('the fleet table ranks, sorts, filters; 10,000 wheels are timed', async () 
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+// The spreadsheet corpus (tests/data, issue 12) through the page's file inputs: a
+// German Excel export (Windows-1252, ';', decimal commas, CRLF) and Excel's "Unicode
+// text" (UTF-16 LE, tabs) give the plain file's spectrum and fleet, as on the command line.
+test('spreadsheet exports read through the page as the plain file', async () => {
+  const { page, context, problems } = await openPage(env, '?diameter_mm=915&speed_kmh=300&open=all');
+  const data = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', 'data');
+  const spectrumOf = async (name) => {
+    await page.evaluate(() => { window.wheelPolygon.measuredReady = false; });
+    await page.setInputFiles('#profile-file', path.join(data, name));
+    await page.waitForFunction(() => window.wheelPolygon?.measuredReady === true
+      || document.getElementById('profile-err').textContent !== '', null, { timeout: 15000 });
+    assert.equal(await page.textContent('#profile-err'), '', `${name} was not read`);
+    return page.$$eval('#orders-table tbody tr', (rs) => rs.map((r) => [...r.cells].slice(0, 4).map((c) => c.textContent)));
+  };
+  const plain = await spectrumOf('profile-plain.csv');
+  assert.ok(plain.length > 10);
+  for (const name of ['profile-excel-de.csv', 'profile-unicode-text.txt', 'profile-utf16be.csv', 'profile-utf8-bom.csv']) {
+    assert.deepEqual(await spectrumOf(name), plain, name);
+  }
+  const fleetOf = async (name) => {
+    await page.setInputFiles('#fleet-file', path.join(data, name));
+    await page.waitForFunction(() => document.querySelectorAll('#fleet-table tbody tr').length > 0
+      || document.getElementById('fleet-err').textContent !== '', null, { timeout: 15000 });
+    assert.equal(await page.textContent('#fleet-err'), '', `${name} was not read`);
+    const rows = await page.$$eval('#fleet-table tbody tr', (rs) => rs.map((r) => [...r.cells].map((c) => c.textContent)));
+    await page.$eval('#fleet-table', (t) => t.tBodies[0].replaceChildren());
+    return rows;
+  };
+  const fleet = await fleetOf('fleet-plain.csv');
+  assert.ok(fleet.some((r) => r.some((c) => c.includes('Tz 401 "Süd", axle 1'))), JSON.stringify(fleet));
+  for (const name of ['fleet-excel-de.csv', 'fleet-unicode-text.txt']) {
+    assert.deepEqual(await fleetOf(name), fleet, name);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
