@@ -1032,23 +1032,41 @@ mod tests {
         let ok = input(0.5);
         let field = |i: &SimulationInput| check_run(i).err().map(|e| e.0[0].field.clone());
         assert_eq!(field(&ok), None);
-        // Just outside each bound (and NaN) is refused naming the field; the bound itself passes.
-        let cases: [(&str, fn(f64) -> SimulationInput, [f64; 3], [f64; 2]); 3] = [
-            ("duration_s", |x| SimulationInput { duration_s: x, ..input(0.5) }, [0.0, 20.000001, f64::NAN], [1e-9, 20.0]),
-            ("wheel_load_n", |x| SimulationInput { wheel_load_n: x, ..input(0.5) }, [0.0, 500_000.1, f64::NAN], [1e-9, 500_000.0]),
-            ("time_step_s", |x| SimulationInput { time_step_s: x, ..input(0.5) }, [0.99e-7, 1.0001e-3, f64::NAN], [1e-7, 1e-3]),
+        type Make = Box<dyn Fn(f64) -> SimulationInput>;
+        let with = |f: fn(&mut SimulationInput, f64)| -> Make {
+            Box::new(move |x| {
+                let mut i = input(0.5);
+                f(&mut i, x);
+                i
+            })
+        };
+        // (field named, the input with x in it, values just outside the range and NaN,
+        // values on its bounds): the first refused naming the field, the second never for it.
+        let cases: Vec<(&str, Make, Vec<f64>, Vec<f64>)> = vec![
+            ("duration_s", with(|i, x| i.duration_s = x), vec![0.0, -1.0, 20.000001, f64::NAN], vec![1e-9, 20.0]),
+            ("time_step_s", with(|i, x| i.time_step_s = x), vec![0.99e-7, -1.0, 1.0001e-3, f64::NAN], vec![1e-7, 1e-3]),
+            ("eccentricity_m", with(|i, x| i.eccentricity_m = x), vec![-1e-12, 0.0100001, f64::NAN], vec![0.0, 0.01]),
+            ("wheel_load_n", with(|i, x| i.wheel_load_n = x), vec![0.0, -1.0, 500_000.1, f64::NAN], vec![1e-9, 500_000.0]),
+            ("traction_creepage", with(|i, x| i.traction_creepage = x), vec![0.1000001, -0.1000001, f64::NAN, f64::INFINITY], vec![0.1, -0.1, 0.0]),
+            ("roughness_level_db", with(|i, x| i.roughness_level_db = Some(x)), vec![-60.001, 40.001, f64::NAN], vec![-60.0, 40.0]),
+            ("rail_roughness_db", with(|i, x| i.rail_roughness_db = Some(x)), vec![-60.001, 40.001, f64::NAN], vec![-60.0, 40.0]),
+            ("roughness_max_order", with(|i, x| i.roughness_max_order = x as u32), vec![0.0, f64::from(crate::measured::MAX_ORDER) + 1.0], vec![1.0, f64::from(crate::measured::MAX_ORDER)]),
+            ("creep", with(|i, x| i.creep.shear_modulus_pa = x), vec![0.0, -1.0, f64::NAN], vec![1.0]),
+            ("creep", with(|i, x| i.creep.a_m = x), vec![0.0, 0.1, f64::NAN], vec![1e-6, 0.0999]),
+            ("creep", with(|i, x| i.creep.b_m = x), vec![0.0, 0.1, f64::NAN], vec![1e-6, 0.0999]),
+            ("creep", with(|i, x| i.creep.c11 = x), vec![0.0, 100.0, f64::NAN], vec![1e-6, 99.9]),
+            ("creep", with(|i, x| i.creep.friction = x), vec![0.0, 1.0000001, f64::NAN], vec![1e-6, 1.0]),
+            ("creep", with(|i, x| i.creep.hertz_reference_load_n = Some(x)), vec![0.0, 500_000.1, f64::NAN], vec![1e-9, 500_000.0]),
+            ("coordinates", with(|i, x| i.coordinates = Coordinates::Modal { max_frequency_hz: x }), vec![99.99, 100_000.1, f64::NAN], vec![100.0, 1e5]),
         ];
-        for (name, make, bad, good) in cases {
-            for x in bad {
-                assert_eq!(field(&make(x)).as_deref(), Some(name), "{name} = {x}");
+        for (name, make, bad, good) in &cases {
+            for &x in bad {
+                assert_eq!(field(&make(x)).as_deref(), Some(*name), "{name} = {x}");
             }
-            for x in good {
-                // A bound may fail a later rule (a 1e-3 s step for a long run is fine here), never its own.
-                assert_ne!(field(&make(x)).as_deref(), Some(name), "{name} = {x}");
+            for &x in good {
+                // A bound may fail a later rule, never its own.
+                assert_eq!(field(&make(x)), None, "{name} = {x}");
             }
         }
-        // Negative values too (the && of the two comparisons, not an ||).
-        assert_eq!(field(&SimulationInput { duration_s: -1.0, ..input(0.5) }).as_deref(), Some("duration_s"));
-        assert_eq!(field(&SimulationInput { wheel_load_n: -1.0, ..input(0.5) }).as_deref(), Some("wheel_load_n"));
     }
 }
