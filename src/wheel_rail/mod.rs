@@ -1028,6 +1028,25 @@ mod tests {
     }
 
     #[test]
+    fn a_wheel_on_a_support_without_vertical_stiffness_is_no_contact() {
+        // The contacts are the wheel disks on a support with a vertical spring; a spring of
+        // zero stiffness holds nothing up, so with every one zero there is no wheel on the track.
+        let mut m = WheelsetParameters::default().model();
+        let (_, found) = contacts_of(&m).unwrap();
+        assert_eq!(found.len(), 2, "the default wheelset stands on two wheels");
+        let first = found[0].0;
+        for s in m.supports.iter_mut().filter(|s| s.node == first) {
+            s.stiffness_vertical_n_m = 0.0;
+        }
+        let (_, found) = contacts_of(&m).unwrap();
+        assert_eq!(found.len(), 1, "the wheel on a zero spring is not a contact");
+        for s in m.supports.iter_mut() {
+            s.stiffness_vertical_n_m = 0.0;
+        }
+        assert_eq!(contacts_of(&m).unwrap_err().0[0].field, "model");
+    }
+
+    #[test]
     fn each_run_field_is_refused_just_outside_its_range_and_named() {
         let ok = input(0.5);
         let field = |i: &SimulationInput| check_run(i).err().map(|e| e.0[0].field.clone());
