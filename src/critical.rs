@@ -189,6 +189,51 @@ pub fn critical_diameters(
     out
 }
 
+/// Order N's band of speeds at one diameter: the speeds at which N f2 lies within
+/// f1 ± tolerance, [π D (f1 − tol) / N, π D (f1 + tol) / N], m/s.
+pub fn speed_band_m_s(diameter_m: f64, frequency_hz: f64, tolerance_hz: f64, order: u32) -> (f64, f64) {
+    (
+        critical_speed_m_s(diameter_m, (frequency_hz - tolerance_hz).max(0.0), order),
+        critical_speed_m_s(diameter_m, frequency_hz + tolerance_hz, order),
+    )
+}
+
+/// Order N's band of diameters at one speed: the diameters at which N f2 lies
+/// within f1 ± tolerance, [N v / (π (f1 + tol)), N v / (π (f1 − tol))], m (the
+/// upper end infinite when the tolerance reaches f1).
+pub fn diameter_band_m(speed_m_s: f64, frequency_hz: f64, tolerance_hz: f64, order: u32) -> (f64, f64) {
+    let lo_f = frequency_hz - tolerance_hz;
+    (
+        critical_diameter_m(speed_m_s, frequency_hz + tolerance_hz, order),
+        if lo_f > 0.0 { critical_diameter_m(speed_m_s, lo_f, order) } else { f64::INFINITY },
+    )
+}
+
+/// The orders whose band of diameters at this speed ([`diameter_band_m`]) reaches
+/// [min_diameter_m, max_diameter_m], with their bands, largest diameter first (the
+/// order in which a wearing wheel meets them): N from ⌈π D_min (f1 − tol) / v⌉ to
+/// ⌊π D_max (f1 + tol) / v⌋, at least 1. Bounded by the caller: there are about
+/// π (D_max (f1 + tol) − D_min (f1 − tol)) / v of them.
+pub fn diameter_bands(
+    speed_m_s: f64,
+    frequency_hz: f64,
+    tolerance_hz: f64,
+    min_diameter_m: f64,
+    max_diameter_m: f64,
+) -> Vec<(u32, (f64, f64))> {
+    let lo = PI * min_diameter_m * (frequency_hz - tolerance_hz).max(0.0) / speed_m_s;
+    let hi = PI * max_diameter_m * (frequency_hz + tolerance_hz) / speed_m_s;
+    if !(lo.is_finite() && hi.is_finite()) || hi < 1.0 {
+        return Vec::new();
+    }
+    let (n_lo, n_hi) = (lo.ceil().max(1.0) as u32, hi.floor() as u32);
+    (n_lo..=n_hi)
+        .rev()
+        .map(|n| (n, diameter_band_m(speed_m_s, frequency_hz, tolerance_hz, n)))
+        .filter(|&(_, (a, b))| b >= min_diameter_m && a <= max_diameter_m)
+        .collect()
+}
+
 /// One field observation: a polygon of `order` lobes found on a wheel of this
 /// diameter running at this speed.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -70,6 +70,17 @@ pub const TOLERANCE_HZ: Limit = Limit {
     max: 200.0,
     min_inclusive: true,
 };
+/// Diameter wear per 100,000 km: above 0, at most 100 mm. Measured high-speed
+/// wheels lose 0.05–0.06 mm of radius per 10,000 km (about 1–1.2 mm of diameter
+/// per 100,000 km; ../shared/reference/domain.md, Hou et al. 2022); 100 mm is a
+/// whole wheel life in 100,000 km.
+pub const WEAR_RATE_MM_PER_100000KM: Limit = Limit {
+    what: "diameter wear rate",
+    unit: "mm per 100,000 km",
+    min: 0.0,
+    max: 100.0,
+    min_inclusive: false,
+};
 /// Polygon orders (lobes per revolution). Field surveys report 1–30; 200 is a hard cap.
 pub const ORDER: Limit = Limit {
     what: "polygon order",

@@ -341,7 +341,7 @@ fn spectrum_case() -> (Vec<wheel_polygon::measured::OrderLevel>, Vec<wheel_polyg
         .map(|o| wheel_polygon::measured::OrderLevel { order: o, amplitude_um: 1.0, phase_rad: 0.0, level_db: f64::from((o * 7) % 31) - 5.0, wavelength_mm: None })
         .collect();
     let alarms: Vec<Alarm> = parse_alarms("1-10: 10; 11-30: 15; 20-25: 8").unwrap();
-    let predicted = vec![PredictedOrder { order: 20, frequency_hz: 580.0, exact_order: 20.1, status: wheel_polygon::app::calculator::Status::Critical }];
+    let predicted = vec![PredictedOrder { order: 20, frequency_hz: 580.0, exact_order: 20.1, status: wheel_polygon::app::calculator::Status::On }];
     (orders, alarms, predicted)
 }
 

@@ -130,11 +130,11 @@ fn figure_7_critical_speeds() {
         };
         calculator::calculate(&input).unwrap().verdicts[0].clone()
     };
-    assert_eq!(at(262.0, 2.0).status, Status::Critical);
-    assert_eq!(at(335.0, 2.0).status, Status::Critical);
-    assert_ne!(at(240.0, 2.0).status, Status::Critical);
+    assert_eq!(at(262.0, 2.0).status, Status::On);
+    assert_eq!(at(335.0, 2.0).status, Status::On);
+    assert_ne!(at(240.0, 2.0).status, Status::On);
     assert_eq!(at(260.0, 2.0).status, Status::Clear);
-    assert_eq!(at(240.0, 5.0).status, Status::Critical);
+    assert_eq!(at(240.0, 5.0).status, Status::On);
     assert!((at(240.0, 5.0).nearest_critical_speed_kmh - 241.40).abs() < 0.01);
 }
 

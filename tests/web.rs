@@ -54,7 +54,7 @@ fn calculate_form_gives_tables_and_query() {
     assert!((num(&n23, "speed_kmh") - 262.386).abs() < 1e-3);
     let verdicts = Array::from(&get(&r, "verdicts"));
     let v = verdicts.get(0);
-    assert_eq!(get(&v, "status").as_string().unwrap(), "critical");
+    assert_eq!(get(&v, "status").as_string().unwrap(), "on");
     assert!(get(&v, "text")
         .as_string()
         .unwrap()

@@ -11,13 +11,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::critical::{self, OrderAnalysis};
 use crate::error::{Error, Errors};
-use crate::limits::{check_frequencies, count_text, number_text, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, MAX_CRITICAL_DIAMETER_ROWS, ORDER, SPEED_KMH, TOLERANCE_HZ};
+use crate::limits::{check_frequencies, count_text, number_text, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, MAX_CRITICAL_DIAMETER_ROWS, ORDER, SPEED_KMH, TOLERANCE_HZ, WEAR_RATE_MM_PER_100000KM};
+use crate::app::decisions::{self, Action, WheelLife};
 use crate::app::records::{self, RecordInput};
 use crate::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
 
-/// How many tolerances away from a critical line still counts as "near" it.
-/// Not from the paper: a product choice, documented in docs/defaults.md.
-pub const NEAR_FACTOR: f64 = 2.0;
+pub use super::decisions::NEAR_FACTOR;
 
 /// The paper's constant frequency f1 (the third vertical bending mode), Hz: the
 /// default wherever a user gives none (calculator, command line, fleet table).
@@ -48,6 +47,9 @@ pub struct CalculatorInput {
     pub order_max: Option<u32>,
     /// Half-width of the band around each f1 that counts as critical.
     pub tolerance_hz: f64,
+    /// Diameter wear per 100,000 km, mm: turns wear to the next band into distance.
+    /// None (blank, the default): no distance is given.
+    pub diameter_wear_mm_per_100000km: Option<f64>,
 }
 
 impl Default for CalculatorInput {
@@ -63,6 +65,7 @@ impl Default for CalculatorInput {
             order_min: None,
             order_max: None,
             tolerance_hz: 5.0,
+            diameter_wear_mm_per_100000km: None,
         }
     }
 }
@@ -115,7 +118,7 @@ fn order_spans(frequencies_hz: &[f64], typed: (Option<u32>, Option<u32>), auto: 
 }
 
 /// The keys of [`CalculatorInput`] as they appear in a form or URL query.
-pub const FORM_KEYS: [&str; 10] = [
+pub const FORM_KEYS: [&str; 11] = [
     "diameter_mm",
     "speed_kmh",
     "frequencies_hz",
@@ -126,6 +129,7 @@ pub const FORM_KEYS: [&str; 10] = [
     "order_min",
     "order_max",
     "tolerance_hz",
+    "diameter_wear_mm_per_100000km",
 ];
 
 /// The calculator form's fields, in [`FORM_KEYS`]'s order, with the defaults.
@@ -145,6 +149,7 @@ pub fn fields() -> Vec<super::fields::Field> {
         f("order_min", "Orders from", &lobes).integer().optional("blank: from each f1"),
         f("order_max", "to", &lobes).integer().optional("blank: from each f1"),
         f("tolerance_hz", "Tolerance ±", &TOLERANCE_HZ),
+        f("diameter_wear_mm_per_100000km", "Diameter wear", &WEAR_RATE_MM_PER_100000KM).optional("blank: no distances"),
     ]
 }
 
@@ -206,6 +211,10 @@ impl CalculatorInput {
             order_min: order(&mut c, "order_min"),
             order_max: order(&mut c, "order_max"),
             tolerance_hz: num(&mut c, "tolerance_hz", &TOLERANCE_HZ, d.tolerance_hz),
+            diameter_wear_mm_per_100000km: match form.get("diameter_wear_mm_per_100000km").map(|t| t.trim()) {
+                Some(t) if !t.is_empty() => c.take(WEAR_RATE_MM_PER_100000KM.parse("diameter_wear_mm_per_100000km", t).map(Some), None),
+                _ => None,
+            },
         };
         let input = c.finish(input)?;
         input.validate()?;
@@ -226,6 +235,7 @@ impl CalculatorInput {
             self.order_min.map(|n| n.to_string()).unwrap_or_default(),
             self.order_max.map(|n| n.to_string()).unwrap_or_default(),
             self.tolerance_hz.to_string(),
+            self.diameter_wear_mm_per_100000km.map(|r| r.to_string()).unwrap_or_default(),
         ];
         FORM_KEYS.iter().map(|k| k.to_string()).zip(vals).collect()
     }
@@ -277,6 +287,9 @@ impl CalculatorInput {
                 .map(drop),
             (),
         );
+        if let Some(r) = self.diameter_wear_mm_per_100000km {
+            c.take(WEAR_RATE_MM_PER_100000KM.check("diameter_wear_mm_per_100000km", r).map(drop), ());
+        }
         if c.0.is_empty() {
             if self.diameter_limit_mm >= self.diameter_new_mm {
                 c.push(
@@ -574,17 +587,7 @@ pub fn critical_diameters(
     Ok(diameter_rows(speed_kmh, &freqs, tolerance_hz, (lo, hi)))
 }
 
-/// How an operating point stands against one constant frequency.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Status {
-    /// N f2 within f1 ± tolerance: an N-lobed polygon grows fast.
-    Critical,
-    /// Within NEAR_FACTOR tolerances of a critical line.
-    Near,
-    /// Between critical lines: the wear peaks wander and even out.
-    Clear,
-}
+pub use super::decisions::Status;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Verdict {
@@ -599,6 +602,8 @@ pub struct Verdict {
     /// any lies above the limit diameter, with its order.
     pub next_critical_diameter_mm: Option<f64>,
     pub next_critical_order: Option<u32>,
+    /// What to do: speeds to avoid, wear to the next band, the wheel's life (app::decisions).
+    pub action: Action,
 }
 
 fn verdict(input: &CalculatorInput, f1: f64) -> Verdict {
@@ -608,16 +613,10 @@ fn verdict(input: &CalculatorInput, f1: f64) -> Verdict {
     let n = a.nearest_order;
     let off_hz = a.detuning_hz().abs();
     let tol = input.tolerance_hz;
-    let status = if off_hz <= tol {
-        Status::Critical
-    } else if off_hz <= NEAR_FACTOR * tol {
-        Status::Near
-    } else {
-        Status::Clear
-    };
+    let status = super::decisions::status_of(off_hz, tol);
     let passing = format!("{n} × f2 = {:.1} Hz", a.passing_frequency_hz);
     let text = match status {
-        Status::Critical => format!(
+        Status::On => format!(
             "order {:.1} — on the critical line for {n} lobes: {passing} is within ±{tol} Hz of {f1} Hz, so a {n}-lobed polygon can grow fast",
             a.order
         ),
@@ -643,6 +642,13 @@ fn verdict(input: &CalculatorInput, f1: f64) -> Verdict {
         nearest_critical_speed_kmh: m_s_to_kmh(critical::critical_speed_m_s(d_m, f1, n)),
         next_critical_diameter_mm: next.map(|c| m_to_mm(c.diameter_m)),
         next_critical_order: next.map(|c| c.order),
+        action: decisions::action(
+            input.diameter_mm,
+            input.speed_kmh,
+            f1,
+            tol,
+            WheelLife { new_mm: input.diameter_new_mm, limit_mm: input.diameter_limit_mm, rate_mm_per_100000km: input.diameter_wear_mm_per_100000km },
+        ),
     }
 }
 
@@ -969,7 +975,7 @@ mod tests {
             ..Default::default()
         })
         .unwrap();
-        assert_eq!(r.verdicts[0].status, Status::Critical);
+        assert_eq!(r.verdicts[0].status, Status::On);
         assert!(
             r.verdicts[0]
                 .text
@@ -1004,7 +1010,7 @@ mod tests {
             ..Default::default()
         })
         .unwrap();
-        assert_eq!(r.verdicts[0].status, Status::Critical);
+        assert_eq!(r.verdicts[0].status, Status::On);
     }
 
     #[test]

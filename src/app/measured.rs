@@ -624,7 +624,7 @@ pub struct PredictedOrder {
     pub frequency_hz: f64,
     /// m = f1 / f2 itself.
     pub exact_order: f64,
-    /// "critical", "near" or "clear", as the calculator's verdict.
+    /// "on", "near" or "clear", as the calculator's verdict (app::decisions).
     pub status: crate::app::calculator::Status,
 }
 

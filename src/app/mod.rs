@@ -7,6 +7,7 @@
 //! | job | module |
 //! | --- | --- |
 //! | critical speeds and diameters, verdicts, f1 from field records | [`calculator`], [`records`] |
+//! | decisions: on/near/clear, speeds to avoid, wear to the next band, re-profiling | [`decisions`], [`turning`] |
 //! | the wheelset: model table, modes, Campbell diagram, calibration | [`wheelset`], [`model_table`] |
 //! | a measured wheel: profile file, order spectrum, bands, alarms | [`measured`] |
 //! | the fleet table | [`fleet`] |
@@ -18,6 +19,7 @@
 //! with the core's own checks) and [`table`] the CSV reader the file jobs share.
 
 pub mod calculator;
+pub mod decisions;
 pub mod fields;
 pub mod fleet;
 pub mod measured;
@@ -27,5 +29,6 @@ pub mod prediction;
 pub mod records;
 pub mod table;
 pub mod transient;
+pub mod turning;
 pub mod wear;
 pub mod wheelset;
