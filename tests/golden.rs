@@ -17,6 +17,8 @@ fn dir() -> PathBuf {
 /// standing for the files the README's examples name.
 const CASES: &[(&str, &[&str])] = &[
     ("order", &["order", "--diameter-mm", "915", "--speed-kmh", "300", "--frequency-hz", "580"]),
+    ("order-action", &["order", "--diameter-mm", "880", "--speed-kmh", "300", "--diameter-wear-mm-per-100000km", "2"]),
+    ("plan-turning", &["plan-turning", "--diameter-mm", "880", "--speed-kmh", "300,250", "--min-cut-mm", "6", "--max-extra-cut-mm", "20"]),
     ("critical-speeds", &["critical-speeds", "--diameter-mm", "920", "--frequency-hz", "580", "--orders", "15-30"]),
     ("critical-speeds-two-f1", &["critical-speeds", "--diameter-mm", "920", "--frequency-hz", "580,300", "--tolerance-hz", "2"]),
     (
@@ -61,6 +63,7 @@ const CASES: &[(&str, &[&str])] = &[
     // Rejected inputs: one line on stderr, exit status 2.
     ("error-diameter", &["order", "--diameter-mm", "9200", "--speed-kmh", "300"]),
     ("error-speed-missing", &["order", "--diameter-mm", "915"]),
+    ("error-plan-cut", &["plan-turning", "--diameter-mm", "835", "--speed-kmh", "300", "--min-cut-mm", "6"]),
     ("error-frequency-list", &["critical-speeds", "--diameter-mm", "920", "--frequency-hz", "580,x"]),
     ("error-tolerance", &["critical-speeds", "--diameter-mm", "920", "--tolerance-hz", "600"]),
     ("error-orders", &["critical-speeds", "--diameter-mm", "920", "--orders", "15.5-30"]),

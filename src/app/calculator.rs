@@ -399,6 +399,102 @@ pub fn order(
     Ok(OrderReport::from_analysis(diameter_mm, speed_kmh, &a))
 }
 
+/// What the CLI's `order` is asked: one operating point, each f1, and the wheel's life.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OrderInput {
+    pub diameter_mm: f64,
+    pub speed_kmh: f64,
+    /// One or more constant frequencies f1.
+    pub frequency_hz: Vec<f64>,
+    pub tolerance_hz: f64,
+    /// The wheel's new and limit diameters (its life).
+    pub new_mm: f64,
+    pub limit_mm: f64,
+    pub diameter_wear_mm_per_100000km: Option<f64>,
+}
+
+impl Default for OrderInput {
+    fn default() -> Self {
+        let c = CalculatorInput::default();
+        Self {
+            diameter_mm: c.diameter_mm,
+            speed_kmh: c.speed_kmh,
+            frequency_hz: c.frequencies_hz,
+            tolerance_hz: c.tolerance_hz,
+            new_mm: c.diameter_new_mm,
+            limit_mm: c.diameter_limit_mm,
+            diameter_wear_mm_per_100000km: None,
+        }
+    }
+}
+
+/// The order at one operating point for one f1 and what to do about it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OrderLine {
+    #[serde(flatten)]
+    pub order: OrderReport,
+    #[serde(flatten)]
+    pub action: Action,
+}
+
+/// The CLI's `order` answer: the first f1's line at the top level (as `order`
+/// always answered), every f1's line in `per_frequency`, and the life asked about.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OrderAnswer {
+    #[serde(flatten)]
+    pub first: OrderLine,
+    pub new_mm: f64,
+    pub limit_mm: f64,
+    pub diameter_wear_mm_per_100000km: Option<f64>,
+    pub per_frequency: Vec<OrderLine>,
+}
+
+/// The order, status, speeds to avoid, wear to the next band and life for each f1,
+/// with every input checked (the field names are the CLI's options).
+pub fn order_action(input: &OrderInput) -> Result<OrderAnswer, Errors> {
+    let mut c = Collector(Vec::new());
+    c.take(DIAMETER_MM.check("diameter_mm", input.diameter_mm).map(drop), ());
+    c.take(SPEED_KMH.check("speed_kmh", input.speed_kmh).map(drop), ());
+    let freqs = c.take(check_frequencies("frequency_hz", &input.frequency_hz), Vec::new());
+    c.take(TOLERANCE_HZ.check("tolerance_hz", input.tolerance_hz).map(drop), ());
+    c.take(DIAMETER_MM.check("new_mm", input.new_mm).map(drop), ());
+    c.take(DIAMETER_MM.check("limit_mm", input.limit_mm).map(drop), ());
+    if let Some(r) = input.diameter_wear_mm_per_100000km {
+        c.take(WEAR_RATE_MM_PER_100000KM.check("diameter_wear_mm_per_100000km", r).map(drop), ());
+    }
+    if c.0.is_empty() {
+        if input.limit_mm >= input.new_mm {
+            c.push("limit_mm", format!("limit diameter must be smaller than the new-wheel diameter ({} mm), got {} mm", number_text(input.new_mm), number_text(input.limit_mm)));
+        } else if let Err(e) = check_diameter_rows("speed_kmh", input.speed_kmh, &freqs, (input.limit_mm, input.new_mm.max(input.diameter_mm))) {
+            c.0.push(e);
+        }
+        if let Some(&fmin) = freqs.iter().min_by(|a, b| a.total_cmp(b)) {
+            if input.tolerance_hz >= fmin {
+                c.push("tolerance_hz", format!("frequency tolerance must be smaller than the constant frequency ({fmin} Hz), got {} Hz", input.tolerance_hz));
+            }
+        }
+    }
+    c.finish(())?;
+    let life = WheelLife { new_mm: input.new_mm, limit_mm: input.limit_mm, rate_mm_per_100000km: input.diameter_wear_mm_per_100000km };
+    let lines: Vec<OrderLine> = freqs
+        .iter()
+        .map(|&f| {
+            let a = critical::analyse_order(mm_to_m(input.diameter_mm), kmh_to_m_s(input.speed_kmh), f);
+            OrderLine {
+                order: OrderReport::from_analysis(input.diameter_mm, input.speed_kmh, &a),
+                action: decisions::action(input.diameter_mm, input.speed_kmh, f, input.tolerance_hz, life),
+            }
+        })
+        .collect();
+    Ok(OrderAnswer {
+        first: lines[0].clone(),
+        new_mm: input.new_mm,
+        limit_mm: input.limit_mm,
+        diameter_wear_mm_per_100000km: input.diameter_wear_mm_per_100000km,
+        per_frequency: lines,
+    })
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CriticalSpeedRow {
     pub order: u32,

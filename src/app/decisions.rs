@@ -327,7 +327,6 @@ pub fn speed_band_text(b: &SpeedBand) -> String {
 /// The action line for one f1: what to do at this operating point.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Action {
-    pub frequency_hz: f64,
     pub tolerance_hz: f64,
     pub status: Status,
     /// How far the cruise speed is from the nearest band's edge, km/h (0 inside one).
@@ -368,7 +367,6 @@ pub fn action(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64, tolerance_hz:
     let margin = avoid.first().map_or(0.0, |b| b.margin_kmh);
     let sentence = sentence(diameter_mm, speed_kmh, status, &avoid, in_band.as_ref(), next_band.as_ref(), w);
     Action {
-        frequency_hz,
         tolerance_hz,
         status,
         speed_margin_kmh: margin,
@@ -408,6 +406,7 @@ fn sentence(d: f64, v: f64, status: Status, avoid: &[SpeedBand], in_band: Option
     }
     match next {
         Some(n) => s += &format!(" The wheel enters the {}-lobe band at {} mm: {}.", n.order, one(n.enters_at_diameter_mm), wear(n.diameter_wear_mm)),
+        None if d < w.limit_mm => s += &format!(" The wheel is below its limit diameter ({} mm).", one(w.limit_mm)),
         None => s += &format!(" No further band starts before the limit diameter ({} mm) at this speed.", one(w.limit_mm)),
     }
     s

@@ -70,8 +70,8 @@ pub struct PlanInput {
     /// The wheel's diameter before turning.
     pub diameter_mm: f64,
     /// The line's cruise speeds: each counts.
-    pub speeds_kmh: Vec<f64>,
-    pub frequencies_hz: Vec<f64>,
+    pub speed_kmh: Vec<f64>,
+    pub frequency_hz: Vec<f64>,
     pub tolerance_hz: f64,
     /// The cut that removes the wheel's defects.
     pub min_cut_mm: f64,
@@ -86,8 +86,8 @@ impl Default for PlanInput {
     fn default() -> Self {
         Self {
             diameter_mm: 880.0,
-            speeds_kmh: vec![300.0],
-            frequencies_hz: vec![DEFAULT_FREQUENCY_HZ],
+            speed_kmh: vec![300.0],
+            frequency_hz: vec![DEFAULT_FREQUENCY_HZ],
             tolerance_hz: 5.0,
             min_cut_mm: 2.0,
             max_extra_cut_mm: 10.0,
@@ -152,13 +152,13 @@ impl PlanInput {
     pub fn validate(&self) -> Result<(), Errors> {
         let mut c = Collector(Vec::new());
         c.take(DIAMETER_MM.check("diameter_mm", self.diameter_mm));
-        if self.speeds_kmh.is_empty() || self.speeds_kmh.len() > MAX_SPEEDS {
-            c.0.push(Error::new("speeds_kmh", format!("give 1 to {MAX_SPEEDS} cruise speeds, got {}", self.speeds_kmh.len())));
+        if self.speed_kmh.is_empty() || self.speed_kmh.len() > MAX_SPEEDS {
+            c.0.push(Error::new("speed_kmh", format!("give 1 to {MAX_SPEEDS} cruise speeds, got {}", self.speed_kmh.len())));
         }
-        for &v in &self.speeds_kmh {
-            c.take(SPEED_KMH.check("speeds_kmh", v));
+        for &v in &self.speed_kmh {
+            c.take(SPEED_KMH.check("speed_kmh", v));
         }
-        if let Err(e) = check_frequencies("frequencies_hz", &self.frequencies_hz) {
+        if let Err(e) = check_frequencies("frequency_hz", &self.frequency_hz) {
             c.0.push(e);
         }
         c.take(TOLERANCE_HZ.check("tolerance_hz", self.tolerance_hz));
@@ -170,7 +170,7 @@ impl PlanInput {
             c.take(WEAR_RATE_MM_PER_100000KM.check("diameter_wear_mm_per_100000km", r));
         }
         if c.0.is_empty() {
-            let fmin = self.frequencies_hz.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+            let fmin = self.frequency_hz.iter().fold(f64::INFINITY, |a, &b| a.min(b));
             if self.tolerance_hz >= fmin {
                 c.0.push(Error::new(
                     "tolerance_hz",
@@ -202,9 +202,9 @@ impl PlanInput {
                     ),
                 ));
             }
-            for &v in &self.speeds_kmh {
+            for &v in &self.speed_kmh {
                 if after >= self.limit_mm {
-                    if let Err(e) = check_diameter_rows("speeds_kmh", v, &self.frequencies_hz, (self.limit_mm, after)) {
+                    if let Err(e) = check_diameter_rows("speed_kmh", v, &self.frequency_hz, (self.limit_mm, after)) {
                         c.0.push(e);
                         break;
                     }
@@ -226,9 +226,9 @@ pub fn plan(input: &PlanInput) -> Result<PlanReport, Errors> {
     let count = (input.max_extra_cut_mm / input.step_mm + 1e-9).floor() as usize + 1;
     // Each (speed, f1)'s bands from the deepest candidate's diameter to the minimum cut's.
     let combos: Vec<(f64, f64, Vec<DiameterBand>)> = input
-        .speeds_kmh
+        .speed_kmh
         .iter()
-        .flat_map(|&v| input.frequencies_hz.iter().map(move |&f| (v, f)))
+        .flat_map(|&v| input.frequency_hz.iter().map(move |&f| (v, f)))
         .map(|(v, f)| (v, f, diameter_bands(v, f, input.tolerance_hz, input.limit_mm, start)))
         .collect();
     let mut candidates = Vec::with_capacity(count);
@@ -318,8 +318,8 @@ impl PlanReport {
         let mut s = format!(
             "# re-profiling plan: {} mm, speeds {} km/h, f1 {} Hz ± {} Hz, limit {} mm; recommended {} mm ({})\n",
             text(self.input.diameter_mm),
-            self.input.speeds_kmh.iter().map(|v| text(*v)).collect::<Vec<_>>().join(" "),
-            self.input.frequencies_hz.iter().map(|v| text(*v)).collect::<Vec<_>>().join(" "),
+            self.input.speed_kmh.iter().map(|v| text(*v)).collect::<Vec<_>>().join(" "),
+            self.input.frequency_hz.iter().map(|v| text(*v)).collect::<Vec<_>>().join(" "),
             text(self.input.tolerance_hz),
             text(self.input.limit_mm),
             text(self.recommended.diameter_mm),
@@ -356,7 +356,7 @@ mod tests {
 
     /// Clear wear by brute force: step down in 1 µm from `d` until any (speed, f1) is on a band.
     fn scan(d: f64, p: &PlanInput) -> f64 {
-        let on = |x: f64| p.speeds_kmh.iter().any(|&v| p.frequencies_hz.iter().any(|&f| decisions::status_at(x, v, f, p.tolerance_hz) == Status::On));
+        let on = |x: f64| p.speed_kmh.iter().any(|&v| p.frequency_hz.iter().any(|&f| decisions::status_at(x, v, f, p.tolerance_hz) == Status::On));
         let mut x = d;
         while x >= p.limit_mm && !on(x) {
             x -= 1e-3;
@@ -368,8 +368,8 @@ mod tests {
     fn candidates_match_a_brute_force_scan() {
         for p in [
             input(),
-            PlanInput { speeds_kmh: vec![300.0, 250.0], ..input() },
-            PlanInput { frequencies_hz: vec![580.0, 600.0], speeds_kmh: vec![310.0, 280.0, 200.0], diameter_mm: 905.0, ..input() },
+            PlanInput { speed_kmh: vec![300.0, 250.0], ..input() },
+            PlanInput { frequency_hz: vec![580.0, 600.0], speed_kmh: vec![310.0, 280.0, 200.0], diameter_mm: 905.0, ..input() },
             PlanInput { diameter_mm: 845.0, min_cut_mm: 5.0, ..input() },
         ] {
             let r = plan(&p).unwrap();
@@ -420,8 +420,8 @@ mod tests {
         assert!(f == ["step_mm"] && m.contains("between 0.01 and 50 mm"), "{f:?} {m}");
         let (f, m) = err(PlanInput { max_extra_cut_mm: 50.0, step_mm: 0.01, ..input() });
         assert!(f == ["step_mm"] && m.contains("5,001 candidates"), "{f:?} {m}");
-        let (f, _) = err(PlanInput { speeds_kmh: vec![], ..input() });
-        assert_eq!(f, ["speeds_kmh"]);
+        let (f, _) = err(PlanInput { speed_kmh: vec![], ..input() });
+        assert_eq!(f, ["speed_kmh"]);
         let (f, _) = err(PlanInput { diameter_wear_mm_per_100000km: Some(f64::NAN), ..input() });
         assert_eq!(f, ["diameter_wear_mm_per_100000km"]);
         let (f, _) = err(PlanInput { tolerance_hz: 600.0, ..input() });

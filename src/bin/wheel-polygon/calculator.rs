@@ -4,8 +4,9 @@
 
 use clap::Args;
 use serde::Serialize;
-use wheel_polygon::app::calculator::{self, CalculatorInput, DEFAULT_FREQUENCY_HZ};
-use wheel_polygon::limits::{parse_frequencies, parse_order_range, parse_range, DIAMETER_MM, FREQUENCY_HZ, SPEED_KMH, TOLERANCE_HZ};
+use wheel_polygon::app::calculator::{self, CalculatorInput, OrderInput, DEFAULT_FREQUENCY_HZ};
+use wheel_polygon::app::turning::{self, PlanInput, Rule, CUT_MM, STEP_MM};
+use wheel_polygon::limits::{parse_frequencies, parse_numbers, parse_order_range, parse_range, DIAMETER_MM, SPEED_KMH, TOLERANCE_HZ, WEAR_RATE_MM_PER_100000KM};
 
 use crate::common::{emit, optional, required, with_default, Failure};
 
@@ -17,17 +18,100 @@ pub struct Order {
     /// Train speed, km/h (1 to 600) [required]
     #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     speed_kmh: Option<String>,
-    #[arg(long, value_name = "HZ", allow_hyphen_values = true,
-          help = with_default("Constant frequency f1, Hz (above 0, at most 5000)", DEFAULT_FREQUENCY_HZ))]
+    #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
     frequency_hz: Option<String>,
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true, help = tolerance_help())]
+    tolerance_hz: Option<String>,
+    #[arg(long, value_name = "MM", allow_hyphen_values = true,
+          help = with_default("Diameter of the new wheel, the start of its life, mm (300 to 1500)", CalculatorInput::default().diameter_new_mm))]
+    new_mm: Option<String>,
+    #[arg(long, value_name = "MM", allow_hyphen_values = true,
+          help = with_default("Limit diameter, the end of the wheel's life, mm (300 to 1500, below --new-mm)", CalculatorInput::default().diameter_limit_mm))]
+    limit_mm: Option<String>,
+    /// Diameter wear per 100,000 km, mm (above 0, at most 100): gives the distance to the next band [default: none]
+    #[arg(long = "diameter-wear-mm-per-100000km", value_name = "MM", allow_hyphen_values = true)]
+    diameter_wear_mm_per_100000km: Option<String>,
+}
+
+/// An optional wear rate, checked against its limit.
+fn wear_rate(text: Option<&str>) -> Result<Option<f64>, Failure> {
+    match text {
+        Some(t) => Ok(Some(WEAR_RATE_MM_PER_100000KM.parse("diameter-wear-mm-per-100000km", t)?)),
+        None => Ok(None),
+    }
 }
 
 impl Order {
     pub fn run(&self) -> Result<(), Failure> {
-        let d = required("order", "diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref())?;
-        let v = required("order", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?;
-        let f = optional("frequency-hz", &FREQUENCY_HZ, self.frequency_hz.as_deref(), DEFAULT_FREQUENCY_HZ)?;
-        emit(&calculator::order(d, v, f)?)
+        let d = OrderInput::default();
+        let input = OrderInput {
+            diameter_mm: required("order", "diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref())?,
+            speed_kmh: required("order", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?,
+            frequency_hz: frequencies(self.frequency_hz.as_deref())?,
+            tolerance_hz: optional("tolerance-hz", &TOLERANCE_HZ, self.tolerance_hz.as_deref(), d.tolerance_hz)?,
+            new_mm: optional("new-mm", &DIAMETER_MM, self.new_mm.as_deref(), d.new_mm)?,
+            limit_mm: optional("limit-mm", &DIAMETER_MM, self.limit_mm.as_deref(), d.limit_mm)?,
+            diameter_wear_mm_per_100000km: wear_rate(self.diameter_wear_mm_per_100000km.as_deref())?,
+        };
+        emit(&calculator::order_action(&input)?)
+    }
+}
+
+#[derive(Args)]
+pub struct PlanTurning {
+    /// Wheel rolling-circle diameter before turning, mm (300 to 1500) [required]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    diameter_mm: Option<String>,
+    /// Cruise speeds of the line, km/h, comma-separated (up to 8, each 1 to 600): all count together [required]
+    #[arg(long, value_name = "KMH[,KMH...]", allow_hyphen_values = true)]
+    speed_kmh: Option<String>,
+    #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
+    frequency_hz: Option<String>,
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true, help = tolerance_help())]
+    tolerance_hz: Option<String>,
+    /// The cut that removes the wheel's defects, mm of diameter (0 to 100) [required]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    min_cut_mm: Option<String>,
+    #[arg(long, value_name = "MM", allow_hyphen_values = true,
+          help = with_default("Deepest extra cut tried beyond the minimum, mm of diameter (0 to 100)", PlanInput::default().max_extra_cut_mm))]
+    max_extra_cut_mm: Option<String>,
+    #[arg(long, value_name = "MM", allow_hyphen_values = true,
+          help = with_default("Step between candidate diameters, mm (0.01 to 50; at most 1,001 candidates)", PlanInput::default().step_mm))]
+    step_mm: Option<String>,
+    #[arg(long, value_name = "MM", allow_hyphen_values = true,
+          help = with_default("Limit diameter, mm (300 to 1500): no candidate below it", PlanInput::default().limit_mm))]
+    limit_mm: Option<String>,
+    /// Diameter wear per 100,000 km, mm (above 0, at most 100): gives clear distances [default: none]
+    #[arg(long = "diameter-wear-mm-per-100000km", value_name = "MM", allow_hyphen_values = true)]
+    diameter_wear_mm_per_100000km: Option<String>,
+    /// How the recommended diameter is chosen: pays-back (the smallest extra cut that buys at least as much clear wear as it costs), most-clear, min-cut [default: pays-back]
+    #[arg(long, value_name = "RULE")]
+    rule: Option<String>,
+}
+
+impl PlanTurning {
+    pub fn run(&self) -> Result<(), Failure> {
+        let d = PlanInput::default();
+        let speeds = match self.speed_kmh.as_deref() {
+            Some(t) => parse_numbers("speed-kmh", t, &SPEED_KMH, turning::MAX_SPEEDS, "cruise speeds")?,
+            None => return Err(Failure::new("--speed-kmh is missing: 'plan-turning' needs the cruise speeds (1 to 600 km/h, comma-separated)")),
+        };
+        let input = PlanInput {
+            diameter_mm: required("plan-turning", "diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref())?,
+            speed_kmh: speeds,
+            frequency_hz: frequencies(self.frequency_hz.as_deref())?,
+            tolerance_hz: optional("tolerance-hz", &TOLERANCE_HZ, self.tolerance_hz.as_deref(), d.tolerance_hz)?,
+            min_cut_mm: required("plan-turning", "min-cut-mm", &CUT_MM, self.min_cut_mm.as_deref())?,
+            max_extra_cut_mm: optional("max-extra-cut-mm", &CUT_MM, self.max_extra_cut_mm.as_deref(), d.max_extra_cut_mm)?,
+            step_mm: optional("step-mm", &STEP_MM, self.step_mm.as_deref(), d.step_mm)?,
+            limit_mm: optional("limit-mm", &DIAMETER_MM, self.limit_mm.as_deref(), d.limit_mm)?,
+            diameter_wear_mm_per_100000km: wear_rate(self.diameter_wear_mm_per_100000km.as_deref())?,
+            rule: match self.rule.as_deref() {
+                Some(t) => Rule::parse("rule", t)?,
+                None => d.rule,
+            },
+        };
+        emit(&turning::plan(&input)?)
     }
 }
 

@@ -24,8 +24,9 @@ use clap::{CommandFactory, Parser, Subcommand};
 use common::Failure;
 
 /// The commands, in the order `--help` lists them.
-pub const COMMANDS: [&str; 13] = [
+pub const COMMANDS: [&str; 14] = [
     "order",
+    "plan-turning",
     "critical-speeds",
     "critical-diameters",
     "estimate-frequency",
@@ -68,8 +69,10 @@ fn after_help() -> String {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Polygon order excited at one diameter and speed: N = π D f1 / v
+    /// Polygon order at one diameter and speed (N = π D f1 / v), the speeds to avoid and the wear to the next band
     Order(calculator::Order),
+    /// Which diameter to turn a wheel to: candidates deeper than the minimum cut and their clear wear
+    PlanTurning(calculator::PlanTurning),
     /// Speeds at which orders meet the constant frequency, for one diameter
     CriticalSpeeds(calculator::CriticalSpeeds),
     /// Diameters at which orders meet the constant frequency, for one speed
@@ -102,6 +105,7 @@ fn run(command: Option<Command>) -> Result<(), Failure> {
     };
     match command {
         Command::Order(c) => c.run(),
+        Command::PlanTurning(c) => c.run(),
         Command::CriticalSpeeds(c) => c.run(),
         Command::CriticalDiameters(c) => c.run(),
         Command::EstimateFrequency(c) => c.run(),
