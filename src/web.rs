@@ -216,6 +216,40 @@ pub fn tables_csv(form: JsValue) -> Result<JsValue, JsValue> {
     })
 }
 
+/// The re-profiling planner's fields (as [`calculator_fields`]).
+#[wasm_bindgen(js_name = planFields)]
+pub fn plan_fields() -> Result<JsValue, JsValue> {
+    to_js(&crate::app::turning::fields())
+}
+
+fn plan_of(calc_form: JsValue, plan_form: JsValue) -> Result<crate::app::turning::PlanReport, JsValue> {
+    let calc = CalculatorInput::from_form(&form_from_js(calc_form)?).map_err(|e| js_error(&e))?;
+    let plan = form_keys_from_js(plan_form, &crate::app::turning::FORM_KEYS)?;
+    let input = crate::app::turning::PlanInput::from_forms(&calc, &plan).map_err(|e| js_error(&e))?;
+    crate::app::turning::plan(&input).map_err(|e| js_error(&e))
+}
+
+/// The re-profiling plan for the calculator's wheel (its form) and the planner's
+/// form: `{candidates, recommended, input, csv}`.
+#[wasm_bindgen(js_name = planTurning)]
+pub fn plan_turning(calc_form: JsValue, plan_form: JsValue) -> Result<JsValue, JsValue> {
+    let r = plan_of(calc_form, plan_form)?;
+    #[derive(Serialize)]
+    struct Out {
+        #[serde(flatten)]
+        report: crate::app::turning::PlanReport,
+        csv: String,
+    }
+    to_js(&Out { csv: r.to_csv(), report: r })
+}
+
+/// The planner's chart (clear wear against cut) as an SVG document.
+#[wasm_bindgen(js_name = turningSvg)]
+pub fn turning_svg(calc_form: JsValue, plan_form: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    let r = plan_of(calc_form, plan_form)?;
+    crate::plot::turning::turning_svg(&r, width_px, height_px).map_err(|e| js_error(&e))
+}
+
 /// The order at one operating point.
 #[wasm_bindgen]
 pub fn order(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64) -> Result<JsValue, JsValue> {

@@ -3,6 +3,7 @@ import init, * as wp from './pkg/wheel_polygon.js';
 import { initWheelset } from './wheelset.js';
 import { initMeasured, initFleet } from './measured.js';
 import { initWear } from './wear.js';
+import { initTurning } from './turning.js';
 import { describeFields, readFields, clearFieldErrors, showFieldErrors } from './fields.js';
 import { initPanels } from './panels.js';
 import { initReports, inputsOf, tableCopy, chartCopy } from './report.js';
@@ -40,26 +41,44 @@ function cell(row, text, cls) {
   if (cls) td.className = cls;
 }
 
+// A band of speeds as the verdict lists it: whole km/h rounded outward, as the module says them.
+const bandText = (b) => `${Math.floor(b.from_kmh)}–${Math.ceil(b.to_kmh)} km/h (${b.order} lobes, ${b.side === 'contains' ? 'holds the cruise speed' : `${fmt(b.margin_kmh, 1)} km/h ${b.side}`})`;
+
 function renderVerdicts(report) {
   const box = $('verdicts');
   box.replaceChildren();
   for (const v of report.verdicts) {
+    const a = v.action;
     const card = document.createElement('article');
     card.className = `verdict ${v.status}`;
+    // The lead: what to do, in one sentence from the module; the numbers under it, smaller.
+    const lead = document.createElement('p');
+    lead.className = 'verdict-lead';
+    lead.textContent = report.verdicts.length > 1 ? `f1 = ${v.frequency_hz} Hz: ${a.sentence}` : a.sentence;
     const head = document.createElement('p');
     head.className = 'verdict-text';
     head.textContent = v.text;
     const dl = document.createElement('dl');
+    const next = a.next_band;
     const items = [
-      ['f1', `${v.frequency_hz} Hz`],
+      ['Speeds to avoid', a.avoid_speeds_kmh.map(bandText).join('; ')],
+      ['Next band', next == null
+        ? 'none before the limit diameter'
+        : `${next.order} lobes from ${fmt(next.enters_at_diameter_mm, 1)} mm: ${fmt(next.diameter_wear_mm, 1)} mm of wear`
+          + (a.distance_to_next_band_km == null ? '' : `, about ${(Math.round(a.distance_to_next_band_km / 1000) * 1000).toLocaleString('en')} km`)],
+      ['Life in bands', `${fmt(100 * a.life.in_band_fraction, 0)}% of ${fmt(a.life.new_mm, 0)} → ${fmt(a.life.limit_mm, 0)} mm at ${fmt(a.life.speed_kmh, 0)} km/h`],
+      ['f1', `${v.frequency_hz} Hz ± ${a.tolerance_hz} Hz`],
       ['Rotation f2', `${fmt(v.rotation_frequency_hz, 2)} Hz (ω ${fmt(v.angular_velocity_rad_s, 1)} rad/s)`],
       ['Order m = f1/f2', `${fmt(v.order, 2)} (N = ${v.nearest_order}, detuning ${fmt(v.detuning_orders, 2)})`],
       [`${v.nearest_order} × f2`, `${fmt(v.passing_frequency_hz, 1)} Hz`],
       [`Critical speed for N = ${v.nearest_order}`, `${fmt(v.nearest_critical_speed_kmh, 1)} km/h`],
-      ['Next critical diameter', v.next_critical_diameter_mm == null
+      ['Next critical diameter (band centre)', v.next_critical_diameter_mm == null
         ? 'none before the limit diameter'
         : `${fmt(v.next_critical_diameter_mm, 1)} mm (order ${v.next_critical_order})`],
     ];
+    if (a.in_band) {
+      items.splice(1, 0, ['In band', `${a.in_band.order} lobes until ${fmt(a.in_band.leaves_at_diameter_mm, 1)} mm: ${fmt(a.in_band.diameter_wear_mm, 1)} mm of wear`]);
+    }
     for (const [k, val] of items) {
       const pair = document.createElement('div');
       const dt = document.createElement('dt'); dt.textContent = k;
@@ -67,11 +86,11 @@ function renderVerdicts(report) {
       pair.append(dt, dd);
       dl.append(pair);
     }
-    card.append(head, dl);
+    card.append(lead, head, dl);
     box.append(card);
   }
-  // Only the verdict is announced, and only when it changes.
-  const said = report.verdicts.map((v) => v.text).join(' ');
+  // Only the lead is announced, and only when it changes.
+  const said = [...box.querySelectorAll('.verdict-lead')].map((p) => p.textContent).join(' ');
   if ($('verdict-live').textContent !== said) $('verdict-live').textContent = said;
 }
 
@@ -81,9 +100,13 @@ function renderTables(report) {
   $('cd-speed').textContent = fmt(speed_kmh, 1);
   const sb = $('speeds-table').tBodies[0];
   sb.replaceChildren();
+  // The nearest bands each f1's action names (app::decisions): held, or just above or below.
+  const nearest = new Set(report.verdicts.flatMap((v) => v.action.avoid_speeds_kmh.map((b) => `${v.frequency_hz}/${b.order}`)));
+  const nextBands = new Set(report.verdicts.filter((v) => v.action.next_band).map((v) => `${v.frequency_hz}/${v.action.next_band.order}`));
   for (const r of report.critical_speeds) {
     const row = sb.insertRow();
     if (speed_kmh >= r.band_kmh[0] && speed_kmh <= r.band_kmh[1]) row.className = 'hit';
+    else if (nearest.has(`${r.frequency_hz}/${r.order}`)) row.className = 'near-band';
     cell(row, r.frequency_hz); cell(row, r.order, 'num'); cell(row, fmt(r.speed_kmh, 1), 'num');
     cell(row, `${fmt(r.band_kmh[0], 1)} – ${fmt(r.band_kmh[1], 1)}`, 'num');
   }
@@ -92,6 +115,7 @@ function renderTables(report) {
   for (const r of report.critical_diameters) {
     const row = db.insertRow();
     if (diameter_mm >= r.band_mm[0] && diameter_mm <= r.band_mm[1]) row.className = 'hit';
+    else if (nextBands.has(`${r.frequency_hz}/${r.order}`)) row.className = 'near-band';
     cell(row, r.frequency_hz); cell(row, r.order, 'num'); cell(row, fmt(r.diameter_mm, 1), 'num');
     cell(row, `${fmt(r.band_mm[0], 1)} – ${fmt(r.band_mm[1], 1)}`, 'num');
   }
@@ -134,6 +158,8 @@ function writeUrl(report) {
   if (rec.trim() && rec !== SAMPLE_RECORDS) q += `&records=${encodeURIComponent(rec)}`;
   const open = panels?.query();
   if (open) q += `&${open}`;
+  const plan = turning?.query();
+  if (plan) q += `&${plan}`;
   if (embed) q += '&embed=1';
   history.replaceState(null, '', `${location.pathname}?${q}`);
 }
@@ -188,6 +214,7 @@ function update() {
   scheduleChart(form);
   state.lastUpdateMs = performance.now() - t0;
   if (panels?.isOpen('wheelset')) wheelset?.schedule();
+  turning?.update();
   // The fleet is ranked at the calculator's first f1: a new f1 re-ranks it.
   const f1 = report.input.frequencies_hz[0];
   if (fleet && f1 !== state.rankedF1) { state.rankedF1 = f1; fleet.refresh(); }
@@ -197,6 +224,7 @@ let wheelset = null;
 let measured = null;
 let fleet = null;
 let wear = null;
+let turning = null;
 let panels = null;
 
 function estimate() {
@@ -299,7 +327,7 @@ function reportHeight() {
 function calculatorReport() {
   return {
     title: 'critical speeds and diameters',
-    verdicts: state.report?.verdicts.map((v) => v.text) ?? ['No valid result: correct the marked inputs.'],
+    verdicts: state.report?.verdicts.map((v) => v.action.sentence) ?? ['No valid result: correct the marked inputs.'],
     charts: [chartCopy($('chart'))],
     tables: [
       { title: $('speeds-table').closest('section').querySelector('h2').textContent, table: tableCopy($('speeds-table'), 12) },
@@ -334,6 +362,7 @@ async function main() {
   describeFields(CATALOGUE);
   fillForm();
   $('inputs').addEventListener('input', update);
+  $('turning-form').addEventListener('input', () => { if (state.report) scheduleUrl(state.report); });
   $('inputs').addEventListener('submit', (ev) => ev.preventDefault());
   $('reset').addEventListener('click', () => {
     for (const f of CATALOGUE) $(f.key).value = f.default;
@@ -363,6 +392,12 @@ async function main() {
   const calc = () => ({ form: readForm(), report: state.report });
   calc.download = download;
   calc.setFrequency = (hz) => { $('frequencies_hz').value = hz; update(); };
+  calc.catalogue = () => CATALOGUE;
+  try {
+    turning = initTurning(wp, calc);
+  } catch (err) {
+    $('turning-err').textContent = `The re-profiling planner could not start: ${err?.message ?? err}`;
+  }
   try {
     wheelset = initWheelset(wp, calc);
   } catch (err) {
@@ -388,6 +423,7 @@ async function main() {
     wear: () => wear.report(),
     measured: () => measured.report(),
     fleet: () => fleet.report(),
+    turning: () => turning.report(),
   }, wp.version());
   state.ready = true;
 }

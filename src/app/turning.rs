@@ -219,6 +219,95 @@ impl PlanInput {
     }
 }
 
+/// The planner panel's own fields on the page; the wheel (diameter, f1, tolerance,
+/// limit, wear rate) comes from the calculator's form.
+pub const FORM_KEYS: [&str; 5] = ["min_cut_mm", "max_extra_cut_mm", "step_mm", "plan_speeds_kmh", "rule"];
+
+/// The planner panel's fields, in [`FORM_KEYS`]' order, with the defaults.
+pub fn fields() -> Vec<crate::app::fields::Field> {
+    use crate::app::fields::{Choice, Field};
+    let d = PlanInput::default();
+    vec![
+        Field::number("min_cut_mm", "Minimum cut", &CUT_MM, text(d.min_cut_mm)).hint("removes the defects"),
+        Field::number("max_extra_cut_mm", "Extra cut up to", &CUT_MM, text(d.max_extra_cut_mm)),
+        Field::number("step_mm", "Step", &STEP_MM, text(d.step_mm)),
+        Field { default: String::new(), ..Field::number("plan_speeds_kmh", "Line speeds", &SPEED_KMH, String::new()) }
+            .optional("blank: cruise speed"),
+        Field::choice(
+            "rule",
+            "Recommend",
+            "pays-back",
+            vec![
+                Choice { value: "pays-back", label: "a cut that pays back" },
+                Choice { value: "most-clear", label: "the most clear wear" },
+                Choice { value: "min-cut", label: "the minimum cut" },
+            ],
+        ),
+    ]
+}
+
+/// Where a plan's error goes on the page: the planner's own fields by their keys,
+/// the wheel's by the calculator's.
+fn page_field(field: &str) -> &str {
+    match field {
+        "speed_kmh" => "plan_speeds_kmh",
+        "frequency_hz" => "frequencies_hz",
+        "limit_mm" => "diameter_limit_mm",
+        other => other,
+    }
+}
+
+impl PlanInput {
+    /// The plan the page asks for: the wheel from the calculator's checked input, the
+    /// cuts, speeds and rule from the planner's form (text by [`FORM_KEYS`]; missing
+    /// keys take their defaults). Errors name the page's fields.
+    pub fn from_forms(calc: &crate::app::calculator::CalculatorInput, form: &std::collections::BTreeMap<String, String>) -> Result<Self, Errors> {
+        let d = PlanInput::default();
+        let mut errors = Vec::new();
+        let mut num = |key: &str, lim: &Limit, dflt: f64| match form.get(key).map(|t| t.trim()).filter(|t| !t.is_empty()) {
+            Some(t) => lim.parse(key, t).unwrap_or_else(|e| {
+                errors.push(e);
+                dflt
+            }),
+            None => dflt,
+        };
+        let min_cut_mm = num("min_cut_mm", &CUT_MM, d.min_cut_mm);
+        let max_extra_cut_mm = num("max_extra_cut_mm", &CUT_MM, d.max_extra_cut_mm);
+        let step_mm = num("step_mm", &STEP_MM, d.step_mm);
+        let speed_kmh = match form.get("plan_speeds_kmh").map(|t| t.trim()).filter(|t| !t.is_empty()) {
+            Some(t) => crate::limits::parse_numbers("plan_speeds_kmh", t, &SPEED_KMH, MAX_SPEEDS, "cruise speeds").unwrap_or_else(|e| {
+                errors.push(e);
+                vec![calc.speed_kmh]
+            }),
+            None => vec![calc.speed_kmh],
+        };
+        let rule = match form.get("rule") {
+            Some(t) => Rule::parse("rule", t).unwrap_or_else(|e| {
+                errors.push(e);
+                d.rule
+            }),
+            None => d.rule,
+        };
+        if !errors.is_empty() {
+            return Err(Errors(errors));
+        }
+        let p = PlanInput {
+            diameter_mm: calc.diameter_mm,
+            speed_kmh,
+            frequency_hz: calc.frequencies_hz.clone(),
+            tolerance_hz: calc.tolerance_hz,
+            min_cut_mm,
+            max_extra_cut_mm,
+            step_mm,
+            limit_mm: calc.diameter_limit_mm,
+            diameter_wear_mm_per_100000km: calc.diameter_wear_mm_per_100000km,
+            rule,
+        };
+        p.validate().map_err(|e| Errors(e.0.into_iter().map(|x| Error { field: page_field(&x.field).to_string(), ..x }).collect()))?;
+        Ok(p)
+    }
+}
+
 /// Every candidate's status and clear wear, and the recommended one.
 pub fn plan(input: &PlanInput) -> Result<PlanReport, Errors> {
     input.validate()?;
@@ -292,11 +381,14 @@ fn recommend(candidates: &[Candidate], rule: Rule) -> Recommended {
     let i = choose(candidates, rule);
     let (c, c0) = (&candidates[i], &candidates[0]);
     let clear = |c: &Candidate| {
-        if c.clear_to_limit {
-            format!("{} mm of clear wear (to the limit)", text((c.clear_wear_mm * 10.0).round() / 10.0))
-        } else {
-            format!("{} mm of clear wear", text((c.clear_wear_mm * 10.0).round() / 10.0))
+        let mut t = format!("{} mm of clear wear", text((c.clear_wear_mm * 10.0).round() / 10.0));
+        if let Some(km) = c.clear_distance_km {
+            t += &format!(" (about {} km)", decisions::km_text(km));
         }
+        if c.clear_to_limit {
+            t += ", to the limit";
+        }
+        t
     };
     let reason = if i == 0 {
         format!("turn to {} mm (the minimum cut, {} mm): {}", text(c.diameter_mm), text(c.cut_mm), clear(c))

@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, clip_polygon, draw_error, fit_title, place_labels, runs_priority, text_box, LabelBox, Legend, Swatch, SERIES_COLOURS};
+use super::{check_size, clip_polygon, CRITICAL, draw_error, fit_title, place_labels, runs_priority, text_box, LabelBox, Legend, Swatch, SERIES_COLOURS};
 use crate::app::calculator::CalculatorInput;
 use crate::error::Errors;
 
@@ -87,6 +87,11 @@ pub fn danger_map_svg(
     let bands = bands(input);
     let (dl, dn) = (input.diameter_limit_mm, input.diameter_new_mm);
     let (vmin, vmax) = (input.speed_min_kmh, input.speed_max_kmh);
+    let life = if (vmin..=vmax).contains(&input.speed_kmh) {
+        crate::app::decisions::life(dn, dl, input.speed_kmh, &input.frequencies_hz, input.tolerance_hz)
+    } else {
+        crate::app::decisions::Life { new_mm: dn, limit_mm: dl, speed_kmh: input.speed_kmh, bands: Vec::new(), in_band_fraction: 0.0 }
+    };
     let colour_of = |fi: usize| {
         let (r, g, b) = SERIES_COLOURS[fi % SERIES_COLOURS.len()];
         RGBColor(r, g, b)
@@ -97,6 +102,12 @@ pub fn danger_map_svg(
             .iter()
             .enumerate()
             .map(|(fi, f)| (format!("f1 = {f} Hz ± {} Hz", input.tolerance_hz), Swatch::Block(colour_of(fi).mix(0.5))))
+            .chain(
+                // The wheel's life at the cruise speed, its stretches inside bands marked.
+                (!life.bands.is_empty())
+                    .then(|| (format!("life at {} km/h inside a band ({:.0}%)", crate::app::fields::text(input.speed_kmh), 100.0 * life.in_band_fraction), Swatch::Block(CRITICAL.mix(0.9))))
+                    .into_iter(),
+            )
             .collect(),
         LABEL_PX,
         w,
@@ -165,6 +176,11 @@ pub fn danger_map_svg(
                     RGBColor(90, 90, 90).stroke_width(1),
                 ))
                 .map_err(draw_error)?;
+            for b in &life.bands {
+                chart
+                    .draw_series(LineSeries::new([(-b.from_diameter_mm, v), (-b.to_diameter_mm, v)], CRITICAL.stroke_width(5)))
+                    .map_err(draw_error)?;
+            }
         }
         let mut blocked = Vec::new();
         if (dl..=dn).contains(&d) && (vmin..=vmax).contains(&v) {
