@@ -327,11 +327,11 @@ function reportHeight() {
 function calculatorReport() {
   return {
     title: 'critical speeds and diameters',
-    verdicts: state.report?.verdicts.map((v) => v.action.sentence) ?? ['No valid result: correct the marked inputs.'],
+    verdicts: state.report?.verdicts.flatMap((v) => [v.action.sentence, v.text]) ?? ['No valid result: correct the marked inputs.'],
     charts: [chartCopy($('chart'))],
     tables: [
-      { title: $('speeds-table').closest('section').querySelector('h2').textContent, table: tableCopy($('speeds-table'), 12) },
-      { title: $('diameters-table').closest('section').querySelector('h2').textContent, table: tableCopy($('diameters-table'), 12) },
+      { title: $('speeds-table').closest('section').querySelector('h2').textContent, table: tableCopy($('speeds-table'), 9) },
+      { title: $('diameters-table').closest('section').querySelector('h2').textContent, table: tableCopy($('diameters-table'), 9) },
     ],
     inputs: inputsOf(CATALOGUE),
   };

@@ -101,7 +101,7 @@ export function initTurning(wp, calc) {
       verdicts: st.plan ? [`Recommended: ${st.plan.recommended.reason}.`, `Rule: ${st.plan.recommended.rule_text}.`]
         : ['No valid plan: correct the marked inputs.'],
       charts: [chartCopy($('turning-chart'))],
-      tables: [{ title: 'Candidates', table: tableCopy($('turning-table'), 14) }],
+      tables: [{ title: 'Candidates', table: tableCopy($('turning-table'), 10) }],
       inputs: [...inputsOf(catalogue), ...inputsOf(calc.catalogue().filter((f) => wheelKeys.includes(f.key)))],
     }),
   };

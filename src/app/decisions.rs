@@ -393,9 +393,11 @@ fn sentence(d: f64, v: f64, status: Status, avoid: &[SpeedBand], in_band: Option
         }
         None => s += status.word(),
     }
-    let listed: Vec<String> = avoid.iter().take(2).map(speed_band_text).collect();
-    if !listed.is_empty() {
-        s += &format!(" Avoid {}.", listed.join(" and "));
+    let listed: Vec<String> = avoid.iter().map(speed_band_text).collect();
+    match listed.len() {
+        0 => {}
+        1 => s += &format!(" Avoid {}.", listed[0]),
+        n => s += &format!(" Avoid {} and {}.", listed[..n - 1].join(", "), listed[n - 1]),
     }
     let wear = |mm: f64| match w.rate_mm_per_100000km {
         Some(r) => format!("{} mm of wear, about {} km at {} mm per 100,000 km", one(mm), km_text(distance_km(mm, r)), crate::app::fields::text(r)),

@@ -390,7 +390,7 @@ fn recommend(candidates: &[Candidate], rule: Rule) -> Recommended {
         }
         t
     };
-    let reason = if i == 0 {
+    let mut reason = if i == 0 {
         format!("turn to {} mm (the minimum cut, {} mm): {}", text(c.diameter_mm), text(c.cut_mm), clear(c))
     } else {
         format!(
@@ -401,6 +401,17 @@ fn recommend(candidates: &[Candidate], rule: Rule) -> Recommended {
             clear(c0)
         )
     };
+    if c.status == Status::On {
+        if let (Some(n), Some(v)) = (c.order, c.speed_kmh) {
+            reason += &format!("; it runs on the {n}-lobe band at {} km/h", text(v));
+        }
+        if candidates.iter().all(|k| k.status == Status::On) {
+            reason += &format!(
+                ", and so does every candidate down to {} mm: a deeper extra cut, another speed or the band's wear-out are the choices",
+                text(candidates[candidates.len() - 1].diameter_mm)
+            );
+        }
+    }
     Recommended { diameter_mm: c.diameter_mm, cut_mm: c.cut_mm, rule, rule_text: rule.text().to_string(), reason }
 }
 

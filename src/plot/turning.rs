@@ -57,7 +57,7 @@ pub fn turning_svg(r: &PlanReport, width_px: u32, height_px: u32) -> Result<Stri
             .x_desc("Cut (mm of diameter)")
             .y_desc("Clear wear (mm of diameter)")
             .x_label_formatter(&|v| format!("{v:.1}"))
-            .y_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| if top < 10.0 { format!("{v:.1}") } else { format!("{v:.0}") })
             .label_style(("sans-serif", 13))
             .axis_desc_style(("sans-serif", 14))
             .light_line_style(RGBColor(240, 240, 240))

@@ -76,6 +76,11 @@ test('calculator, wheelset and fleet reports: one A4 page each', async () => {
   const calc = await printJob(page, 'calculator');
   checkSheet('calculator', calc);
   assert.match(calc.sheet.text, /on the critical line for 20 lobes/);
+  assert.match(calc.sheet.text, /920 mm at 300 km\/h: on the 20-lobe band/);
+  const plan = await printJob(page, 'turning');
+  checkSheet('turning', plan);
+  assert.match(plan.sheet.text, /Recommended: turn to \d+(\.\d+)? mm/);
+  assert.match(plan.sheet.text, /Minimum cut2 mm/);
   assert.match(calc.sheet.text, /Wheel diameter920 mm/);
   checkSheet('wheelset', await printJob(page, 'wheelset'), { charts: 2 });
   const fleet = await printJob(page, 'fleet');
