@@ -66,6 +66,37 @@ fn calculate_form_gives_tables_and_query() {
 }
 
 #[wasm_bindgen_test]
+fn the_verdict_carries_the_action_line() {
+    // Issue 13's example: 880 mm at 300 km/h, 580 ± 5 Hz, 2 mm per 100,000 km.
+    let r = web::calculate_form(form(&[("diameter_mm", "880"), ("diameter_wear_mm_per_100000km", "2")])).unwrap();
+    let v = Array::from(&get(&r, "verdicts")).get(0);
+    let a = get(&v, "action");
+    assert_eq!(get(&a, "status").as_string().unwrap(), "near");
+    let next = get(&a, "next_band");
+    // N v / (π (f1 − tol)) for N = 19 at 300 km/h and 575 Hz.
+    let enters = 1e3 * 19.0 * 300.0 / 3.6 / (std::f64::consts::PI * 575.0);
+    assert!((num(&next, "enters_at_diameter_mm") - enters).abs() < 1e-9);
+    assert!((num(&a, "distance_to_next_band_km") - (880.0 - enters) / 2.0 * 1e5).abs() < 1e-6);
+    assert!(get(&a, "sentence").as_string().unwrap().starts_with("880 mm at 300 km/h: near, 1.2 km/h below the 19-lobe band."));
+    // A wear rate out of range names its field.
+    let e = web::calculate_form(form(&[("diameter_wear_mm_per_100000km", "0")])).unwrap_err();
+    assert!(error_message(&e).contains("diameter wear rate must be above 0"));
+}
+
+#[wasm_bindgen_test]
+fn the_planner_recommends_and_draws() {
+    let calc = || form(&[("diameter_mm", "880")]);
+    let plan = || form(&[("min_cut_mm", "6"), ("max_extra_cut_mm", "20")]);
+    let r = web::plan_turning(calc(), plan()).unwrap();
+    assert_eq!(Array::from(&get(&r, "candidates")).length(), 41);
+    assert_eq!(num(&get(&r, "recommended"), "diameter_mm"), 861.5);
+    assert!(get(&r, "csv").as_string().unwrap().contains("874.00,6.00,0.00,on,19"));
+    assert!(web::turning_svg(calc(), plan(), 700, 300).unwrap().starts_with("<svg"));
+    let e = web::plan_turning(calc(), form(&[("step_mm", "0")])).unwrap_err();
+    assert!(error_message(&e).contains("candidate step must be between 0.01 and 50 mm"));
+}
+
+#[wasm_bindgen_test]
 fn typed_calculate_and_defaults() {
     let d = web::default_input().unwrap();
     assert_eq!(num(&d, "diameter_mm"), 920.0);
