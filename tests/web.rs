@@ -196,7 +196,7 @@ fn danger_map_renders_into_the_dom_with_order_labels() {
 fn tables_csv_export() {
     let t = web::tables_csv(form(&[])).unwrap();
     let s = get(&t, "critical_speeds_csv").as_string().unwrap();
-    assert!(s.contains("frequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh"));
+    assert!(s.contains("frequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh,at_cruise_speed"));
     assert!(s.contains("\n580,23,262.39,"));
 }
 

@@ -800,29 +800,54 @@ impl CalculatorReport {
     pub fn critical_speeds_csv(&self) -> String {
         let orders: Vec<String> = self.orders.iter().map(|o| format!("{}-{} at {} Hz", o.order_min, o.order_max, o.frequency_hz)).collect();
         let mut s = format!(
-            "# critical speeds at D = {} mm, tolerance ±{} Hz, orders {}\nfrequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh\n",
+            "# critical speeds at D = {} mm, tolerance ±{} Hz, orders {}; at_cruise_speed: the band holds the cruise speed ({} km/h) or is the nearest above or below it (docs/decisions.md)\n{}frequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh,at_cruise_speed\n",
             self.input.diameter_mm,
             self.input.tolerance_hz,
-            if orders.is_empty() { "none".to_string() } else { orders.join(", ") }
+            if orders.is_empty() { "none".to_string() } else { orders.join(", ") },
+            self.input.speed_kmh,
+            self.status_lines()
         );
         for r in &self.critical_speeds {
+            let side = self
+                .verdicts
+                .iter()
+                .filter(|v| v.order.frequency_hz == r.frequency_hz)
+                .flat_map(|v| v.action.avoid_speeds_kmh.iter())
+                .find(|b| b.order == r.order)
+                .map_or("", |b| match b.side {
+                    decisions::Side::Contains => "holds",
+                    decisions::Side::Above => "nearest above",
+                    decisions::Side::Below => "nearest below",
+                });
             s.push_str(&format!(
-                "{},{},{:.2},{:.2},{:.2}\n",
+                "{},{},{:.2},{:.2},{:.2},{side}\n",
                 r.frequency_hz, r.order, r.speed_kmh, r.band_kmh[0], r.band_kmh[1]
             ));
         }
         s
     }
 
+    /// "# status at 880 mm, 300 km/h: 580 Hz near\n": each f1's status, as the verdict.
+    fn status_lines(&self) -> String {
+        let each: Vec<String> = self.verdicts.iter().map(|v| format!("{} Hz {}", v.order.frequency_hz, v.status.word())).collect();
+        format!("# status at {} mm, {} km/h: {}\n", self.input.diameter_mm, self.input.speed_kmh, each.join(", "))
+    }
+
     /// The critical-diameter table as CSV (mm, two decimals).
     pub fn critical_diameters_csv(&self) -> String {
         let mut s = format!(
-            "# critical diameters at v = {} km/h between {} and {} mm, tolerance ±{} Hz\nfrequency_hz,order,diameter_mm,band_low_mm,band_high_mm\n",
-            self.input.speed_kmh, self.input.diameter_limit_mm, self.input.diameter_new_mm, self.input.tolerance_hz
+            "# critical diameters at v = {} km/h between {} and {} mm, tolerance ±{} Hz; at_diameter: the band holds the wheel's diameter ({} mm) or is the next it wears into (docs/decisions.md)\n{}frequency_hz,order,diameter_mm,band_low_mm,band_high_mm,at_diameter\n",
+            self.input.speed_kmh, self.input.diameter_limit_mm, self.input.diameter_new_mm, self.input.tolerance_hz, self.input.diameter_mm,
+            self.status_lines()
         );
         for r in &self.critical_diameters {
+            let d = self.input.diameter_mm;
+            let next = self.verdicts.iter().any(|v| {
+                v.order.frequency_hz == r.frequency_hz && v.action.next_band.as_ref().is_some_and(|n| n.order == r.order)
+            });
+            let mark = if r.band_mm[0] <= d && d <= r.band_mm[1] { "holds" } else if next { "next" } else { "" };
             s.push_str(&format!(
-                "{},{},{:.2},{:.2},{:.2}\n",
+                "{},{},{:.2},{:.2},{:.2},{mark}\n",
                 r.frequency_hz, r.order, r.diameter_mm, r.band_mm[0], r.band_mm[1]
             ));
         }
@@ -1021,7 +1046,7 @@ mod tests {
         // v_10 at 300 Hz and 920 mm: π 0.92 m 300 Hz / 10 = 86.708 m/s = 312.15 km/h.
         let v10 = r.critical_speeds.iter().find(|x| x.frequency_hz == 300.0 && x.order == 10).unwrap();
         assert!((v10.speed_kmh - 312.149).abs() < 0.001, "{v10:?}");
-        assert!(r.critical_speeds_csv().starts_with("# critical speeds at D = 920 mm, tolerance ±5 Hz, orders 15-30 at 580 Hz, 8-15 at 300 Hz\n"));
+        assert!(r.critical_speeds_csv().starts_with("# critical speeds at D = 920 mm, tolerance ±5 Hz, orders 15-30 at 580 Hz, 8-15 at 300 Hz; at_cruise_speed:"));
         // A typed range applies to every f1; one typed end replaces that end only.
         let typed = CalculatorInput { order_min: Some(10), order_max: Some(20), ..two.clone() };
         assert!(typed.orders().iter().all(|o| (o.order_min, o.order_max) == (10, 20)));
@@ -1125,8 +1150,16 @@ mod tests {
     fn csv_exports_have_headers_and_rows() {
         let r = calculate(&CalculatorInput::default()).unwrap();
         let s = r.critical_speeds_csv();
-        assert!(s.contains("\nfrequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh\n"));
+        assert!(s.contains("\nfrequency_hz,order,speed_kmh,band_low_kmh,band_high_kmh,at_cruise_speed\n"));
         assert_eq!(s.lines().filter(|l| l.starts_with("580,")).count(), 16);
+        // 920 mm at 300 km/h: order 20's band holds the cruise speed, 19 and 21 are the nearest.
+        assert!(s.contains("# status at 920 mm, 300 km/h: 580 Hz on\n"), "{s}");
+        assert!(s.lines().any(|l| l.starts_with("580,20,") && l.ends_with(",holds")), "{s}");
+        assert!(s.lines().any(|l| l.starts_with("580,19,") && l.ends_with(",nearest above")), "{s}");
+        assert!(s.lines().any(|l| l.starts_with("580,21,") && l.ends_with(",nearest below")), "{s}");
+        let d = r.critical_diameters_csv();
+        assert!(d.lines().any(|l| l.starts_with("580,20,914.68,") && l.ends_with(",holds")), "{d}");
+        assert!(d.lines().any(|l| l.starts_with("580,19,") && l.ends_with(",next")), "{d}");
         assert!(
             r.critical_diameters_csv().contains("580,20,914.68,"),
             "{}",
