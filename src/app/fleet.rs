@@ -5,9 +5,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::app::decisions::{status_at, Status};
 use crate::critical::{analyse_order, critical_diameter_m};
 use crate::error::{Error, Errors};
-use crate::limits::{clip, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH};
+use crate::limits::{clip, count_text, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
 use crate::app::table;
 use crate::units::{kmh_to_m_s, m_to_mm, mm_to_m};
 
@@ -45,7 +46,14 @@ pub struct WheelRow {
     pub risk: f64,
     pub measured_order: Option<u32>,
     pub measured_level_db: Option<f64>,
+    /// On, near or clear of a band at the wheel's own diameter and speed, against
+    /// the fleet's f1 ± tolerance ([`crate::app::decisions::status_at`]).
+    pub status: Status,
 }
+
+/// The tolerance a fleet is judged with when none is given, Hz: the calculator's
+/// default ([`crate::app::calculator::CalculatorInput`]'s `tolerance_hz`).
+pub const DEFAULT_TOLERANCE_HZ: f64 = 5.0;
 
 /// Risk at and above which the page marks a wheel's row: a wheel within 0.1 order
 /// of a critical line (docs/measured.md, "Fleet table").
@@ -64,8 +72,15 @@ pub fn risk(detuning_orders: f64, nearest_order: u32, measured_order: Option<u32
     (proximity + evidence).min(100.0)
 }
 
-/// One wheel's row at constant frequency `frequency_hz`.
+/// One wheel's row at constant frequency `frequency_hz`, its status against
+/// f1 ± [`DEFAULT_TOLERANCE_HZ`].
 pub fn evaluate(w: &WheelInput, frequency_hz: f64) -> WheelRow {
+    evaluate_at(w, frequency_hz, DEFAULT_TOLERANCE_HZ)
+}
+
+/// One wheel's row at constant frequency `frequency_hz`, its status against
+/// f1 ± `tolerance_hz`.
+pub fn evaluate_at(w: &WheelInput, frequency_hz: f64, tolerance_hz: f64) -> WheelRow {
     let d = mm_to_m(w.diameter_mm);
     let v = kmh_to_m_s(w.speed_kmh);
     let a = analyse_order(d, v, frequency_hz);
@@ -85,6 +100,7 @@ pub fn evaluate(w: &WheelInput, frequency_hz: f64) -> WheelRow {
         risk: risk(a.detuning_orders, a.nearest_order, w.measured_order, w.measured_level_db),
         measured_order: w.measured_order,
         measured_level_db: w.measured_level_db,
+        status: status_at(w.diameter_mm, w.speed_kmh, frequency_hz, tolerance_hz),
     }
 }
 
@@ -180,22 +196,45 @@ fn by_margin(a: &WheelRow, b: &WheelRow) -> std::cmp::Ordering {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FleetReport {
     pub frequency_hz: f64,
+    /// The half-width of the bands each wheel's `status` is judged against, Hz.
+    pub tolerance_hz: f64,
     /// In the fleet's order ([`rank`]).
     pub wheels: Vec<WheelRow>,
 }
 
-/// Every wheel at one constant frequency, in the fleet's order ([`rank`]).
+/// Every wheel at one constant frequency, in the fleet's order ([`rank`]), each
+/// status against f1 ± [`DEFAULT_TOLERANCE_HZ`].
 pub fn fleet(wheels: &[WheelInput], frequency_hz: f64) -> Result<FleetReport, Errors> {
-    FREQUENCY_HZ.check("frequency_hz", frequency_hz)?;
-    let mut rows: Vec<WheelRow> = wheels.iter().map(|w| evaluate(w, frequency_hz)).collect();
+    fleet_at(wheels, frequency_hz, DEFAULT_TOLERANCE_HZ)
+}
+
+/// Every wheel at one constant frequency, in the fleet's order ([`rank`]), each
+/// status against f1 ± `tolerance_hz`.
+pub fn fleet_at(wheels: &[WheelInput], frequency_hz: f64, tolerance_hz: f64) -> Result<FleetReport, Errors> {
+    check_band(frequency_hz, tolerance_hz)?;
+    let mut rows: Vec<WheelRow> = wheels.iter().map(|w| evaluate_at(w, frequency_hz, tolerance_hz)).collect();
     rows.sort_by(rank);
-    Ok(FleetReport { frequency_hz, wheels: rows })
+    Ok(FleetReport { frequency_hz, tolerance_hz, wheels: rows })
+}
+
+/// Checks f1 and its tolerance, both errors at once.
+fn check_band(frequency_hz: f64, tolerance_hz: f64) -> Result<(), Errors> {
+    let errors: Vec<Error> = [FREQUENCY_HZ.check("frequency_hz", frequency_hz).err(), TOLERANCE_HZ.check("tolerance_hz", tolerance_hz).err()]
+        .into_iter()
+        .flatten()
+        .collect();
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(Errors(errors))
+    }
 }
 
 /// A sorted, filtered slice of the fleet for display.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FleetView {
     pub frequency_hz: f64,
+    pub tolerance_hz: f64,
     /// Rows at or above this risk are marked on the page ([`HIGH_RISK`]).
     pub high_risk: f64,
     pub total: usize,
@@ -238,6 +277,7 @@ impl FleetReport {
         }
         FleetView {
             frequency_hz: self.frequency_hz,
+            tolerance_hz: self.tolerance_hz,
             high_risk: HIGH_RISK,
             total: self.wheels.len(),
             matched: rows.len(),
@@ -250,14 +290,17 @@ impl FleetReport {
     /// so that [`parse_csv`] reads it back to the same wheels: the diameter, the
     /// speed and the measured level at full precision.
     pub fn to_csv(&self) -> String {
-        let head = format!("# fleet at f1 = {} Hz; risk 0-100 (docs/measured.md)\n", self.frequency_hz);
+        let head = format!(
+            "# fleet at f1 = {} Hz; risk 0-100; status on/near/clear of a band at f1 +/- {} Hz (docs/measured.md)\n",
+            self.frequency_hz, self.tolerance_hz
+        );
         let mut w = csv_core::WriterBuilder::new().comment(Some(b'#')).build();
         let mut out = head.into_bytes();
         let o = |x: Option<f64>| x.map(|v| format!("{v:.2}")).unwrap_or_default();
         let n = |x: Option<u32>| x.map(|v| v.to_string()).unwrap_or_default();
-        let mut rows: Vec<[String; 12]> = vec![[
+        let mut rows: Vec<[String; 13]> = vec![[
             "wheel_id", "diameter_mm", "speed_kmh", "order", "nearest_order", "detuning_orders", "next_critical_diameter_mm",
-            "next_critical_order", "margin_mm", "risk", "measured_order", "measured_level_db",
+            "next_critical_order", "margin_mm", "risk", "measured_order", "measured_level_db", "status",
         ]
         .map(String::from)];
         for x in &self.wheels {
@@ -274,6 +317,7 @@ impl FleetReport {
                 format!("{:.1}", x.risk),
                 n(x.measured_order),
                 x.measured_level_db.map(|v| v.to_string()).unwrap_or_default(),
+                x.status.word().to_string(),
             ]);
         }
         for r in &rows {
@@ -306,6 +350,267 @@ fn write_all(out: &mut Vec<u8>, mut step: impl FnMut(&mut [u8]) -> (csv_core::Wr
             return;
         }
     }
+}
+
+// ---- Speed advice: how many wheels run on a band at each candidate cruise speed ----
+
+/// Most candidate speeds in one speed advice (0.25 km/h steps over 150 km/h).
+pub const MAX_ADVICE_SPEEDS: usize = 601;
+/// Most wheel × speed evaluations one speed advice may do: 20 million, 100,000
+/// wheels ([`MAX_WHEELS`]) at 200 speeds; about 0.3 s natively
+/// (docs/measured.md, "Fleet speed advice").
+pub const MAX_ADVICE_EVALUATIONS: usize = 20_000_000;
+/// The field (and, on the command line, the option `--speeds-kmh`) of the speeds.
+pub const SPEEDS_FIELD: &str = "speeds_kmh";
+
+/// Candidate cruise speeds: `count` speeds evenly spaced from `from_kmh` to
+/// `to_kmh` inclusive (with count 1, `from_kmh` alone).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SpeedGrid {
+    pub from_kmh: f64,
+    pub to_kmh: f64,
+    pub count: usize,
+}
+
+impl SpeedGrid {
+    /// Reads "A:B:N" by the rule every START:STOP:COUNT follows
+    /// ([`crate::limits::parse_steps`]: a decimal comma in A or B is read, N from 1
+    /// to [`MAX_ADVICE_SPEEDS`], B above A unless N is 1, then A alone), or one
+    /// speed "A".
+    pub fn parse(text: &str) -> Result<SpeedGrid, Errors> {
+        let t = text.trim();
+        if !t.contains(':') {
+            let v = SPEED_KMH.parse(SPEEDS_FIELD, t).map_err(|e| {
+                Error::new(SPEEDS_FIELD, format!("{}; give FROM:TO:COUNT like 200:350:31, or one speed", e.message))
+            })?;
+            return Ok(SpeedGrid { from_kmh: v, to_kmh: v, count: 1 });
+        }
+        let v = crate::limits::parse_steps(SPEEDS_FIELD, t, &SPEED_KMH, (1, MAX_ADVICE_SPEEDS), "200:350:31")?;
+        Ok(SpeedGrid { from_kmh: v[0], to_kmh: v[v.len() - 1], count: v.len() })
+    }
+
+    /// Checks a grid given as numbers (the page's three fields): each speed within
+    /// [`SPEED_KMH`], count 1 to [`MAX_ADVICE_SPEEDS`], `to_kmh` above `from_kmh`
+    /// unless count is 1. Errors name the page form's keys ([`FORM_FROM`],
+    /// [`FORM_TO`], [`FORM_COUNT`]).
+    pub fn checked(from_kmh: f64, to_kmh: f64, count: f64) -> Result<SpeedGrid, Errors> {
+        let mut errors = Vec::new();
+        let (f_from, f_to, f_count) = (FORM_FROM, FORM_TO, FORM_COUNT);
+        if let Err(e) = SPEED_KMH.check(f_from, from_kmh) {
+            errors.push(e);
+        }
+        let whole = count.is_finite() && count.fract() == 0.0 && (1.0..=MAX_ADVICE_SPEEDS as f64).contains(&count);
+        if !whole {
+            errors.push(Error::new(
+                f_count,
+                format!("the number of speeds must be a whole number between 1 and {MAX_ADVICE_SPEEDS}, got {}", crate::limits::number_text(count)),
+            ));
+        }
+        if !(whole && count == 1.0) {
+            if let Err(e) = SPEED_KMH.check(f_to, to_kmh) {
+                errors.push(e);
+            } else if errors.is_empty() && to_kmh <= from_kmh {
+                errors.push(Error::new(
+                    f_to,
+                    format!(
+                        "the speeds must rise from FROM to TO, got {} to {} km/h (for one speed, give 1 speed)",
+                        crate::limits::number_text(from_kmh),
+                        crate::limits::number_text(to_kmh)
+                    ),
+                ));
+            }
+        }
+        if !errors.is_empty() {
+            return Err(Errors(errors));
+        }
+        let count = count as usize;
+        Ok(SpeedGrid { from_kmh, to_kmh: if count == 1 { from_kmh } else { to_kmh }, count })
+    }
+
+    /// The speeds, km/h, rising.
+    pub fn speeds_kmh(&self) -> Vec<f64> {
+        if self.count <= 1 {
+            return vec![self.from_kmh];
+        }
+        // As every START:STOP:COUNT is spaced ([`crate::limits::parse_steps`]).
+        let (a, b, n) = (self.from_kmh, self.to_kmh, self.count);
+        (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect()
+    }
+}
+
+/// The page's speed-advice form: its keys (the inputs' ids and the `field` of their errors).
+pub const FORM_FROM: &str = "advice_from_kmh";
+pub const FORM_TO: &str = "advice_to_kmh";
+pub const FORM_COUNT: &str = "advice_count";
+/// The speeds the page's form starts with: 200 to 350 km/h in 5 km/h steps.
+pub const DEFAULT_ADVICE_GRID: SpeedGrid = SpeedGrid { from_kmh: 200.0, to_kmh: 350.0, count: 31 };
+/// The chart's height over its width (the page's chart box, [`crate::plot::chart_box`]).
+pub const ADVICE_CHART_ASPECT: f64 = 0.45;
+
+/// The number of speeds as a limit people type against.
+const ADVICE_COUNT: Limit = Limit { what: "number of speeds", unit: "", min: 1.0, max: MAX_ADVICE_SPEEDS as f64, min_inclusive: true };
+
+/// The speed-advice form's fields (label, unit, default, range).
+pub fn advice_fields() -> Vec<crate::app::fields::Field> {
+    use crate::app::fields::{text, Field};
+    let g = DEFAULT_ADVICE_GRID;
+    vec![
+        Field::number(FORM_FROM, "From", &SPEED_KMH, text(g.from_kmh)),
+        Field::number(FORM_TO, "to", &SPEED_KMH, text(g.to_kmh)),
+        Field::number(FORM_COUNT, "Speeds", &ADVICE_COUNT, g.count.to_string()).integer().unit("speeds"),
+    ]
+}
+
+/// Reads the speed-advice form's text by key (a missing key is its default; a
+/// decimal comma is read), every bad field reported by its key.
+pub fn read_advice_form(form: &std::collections::BTreeMap<String, String>) -> Result<SpeedGrid, Errors> {
+    let g = DEFAULT_ADVICE_GRID;
+    let mut errors = Vec::new();
+    let mut num = |key: &str, limit: &Limit, default: f64| match form.get(key) {
+        None => default,
+        Some(t) => limit.parse(key, t).unwrap_or_else(|e| {
+            errors.push(e);
+            f64::NAN
+        }),
+    };
+    let from = num(FORM_FROM, &SPEED_KMH, g.from_kmh);
+    let to = num(FORM_TO, &SPEED_KMH, g.to_kmh);
+    let count = match form.get(FORM_COUNT) {
+        None => g.count as f64,
+        Some(t) => ADVICE_COUNT.parse_integer(FORM_COUNT, t).map(f64::from).unwrap_or_else(|e| {
+            errors.push(e);
+            f64::NAN
+        }),
+    };
+    if !errors.is_empty() {
+        return Err(Errors(errors));
+    }
+    SpeedGrid::checked(from, to, count)
+}
+
+/// How many wheels, each at its own diameter, would run on, near or clear of a
+/// band at one cruise speed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SpeedAdviceRow {
+    pub speed_kmh: f64,
+    pub wheels_on: usize,
+    pub wheels_near: usize,
+    pub wheels_clear: usize,
+}
+
+/// The speed advice of a fleet (docs/measured.md, "Fleet speed advice").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SpeedAdvice {
+    pub frequency_hz: f64,
+    pub tolerance_hz: f64,
+    /// The median of the wheels' own speeds (an even count: the mean of the middle two), km/h.
+    pub median_speed_kmh: f64,
+    pub wheels: usize,
+    /// One row per candidate speed, rising.
+    pub rows: Vec<SpeedAdviceRow>,
+    /// The candidate with the fewest wheels on a band; ties to the speed nearest
+    /// the median, then to the lower speed ([`best_row`]).
+    pub best_speed_kmh: f64,
+    /// The plain sentence: "Fewest wheels on a band at 276 km/h: 0 on, 3 near, 20 clear (fleet median 300 km/h)."
+    pub text: String,
+}
+
+/// The median of `values` (not empty): the middle one, or the mean of the middle two.
+pub fn median(values: &[f64]) -> f64 {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// The index of the best row of `rows` (not empty, speeds rising): fewest wheels
+/// on a band; among those, the speed nearest `median_kmh`; two equally near (to
+/// 1e-9 km/h), the lower.
+pub fn best_row(rows: &[SpeedAdviceRow], median_kmh: f64) -> usize {
+    let mut best = 0;
+    for (i, r) in rows.iter().enumerate().skip(1) {
+        let b = &rows[best];
+        let (dr, db) = ((r.speed_kmh - median_kmh).abs(), (b.speed_kmh - median_kmh).abs());
+        let better = r.wheels_on < b.wheels_on
+            || (r.wheels_on == b.wheels_on && (dr < db - 1e-9 || ((dr - db).abs() <= 1e-9 && r.speed_kmh < b.speed_kmh)));
+        if better {
+            best = i;
+        }
+    }
+    best
+}
+
+/// For each candidate cruise speed of `speeds`, how many of `wheels` (each at its
+/// own diameter) would run on, near or clear of a band of f1 ± `tolerance_hz`
+/// ([`crate::app::decisions::status_at`]), and the best speed ([`best_row`]).
+/// Refused above [`MAX_ADVICE_EVALUATIONS`] wheels × speeds.
+pub fn speed_advice(wheels: &[WheelInput], frequency_hz: f64, tolerance_hz: f64, speeds: SpeedGrid) -> Result<SpeedAdvice, Errors> {
+    check_band(frequency_hz, tolerance_hz)?;
+    if wheels.is_empty() {
+        return Err(Error::new("fleet", format!("the speed advice needs at least one wheel: give one row per wheel under {HEADER}")).into());
+    }
+    let grid = SpeedGrid::checked(speeds.from_kmh, speeds.to_kmh, speeds.count as f64)?;
+    let work = wheels.len().saturating_mul(grid.count);
+    if work > MAX_ADVICE_EVALUATIONS {
+        return Err(Error::limit(
+            SPEEDS_FIELD,
+            format!(
+                "{} wheels at {} speeds are {} evaluations, more than the {} one speed advice may take; give at most {} speeds for this fleet",
+                count_text(wheels.len() as f64),
+                grid.count,
+                count_text(work as f64),
+                count_text(MAX_ADVICE_EVALUATIONS as f64),
+                (MAX_ADVICE_EVALUATIONS / wheels.len()).min(MAX_ADVICE_SPEEDS)
+            ),
+        )
+        .into());
+    }
+    let rows: Vec<SpeedAdviceRow> = grid
+        .speeds_kmh()
+        .into_iter()
+        .map(|v| {
+            let mut row = SpeedAdviceRow { speed_kmh: v, wheels_on: 0, wheels_near: 0, wheels_clear: 0 };
+            for w in wheels {
+                match status_at(w.diameter_mm, v, frequency_hz, tolerance_hz) {
+                    Status::On => row.wheels_on += 1,
+                    Status::Near => row.wheels_near += 1,
+                    Status::Clear => row.wheels_clear += 1,
+                }
+            }
+            row
+        })
+        .collect();
+    let speeds_now: Vec<f64> = wheels.iter().map(|w| w.speed_kmh).collect();
+    let median_speed_kmh = median(&speeds_now);
+    let b = rows[best_row(&rows, median_speed_kmh)];
+    let one = |x: f64| crate::app::fields::text((x * 10.0).round() / 10.0);
+    let text = format!(
+        "Fewest wheels on a band at {} km/h: {} on, {} near, {} clear (fleet median {} km/h).",
+        one(b.speed_kmh),
+        b.wheels_on,
+        b.wheels_near,
+        b.wheels_clear,
+        one(median_speed_kmh)
+    );
+    Ok(SpeedAdvice { frequency_hz, tolerance_hz, median_speed_kmh, wheels: wheels.len(), rows, best_speed_kmh: b.speed_kmh, text })
+}
+
+/// The speed advice's rows as CSV: a comment line with f1, the tolerance, the
+/// median and the best speed, then `speed_kmh,wheels_on,wheels_near,wheels_clear`.
+pub fn speed_advice_csv(a: &SpeedAdvice) -> String {
+    let mut out = format!(
+        "# speed advice at f1 = {} Hz +/- {} Hz for {} wheels; fleet median {} km/h; best {} km/h (docs/measured.md)\nspeed_kmh,wheels_on,wheels_near,wheels_clear\n",
+        a.frequency_hz, a.tolerance_hz, a.wheels, a.median_speed_kmh, a.best_speed_kmh
+    );
+    for r in &a.rows {
+        let v = crate::app::fields::text((r.speed_kmh * 1e6).round() / 1e6);
+        out += &format!("{v},{},{},{}\n", r.wheels_on, r.wheels_near, r.wheels_clear);
+    }
+    out
 }
 
 #[cfg(test)]
@@ -403,7 +708,7 @@ mod view_tests {
         rows[0].margin_mm = None;
         rows[0].next_critical_diameter_mm = None;
         let id = rows[0].wheel_id.clone();
-        let f = FleetReport { frequency_hz: 580.0, wheels: rows };
+        let f = FleetReport { frequency_hz: 580.0, tolerance_hz: DEFAULT_TOLERANCE_HZ, wheels: rows };
         for desc in [false, true] {
             assert_eq!(f.view("margin_mm", desc, "", 1000).rows.last().unwrap().wheel_id, id);
             assert_eq!(f.view("next_critical_diameter_mm", desc, "", 1000).rows.last().unwrap().wheel_id, id);
@@ -435,5 +740,203 @@ mod view_tests {
         assert_eq!(v.rows[0].wheel_id, "W10");
         let v = f.view("risk", true, "", 3);
         assert!(v.rows[0].risk >= v.rows[1].risk && v.rows[1].risk >= v.rows[2].risk);
+    }
+}
+
+#[cfg(test)]
+mod advice_tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// A deterministic fleet: `n` wheels, diameters 830 … 920 mm and speeds 200 … 350
+    /// km/h from a linear congruential generator (Knuth's MMIX constants).
+    fn generated(n: usize) -> Vec<WheelInput> {
+        let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = move || {
+            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..n)
+            .map(|i| WheelInput {
+                wheel_id: format!("G{i:04}"),
+                diameter_mm: 830.0 + 90.0 * next(),
+                speed_kmh: 200.0 + 150.0 * next(),
+                measured_order: None,
+                measured_level_db: None,
+            })
+            .collect()
+    }
+
+    /// The closed form, counted directly: f2 = v / (π D); on when some whole N ≥ 1
+    /// has |f1 − N f2| ≤ tol, near when not on and the nearest N f2 is within 2 tol.
+    fn direct(d_mm: f64, v_kmh: f64, f1: f64, tol: f64) -> Status {
+        let f2 = (v_kmh / 3.6) / (PI * d_mm / 1000.0);
+        let top = ((f1 + 2.0 * tol) / f2).ceil() as u32 + 1;
+        let off = (1..=top).map(|n| (f1 - f64::from(n) * f2).abs()).fold(f64::INFINITY, f64::min);
+        if off <= tol {
+            Status::On
+        } else if off <= 2.0 * tol {
+            Status::Near
+        } else {
+            Status::Clear
+        }
+    }
+
+    fn row(v: f64, on: usize) -> SpeedAdviceRow {
+        SpeedAdviceRow { speed_kmh: v, wheels_on: on, wheels_near: 0, wheels_clear: 10 - on }
+    }
+
+    #[test]
+    fn the_advice_of_a_generated_fleet_matches_a_direct_count() {
+        let wheels = generated(500);
+        for &(f1, tol) in &[(580.0, 5.0), (300.0, 2.0), (616.0, 12.0)] {
+            let grid = SpeedGrid::parse("200:350:151").unwrap();
+            let a = speed_advice(&wheels, f1, tol, grid).unwrap();
+            assert_eq!(a.rows.len(), 151);
+            for (i, r) in a.rows.iter().enumerate() {
+                let v = 200.0 + i as f64;
+                assert!((r.speed_kmh - v).abs() < 1e-9, "{}", r.speed_kmh);
+                let (mut on, mut near, mut clear) = (0, 0, 0);
+                for w in &wheels {
+                    match direct(w.diameter_mm, v, f1, tol) {
+                        Status::On => on += 1,
+                        Status::Near => near += 1,
+                        Status::Clear => clear += 1,
+                    }
+                }
+                assert_eq!((r.wheels_on, r.wheels_near, r.wheels_clear), (on, near, clear), "{f1} ± {tol} Hz at {v} km/h");
+            }
+            // The best speed: no speed has fewer on; those with as few are no nearer the median.
+            let m = median(&wheels.iter().map(|w| w.speed_kmh).collect::<Vec<_>>());
+            assert!((a.median_speed_kmh - m).abs() < 1e-12);
+            let fewest = a.rows.iter().map(|r| r.wheels_on).min().unwrap();
+            let best = a.rows.iter().find(|r| r.speed_kmh == a.best_speed_kmh).unwrap();
+            assert_eq!(best.wheels_on, fewest);
+            let nearest = a.rows.iter().filter(|r| r.wheels_on == fewest).map(|r| (r.speed_kmh - m).abs()).fold(f64::INFINITY, f64::min);
+            assert!(((best.speed_kmh - m).abs() - nearest).abs() < 1e-9);
+            assert!(a.text.starts_with(&format!("Fewest wheels on a band at {} km/h: {fewest} on,", crate::app::fields::text((best.speed_kmh * 10.0).round() / 10.0))), "{}", a.text);
+        }
+    }
+
+    #[test]
+    fn the_medians_of_odd_and_even_fleets() {
+        assert_eq!(median(&[300.0, 200.0, 250.0]), 250.0);
+        assert_eq!(median(&[300.0, 200.0, 250.0, 320.0]), 275.0);
+        assert_eq!(median(&[42.0]), 42.0);
+    }
+
+    #[test]
+    fn the_best_speed_takes_the_fewest_wheels_on_then_the_median_then_the_lower() {
+        // Fewest on wins wherever it lies.
+        let rows = [row(200.0, 3), row(250.0, 1), row(300.0, 2), row(350.0, 1)];
+        assert_eq!(best_row(&rows, 310.0), 3, "1 on at 250 and 350: 350 is nearer the median 310");
+        assert_eq!(best_row(&rows, 200.0), 1, "250 nearer 200 than 350");
+        // Equally near the median: the lower speed.
+        assert_eq!(best_row(&rows, 300.0), 1, "250 and 350 both 50 km/h from 300");
+        let even = [row(250.0, 0), row(350.0, 0)];
+        assert_eq!(best_row(&even, 300.0), 0);
+        let reversed_tie = [row(290.0, 0), row(300.0, 5), row(310.0, 0)];
+        assert_eq!(best_row(&reversed_tie, 300.0), 0);
+        // End to end: two wheels at 290 and 310 (median 300) with a zero tolerance, so
+        // no candidate has a wheel on a band; 250 and 350 are equally near: 250.
+        let wheels = vec![
+            WheelInput { wheel_id: "a".into(), diameter_mm: 880.3, speed_kmh: 290.0, measured_order: None, measured_level_db: None },
+            WheelInput { wheel_id: "b".into(), diameter_mm: 861.7, speed_kmh: 310.0, measured_order: None, measured_level_db: None },
+        ];
+        let a = speed_advice(&wheels, 580.0, 0.0, SpeedGrid::parse("250:350:2").unwrap()).unwrap();
+        assert!(a.rows.iter().all(|r| r.wheels_on == 0), "{:?}", a.rows);
+        assert_eq!((a.median_speed_kmh, a.best_speed_kmh), (300.0, 250.0));
+        let a = speed_advice(&wheels, 580.0, 0.0, SpeedGrid::parse("200:400:3").unwrap()).unwrap();
+        assert_eq!(a.best_speed_kmh, 300.0);
+        assert_eq!(a.text, "Fewest wheels on a band at 300 km/h: 0 on, 0 near, 2 clear (fleet median 300 km/h).");
+    }
+
+    #[test]
+    fn speed_grids_parse_and_refuse() {
+        assert_eq!(SpeedGrid::parse("200:350:31").unwrap(), SpeedGrid { from_kmh: 200.0, to_kmh: 350.0, count: 31 });
+        assert_eq!(SpeedGrid::parse(" 262,5 : 300 : 2 ").unwrap(), SpeedGrid { from_kmh: 262.5, to_kmh: 300.0, count: 2 });
+        assert_eq!(SpeedGrid::parse("300").unwrap(), SpeedGrid { from_kmh: 300.0, to_kmh: 300.0, count: 1 });
+        assert_eq!(SpeedGrid::parse("300:300:1").unwrap().speeds_kmh(), vec![300.0]);
+        assert_eq!(SpeedGrid::parse("200:350:601").unwrap().speeds_kmh()[600], 350.0);
+        let g = SpeedGrid::parse("200:350:7").unwrap().speeds_kmh();
+        assert_eq!(g, vec![200.0, 225.0, 250.0, 275.0, 300.0, 325.0, 350.0]);
+        let msg = |t: &str| {
+            let e = SpeedGrid::parse(t).unwrap_err();
+            assert_eq!(e.0[0].field, SPEEDS_FIELD, "{t}");
+            e.0[0].message.clone()
+        };
+        assert!(msg("350:200:3").contains("must rise"), "{}", msg("350:200:3"));
+        assert!(msg("300:300:2").contains("must rise"));
+        assert!(msg("200:350:0").contains("between 1 and 601"), "{}", msg("200:350:0"));
+        assert!(msg("200:350:602").contains("between 1 and 601"));
+        assert!(msg("200:350:2.5").contains("whole number from 1 to 601"), "{}", msg("200:350:2.5"));
+        assert!(msg("0:350:3").contains("speed must be between 1 and 600 km/h, got 0"), "{}", msg("0:350:3"));
+        assert!(msg("200:700:3").contains("between 1 and 600 km/h"));
+        assert!(msg("200:350").contains("START:STOP:COUNT"), "{}", msg("200:350"));
+        assert!(msg("fast").contains("FROM:TO:COUNT"), "{}", msg("fast"));
+        assert!(msg("").contains("missing"), "{}", msg(""));
+        // As numbers (the page): each problem under its own part.
+        let e = SpeedGrid::checked(0.0, 700.0, 0.5).unwrap_err();
+        let fields: Vec<&str> = e.0.iter().map(|x| x.field.as_str()).collect();
+        assert_eq!(fields, vec![FORM_FROM, FORM_COUNT, FORM_TO]);
+        let e = SpeedGrid::checked(300.0, 250.0, 3.0).unwrap_err();
+        assert_eq!(e.0[0].field, FORM_TO);
+        assert!(e.0[0].message.contains("must rise"));
+        assert_eq!(SpeedGrid::checked(300.0, f64::NAN, 1.0).unwrap(), SpeedGrid { from_kmh: 300.0, to_kmh: 300.0, count: 1 });
+        assert!(SpeedGrid::checked(200.0, 350.0, f64::INFINITY).is_err());
+        // The page's form: text by key, decimal commas, each error under its key.
+        let form = |pairs: &[(&str, &str)]| pairs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect::<std::collections::BTreeMap<_, _>>();
+        assert_eq!(read_advice_form(&form(&[])).unwrap(), DEFAULT_ADVICE_GRID);
+        assert_eq!(read_advice_form(&form(&[(FORM_FROM, "262,5"), (FORM_TO, "300"), (FORM_COUNT, "4")])).unwrap(), SpeedGrid { from_kmh: 262.5, to_kmh: 300.0, count: 4 });
+        let e = read_advice_form(&form(&[(FORM_FROM, "fast"), (FORM_TO, ""), (FORM_COUNT, "2,5")])).unwrap_err();
+        assert_eq!(e.0.iter().map(|x| x.field.as_str()).collect::<Vec<_>>(), vec![FORM_FROM, FORM_TO, FORM_COUNT]);
+        assert!(e.0[0].message.contains("between 1 and 600 km/h"), "{}", e.0[0].message);
+        assert!(e.0[2].message.contains("between 1 and 601"), "{}", e.0[2].message);
+        assert_eq!(advice_fields().iter().map(|f| f.key).collect::<Vec<_>>(), vec![FORM_FROM, FORM_TO, FORM_COUNT]);
+    }
+
+    #[test]
+    fn the_advice_refuses_too_much_work_and_bad_bands() {
+        let one = WheelInput { wheel_id: "a".into(), diameter_mm: 880.0, speed_kmh: 300.0, measured_order: None, measured_level_db: None };
+        let many: Vec<WheelInput> = (0..MAX_WHEELS).map(|i| WheelInput { wheel_id: format!("W{i}"), ..one.clone() }).collect();
+        let e = speed_advice(&many, 580.0, 5.0, SpeedGrid { from_kmh: 200.0, to_kmh: 350.0, count: 601 }).unwrap_err();
+        assert_eq!(e.0[0].field, SPEEDS_FIELD);
+        assert!(e.0[0].message.contains("100,000 wheels at 601 speeds are 60.100 million evaluations, more than the 20 million"), "{}", e.0[0].message);
+        assert!(e.0[0].message.ends_with("give at most 200 speeds for this fleet"), "{}", e.0[0].message);
+        assert!(speed_advice(&many[..100], 580.0, 5.0, SpeedGrid { from_kmh: 200.0, to_kmh: 350.0, count: 601 }).is_ok());
+        let e = speed_advice(&[one.clone()], 0.0, -1.0, SpeedGrid { from_kmh: 200.0, to_kmh: 350.0, count: 3 }).unwrap_err();
+        assert_eq!(e.0.iter().map(|x| x.field.as_str()).collect::<Vec<_>>(), vec!["frequency_hz", "tolerance_hz"]);
+        assert_eq!(speed_advice(&[], 580.0, 5.0, SpeedGrid { from_kmh: 200.0, to_kmh: 350.0, count: 3 }).unwrap_err().0[0].field, "fleet");
+        assert!(speed_advice(&[one], 580.0, 5.0, SpeedGrid { from_kmh: 350.0, to_kmh: 200.0, count: 3 }).is_err());
+    }
+
+    #[test]
+    fn each_wheel_has_its_status_in_the_report_and_the_export() {
+        let wheels = generated(200);
+        let r = fleet_at(&wheels, 580.0, 5.0).unwrap();
+        assert_eq!(r.tolerance_hz, 5.0);
+        for w in &r.wheels {
+            assert_eq!(w.status, direct(w.diameter_mm, w.speed_kmh, 580.0, 5.0), "{}", w.wheel_id);
+        }
+        let counts = |s: Status| r.wheels.iter().filter(|w| w.status == s).count();
+        assert!(counts(Status::On) > 0 && counts(Status::Near) > 0 && counts(Status::Clear) > 0);
+        // The default tolerance is the calculator's.
+        assert_eq!(DEFAULT_TOLERANCE_HZ, crate::app::calculator::CalculatorInput::default().tolerance_hz);
+        assert_eq!(fleet(&wheels, 580.0).unwrap(), r);
+        let csv = r.to_csv();
+        let mut lines = csv.lines().skip(1);
+        assert!(lines.next().unwrap().ends_with(",measured_level_db,status"));
+        for (line, w) in lines.zip(&r.wheels) {
+            assert!(line.ends_with(&format!(",{}", w.status.word())), "{line}");
+        }
+        assert_eq!(parse_csv(&csv).unwrap().len(), 200);
+        // The speed advice's export: the header and one line per speed.
+        let a = speed_advice(&wheels, 580.0, 5.0, SpeedGrid::parse("200:350:31").unwrap()).unwrap();
+        let out = speed_advice_csv(&a);
+        let lines: Vec<&str> = out.lines().collect();
+        assert_eq!(lines[1], "speed_kmh,wheels_on,wheels_near,wheels_clear");
+        assert_eq!(lines.len(), 33);
+        let r5 = a.rows[5];
+        assert_eq!(lines[7], format!("225,{},{},{}", r5.wheels_on, r5.wheels_near, r5.wheels_clear));
     }
 }
