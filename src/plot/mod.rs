@@ -10,6 +10,7 @@ pub mod campbell;
 pub mod danger_map;
 pub mod mode_shape;
 pub mod profile;
+pub mod speed_advice;
 pub mod wear;
 
 use plotters::coord::Shift;
