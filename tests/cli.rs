@@ -282,3 +282,78 @@ fn help_and_version() {
     assert_eq!(code, 0);
     assert!(out.starts_with("wheel-polygon "));
 }
+
+/// `fleet --speeds-kmh FROM:TO:COUNT`: the speed advice of a generated fleet against
+/// a direct count of the closed form (on: some whole N with |f1 − N v/(π D)| ≤ tol;
+/// near: not on and the nearest within 2 tol), each wheel's status the same rule.
+#[test]
+fn fleet_speed_advice_matches_a_direct_count() {
+    use std::f64::consts::PI;
+    let dir = std::env::temp_dir().join(format!("wp-cli-advice-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("fleet.csv");
+    // 120 wheels: diameters 830 … 920 mm, speeds 250 … 320 km/h, by a simple deterministic rule.
+    let wheels: Vec<(f64, f64)> = (0..120).map(|i| (830.0 + (i * 37 % 91) as f64 + 0.25, 250.0 + (i * 13 % 71) as f64)).collect();
+    let mut text = String::from("wheel_id,diameter_mm,speed_kmh\n");
+    for (i, (d, v)) in wheels.iter().enumerate() {
+        text += &format!("W{i:03},{d},{v}\n");
+    }
+    std::fs::write(&path, text).unwrap();
+    let p = path.to_str().unwrap();
+    let status = |d: f64, v: f64, f1: f64, tol: f64| {
+        let f2 = v / 3.6 / (PI * d / 1000.0);
+        let off = (1..=((f1 + 2.0 * tol) / f2).ceil() as u32 + 1).map(|n| (f1 - f64::from(n) * f2).abs()).fold(f64::INFINITY, f64::min);
+        if off <= tol { "on" } else if off <= 2.0 * tol { "near" } else { "clear" }
+    };
+    let old = json(&["fleet", p]);
+    assert!(old.get("speed_advice").is_none());
+    assert_eq!(old["tolerance_hz"], 5.0);
+    for w in old["wheels"].as_array().unwrap() {
+        let (d, v) = (w["diameter_mm"].as_f64().unwrap(), w["speed_kmh"].as_f64().unwrap());
+        assert_eq!(w["status"], status(d, v, 580.0, 5.0), "{w}");
+    }
+    let v = json(&["fleet", p, "--frequency-hz", "580", "--tolerance-hz", "3", "--speeds-kmh", "200:350:16"]);
+    assert_eq!(v["tolerance_hz"], 3.0);
+    let a = &v["speed_advice"];
+    assert_eq!((a["frequency_hz"].as_f64(), a["tolerance_hz"].as_f64(), a["wheels"].as_u64()), (Some(580.0), Some(3.0), Some(120)));
+    let rows = a["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 16);
+    for (k, r) in rows.iter().enumerate() {
+        let speed = 200.0 + 10.0 * k as f64;
+        assert!(close(&r["speed_kmh"], speed, 1e-9));
+        let count = |s: &str| wheels.iter().filter(|(d, _)| status(*d, speed, 580.0, 3.0) == s).count() as u64;
+        assert_eq!(
+            (r["wheels_on"].as_u64(), r["wheels_near"].as_u64(), r["wheels_clear"].as_u64()),
+            (Some(count("on")), Some(count("near")), Some(count("clear"))),
+            "{speed} km/h"
+        );
+    }
+    // The median of 120 speeds: the mean of the 60th and 61st.
+    let mut speeds: Vec<f64> = wheels.iter().map(|w| w.1).collect();
+    speeds.sort_by(f64::total_cmp);
+    let median = 0.5 * (speeds[59] + speeds[60]);
+    assert!(close(&a["median_speed_kmh"], median, 1e-12));
+    let fewest = rows.iter().map(|r| r["wheels_on"].as_u64().unwrap()).min().unwrap();
+    let best = rows
+        .iter()
+        .filter(|r| r["wheels_on"].as_u64() == Some(fewest))
+        .map(|r| r["speed_kmh"].as_f64().unwrap())
+        .min_by(|x, y| (x - median).abs().total_cmp(&(y - median).abs()).then(x.total_cmp(y)))
+        .unwrap();
+    assert!(close(&a["best_speed_kmh"], best, 1e-9));
+    assert!(a["text"].as_str().unwrap().starts_with(&format!("Fewest wheels on a band at {best} km/h: {fewest} on,")), "{}", a["text"]);
+    // Refusals name the option and its range.
+    for (args, words) in [
+        (vec!["--speeds-kmh", "350:200:3"], "must rise"),
+        (vec!["--speeds-kmh", "200:350:700"], "between 1 and 601"),
+        (vec!["--speeds-kmh", "200:900:3"], "between 1 and 600 km/h"),
+        (vec!["--tolerance-hz", "500"], "between 0 and 200 Hz"),
+    ] {
+        let mut all = vec!["fleet", p];
+        all.extend(args.iter().copied());
+        let (code, out, err) = run(&all);
+        assert_eq!(code, 2, "{all:?}: {out}");
+        assert!(err.contains(args[0]) && err.contains(words) && err.lines().count() == 1, "{all:?}: {err}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -6,7 +6,7 @@ use clap::Args;
 use wheel_polygon::app::calculator::DEFAULT_FREQUENCY_HZ;
 use wheel_polygon::app::fleet;
 use wheel_polygon::app::measured as profile;
-use wheel_polygon::limits::{DIAMETER_MM, FREQUENCY_HZ};
+use wheel_polygon::limits::{DIAMETER_MM, FREQUENCY_HZ, TOLERANCE_HZ};
 
 use crate::common::{emit, optional, read_text, to_json, with_default, with_path, Failure};
 
@@ -79,13 +79,26 @@ pub struct Fleet {
     #[arg(long, value_name = "HZ", allow_hyphen_values = true,
           help = with_default("Constant frequency f1, Hz (above 0, at most 5000)", DEFAULT_FREQUENCY_HZ))]
     frequency_hz: Option<String>,
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true,
+          help = with_default("Half-width of the band around f1 each wheel's status (on, near, clear) is judged against, Hz (0 to 200)", fleet::DEFAULT_TOLERANCE_HZ))]
+    tolerance_hz: Option<String>,
+    #[arg(long, value_name = "FROM:TO:COUNT", allow_hyphen_values = true,
+          help = format!("Candidate cruise speeds for the speed advice, km/h (each 1 to 600): COUNT (1 to {}) evenly spaced from FROM up to TO, e.g. 200:350:31, or one speed; adds speed_advice to the output [default: none]", fleet::MAX_ADVICE_SPEEDS))]
+    speeds_kmh: Option<String>,
 }
 
 impl Fleet {
     pub fn run(&self) -> Result<(), Failure> {
         let (path, bytes) = read_text("fleet", "fleet", self.fleet.as_deref())?;
         let f = optional("frequency-hz", &FREQUENCY_HZ, self.frequency_hz.as_deref(), DEFAULT_FREQUENCY_HZ)?;
+        let tol = optional("tolerance-hz", &TOLERANCE_HZ, self.tolerance_hz.as_deref(), fleet::DEFAULT_TOLERANCE_HZ)?;
+        // The options before the file is parsed: a bad grid is answered without reading 100,000 wheels.
+        let grid = self.speeds_kmh.as_deref().map(fleet::SpeedGrid::parse).transpose()?;
         let wheels = fleet::parse_csv(&bytes).map_err(|e| with_path(&path, e))?;
-        emit(&fleet::fleet(&wheels, f)?)
+        let mut out = to_json(&fleet::fleet_at(&wheels, f, tol)?)?;
+        if let Some(grid) = grid {
+            out["speed_advice"] = to_json(&fleet::speed_advice(&wheels, f, tol, grid)?)?;
+        }
+        emit(&out)
     }
 }
