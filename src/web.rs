@@ -625,22 +625,28 @@ fn measured_out(text: &[u8], pf: &profile::ProfileForm, form: JsValue, width_px:
 }
 
 /// A fleet held in the module (parsed and ranked once); the page asks it for
-/// sorted, filtered views and the CSV, so 10,000 wheels never cross to JavaScript.
+/// sorted, filtered views, the CSV and the speed advice, so 10,000 wheels never
+/// cross to JavaScript.
 #[wasm_bindgen]
 pub struct FleetTable {
+    wheels: Vec<fleet::WheelInput>,
     report: fleet::FleetReport,
+    advice: Option<fleet::SpeedAdvice>,
 }
 
 #[wasm_bindgen]
 impl FleetTable {
-    /// Parses and ranks a fleet CSV at constant frequency `frequency_hz` (when not
-    /// given, the calculator's default f1).
+    /// Parses and ranks a fleet CSV at constant frequency `frequency_hz`, each
+    /// wheel's status against f1 ± `tolerance_hz` (when not given, the calculator's
+    /// defaults).
     #[wasm_bindgen(constructor)]
-    pub fn new(text: JsValue, frequency_hz: Option<f64>) -> Result<FleetTable, JsValue> {
+    pub fn new(text: JsValue, frequency_hz: Option<f64>, tolerance_hz: Option<f64>) -> Result<FleetTable, JsValue> {
         let text = &file_arg(text)?;
         let wheels = fleet::parse_csv(text).map_err(errs)?;
         let f1 = frequency_hz.unwrap_or(crate::app::calculator::DEFAULT_FREQUENCY_HZ);
-        Ok(FleetTable { report: fleet::fleet(&wheels, f1).map_err(errs)? })
+        let tol = tolerance_hz.unwrap_or(fleet::DEFAULT_TOLERANCE_HZ);
+        let report = fleet::fleet_at(&wheels, f1, tol).map_err(errs)?;
+        Ok(FleetTable { wheels, report, advice: None })
     }
 
     /// At most `limit` rows (≤ 10,000) matching `filter`, sorted by `key`.
@@ -654,6 +660,44 @@ impl FleetTable {
     pub fn csv(&self) -> String {
         self.report.to_csv()
     }
+
+    /// The speed advice (`SpeedAdvice`: rows of wheels on, near and clear per
+    /// speed, the best speed, the sentence) for the speed-advice form (`form`: its
+    /// text by key, `advice_from_kmh`, `advice_to_kmh`, `advice_count`; errors name
+    /// them), at the fleet's f1 and tolerance. Kept for `speedAdviceSvg` and
+    /// `speedAdviceCsv`.
+    #[wasm_bindgen(js_name = speedAdvice)]
+    pub fn speed_advice(&mut self, form: JsValue) -> Result<JsValue, JsValue> {
+        self.advice = None;
+        let map = form_keys_from_js(form, &[fleet::FORM_FROM, fleet::FORM_TO, fleet::FORM_COUNT])?;
+        let grid = fleet::read_advice_form(&map).map_err(errs)?;
+        let a = fleet::speed_advice(&self.wheels, self.report.frequency_hz, self.report.tolerance_hz, grid).map_err(errs)?;
+        let out = to_js(&a);
+        self.advice = Some(a);
+        out
+    }
+
+    /// The last speed advice as a chart for a box `available_px` wide (the page's
+    /// chart box; the legend adds to the height).
+    #[wasm_bindgen(js_name = speedAdviceSvg)]
+    pub fn speed_advice_svg(&self, available_px: f64) -> Result<String, JsValue> {
+        let a = self.advice.as_ref().ok_or_else(|| js_error(&Error::new("speed_advice", "no speed advice yet: ask for one first").into()))?;
+        let (w, h) = crate::plot::chart_box(available_px, fleet::ADVICE_CHART_ASPECT);
+        crate::plot::speed_advice::speed_advice_svg(a, w, h).map_err(errs)
+    }
+
+    /// The last speed advice's rows as CSV.
+    #[wasm_bindgen(js_name = speedAdviceCsv)]
+    pub fn speed_advice_csv(&self) -> Result<String, JsValue> {
+        let a = self.advice.as_ref().ok_or_else(|| js_error(&Error::new("speed_advice", "no speed advice yet: ask for one first").into()))?;
+        Ok(fleet::speed_advice_csv(a))
+    }
+}
+
+/// The speed-advice form's fields (label, unit, default, range).
+#[wasm_bindgen(js_name = fleetAdviceFields)]
+pub fn fleet_advice_fields() -> Result<JsValue, JsValue> {
+    to_js(&fleet::advice_fields())
 }
 
 /// The fleet table from CSV text at constant frequency `frequency_hz`, ranked by risk.

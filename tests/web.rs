@@ -285,7 +285,7 @@ fn measured_profile_and_fleet_in_the_browser() {
     assert_eq!(get(&catalogue.get(0), "default").as_string().unwrap(), "915");
     assert!(web::measured_fields(Some(f64::NAN)).is_err());
     // A fleet without a frequency is ranked at the calculator's default f1.
-    let ft = web::FleetTable::new(t("wheel_id,diameter_mm,speed_kmh\nA,915,300\n"), None).unwrap();
+    let ft = web::FleetTable::new(t("wheel_id,diameter_mm,speed_kmh\nA,915,300\n"), None, None).unwrap();
     let v = ft.view(t("risk"), true, t(""), 10).unwrap();
     assert_eq!((num(&v, "frequency_hz"), num(&v, "high_risk")), (580.0, 80.0));
 }
@@ -293,15 +293,15 @@ fn measured_profile_and_fleet_in_the_browser() {
 #[wasm_bindgen_test]
 fn files_that_fail_tell_the_page_and_the_fleet_has_one_order() {
     // A fleet file with no wheel is an error under `fleet`, not an empty table.
-    let e = web::FleetTable::new(t("wheel_id,diameter_mm,speed_kmh\n"), Some(580.0)).err().unwrap();
+    let e = web::FleetTable::new(t("wheel_id,diameter_mm,speed_kmh\n"), Some(580.0), None).err().unwrap();
     let errors = Array::from(&get(&e, "errors"));
     assert_eq!(get(&errors.get(0), "field").as_string().unwrap(), "fleet");
     assert!(error_message(&e).contains("no wheels"));
     // A German export reads; a broken 720-line file gives the short answer.
-    let ft = web::FleetTable::new(t("wheel_id;diameter_mm;speed_kmh\nA;915,5;300\n"), Some(580.0)).unwrap();
+    let ft = web::FleetTable::new(t("wheel_id;diameter_mm;speed_kmh\nA;915,5;300\n"), Some(580.0), None).unwrap();
     assert_eq!(num(&Array::from(&get(&ft.view(t("risk"), true, t(""), 10).unwrap(), "rows")).get(0), "diameter_mm"), 915.5);
     let rows: String = (0..720).map(|k| format!("W{k},{},5,300\n", 830 + k % 90)).collect();
-    let e = web::FleetTable::new(t(&format!("wheel_id,diameter_mm,speed_kmh\n{rows}")), Some(580.0)).err().unwrap();
+    let e = web::FleetTable::new(t(&format!("wheel_id,diameter_mm,speed_kmh\n{rows}")), Some(580.0), None).err().unwrap();
     let errors = Array::from(&get(&e, "errors"));
     assert_eq!(errors.length(), 7);
     assert!(errors.iter().all(|x| get(&x, "field").as_string().unwrap() == "fleet"));
@@ -309,7 +309,7 @@ fn files_that_fail_tell_the_page_and_the_fleet_has_one_order() {
     assert!(error_message(&e).len() < 1000);
     // Ties at risk 100: the view the page shows and the CSV in one order, least wear left first.
     let text = "wheel_id,diameter_mm,speed_kmh,measured_order,measured_level_db\nfar,915,300,20,60\nnear,914.8,300,20,60\nmid,914.9,300,20,60\n";
-    let ft = web::FleetTable::new(t(text), Some(580.0)).unwrap();
+    let ft = web::FleetTable::new(t(text), Some(580.0), None).unwrap();
     let view: Vec<String> = Array::from(&get(&ft.view(t("risk"), true, t(""), 10).unwrap(), "rows")).iter().map(|r| get(&r, "wheel_id").as_string().unwrap()).collect();
     let csv = ft.csv();
     let exported: Vec<&str> = csv.lines().skip(2).map(|l| l.split(',').next().unwrap()).collect();

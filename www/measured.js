@@ -164,7 +164,7 @@ export function initFleet(wp, calc) {
       if (w.risk >= view.high_risk) tr.className = 'hit';
       for (const [v, cls] of [[w.wheel_id], [fmt(w.diameter_mm, 1), 'num'], [fmt(w.speed_kmh, 0), 'num'], [fmt(w.order, 2), 'num'],
         [fmt(w.detuning_orders, 2), 'num'], [w.next_critical_diameter_mm == null ? '—' : fmt(w.next_critical_diameter_mm, 1), 'num'],
-        [w.margin_mm == null ? '—' : fmt(w.margin_mm, 1), 'num'], [fmt(w.risk, 1), 'num']]) {
+        [w.margin_mm == null ? '—' : fmt(w.margin_mm, 1), 'num'], [fmt(w.risk, 1), 'num'], [w.status, `status-${w.status}`]]) {
         const td = document.createElement('td'); td.textContent = v; if (cls) td.className = cls; tr.append(td);
       }
       frag.append(tr);
@@ -176,7 +176,44 @@ export function initFleet(wp, calc) {
     }
     st.renderMs = performance.now() - t0;
     $('fleet-status').textContent = `${view.matched} of ${view.total} wheels${view.matched > MAX_ROWS ? `, first ${MAX_ROWS} shown` : ''}`
-      + ` at f1 = ${view.frequency_hz} Hz; ranked in ${fmt(st.lastMs, 0)} ms.`;
+      + ` at f1 = ${view.frequency_hz} Hz (status against ± ${view.tolerance_hz} Hz); ranked in ${fmt(st.lastMs, 0)} ms.`;
+  }
+
+  // The speed advice: the form's text to the module, its sentence, chart and rows back.
+  const adviceFields = wp.fleetAdviceFields();
+  const adviceKeys = adviceFields.map((f) => f.key);
+  describeFields(adviceFields);
+  for (const f of adviceFields) $(f.key).value = f.default;
+
+  function clearAdvice(note) {
+    st.advice = null;
+    $('advice-text').textContent = note;
+    $('advice-chart').replaceChildren();
+    $('advice-export').disabled = true;
+  }
+
+  function advise() {
+    $('advice-err').textContent = '';
+    clearFieldErrors(adviceKeys);
+    if (!st.table) { clearAdvice(''); return; }
+    try {
+      st.advice = st.table.speedAdvice(readFields(adviceKeys));
+    } catch (err) {
+      const rest = showFieldErrors(err, adviceKeys);
+      if (rest.length) $('advice-err').textContent = rest.join(' ');
+      clearAdvice('No speed advice: correct the marked field.');
+      return;
+    }
+    $('advice-text').textContent = st.advice.text;
+    $('advice-export').disabled = false;
+    try {
+      svgInto('advice-chart', st.table.speedAdviceSvg($('advice-chart').clientWidth || 700));
+    } catch (err) {
+      // The chart's failure in its own box; the sentence and the CSV stand.
+      const p = Object.assign(document.createElement('p'), { className: 'chart-error', role: 'status' });
+      p.textContent = `The speed advice chart could not be drawn: ${err?.message ?? err}`;
+      $('advice-chart').replaceChildren(p);
+    }
   }
 
   function run() {
@@ -186,7 +223,7 @@ export function initFleet(wp, calc) {
     const t0 = performance.now();
     let table;
     try {
-      table = new wp.FleetTable($('fleet-text').value, f1);
+      table = new wp.FleetTable($('fleet-text').value, f1, calc().report?.input.tolerance_hz);
     } catch (err) {
       // The old ranking would pass for this file's: it goes.
       showFileErrors($('fleet-err'), 'The fleet file was not read.', messages(err));
@@ -196,6 +233,7 @@ export function initFleet(wp, calc) {
       $('fleet-status').textContent = 'No ranking: correct the file above.';
       $('fleet-export').disabled = true;
       $('fleet-print').disabled = true;
+      clearAdvice('No speed advice: correct the file above.');
       return;
     }
     st.table?.free();
@@ -204,6 +242,7 @@ export function initFleet(wp, calc) {
     $('fleet-export').disabled = false;
     $('fleet-print').disabled = false;
     render();
+    advise();
   }
 
   $('fleet-run').addEventListener('click', run);
@@ -228,6 +267,8 @@ export function initFleet(wp, calc) {
     run();
   });
   $('fleet-export').addEventListener('click', () => { if (st.table) calc.download('fleet.csv', st.table.csv(), 'text/csv'); });
+  $('advice-form').addEventListener('submit', (ev) => { ev.preventDefault(); advise(); });
+  $('advice-export').addEventListener('click', () => { if (st.table && st.advice) calc.download('speed-advice.csv', st.table.speedAdviceCsv(), 'text/csv'); });
   for (const th of document.querySelectorAll('#fleet-table th[data-key]')) {
     th.querySelector('button').addEventListener('click', () => {
       // First click: the most urgent end first (highest risk, least wear left, A to Z).
@@ -240,11 +281,12 @@ export function initFleet(wp, calc) {
     const at = st.table ? $('fleet-status').textContent : 'No ranking.';
     return {
       title: 'fleet ranking',
-      verdicts: [at],
-      charts: [],
+      verdicts: [at, ...(st.advice ? [st.advice.text] : [])],
+      charts: st.advice ? [chartCopy($('advice-chart'))] : [],
       tables: [{ title: 'Wheels by risk', table: tableCopy($('fleet-table'), 30) }],
       inputs: [['Wheels in the file', String(Math.max(0, $('fleet-text').value.trim().split(/\r?\n/).length - 1))],
-        ['f1 (the calculator\'s first)', `${calc().report?.input.frequencies_hz[0] ?? '—'} Hz`], ['Filter', $('fleet-filter').value || 'none'],
+        ['f1 (the calculator\'s first)', `${calc().report?.input.frequencies_hz[0] ?? '—'} Hz`],
+        ['Tolerance', `${calc().report?.input.tolerance_hz ?? '—'} Hz`], ['Filter', $('fleet-filter').value || 'none'],
         ['Sorted by', `${st.sort} (${st.desc ? 'descending' : 'ascending'})`]],
     };
   }
