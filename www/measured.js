@@ -195,7 +195,7 @@ export function initFleet(wp, calc) {
   function advise() {
     $('advice-err').textContent = '';
     clearFieldErrors(adviceKeys);
-    if (!st.table) { clearAdvice(''); return; }
+    if (!st.table) return;
     try {
       st.advice = st.table.speedAdvice(readFields(adviceKeys));
     } catch (err) {
@@ -242,7 +242,8 @@ export function initFleet(wp, calc) {
     $('fleet-export').disabled = false;
     $('fleet-print').disabled = false;
     render();
-    advise();
+    // The advice in the next frame: the ranked table shows first.
+    requestAnimationFrame(advise);
   }
 
   $('fleet-run').addEventListener('click', run);

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::app::decisions::{status_at, Status};
+use crate::app::decisions::{status_at, status_of, Status};
 use crate::critical::{analyse_order, critical_diameter_m};
 use crate::error::{Error, Errors};
 use crate::limits::{clip, count_text, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
@@ -100,7 +100,8 @@ pub fn evaluate_at(w: &WheelInput, frequency_hz: f64, tolerance_hz: f64) -> Whee
         risk: risk(a.detuning_orders, a.nearest_order, w.measured_order, w.measured_level_db),
         measured_order: w.measured_order,
         measured_level_db: w.measured_level_db,
-        status: status_at(w.diameter_mm, w.speed_kmh, frequency_hz, tolerance_hz),
+        // decisions::status_at on the analysis already made.
+        status: status_of(a.detuning_hz().abs(), tolerance_hz),
     }
 }
 
@@ -792,6 +793,7 @@ mod advice_tests {
         for &(f1, tol) in &[(580.0, 5.0), (300.0, 2.0), (616.0, 12.0)] {
             let grid = SpeedGrid::parse("200:350:151").unwrap();
             let a = speed_advice(&wheels, f1, tol, grid).unwrap();
+            eprintln!("# generated fleet of 500 wheels at {f1} ± {tol} Hz, 200:350:151: {}", a.text);
             assert_eq!(a.rows.len(), 151);
             for (i, r) in a.rows.iter().enumerate() {
                 let v = 200.0 + i as f64;
