@@ -358,8 +358,8 @@ fn write_all(out: &mut Vec<u8>, mut step: impl FnMut(&mut [u8]) -> (csv_core::Wr
 /// Most candidate speeds in one speed advice (0.25 km/h steps over 150 km/h).
 pub const MAX_ADVICE_SPEEDS: usize = 601;
 /// Most wheel × speed evaluations one speed advice may do: 20 million, 100,000
-/// wheels ([`MAX_WHEELS`]) at 200 speeds; about 0.3 s natively
-/// (docs/measured.md, "Fleet speed advice").
+/// wheels ([`MAX_WHEELS`]) at 200 speeds; about 0.6 s natively (0.44 s measured
+/// for 151 speeds; docs/measured.md, "Fleet speed advice").
 pub const MAX_ADVICE_EVALUATIONS: usize = 20_000_000;
 /// The field (and, on the command line, the option `--speeds-kmh`) of the speeds.
 pub const SPEEDS_FIELD: &str = "speeds_kmh";
