@@ -95,10 +95,15 @@ impl Fleet {
         // The options before the file is parsed: a bad grid is answered without reading 100,000 wheels.
         let grid = self.speeds_kmh.as_deref().map(fleet::SpeedGrid::parse).transpose()?;
         let wheels = fleet::parse_csv(&bytes).map_err(|e| with_path(&path, e))?;
-        let mut out = to_json(&fleet::fleet_at(&wheels, f, tol)?)?;
-        if let Some(grid) = grid {
-            out["speed_advice"] = to_json(&fleet::speed_advice(&wheels, f, tol, grid)?)?;
+        let report = fleet::fleet_at(&wheels, f, tol)?;
+        let Some(grid) = grid else { return emit(&report) };
+        // The report's fields in their order, then the advice.
+        #[derive(serde::Serialize)]
+        struct Out<'a> {
+            #[serde(flatten)]
+            report: &'a fleet::FleetReport,
+            speed_advice: fleet::SpeedAdvice,
         }
-        emit(&out)
+        emit(&Out { report: &report, speed_advice: fleet::speed_advice(&wheels, f, tol, grid)? })
     }
 }
