@@ -200,8 +200,9 @@ export function initFleet(wp, calc) {
       st.advice = st.table.speedAdvice(readFields(adviceKeys));
     } catch (err) {
       const rest = showFieldErrors(err, adviceKeys);
+      // A field's problem under it; the job's own (too many wheels × speeds) above the sentence.
       if (rest.length) $('advice-err').textContent = rest.join(' ');
-      clearAdvice('No speed advice: correct the marked field.');
+      clearAdvice(rest.length ? 'No speed advice.' : 'No speed advice: correct the marked field.');
       return;
     }
     $('advice-text').textContent = st.advice.text;
