@@ -331,3 +331,25 @@ fn files_that_fail_tell_the_page_and_the_fleet_has_one_order() {
     let json = web::model_json_from_table(default_table()).unwrap().replacen("\"poisson_ratio\": 0.3", "\"poisson_ratio\": 0,3", 1);
     assert!(error_message(&web::model_table_from_json(t(&json)).unwrap_err()).contains("decimal comma"));
 }
+
+#[wasm_bindgen_test]
+fn the_fleet_advises_a_speed_and_draws_it() {
+    // Two wheels at 290 and 310 km/h (median 300) with a zero tolerance: no candidate
+    // has a wheel on a band, so the best speed is the one nearest the median.
+    let text = "wheel_id,diameter_mm,speed_kmh\na,880.3,290\nb,861.7,310\n";
+    let mut ft = web::FleetTable::new(t(text), Some(580.0), Some(0.0)).unwrap();
+    assert!(ft.speed_advice_svg(800.0).is_err(), "no advice asked for yet");
+    let a = ft.speed_advice(form(&[("advice_from_kmh", "200"), ("advice_to_kmh", "400"), ("advice_count", "3")])).unwrap();
+    assert_eq!((num(&a, "best_speed_kmh"), num(&a, "median_speed_kmh"), num(&a, "tolerance_hz")), (300.0, 300.0, 0.0));
+    assert_eq!(Array::from(&get(&a, "rows")).length(), 3);
+    assert!(get(&a, "text").as_string().unwrap().starts_with("Fewest wheels on a band at 300 km/h: 0 on"));
+    let svg = ft.speed_advice_svg(390.0).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("best 300 km/h"));
+    assert_eq!(ft.speed_advice_csv().unwrap().lines().count(), 5);
+    // Each bad field under its key; the last advice goes.
+    let e = ft.speed_advice(form(&[("advice_from_kmh", "fast"), ("advice_count", "0")])).err().unwrap();
+    let fields: Vec<String> = Array::from(&get(&e, "errors")).iter().map(|x| get(&x, "field").as_string().unwrap()).collect();
+    assert_eq!(fields, ["advice_from_kmh", "advice_count"]);
+    assert!(ft.speed_advice_csv().is_err());
+    assert_eq!(Array::from(&web::fleet_advice_fields().unwrap()).length(), 3);
+}
