@@ -164,7 +164,7 @@ export function initFleet(wp, calc) {
       if (w.risk >= view.high_risk) tr.className = 'hit';
       for (const [v, cls] of [[w.wheel_id], [fmt(w.diameter_mm, 1), 'num'], [fmt(w.speed_kmh, 0), 'num'], [fmt(w.order, 2), 'num'],
         [fmt(w.detuning_orders, 2), 'num'], [w.next_critical_diameter_mm == null ? '—' : fmt(w.next_critical_diameter_mm, 1), 'num'],
-        [w.margin_mm == null ? '—' : fmt(w.margin_mm, 1), 'num'], [fmt(w.risk, 1), 'num'], [w.status, `status-${w.status}`]]) {
+        [w.margin_mm == null ? '—' : fmt(w.margin_mm, 1), 'num'], [fmt(w.risk, 1), 'num'], [w.status, `status-${w.status}`], [fmt(w.band_wear_mm, 1), 'num']]) {
         const td = document.createElement('td'); td.textContent = v; if (cls) td.className = cls; tr.append(td);
       }
       frag.append(tr);

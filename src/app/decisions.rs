@@ -248,6 +248,33 @@ pub fn clear_wear_in(bands: &[DiameterBand], diameter_mm: f64, limit_mm: f64) ->
     }
 }
 
+/// The diameter wear a wheel of `diameter_mm` at `speed_kmh` runs before it enters
+/// a band of f1 ± tolerance (0 when it is on one), with that band's order, in closed
+/// form: the band it enters next is the largest order N whose large end
+/// N v / (π (f1 − tol)) lies below the diameter, N = ⌈π D (f1 − tol) / v⌉ − 1 (None
+/// when that is 0: no band lies below). O(1) per wheel, for the fleet table.
+pub fn band_wear(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64, tolerance_hz: f64) -> (f64, Option<u32>) {
+    if status_at(diameter_mm, speed_kmh, frequency_hz, tolerance_hz) == Status::On {
+        let a = analyse_order(mm_to_m(diameter_mm), kmh_to_m_s(speed_kmh), frequency_hz);
+        return (0.0, Some(a.nearest_order));
+    }
+    let (d, v) = (mm_to_m(diameter_mm), kmh_to_m_s(speed_kmh));
+    let lo_f = frequency_hz - tolerance_hz;
+    if lo_f <= 0.0 {
+        return (0.0, None);
+    }
+    let mut n = (std::f64::consts::PI * d * lo_f / v).ceil() - 1.0;
+    // Guard the rounding at an exact edge: the large end must lie below the diameter.
+    while n >= 1.0 && critical::diameter_band_m(v, frequency_hz, tolerance_hz, n as u32).1 >= d {
+        n -= 1.0;
+    }
+    if n < 1.0 {
+        return ((diameter_mm).max(0.0), None);
+    }
+    let enters = m_to_mm(critical::diameter_band_m(v, frequency_hz, tolerance_hz, n as u32).1);
+    (diameter_mm - enters, Some(n as u32))
+}
+
 /// The bands a wheel crosses over its life at one speed.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Life {
@@ -534,6 +561,25 @@ mod tests {
         // Two f1s whose bands overlap count the overlap once.
         let two = life(920.0, 830.0, 300.0, &[580.0, 582.0], 5.0);
         assert!(two.in_band_fraction < 2.0 * l.in_band_fraction && two.in_band_fraction > l.in_band_fraction);
+    }
+
+    #[test]
+    fn band_wear_in_closed_form_is_wear_ahead() {
+        for &(v, f, tol) in &[(300.0, 580.0, 5.0), (250.0, 580.0, 5.0), (120.0, 300.0, 2.0), (200.0, 300.0, 10.0)] {
+            let mut d = 919.7;
+            while d > 700.0 {
+                let (wear, order) = band_wear(d, v, f, tol);
+                match wear_ahead(d, v, f, tol, 300.0) {
+                    (Some(_), _) => assert_eq!(wear, 0.0, "{d} {v} {f}"),
+                    (None, Some(n)) => {
+                        assert!((wear - n.diameter_wear_mm).abs() < 1e-9, "{d} {v} {f}: {wear} vs {}", n.diameter_wear_mm);
+                        assert_eq!(order, Some(n.order));
+                    }
+                    (None, None) => assert_eq!(order, None),
+                }
+                d -= 3.7;
+            }
+        }
     }
 
     #[test]

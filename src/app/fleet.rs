@@ -42,6 +42,9 @@ pub struct WheelRow {
     pub next_critical_order: Option<u32>,
     /// Wear left before that diameter, mm.
     pub margin_mm: Option<f64>,
+    /// Diameter wear until the wheel enters a band at its speed (the band's large end,
+    /// f1 ± tolerance), 0 on a band (app::decisions, as `order`'s next band), mm.
+    pub band_wear_mm: f64,
     /// 0 … 100, see `risk`.
     pub risk: f64,
     pub measured_order: Option<u32>,
@@ -102,6 +105,7 @@ pub fn evaluate_at(w: &WheelInput, frequency_hz: f64, tolerance_hz: f64) -> Whee
         measured_level_db: w.measured_level_db,
         // decisions::status_at on the analysis already made.
         status: status_of(a.detuning_hz().abs(), tolerance_hz),
+        band_wear_mm: crate::app::decisions::band_wear(w.diameter_mm, w.speed_kmh, frequency_hz, tolerance_hz).0,
     }
 }
 
@@ -261,6 +265,7 @@ impl FleetReport {
                 "detuning_orders" => Some(w.detuning_orders),
                 "next_critical_diameter_mm" => w.next_critical_diameter_mm,
                 "margin_mm" => w.margin_mm,
+                "band_wear_mm" => Some(w.band_wear_mm),
                 _ => Some(risk_key(w.risk) as f64),
             }
         };
@@ -299,9 +304,9 @@ impl FleetReport {
         let mut out = head.into_bytes();
         let o = |x: Option<f64>| x.map(|v| format!("{v:.2}")).unwrap_or_default();
         let n = |x: Option<u32>| x.map(|v| v.to_string()).unwrap_or_default();
-        let mut rows: Vec<[String; 13]> = vec![[
+        let mut rows: Vec<[String; 14]> = vec![[
             "wheel_id", "diameter_mm", "speed_kmh", "order", "nearest_order", "detuning_orders", "next_critical_diameter_mm",
-            "next_critical_order", "margin_mm", "risk", "measured_order", "measured_level_db", "status",
+            "next_critical_order", "margin_mm", "risk", "measured_order", "measured_level_db", "status", "band_wear_mm",
         ]
         .map(String::from)];
         for x in &self.wheels {
@@ -319,6 +324,7 @@ impl FleetReport {
                 n(x.measured_order),
                 x.measured_level_db.map(|v| v.to_string()).unwrap_or_default(),
                 x.status.word().to_string(),
+                format!("{:.2}", x.band_wear_mm),
             ]);
         }
         for r in &rows {
@@ -927,9 +933,11 @@ mod advice_tests {
         assert_eq!(fleet(&wheels, 580.0).unwrap(), r);
         let csv = r.to_csv();
         let mut lines = csv.lines().skip(1);
-        assert!(lines.next().unwrap().ends_with(",measured_level_db,status"));
+        assert!(lines.next().unwrap().ends_with(",measured_level_db,status,band_wear_mm"));
         for (line, w) in lines.zip(&r.wheels) {
-            assert!(line.ends_with(&format!(",{}", w.status.word())), "{line}");
+            assert!(line.ends_with(&format!(",{},{:.2}", w.status.word(), w.band_wear_mm)), "{line}");
+            // On a band no wear is left before it; off one, some.
+            assert_eq!(w.band_wear_mm == 0.0, w.status == Status::On, "{line}");
         }
         assert_eq!(parse_csv(&csv).unwrap().len(), 200);
         // The speed advice's export: the header and one line per speed.
