@@ -202,10 +202,10 @@ pub fn speed_band_m_s(diameter_m: f64, frequency_hz: f64, tolerance_hz: f64, ord
 /// within f1 ± tolerance, [N v / (π (f1 + tol)), N v / (π (f1 − tol))], m (the
 /// upper end infinite when the tolerance reaches f1).
 pub fn diameter_band_m(speed_m_s: f64, frequency_hz: f64, tolerance_hz: f64, order: u32) -> (f64, f64) {
-    let lo_f = frequency_hz - tolerance_hz;
+    // A tolerance reaching f1 divides by zero: the upper end is +∞.
     (
         critical_diameter_m(speed_m_s, frequency_hz + tolerance_hz, order),
-        if lo_f > 0.0 { critical_diameter_m(speed_m_s, lo_f, order) } else { f64::INFINITY },
+        critical_diameter_m(speed_m_s, (frequency_hz - tolerance_hz).max(0.0), order),
     )
 }
 
@@ -317,6 +317,14 @@ mod tests {
         for x in &d {
             assert!(x.band_m.0 < x.diameter_m && x.diameter_m < x.band_m.1);
         }
+    }
+
+    #[test]
+    fn a_tolerance_reaching_f1_leaves_the_diameter_band_open_above() {
+        let (lo, hi) = diameter_band_m(300.0 / 3.6, 5.0, 5.0, 3);
+        assert_eq!(hi, f64::INFINITY);
+        assert!((lo - 3.0 * 300.0 / 3.6 / (PI * 10.0)).abs() < 1e-12);
+        assert_eq!(diameter_band_m(300.0 / 3.6, 5.0, 7.0, 3).1, f64::INFINITY);
     }
 
     #[test]
