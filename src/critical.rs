@@ -209,6 +209,19 @@ pub fn diameter_band_m(speed_m_s: f64, frequency_hz: f64, tolerance_hz: f64, ord
     )
 }
 
+/// The lowest and highest order whose band of diameters at this speed reaches
+/// [min_diameter_m, max_diameter_m]: ⌈π D_min (f1 − tol) / v⌉ … ⌊π D_max (f1 + tol) / v⌋,
+/// at least 1; None when no order's band does (or a number is not finite).
+pub fn diameter_band_orders(speed_m_s: f64, frequency_hz: f64, tolerance_hz: f64, min_diameter_m: f64, max_diameter_m: f64) -> Option<(u32, u32)> {
+    let lo = PI * min_diameter_m * (frequency_hz - tolerance_hz).max(0.0) / speed_m_s;
+    let hi = PI * max_diameter_m * (frequency_hz + tolerance_hz) / speed_m_s;
+    if !(lo.is_finite() && hi.is_finite()) || hi < 1.0 {
+        return None;
+    }
+    let (n_lo, n_hi) = (lo.ceil().max(1.0), hi.floor());
+    (n_lo <= n_hi).then_some((n_lo as u32, n_hi as u32))
+}
+
 /// The orders whose band of diameters at this speed ([`diameter_band_m`]) reaches
 /// [min_diameter_m, max_diameter_m], with their bands, largest diameter first (the
 /// order in which a wearing wheel meets them): N from ⌈π D_min (f1 − tol) / v⌉ to
@@ -221,12 +234,9 @@ pub fn diameter_bands(
     min_diameter_m: f64,
     max_diameter_m: f64,
 ) -> Vec<(u32, (f64, f64))> {
-    let lo = PI * min_diameter_m * (frequency_hz - tolerance_hz).max(0.0) / speed_m_s;
-    let hi = PI * max_diameter_m * (frequency_hz + tolerance_hz) / speed_m_s;
-    if !(lo.is_finite() && hi.is_finite()) || hi < 1.0 {
+    let Some((n_lo, n_hi)) = diameter_band_orders(speed_m_s, frequency_hz, tolerance_hz, min_diameter_m, max_diameter_m) else {
         return Vec::new();
-    }
-    let (n_lo, n_hi) = (lo.ceil().max(1.0) as u32, hi.floor() as u32);
+    };
     (n_lo..=n_hi)
         .rev()
         .map(|n| (n, diameter_band_m(speed_m_s, frequency_hz, tolerance_hz, n)))
@@ -325,6 +335,23 @@ mod tests {
         assert_eq!(hi, f64::INFINITY);
         assert!((lo - 3.0 * 300.0 / 3.6 / (PI * 10.0)).abs() < 1e-12);
         assert_eq!(diameter_band_m(300.0 / 3.6, 5.0, 7.0, 3).1, f64::INFINITY);
+    }
+
+    #[test]
+    fn the_band_orders_are_exactly_those_whose_band_reaches_the_range() {
+        // Brute force over N: band [N v / (π (f1 + tol)), N v / (π (f1 − tol))] meets [a, b].
+        for &(v_kmh, f, tol, a, b) in &[(300.0, 580.0, 5.0, 0.83, 0.92), (120.0, 300.0, 2.0, 0.8, 0.9), (250.0, 616.0, 12.0, 0.86, 0.861), (600.0, 50.0, 0.5, 0.3, 0.31)] {
+            let v = v_kmh / 3.6;
+            let meets: Vec<u32> = (1..5000).filter(|&n| {
+                let (lo, hi) = diameter_band_m(v, f, tol, n);
+                hi >= a && lo <= b
+            }).collect();
+            let want = (!meets.is_empty()).then(|| (meets[0], *meets.last().unwrap()));
+            assert_eq!(diameter_band_orders(v, f, tol, a, b), want, "{v_kmh} {f} {tol}");
+            let got: Vec<u32> = diameter_bands(v, f, tol, a, b).iter().map(|x| x.0).rev().collect();
+            assert_eq!(got, meets);
+        }
+        assert_eq!(diameter_band_orders(0.0, 580.0, 5.0, 0.83, 0.92), None);
     }
 
     #[test]

@@ -29,12 +29,21 @@ fn the_calculator_reads_decimal_commas() {
 #[test]
 fn the_command_line_reads_decimal_commas() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheel-polygon"))
-        .args(["order", "--diameter-mm", "915,0", "--speed-kmh", "300", "--frequency-hz", "580,0"])
+        .args(["order", "--diameter-mm", "915,0", "--speed-kmh", "300", "--frequency-hz", "580,0;"])
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["nearest_order"], 20);
+    assert_eq!(v["frequency_hz"], 580.0);
+    // `order` takes several f1 (issue 13), so its --frequency-hz follows the list rule:
+    // "580,0" is 580 and 0 Hz, refused with how to type a decimal comma, never read silently.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheel-polygon"))
+        .args(["order", "--diameter-mm", "915", "--speed-kmh", "300", "--frequency-hz", "580,0"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("for a decimal comma, separate values with ';' (580,0;) or type 580.0"));
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheel-polygon"))
         .args(["critical-speeds", "--diameter-mm", "920", "--frequency-hz", "580,5; 300"])
         .output()
