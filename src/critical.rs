@@ -215,9 +215,10 @@ pub fn diameter_band_m(speed_m_s: f64, frequency_hz: f64, tolerance_hz: f64, ord
 pub fn diameter_band_orders(speed_m_s: f64, frequency_hz: f64, tolerance_hz: f64, min_diameter_m: f64, max_diameter_m: f64) -> Option<(u32, u32)> {
     let lo = PI * min_diameter_m * (frequency_hz - tolerance_hz).max(0.0) / speed_m_s;
     let hi = PI * max_diameter_m * (frequency_hz + tolerance_hz) / speed_m_s;
-    if !(lo.is_finite() && hi.is_finite()) || hi < 1.0 {
+    if !(lo.is_finite() && hi.is_finite()) {
         return None;
     }
+    // Below order 1 (hi < 1) the range is empty: n_hi = 0 < n_lo.
     let (n_lo, n_hi) = (lo.ceil().max(1.0), hi.floor());
     (n_lo <= n_hi).then_some((n_lo as u32, n_hi as u32))
 }
@@ -352,6 +353,11 @@ mod tests {
             assert_eq!(got, meets);
         }
         assert_eq!(diameter_band_orders(0.0, 580.0, 5.0, 0.83, 0.92), None);
+        // Either end not a finite number: no orders (not all of them up to u32::MAX).
+        assert_eq!(diameter_band_orders(80.0, 580.0, 5.0, f64::NAN, 0.92), None);
+        assert_eq!(diameter_band_orders(80.0, 580.0, 5.0, 0.83, f64::INFINITY), None);
+        // A band below order 1 reaches no range: 0.3 mm at 300 km/h and 5 Hz.
+        assert_eq!(diameter_band_orders(300.0 / 3.6, 5.0, 0.0, 0.0001, 0.0003), None);
     }
 
     #[test]
