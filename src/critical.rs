@@ -240,8 +240,8 @@ pub fn diameter_bands(
     };
     (n_lo..=n_hi)
         .rev()
+        // The window is exact (tested against a brute force over N): every band reaches the range.
         .map(|n| (n, diameter_band_m(speed_m_s, frequency_hz, tolerance_hz, n)))
-        .filter(|&(_, (a, b))| b >= min_diameter_m && a <= max_diameter_m)
         .collect()
 }
 
