@@ -241,7 +241,13 @@ pub fn wear_ahead_in(bands: &[DiameterBand], diameter_mm: f64, limit_mm: f64) ->
 /// (largest first) before it enters one, or before the limit: 0 inside a band.
 /// The second value is true when no band starts before the limit.
 pub fn clear_wear_in(bands: &[DiameterBand], diameter_mm: f64, limit_mm: f64) -> (f64, bool) {
-    match wear_ahead_in(bands, diameter_mm, limit_mm) {
+    let (inside, next) = wear_ahead_in(bands, diameter_mm, limit_mm);
+    clear_wear_of(inside.as_ref(), next.as_ref(), diameter_mm, limit_mm)
+}
+
+/// [`clear_wear_in`] from a [`wear_ahead_in`] answer already made.
+pub fn clear_wear_of(inside: Option<&InBand>, next: Option<&NextBand>, diameter_mm: f64, limit_mm: f64) -> (f64, bool) {
+    match (inside, next) {
         (Some(_), _) => (0.0, false),
         (None, Some(n)) => (n.diameter_wear_mm, false),
         (None, None) => ((diameter_mm - limit_mm).max(0.0), true),

@@ -9,7 +9,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::app::calculator::{check_diameter_rows, DEFAULT_FREQUENCY_HZ};
-use crate::app::decisions::{self, clear_wear_in, diameter_bands, distance_km, DiameterBand, Status};
+use crate::app::decisions::{self, clear_wear_of, diameter_bands, distance_km, DiameterBand, Status};
 use crate::app::fields::text;
 use crate::error::{Error, Errors};
 use crate::limits::{check_frequencies, Limit, DIAMETER_MM, SPEED_KMH, TOLERANCE_HZ, WEAR_RATE_MM_PER_100000KM};
@@ -331,9 +331,10 @@ pub fn plan(input: &PlanInput) -> Result<PlanReport, Errors> {
         let mut status = Status::Clear;
         for (v, f, bands) in &combos {
             status = status.max(decisions::status_at(d, *v, *f, input.tolerance_hz));
-            let (wear, to_limit) = clear_wear_in(bands, d, input.limit_mm);
+            // One look along the bands gives both the clear wear and the band that binds.
+            let (inside, next) = decisions::wear_ahead_in(bands, d, input.limit_mm);
+            let (wear, to_limit) = clear_wear_of(inside.as_ref(), next.as_ref(), d, input.limit_mm);
             if best.as_ref().is_none_or(|b| wear < b.0) {
-                let (inside, next) = decisions::wear_ahead_in(bands, d, input.limit_mm);
                 let binding = inside.map(|b| (b.order, *v, *f)).or(next.map(|n| (n.order, *v, *f)));
                 best = Some((wear, to_limit, binding));
             }
