@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds the wasm package with the profile and into the folder named in wasm-pack.toml ([build]),
-# using only the tools on PATH (nothing is downloaded): cargo, wasm-bindgen, wasm-opt.
+# Builds the wasm package (wasm-pack build --release) into the folder named in wasm-pack.toml
+# ([build]), using only the tools on PATH (nothing is downloaded); then what wasm-pack does not
+# do: the docs the page links to and the service worker's precache list.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
@@ -10,34 +11,15 @@ b = tomllib.load(open("wasm-pack.toml", "rb"))["build"]
 print(b["target"], b["out-dir"], b["profile"])
 PY
 )
-# wasm-opt's arguments for the profile, from Cargo.toml's [package.metadata.wasm-pack.profile.*]
-# (custom for a profile of our own, as wasm-pack reads them).
-mapfile -t WASM_OPT_ARGS < <(python3 - "$PROFILE" <<'PY'
-import sys, tomllib
-name = sys.argv[1]
-prof = tomllib.load(open("Cargo.toml", "rb"))["package"]["metadata"]["wasm-pack"]["profile"]
-key = name if name in ("dev", "release", "profiling") else "custom"
-print("\n".join(prof[key]["wasm-opt"]))
-PY
-)
-case "$PROFILE" in
-  dev) CARGO_PROFILE=(); PROFILE_DIR=debug ;;
-  release) CARGO_PROFILE=(--release); PROFILE_DIR=release ;;
-  *) CARGO_PROFILE=(--profile "$PROFILE"); PROFILE_DIR="$PROFILE" ;;
-esac
-# The three steps of `wasm-pack build`, with one difference: the library is linked as a
-# cdylib alone (`cargo rustc --crate-type cdylib`). Cargo.toml's crate-type is
-# ["cdylib", "rlib"] for the native tests and the CLI, and with an rlib among the crate
-# types cargo does not run the profile's LTO (rust-lang/cargo#9672); wasm-pack build cannot
-# pass --crate-type. Linked alone, the module is about 13 % smaller gzipped
-# (docs/architecture.md "Size budget"). The glue (wheel_polygon.js, .d.ts) is wasm-bindgen's
-# own, byte for byte what wasm-pack writes; wasm-pack stays the browser-test runner.
-echo "[build] cargo rustc --lib --crate-type cdylib ${CARGO_PROFILE[*]} --target wasm32-unknown-unknown; wasm-bindgen --target $TARGET; wasm-opt ${WASM_OPT_ARGS[*]}"
-cargo rustc --locked --quiet --lib --crate-type cdylib "${CARGO_PROFILE[@]}" --target wasm32-unknown-unknown
-mkdir -p "$OUT_DIR"
-wasm-bindgen --target "$TARGET" --out-dir "$OUT_DIR" "target/wasm32-unknown-unknown/$PROFILE_DIR/wheel_polygon.wasm"
-wasm-opt "${WASM_OPT_ARGS[@]}" "$OUT_DIR/wheel_polygon_bg.wasm" -o "$OUT_DIR/wheel_polygon_bg.wasm"
-printf '*' > "$OUT_DIR/.gitignore"
+# The module is wasm-pack's own build: the root package is a cdylib alone, so the profile's
+# LTO runs, and wasm-pack runs the pinned wasm-bindgen and wasm-opt on PATH (--mode
+# no-install: nothing is downloaded) with the wasm-opt arguments in Cargo.toml's
+# [package.metadata.wasm-pack.profile.custom] (any --profile NAME). The profile is
+# wasm-pack.toml's: size-optimised, while the native release profile stays fast
+# (docs/architecture.md "Size budget"). --no-pack: the page needs no package.json.
+echo "[build] wasm-pack build --profile $PROFILE --target $TARGET --out-dir $OUT_DIR"
+wasm-pack --quiet build --profile "$PROFILE" --target "$TARGET" --mode no-install --no-pack --out-dir "$OUT_DIR" . -- --locked
+printf "*" > "$OUT_DIR/.gitignore"
 WASM="$OUT_DIR/wheel_polygon_bg.wasm"
 # gzip -9 of stdin: no file name in the header. (The page test's budget check uses Node's
 # zlib at level 9, which gives about 1.5 % more for this module.)

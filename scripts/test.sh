@@ -8,7 +8,7 @@ bash scripts/setup.sh
 export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
 
 echo "== native tests (cargo test)"
-cargo test --locked
+cargo test --workspace --locked
 
 echo "== browser tests (wasm-bindgen-test in headless Chromium)"
 # wasm-bindgen-test-runner finds chromedriver on PATH; timeout so a hung driver cannot stall CI.

@@ -14,15 +14,17 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::app::calculator::{self, CalculatorInput};
-use crate::error::{Error, Errors};
-use crate::plot::danger_map;
+use wheel_polygon_app::calculator::{self, CalculatorInput};
+use wheel_polygon_core::error::{Error, Errors};
+use wheel_polygon_app::plot::danger_map;
 #[cfg(feature = "extras")]
-use crate::app::records::RecordInput;
+use wheel_polygon_app::records::RecordInput;
 
+/// A panic is a bug: its message and place go to the console, where a report can
+/// quote them (the module traps after it, docs/architecture.md "Errors").
 #[wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
+    std::panic::set_hook(Box::new(|info| web_sys::console::error_1(&JsValue::from_str(&info.to_string()))));
 }
 
 fn js_error(e: &Errors) -> JsValue {
@@ -69,7 +71,7 @@ fn reject_unknown_keys(value: &JsValue, allowed: &[&str], what: &str) -> Result<
                     &k,
                     format!(
                         "{what} has an unknown field '{}' (known: {})",
-                        crate::limits::clip(&k),
+                        wheel_polygon_core::limits::clip(&k),
                         allowed.join(", ")
                     ),
                 )
@@ -129,7 +131,7 @@ fn form_keys_from_js(value: JsValue, keys: &[&str]) -> Result<BTreeMap<String, S
 #[wasm_bindgen(js_name = parseNumber)]
 pub fn parse_number(text: JsValue) -> f64 {
     match text.as_string() {
-        Some(t) => crate::limits::parse_number(&t).unwrap_or(f64::NAN),
+        Some(t) => wheel_polygon_core::limits::parse_number(&t).unwrap_or(f64::NAN),
         None => text.as_f64().unwrap_or(f64::NAN),
     }
 }
@@ -141,6 +143,7 @@ pub fn version() -> String {
 }
 
 /// The default calculator input (the paper's wheelset at 300 km/h).
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = defaultInput)]
 pub fn default_input() -> Result<JsValue, JsValue> {
     to_js(&CalculatorInput::default())
@@ -174,7 +177,7 @@ pub fn calculate_form(form: JsValue) -> Result<JsValue, JsValue> {
 /// its height `aspect` × its width: always a size the charts accept.
 #[wasm_bindgen(js_name = chartBox)]
 pub fn chart_box(available_px: f64, aspect: f64) -> Vec<u32> {
-    let (w, h) = crate::plot::chart_box(available_px, aspect);
+    let (w, h) = wheel_polygon_app::plot::chart_box(available_px, aspect);
     vec![w, h]
 }
 
@@ -222,14 +225,14 @@ pub fn tables_csv(form: JsValue) -> Result<JsValue, JsValue> {
 /// The re-profiling planner's fields (as [`calculator_fields`]).
 #[wasm_bindgen(js_name = planFields)]
 pub fn plan_fields() -> Result<JsValue, JsValue> {
-    to_js(&crate::app::turning::fields())
+    to_js(&wheel_polygon_app::turning::fields())
 }
 
-fn plan_of(calc_form: JsValue, plan_form: JsValue) -> Result<crate::app::turning::PlanReport, JsValue> {
+fn plan_of(calc_form: JsValue, plan_form: JsValue) -> Result<wheel_polygon_app::turning::PlanReport, JsValue> {
     let calc = CalculatorInput::from_form(&form_from_js(calc_form)?).map_err(|e| js_error(&e))?;
-    let plan = form_keys_from_js(plan_form, &crate::app::turning::FORM_KEYS)?;
-    let input = crate::app::turning::PlanInput::from_forms(&calc, &plan).map_err(|e| js_error(&e))?;
-    crate::app::turning::plan(&input).map_err(|e| js_error(&e))
+    let plan = form_keys_from_js(plan_form, &wheel_polygon_app::turning::FORM_KEYS)?;
+    let input = wheel_polygon_app::turning::PlanInput::from_forms(&calc, &plan).map_err(|e| js_error(&e))?;
+    wheel_polygon_app::turning::plan(&input).map_err(|e| js_error(&e))
 }
 
 /// The re-profiling plan for the calculator's wheel (its form) and the planner's
@@ -240,7 +243,7 @@ pub fn plan_turning(calc_form: JsValue, plan_form: JsValue) -> Result<JsValue, J
     #[derive(Serialize)]
     struct Out {
         #[serde(flatten)]
-        report: crate::app::turning::PlanReport,
+        report: wheel_polygon_app::turning::PlanReport,
         csv: String,
     }
     to_js(&Out { csv: r.to_csv(), report: r })
@@ -250,7 +253,7 @@ pub fn plan_turning(calc_form: JsValue, plan_form: JsValue) -> Result<JsValue, J
 #[wasm_bindgen(js_name = turningSvg)]
 pub fn turning_svg(calc_form: JsValue, plan_form: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
     let r = plan_of(calc_form, plan_form)?;
-    crate::plot::turning::turning_svg(&r, width_px, height_px).map_err(|e| js_error(&e))
+    wheel_polygon_app::plot::turning::turning_svg(&r, width_px, height_px).map_err(|e| js_error(&e))
 }
 
 /// The order at one operating point.
@@ -263,7 +266,7 @@ pub fn order(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64) -> Result<JsVa
 #[wasm_bindgen(js_name = estimateFrequencyCsv)]
 pub fn estimate_frequency_csv(text: JsValue) -> Result<JsValue, JsValue> {
     let bytes = file_arg(text)?;
-    let (text, _) = crate::app::table::decode("records", "field records", &bytes).map_err(|e| js_error(&e))?;
+    let (text, _) = wheel_polygon_app::table::decode("records", "field records", &bytes).map_err(|e| js_error(&e))?;
     to_js(&calculator::estimate_csv(&text).map_err(|e| js_error(&e))?)
 }
 
@@ -273,13 +276,13 @@ pub fn estimate_frequency_csv(text: JsValue) -> Result<JsValue, JsValue> {
 pub fn estimate_frequency(records: JsValue) -> Result<JsValue, JsValue> {
     if js_sys::Array::is_array(&records) {
         let arr = js_sys::Array::from(&records);
-        if arr.length() as usize > crate::app::table::MAX_ROWS {
+        if arr.length() as usize > wheel_polygon_app::table::MAX_ROWS {
             return Err(js_error(
                 &Error::new(
                     "records",
                     format!(
                         "at most {} field records at once, got {}",
-                        crate::app::table::MAX_ROWS,
+                        wheel_polygon_app::table::MAX_ROWS,
                         arr.length()
                     ),
                 )
@@ -296,11 +299,11 @@ pub fn estimate_frequency(records: JsValue) -> Result<JsValue, JsValue> {
 
 // ---- Wheelset rotor model ------------------------------------------------
 
-use crate::app::model_table::{self, ModelTable};
-use crate::app::wheelset as modes_report;
-use crate::plot::{axle, campbell as campbell_plot, mode_shape};
-use crate::rotor::wheelset::WheelsetParameters;
-use crate::rotor::RotorModel;
+use wheel_polygon_app::model_table::{self, ModelTable};
+use wheel_polygon_app::wheelset as modes_report;
+use wheel_polygon_app::plot::{axle, campbell as campbell_plot, mode_shape};
+use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
+use wheel_polygon_core::rotor::RotorModel;
 
 /// A text argument from JavaScript. wasm-bindgen's own `&str` conversion misbehaves
 /// on non-strings (it can corrupt the module's heap), so text arrives as a JsValue.
@@ -385,7 +388,7 @@ pub fn model_table_from_json(text: JsValue) -> Result<JsValue, JsValue> {
 /// to read (the page checks before reading the file).
 #[wasm_bindgen(js_name = checkModelFileSize)]
 pub fn check_model_file_size(bytes: f64) -> Result<(), JsValue> {
-    crate::limits::check_model_file_size(bytes).map_err(|e| errs(e.into()))
+    wheel_polygon_core::limits::check_model_file_size(bytes).map_err(|e| errs(e.into()))
 }
 
 /// Throws the module's message when a profile, fleet or field-records file (CSV)
@@ -400,11 +403,11 @@ pub fn check_table_file_size(bytes: f64, kind: JsValue) -> Result<(), JsValue> {
         "records" => "the field records",
         other => {
             return Err(js_error(
-                &Error::new("kind", format!("the file kind must be 'profile', 'fleet' or 'records', got '{}'", crate::limits::clip(other))).into(),
+                &Error::new("kind", format!("the file kind must be 'profile', 'fleet' or 'records', got '{}'", wheel_polygon_core::limits::clip(other))).into(),
             ))
         }
     };
-    crate::app::table::check_size(&kind, what, bytes).map_err(|e| errs(e.into()))
+    wheel_polygon_app::table::check_size(&kind, what, bytes).map_err(|e| errs(e.into()))
 }
 
 /// A table file's bytes (a Uint8Array) as text, decoded as the readers decode
@@ -419,7 +422,7 @@ pub fn decode_table_file(bytes: JsValue, kind: JsValue) -> Result<String, JsValu
         "records" => ("records", "field records"),
         _ => ("profile", "profile"),
     };
-    let (text, _) = crate::app::table::decode(field, what, &bytes).map_err(errs)?;
+    let (text, _) = wheel_polygon_app::table::decode(field, what, &bytes).map_err(errs)?;
     Ok(text.into_owned())
 }
 
@@ -506,7 +509,7 @@ impl WheelsetHandle {
     /// Campbell diagram at train speeds with the constant-frequency mode's crossings.
     #[allow(clippy::too_many_arguments)]
     pub fn campbell(&self, diameter_mm: f64, speed_min_kmh: f64, speed_max_kmh: f64, count_speeds: u32, mode_count: u32, order_min: u32, order_max: u32) -> Result<JsValue, JsValue> {
-        let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, crate::rotor::modal::MAX_CAMPBELL_SPEEDS).map_err(errs)?;
+        let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, wheel_polygon_core::rotor::modal::MAX_CAMPBELL_SPEEDS).map_err(errs)?;
         let c = self
             .inner
             .train_campbell(diameter_mm, &speeds, mode_count as usize, (order_min, order_max), modes_report::CONSTANT_FREQUENCY_MODE)
@@ -532,12 +535,12 @@ impl WheelsetHandle {
         let view: modes_report::PanelView = from_js("view", "wheelset panel view", view)?;
         // The widths are checked before any work, each named as the view names it.
         for (k, v) in [("axle_width_px", view.axle_width_px), ("shape_width_px", view.shape_width_px), ("campbell_width_px", view.campbell_width_px)] {
-            crate::plot::check_size(v, crate::plot::MIN_SIDE_PX).map_err(|e| js_error(&Error { field: k.to_string(), ..e }.into()))?;
+            wheel_polygon_app::plot::check_size(v, wheel_polygon_app::plot::MIN_SIDE_PX).map_err(|e| js_error(&Error { field: k.to_string(), ..e }.into()))?;
         }
         let p = self.inner.panel(&view).map_err(errs)?;
         let axle_svg = axle::axle_svg(self.inner.model(), view.axle_width_px, modes_report::PANEL_AXLE_HEIGHT_PX).map_err(errs)?;
         let disks = self.inner.disk_positions_m();
-        let shape_h = crate::plot::chart_box(view.shape_width_px as f64, modes_report::PANEL_SHAPE_ASPECT).1;
+        let shape_h = wheel_polygon_app::plot::chart_box(view.shape_width_px as f64, modes_report::PANEL_SHAPE_ASPECT).1;
         let shape_svgs = p
             .modes
             .modes
@@ -545,7 +548,7 @@ impl WheelsetHandle {
             .map(|m| mode_shape::mode_shape_svg(m, &disks, view.shape_width_px, shape_h))
             .collect::<Result<Vec<String>, Errors>>()
             .map_err(errs)?;
-        let campbell_h = crate::plot::chart_box(view.campbell_width_px as f64, modes_report::PANEL_CAMPBELL_ASPECT).1;
+        let campbell_h = wheel_polygon_app::plot::chart_box(view.campbell_width_px as f64, modes_report::PANEL_CAMPBELL_ASPECT).1;
         let campbell_svg = campbell_plot::campbell_svg(&p.campbell, view.campbell_width_px, campbell_h).map_err(errs)?;
         #[derive(Serialize)]
         #[serde(rename_all = "camelCase")]
@@ -591,9 +594,9 @@ pub fn wheelset_campbell(
 ) -> Result<JsValue, JsValue> {
     let track_label = &text_arg("track_label", track_label)?;
     let m = table_from_js(table)?;
-    let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, crate::rotor::modal::MAX_CAMPBELL_SPEEDS)
+    let speeds = modes_report::sweep("speeds_kmh", speed_min_kmh, speed_max_kmh, count_speeds as usize, wheel_polygon_core::rotor::modal::MAX_CAMPBELL_SPEEDS)
         .map_err(errs)?;
-    let track = crate::rotor::calibration::parse_mode(track_label).map_err(|e| errs(e.at("track_label")))?;
+    let track = wheel_polygon_core::rotor::calibration::parse_mode(track_label).map_err(|e| errs(e.at("track_label")))?;
     let c = modes_report::train_campbell(&m, diameter_mm, &speeds, mode_count as usize, (order_min, order_max), track)
         .map_err(errs)?;
     to_js(&c)
@@ -601,15 +604,15 @@ pub fn wheelset_campbell(
 
 // ---- Measured out-of-roundness and the fleet table --------------------------
 
-use crate::app::fleet;
-use crate::app::measured as profile;
+use wheel_polygon_app::fleet;
+use wheel_polygon_app::measured as profile;
 
 /// The measured-wheel form's fields (label, unit, default, range), the wheel's
 /// diameter starting at `diameter_mm` (the calculator's; when not given, its default).
 #[wasm_bindgen(js_name = measuredFields)]
 pub fn measured_fields(diameter_mm: Option<f64>) -> Result<JsValue, JsValue> {
     let d = diameter_mm.unwrap_or(CalculatorInput::default().diameter_mm);
-    let d = crate::limits::DIAMETER_MM.check("diameter_mm", d).map_err(|e| js_error(&e.into()))?;
+    let d = wheel_polygon_core::limits::DIAMETER_MM.check("diameter_mm", d).map_err(|e| js_error(&e.into()))?;
     to_js(&profile::fields(d))
 }
 
@@ -646,12 +649,12 @@ fn measured_out(text: &[u8], pf: &profile::ProfileForm, form: JsValue, width_px:
     let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(errs)?;
     let a = profile::analyse(text, pf, &input).map_err(errs)?;
     let p = &a.spectrum.tracks[0].profile_um;
-    let (polar, exaggeration) = crate::plot::profile::polar_svg(p, pf.diameter_mm, None, width_px.min(700)).map_err(errs)?;
+    let (polar, exaggeration) = wheel_polygon_app::plot::profile::polar_svg(p, pf.diameter_mm, None, width_px.min(700)).map_err(errs)?;
     // Sizes the charts accept at any box width (a phone's 360 px too): the page's chart box.
-    let (line_w, line_h) = crate::plot::chart_box(f64::from(width_px), profile::LINE_ASPECT);
-    let line = crate::plot::profile::line_svg(p, line_w, line_h).map_err(errs)?;
-    let (bars_w, bars_h) = crate::plot::chart_box(f64::from(width_px), profile::SPECTRUM_ASPECT);
-    let bars = crate::plot::profile::spectrum_svg(&a.spectrum.orders, &a.predicted, &a.alarms, bars_w, bars_h).map_err(errs)?;
+    let (line_w, line_h) = wheel_polygon_app::plot::chart_box(f64::from(width_px), profile::LINE_ASPECT);
+    let line = wheel_polygon_app::plot::profile::line_svg(p, line_w, line_h).map_err(errs)?;
+    let (bars_w, bars_h) = wheel_polygon_app::plot::chart_box(f64::from(width_px), profile::SPECTRUM_ASPECT);
+    let bars = wheel_polygon_app::plot::profile::spectrum_svg(&a.spectrum.orders, &a.predicted, &a.alarms, bars_w, bars_h).map_err(errs)?;
     #[derive(Serialize)]
     struct Out<'a> {
         diameter_mm: f64,
@@ -698,7 +701,7 @@ impl FleetTable {
     pub fn new(text: JsValue, frequency_hz: Option<f64>, tolerance_hz: Option<f64>) -> Result<FleetTable, JsValue> {
         let text = &file_arg(text)?;
         let wheels = fleet::parse_csv(text).map_err(errs)?;
-        let f1 = frequency_hz.unwrap_or(crate::app::calculator::DEFAULT_FREQUENCY_HZ);
+        let f1 = frequency_hz.unwrap_or(wheel_polygon_app::calculator::DEFAULT_FREQUENCY_HZ);
         let tol = tolerance_hz.unwrap_or(fleet::DEFAULT_TOLERANCE_HZ);
         let report = fleet::fleet_at(&wheels, f1, tol).map_err(errs)?;
         Ok(FleetTable { wheels, report, advice: None })
@@ -708,7 +711,7 @@ impl FleetTable {
     pub fn view(&self, key: JsValue, descending: bool, filter: JsValue, limit: u32) -> Result<JsValue, JsValue> {
         let key = &text_arg("key", key)?;
         let filter = &text_arg("filter", filter)?;
-        to_js(&self.report.view(key, descending, crate::limits::clip(filter).trim_end_matches('…'), (limit as usize).min(10_000)))
+        to_js(&self.report.view(key, descending, wheel_polygon_core::limits::clip(filter).trim_end_matches('…'), (limit as usize).min(10_000)))
     }
 
     /// All wheels as CSV.
@@ -737,8 +740,8 @@ impl FleetTable {
     #[wasm_bindgen(js_name = speedAdviceSvg)]
     pub fn speed_advice_svg(&self, available_px: f64) -> Result<String, JsValue> {
         let a = self.advice.as_ref().ok_or_else(|| js_error(&Error::new("speed_advice", "no speed advice yet: ask for one first").into()))?;
-        let (w, h) = crate::plot::chart_box(available_px, fleet::ADVICE_CHART_ASPECT);
-        crate::plot::speed_advice::speed_advice_svg(a, w, h).map_err(errs)
+        let (w, h) = wheel_polygon_app::plot::chart_box(available_px, fleet::ADVICE_CHART_ASPECT);
+        wheel_polygon_app::plot::speed_advice::speed_advice_svg(a, w, h).map_err(errs)
     }
 
     /// The last speed advice's rows as CSV.
@@ -775,9 +778,9 @@ pub fn fleet_csv(text: JsValue, frequency_hz: f64) -> Result<String, JsValue> {
 
 // ---- Transient run and wear (the wear worker calls these; charts on the main thread) ----
 
-use crate::plot::wear as wear_plot;
-use crate::wear;
-use crate::app::wear as app_wear;
+use wheel_polygon_app::plot::wear as wear_plot;
+use wheel_polygon_core::wear;
+use wheel_polygon_app::wear as app_wear;
 
 /// The defaults of a wear mode ("paper" or "feedback"), to fill the page's form.
 #[cfg(feature = "extras")]
@@ -787,7 +790,7 @@ pub fn wear_defaults(mode: JsValue) -> Result<JsValue, JsValue> {
     match mode.as_str() {
         "paper" => to_js(&app_wear::WearInput::paper()),
         "feedback" => to_js(&app_wear::WearInput::feedback()),
-        other => Err(js_error(&Error::new("mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", crate::limits::clip(other))).into())),
+        other => Err(js_error(&Error::new("mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", wheel_polygon_core::limits::clip(other))).into())),
     }
 }
 
@@ -827,8 +830,8 @@ pub fn transient_run(table: JsValue, input: JsValue) -> Result<JsValue, JsValue>
         &["speed_kmh", "diameter_mm", "duration_s", "time_step_s", "eccentricity_m", "wheel_load_n", "traction_creepage", "roughness_level_db", "roughness_max_order", "rail_roughness_db", "seed", "creep", "start", "coordinates"],
         "the simulation input",
     )?;
-    let s: crate::app::transient::SimulationInput = from_js("simulation", "simulation input", input)?;
-    to_js(&crate::app::transient::transient_report(&m, &s).map_err(errs)?)
+    let s: wheel_polygon_app::transient::SimulationInput = from_js("simulation", "simulation input", input)?;
+    to_js(&wheel_polygon_app::transient::transient_report(&m, &s).map_err(errs)?)
 }
 
 /// A speed sweep run one speed per `step()`, so the worker can report progress
@@ -870,6 +873,7 @@ impl WearSweep {
 }
 
 /// Speeds from text "START:STOP:COUNT" or the page's from/to/step in km/h.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = sweepSpeeds)]
 pub fn sweep_speeds(from_kmh: f64, to_kmh: f64, step_kmh: f64) -> Result<Vec<f64>, JsValue> {
     app_wear::speeds_by_step(from_kmh, to_kmh, step_kmh).map_err(errs)
@@ -882,14 +886,14 @@ pub fn wear_polar_svg(profile_um: JsValue, diameter_mm: f64, exaggeration: f64, 
     let title = &text_arg("title", title)?;
     let profile_um = numbers_arg("profile_um", profile_um, wear::MAX_BINS)?;
     let k = if exaggeration == 0.0 { None } else { Some(exaggeration) };
-    let (svg, k) = crate::plot::profile::polar_svg_titled(&profile_um, diameter_mm, k, &crate::limits::clip(title), width_px).map_err(errs)?;
+    let (svg, k) = wheel_polygon_app::plot::profile::polar_svg_titled(&profile_um, diameter_mm, k, &wheel_polygon_core::limits::clip(title), width_px).map_err(errs)?;
     #[derive(Serialize)]
     struct Out {
         svg: String,
         exaggeration: f64,
         exaggeration_text: String,
     }
-    to_js(&Out { svg, exaggeration: k, exaggeration_text: crate::plot::profile::exaggeration_text(k) })
+    to_js(&Out { svg, exaggeration: k, exaggeration_text: wheel_polygon_app::plot::profile::exaggeration_text(k) })
 }
 
 /// A prediction's order spectrum (its `orders` and `dominant_order`).
@@ -897,7 +901,7 @@ pub fn wear_polar_svg(profile_um: JsValue, diameter_mm: f64, exaggeration: f64, 
 pub fn wear_orders_svg(orders: JsValue, dominant_order: u32, caption: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
     let caption = &text_arg("caption", caption)?;
     let o: Vec<profile::OrderLevel> = from_js("orders", "order spectrum", orders)?;
-    wear_plot::orders_svg(&o, dominant_order, &crate::limits::clip(caption), width_px, height_px).map_err(errs)
+    wear_plot::orders_svg(&o, dominant_order, &wheel_polygon_core::limits::clip(caption), width_px, height_px).map_err(errs)
 }
 
 /// The sweep's heat map with v_N = π D f1 / N drawn on it.
@@ -910,7 +914,7 @@ pub fn wear_sweep_svg(sweep: JsValue, f1_hz: f64, min_order: u32, width_px: u32,
 /// Displacement spectra (the `spectrum` of several `transientRun` results).
 #[wasm_bindgen(js_name = displacementSpectraSvg)]
 pub fn displacement_spectra_svg(lines: JsValue, max_frequency_hz: f64, width_px: u32, height_px: u32) -> Result<String, JsValue> {
-    let l: Vec<crate::app::transient::SpectrumLine> = from_js("spectra", "spectra", lines)?;
+    let l: Vec<wheel_polygon_app::transient::SpectrumLine> = from_js("spectra", "spectra", lines)?;
     wear_plot::spectra_svg(&l, max_frequency_hz, width_px, height_px).map_err(errs)
 }
 
@@ -929,30 +933,32 @@ pub fn wear_sweep_csv(sweep: JsValue) -> Result<String, JsValue> {
 }
 
 /// The standstill frequency of the model's mode with this label, Hz.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = modelModeFrequency)]
 pub fn model_mode_frequency(table: JsValue, label: JsValue) -> Result<f64, JsValue> {
     let label = &text_arg("label", label)?;
-    crate::rotor::calibration::mode_frequency(&table_from_js(table)?, label).map_err(errs)
+    wheel_polygon_core::rotor::calibration::mode_frequency(&table_from_js(table)?, label).map_err(errs)
 }
 
 /// Kalker creep from Hertz (equations 7–8) for the paper's wheel profile on a
 /// 300 mm rail crown at this wheel diameter and load; a and b then follow the
 /// current normal force. The page puts it in `simulation.creep`.
+#[cfg(feature = "extras")]
 #[wasm_bindgen(js_name = hertzCreep)]
 pub fn hertz_creep(diameter_mm: f64, wheel_load_n: f64) -> Result<JsValue, JsValue> {
-    crate::limits::DIAMETER_MM.check("diameter_mm", diameter_mm).map_err(|e| errs(e.into()))?;
-    to_js(&crate::wheel_rail::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, wheel_load_n).map_err(errs)?)
+    wheel_polygon_core::limits::DIAMETER_MM.check("diameter_mm", diameter_mm).map_err(|e| errs(e.into()))?;
+    to_js(&wheel_polygon_core::wheel_rail::contact::CreepLaw::hertz_default(diameter_mm * 0.5e-3, wheel_load_n).map_err(errs)?)
 }
 
 // ---- The predicted-polygons form (app::polygons) ----
 
-use crate::app::polygons;
+use wheel_polygon_app::polygons;
 
 fn wear_mode_arg(mode: JsValue) -> Result<wear::Evolution, JsValue> {
     match text_arg("mode", mode)?.as_str() {
         "paper" => Ok(wear::Evolution::Paper),
         "feedback" => Ok(wear::Evolution::Feedback),
-        other => Err(js_error(&Error::new("wear_mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", crate::limits::clip(other))).into())),
+        other => Err(js_error(&Error::new("wear_mode", format!("the wear mode must be 'paper' or 'feedback', got '{}'", wheel_polygon_core::limits::clip(other))).into())),
     }
 }
 
@@ -1041,10 +1047,10 @@ pub fn check_wear_form(form: JsValue, diameter_mm: f64, sweep: bool) -> Result<(
 
 // ---- The wheelsets on the paper's flexible track (app::track; the page's Track section) ----
 
-use crate::app::track as app_track;
-use crate::app::track_panel;
+use wheel_polygon_app::track as app_track;
+use wheel_polygon_app::track_panel;
 
-fn track_from_js(track_json: JsValue) -> Result<crate::track::TrackModel, JsValue> {
+fn track_from_js(track_json: JsValue) -> Result<wheel_polygon_core::track::TrackModel, JsValue> {
     let bytes = file_arg(track_json).map_err(|_| js_error(&Error::new("track", "the track must be given as its JSON text or bytes").into()))?;
     app_track::read_track_file(&bytes).map_err(errs)
 }
@@ -1053,14 +1059,14 @@ fn track_from_js(track_json: JsValue) -> Result<crate::track::TrackModel, JsValu
 /// two wheelsets 2.5 m apart) as a track file (JSON text, SI units).
 #[wasm_bindgen(js_name = defaultTrackJson)]
 pub fn default_track_json() -> String {
-    crate::track::TrackModel::default().to_json()
+    wheel_polygon_core::track::TrackModel::default().to_json()
 }
 
 /// Reads a track file (its bytes or text), checks it and gives it back as the
 /// module writes it; errors name the file's fields (`track.fastener.width_m` …).
 #[wasm_bindgen(js_name = trackJsonFromFile)]
 pub fn track_json_from_file(file: JsValue) -> Result<String, JsValue> {
-    crate::limits::check_model_file_size(js_sys::Reflect::get(&file, &JsValue::from_str("length")).ok().and_then(|l| l.as_f64()).unwrap_or(0.0)).map_err(|e| errs(e.into()))?;
+    wheel_polygon_core::limits::check_model_file_size(js_sys::Reflect::get(&file, &JsValue::from_str("length")).ok().and_then(|l| l.as_f64()).unwrap_or(0.0)).map_err(|e| errs(e.into()))?;
     Ok(track_from_js(file)?.to_json())
 }
 
@@ -1104,14 +1110,14 @@ pub fn coupled_panel(table: JsValue, track_json: JsValue, form: JsValue, speed_k
     let input = track_form_from_js(form, speed_kmh, diameter_mm)?;
     let m = table_from_js(table)?;
     let t = track_from_js(track_json)?;
-    let (w, h) = crate::plot::chart_box(shape_width_px, track_panel::SHAPE_ASPECT);
+    let (w, h) = wheel_polygon_app::plot::chart_box(shape_width_px, track_panel::SHAPE_ASPECT);
     let t0 = js_sys::Date::now();
     let mut report = app_track::coupled_modes(&m, &t, &input).map_err(errs)?;
     let solve_ms = js_sys::Date::now() - t0;
     let geometry = track_panel::ShapeGeometry::new(m.node_positions_m(), &report);
     let mut shape_svgs = Vec::with_capacity(report.modes.len());
     for row in &report.modes {
-        shape_svgs.push(crate::plot::coupled_shape::coupled_shape_svg(row, &geometry, w, h).map_err(errs)?);
+        shape_svgs.push(wheel_polygon_app::plot::coupled_shape::coupled_shape_svg(row, &geometry, w, h).map_err(errs)?);
     }
     for row in &mut report.modes {
         row.shape = None;

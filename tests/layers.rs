@@ -1,5 +1,8 @@
-//! The physics core knows nothing of the layers above it (docs/architecture.md):
-//! it names no application, chart or web module, reads no JSON or CSV text, and
+//! The physics core knows nothing of the layers above it (docs/architecture.md).
+//! The workspace makes the compiler enforce the direction of the crates (the core
+//! crate cannot name the application's); this test checks what the compiler does
+//! not: the core crate's manifest depends on no text format, chart or web crate,
+//! and its sources name no application, chart or web module, read no JSON or CSV text, and
 //! its names carry SI units, not the ones people type (km/h, mm, km). This test
 //! reads the core's source files and fails on any of that, but for the
 //! exceptions listed below with their reasons; an exception that no longer
@@ -17,20 +20,13 @@
 use std::path::{Path, PathBuf};
 
 /// The physics core and what it shares with every layer.
-const CORE: &[&str] = &[
-    "src/critical.rs",
-    "src/measured.rs",
-    "src/spectrum.rs",
-    "src/units.rs",
-    "src/limits.rs",
-    "src/error.rs",
-    "src/rotor",
-    "src/wheel_rail",
-    "src/wear",
-];
+const CORE: &[&str] = &["crates/core/src"];
+
+/// Crates the core must not depend on: text formats, charts, the web, the command line.
+const FORBIDDEN_DEPENDENCIES: &[&str] = &["csv", "csv-core", "plotters", "wasm-bindgen", "js-sys", "web-sys", "serde-wasm-bindgen", "clap", "wheel-polygon-app", "wheel-polygon"];
 
 /// Paths of the layers above the core.
-const MODULES: &[&str] = &["crate::app", "crate::plot", "crate::web", "wheel_polygon::app", "wheel_polygon::plot", "wheel_polygon::web"];
+const MODULES: &[&str] = &["crate::app", "crate::plot", "crate::web", "wheel_polygon::", "wheel_polygon_app"];
 
 /// Text formats the core must not read or write (matched case-insensitively).
 const FORMATS: &[&str] = &["serde_json", "csv"];
@@ -41,22 +37,28 @@ const UNITS: &[&str] = &["km/h", "_kmh", "_mm", "_km"];
 
 /// (file, what it may mention, why).
 const EXCEPTIONS: &[(&str, &str, &str)] = &[
-    ("src/units.rs", "_kmh", "the conversions between the units people type and SI name their arguments in those units"),
-    ("src/units.rs", "_mm", "as above"),
-    ("src/units.rs", "_km", "as above"),
-    ("src/limits.rs", "km/h", "the allowed ranges in the units people type, shared by the application and the core's own checks (by design)"),
+    ("crates/core/src/units.rs", "_kmh", "the conversions between the units people type and SI name their arguments in those units"),
+    ("crates/core/src/units.rs", "_mm", "as above"),
+    ("crates/core/src/units.rs", "_km", "as above"),
+    ("crates/core/src/limits.rs", "km/h", "the allowed ranges in the units people type, shared by the application and the core's own checks (by design)"),
     (
-        "src/measured.rs",
+        "crates/core/src/measured.rs",
         "_mm",
         "OrderLevel::wavelength_mm and BandLevel::{centre,low,high}_mm are fields of the measured-profile spectrum report \
          (JSON of the page and the CLI), and orders()/bands() take the diameter in mm; moving them into app::measured is open work",
     ),
-    ("src/rotor/model.rs", "serde_json", "the model file (RotorModel::from_json/to_json) is the core's own data format, in SI"),
+    ("crates/core/src/rotor/model.rs", "serde_json", "the model file (RotorModel::from_json/to_json) is the core's own data format, in SI"),
     (
-        "src/rotor/calibration.rs",
+        "crates/core/src/rotor/calibration.rs",
         "serde_json",
         "a calibration parameter is a JSON pointer into the model or the wheelset parameters (/disks/0/mass_kg), edited as a serde_json::Value",
     ),
+    (
+        "crates/core/src/track/coupled.rs",
+        "_mm",
+        "Coupled::new refuses a wheel outside 400–1400 mm naming the form's diameter_mm: a second diameter range, open work of the workspace issue",
+    ),
+    ("crates/core/src/track/mod.rs", "serde_json", "the track file (TrackModel::from_json/to_json), in SI"),
 ];
 
 fn root() -> PathBuf {
@@ -230,6 +232,28 @@ fn the_core_knows_nothing_above_it() {
         }
     }
     assert!(problems.is_empty(), "the physics core reaches above itself:\n{}", problems.join("\n"));
+}
+
+#[test]
+fn the_core_crate_depends_on_no_format_chart_or_web_crate() {
+    let manifest: toml::Table = std::fs::read_to_string(root().join("crates/core/Cargo.toml")).unwrap().parse().unwrap();
+    let mut names: Vec<String> = Vec::new();
+    let mut collect = |t: &toml::Table| {
+        for kind in ["dependencies", "dev-dependencies", "build-dependencies"] {
+            if let Some(d) = t.get(kind).and_then(|d| d.as_table()) {
+                names.extend(d.keys().cloned());
+            }
+        }
+    };
+    collect(&manifest);
+    if let Some(targets) = manifest.get("target").and_then(|t| t.as_table()) {
+        for t in targets.values().filter_map(|t| t.as_table()) {
+            collect(t);
+        }
+    }
+    assert!(names.iter().any(|n| n == "nalgebra"), "the manifest was not read: {names:?}");
+    let bad: Vec<&String> = names.iter().filter(|n| FORBIDDEN_DEPENDENCIES.contains(&n.as_str())).collect();
+    assert!(bad.is_empty(), "the physics core depends on {bad:?}");
 }
 
 #[test]

@@ -1,8 +1,8 @@
 #![no_main]
-//! See wheel_polygon::fuzzing::model_file and docs/hardening.md.
+//! See wheel_polygon_app::fuzzing::model_file and docs/hardening.md.
 
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    wheel_polygon::fuzzing::model_file(data);
+    wheel_polygon_app::fuzzing::model_file(data);
 });

@@ -1,8 +1,8 @@
 #![no_main]
-//! See wheel_polygon::fuzzing::profile_csv and docs/hardening.md.
+//! See wheel_polygon_app::fuzzing::profile_csv and docs/hardening.md.
 
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    wheel_polygon::fuzzing::profile_csv(data);
+    wheel_polygon_app::fuzzing::profile_csv(data);
 });

@@ -120,12 +120,12 @@ test('the fleet table ranks, sorts, filters; 10,000 wheels are timed', async () 
   await context.close();
 });
 
-// The spreadsheet corpus (tests/data, issue 12) through the page's file inputs: a
+// The spreadsheet corpus (crates/app/tests/data, issue 12) through the page's file inputs: a
 // German Excel export (Windows-1252, ';', decimal commas, CRLF) and Excel's "Unicode
 // text" (UTF-16 LE, tabs) give the plain file's spectrum and fleet, as on the command line.
 test('spreadsheet exports read through the page as the plain file', async () => {
   const { page, context, problems } = await openPage(env, '?diameter_mm=915&speed_kmh=300&open=all');
-  const data = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', 'data');
+  const data = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..', 'crates', 'app', 'tests', 'data');
   const spectrumOf = async (name) => {
     await page.evaluate(() => { window.wheelPolygon.measuredReady = false; });
     await page.setInputFiles('#profile-file', path.join(data, name));

@@ -1,0 +1,137 @@
+//! The wheel–track run on the flexible track of the paper's section 5 (issue 15):
+//! the wheel rolls along rails on discrete supports.
+
+use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
+use wheel_polygon_core::track::TrackModel;
+use wheel_polygon_core::wheel_rail::{self, contact::CreepLaw, Coordinates, SimulationInput, Start};
+
+fn input(duration_s: f64, dt: f64) -> SimulationInput {
+    SimulationInput {
+        speed_m_s: 300.0 / 3.6,
+        diameter_m: 0.92,
+        duration_s,
+        time_step_s: dt,
+        eccentricity_m: 0.0,
+        wheel_load_n: 70e3,
+        traction_creepage: 0.0,
+        roughness_level_db: None,
+        roughness_max_order: 1,
+        rail_roughness_db: None,
+        seed: 1,
+        creep: CreepLaw::paper(),
+        start: Start::SteadyUnbalance,
+        coordinates: Coordinates::Full,
+    }
+}
+
+use wheel_polygon_app::transient::amplitude_at_hz as amplitude_at;
+
+fn damped() -> TrackModel {
+    TrackModel::for_runs()
+}
+
+/// The rail under the run made stiff: fasteners of 1e11 N/m, I = 1e-3 m⁴ and A = 2e-2 m²
+/// (the validation's ends), its lowest ring mode 2.67 kHz.
+fn stiff() -> TrackModel {
+    let mut t = damped();
+    t.fastener.vertical_stiffness_n_m = 1e11;
+    t.rail.second_moment_vertical_m4 = 1e-3;
+    t.rail.area_m2 = 2e-2;
+    t
+}
+
+#[test]
+fn on_a_stiff_rail_the_run_is_the_spring_tracks() {
+    // Where the two should agree: a rail that barely moves. With the unbalance (0.1 mm)
+    // and rough rails (0 dB), 0.2 s at 300 km/h. Achieved: the wheel's vertical motion
+    // within 7.1e-4 of the spring track's (rms of the difference over rms), the normal
+    // force's deviation from the load within 1.24e-2.
+    let model = WheelsetParameters::default().model();
+    let mut inp = input(0.2, 2e-5);
+    inp.eccentricity_m = 1e-4;
+    inp.rail_roughness_db = Some(0.0);
+    let a = wheel_rail::simulate_on_track_with_progress(&model, &inp, &stiff(), 16, &mut |_| {}).unwrap();
+    let b = wheel_rail::simulate(&model, &inp).unwrap();
+    assert!(a.rail_modes > 0 && b.rail_modes == 0);
+    let rel = |x: &[f64], y: &[f64], base: f64| {
+        let (mut d, mut s) = (0.0, 0.0);
+        for (p, q) in x.iter().zip(y) {
+            d += (p - q) * (p - q);
+            s += (q - base) * (q - base);
+        }
+        (d / s).sqrt()
+    };
+    let dv = rel(&a.vertical_m[0], &b.vertical_m[0], 0.0);
+    let df = rel(&a.normal_force_n[0], &b.normal_force_n[0], 70e3);
+    eprintln!("stiff rail against the spring track: vertical {dv:.2e}, force {df:.2e}");
+    assert!(dv < 1.5e-3 && df < 2.5e-2, "{dv} {df}");
+}
+
+#[test]
+fn at_low_speed_the_sleeper_passing_force_is_the_quasi_static_one() {
+    // At 30 km/h the sleepers pass at 13.3 Hz, far below the rail's bounce on its pads
+    // (≈ 116 Hz): the force follows the static deflection of the rail under the wheel,
+    // g(x), in series with the contact spring k_R and the wheel's own compliance c_w
+    // (the wheelset model with its journals held, both wheels loaded):
+    // F(x) = W (1 + k_R (c_w + g(x0))) / (1 + k_R (c_w + g(x))), a second method.
+    // Achieved: 90.94 N against 92.16 N at v/s (−1.3 %).
+    use wheel_polygon_core::rotor::{assemble, V};
+    let model = WheelsetParameters::default().model();
+    let track = damped();
+    let mut inp = input(1.0, 2e-5);
+    inp.speed_m_s = 30.0 / 3.6;
+    let run = wheel_rail::simulate_on_track_with_progress(&model, &inp, &track, 16, &mut |_| {}).unwrap();
+    let fs = inp.speed_m_s / track.sleeper_spacing_m;
+    let simulated = amplitude_at(&run.normal_force_n[0], inp.time_step_s, fs);
+    let free = WheelsetParameters { track_stiffness_vertical_n_m: 0.0, ..WheelsetParameters::default() }.model();
+    let asm = assemble(&free).unwrap();
+    let mut f = nalgebra::DVector::zeros(asm.dof());
+    f[2 * 4 + V] = 1.0;
+    f[12 * 4 + V] = 1.0;
+    let cw = asm.stiffness.clone().lu().solve(&f).unwrap()[2 * 4 + V];
+    let ring = wheel_polygon_core::track::moving::RailRing::new(&track, 16, inp.time_step_s).unwrap();
+    let (kr, w) = (20e6, 70e3);
+    let g = |x: f64| -ring.static_deflection_m(x, 1.0);
+    let n = 400;
+    let dx = track.sleeper_spacing_m / n as f64;
+    let fx: Vec<f64> = (0..n).map(|k| w * (1.0 + kr * (cw + g(0.0))) / (1.0 + kr * (cw + g(k as f64 * dx)))).collect();
+    let quasi = amplitude_at(&fx, dx, 1.0 / track.sleeper_spacing_m);
+    eprintln!("30 km/h: sleeper-passing force {simulated:.2} N, quasi-static {quasi:.2} N (c_w {cw:.3e} m/N)");
+    assert!((simulated - quasi).abs() / quasi < 0.03, "{simulated} against {quasi}");
+}
+
+#[test]
+fn the_sleeper_passing_frequency_appears_and_converges() {
+    // 300 km/h, smooth wheels and rails: on the flexible track the normal force has a
+    // line at v / s = 133.3 Hz (and 2 v / s), none on the spring track. Converged in the
+    // time step (2e-5 → 1e-5 s) and in the ring (16 → 32 spans). Achieved: 80.29 N,
+    // 80.19 N at 1e-5 s (0.13 %), 80.52 N on 32 spans (0.3 %); 4.6 N at 0.77 v / s (the
+    // start's decay).
+    let model = WheelsetParameters::default().model();
+    let track = damped();
+    let fs = 300.0 / 3.6 / track.sleeper_spacing_m;
+    let at = |dt: f64, spans: usize| {
+        let inp = input(0.3, dt);
+        let r = wheel_rail::simulate_on_track_with_progress(&model, &inp, &track, spans, &mut |_| {}).unwrap();
+        (amplitude_at(&r.normal_force_n[0], dt, fs), amplitude_at(&r.normal_force_n[0], dt, 0.77 * fs))
+    };
+    let (base, off) = at(2e-5, 16);
+    let (fine, _) = at(1e-5, 16);
+    let (long, _) = at(2e-5, 32);
+    let spring = wheel_rail::simulate(&model, &input(0.3, 2e-5)).unwrap();
+    let none = amplitude_at(&spring.normal_force_n[0], 2e-5, fs);
+    eprintln!("v/s line {base:.3} N (off the line {off:.3} N; spring track {none:.2e} N); dt/2 {fine:.3} N; 32 spans {long:.3} N");
+    assert!(base > 10.0 * off, "{base} {off}");
+    assert!(none < 1e-3 * base);
+    assert!((fine - base).abs() / base < 5e-3, "{base} {fine}");
+    assert!((long - base).abs() / base < 1e-2, "{base} {long}");
+}
+
+#[test]
+fn a_run_on_undamped_pads_is_refused_naming_the_field() {
+    let model = WheelsetParameters::default().model();
+    let e = wheel_rail::simulate_on_track_with_progress(&model, &input(0.01, 2e-5), &TrackModel::default(), 16, &mut |_| {}).unwrap_err();
+    assert_eq!(e.0[0].field, "fastener.vertical_damping_n_s_m");
+    let e = wheel_rail::simulate_on_track_with_progress(&model, &input(0.01, 2e-5), &damped(), 1, &mut |_| {}).unwrap_err();
+    assert_eq!(e.0[0].field, "ring_spans");
+}
