@@ -1049,6 +1049,7 @@ pub fn check_wear_form(form: JsValue, diameter_mm: f64, sweep: bool) -> Result<(
 
 use wheel_polygon_app::track as app_track;
 use wheel_polygon_app::track_panel;
+use wheel_polygon_app::files::JsonFile;
 
 fn track_from_js(track_json: JsValue) -> Result<wheel_polygon_core::track::TrackModel, JsValue> {
     let bytes = file_arg(track_json).map_err(|_| js_error(&Error::new("track", "the track must be given as its JSON text or bytes").into()))?;

@@ -22,8 +22,9 @@ use std::path::{Path, PathBuf};
 /// The physics core and what it shares with every layer.
 const CORE: &[&str] = &["crates/core/src"];
 
-/// Crates the core must not depend on: text formats, charts, the web, the command line.
-const FORBIDDEN_DEPENDENCIES: &[&str] = &["csv", "csv-core", "plotters", "wasm-bindgen", "js-sys", "web-sys", "serde-wasm-bindgen", "clap", "wheel-polygon-app", "wheel-polygon"];
+/// Crates the core must not depend on, tests included: text formats (the model and
+/// track files are read by `app::files`), charts, the web, the command line.
+const FORBIDDEN_DEPENDENCIES: &[&str] = &["serde_json", "csv", "csv-core", "plotters", "wasm-bindgen", "js-sys", "web-sys", "serde-wasm-bindgen", "clap", "wheel-polygon-app", "wheel-polygon"];
 
 /// Paths of the layers above the core.
 const MODULES: &[&str] = &["crate::app", "crate::plot", "crate::web", "wheel_polygon::", "wheel_polygon_app"];
@@ -47,18 +48,11 @@ const EXCEPTIONS: &[(&str, &str, &str)] = &[
         "OrderLevel::wavelength_mm and BandLevel::{centre,low,high}_mm are fields of the measured-profile spectrum report \
          (JSON of the page and the CLI), and orders()/bands() take the diameter in mm; moving them into app::measured is open work",
     ),
-    ("crates/core/src/rotor/model.rs", "serde_json", "the model file (RotorModel::from_json/to_json) is the core's own data format, in SI"),
-    (
-        "crates/core/src/rotor/calibration.rs",
-        "serde_json",
-        "a calibration parameter is a JSON pointer into the model or the wheelset parameters (/disks/0/mass_kg), edited as a serde_json::Value",
-    ),
     (
         "crates/core/src/track/coupled.rs",
         "_mm",
         "Coupled::new refuses a wheel outside 400–1400 mm naming the form's diameter_mm: a second diameter range, open work of the workspace issue",
     ),
-    ("crates/core/src/track/mod.rs", "serde_json", "the track file (TrackModel::from_json/to_json), in SI"),
 ];
 
 fn root() -> PathBuf {

@@ -15,6 +15,7 @@ use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
 use wheel_polygon_core::rotor::{assemble, RotorModel};
 use crate::wear::WearInput;
 use wheel_polygon_core::wear::{Engine, Evolution};
+use crate::files::JsonFile;
 
 /// Degrees of freedom up to which the model harness also runs the full
 /// state-space solve (its 2n × 2n Schur form is the slow path).

@@ -22,6 +22,7 @@
 pub mod calculator;
 pub mod decisions;
 pub mod fields;
+pub mod files;
 pub mod fleet;
 pub mod measured;
 pub mod model_table;

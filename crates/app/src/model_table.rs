@@ -9,6 +9,7 @@ use wheel_polygon_core::error::{Error, Errors};
 use wheel_polygon_core::limits::clip;
 use wheel_polygon_core::rotor::model::ProportionalDamping;
 use wheel_polygon_core::rotor::{Disk, Material, RotorModel, ShaftElement, Support};
+use crate::files::JsonFile;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

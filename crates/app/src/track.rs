@@ -11,6 +11,7 @@ use wheel_polygon_core::rotor::RotorModel;
 use wheel_polygon_core::track::coupled::{Case, Coupled, CoupledShape, ModePart, Rotation};
 use wheel_polygon_core::track::TrackModel;
 use wheel_polygon_core::units::{kmh_to_m_s, mm_to_m};
+use crate::files::JsonFile;
 
 /// Wheel spin given directly, rad/s (the paper's Table 3 turns its wheelset at 180 rad/s).
 pub const SPEED_RAD_S: Limit = Limit { what: "wheel spin", unit: "rad/s", min: -2000.0, max: 2000.0, min_inclusive: true };

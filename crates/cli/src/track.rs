@@ -8,6 +8,7 @@ use wheel_polygon_core::track::coupled::Case;
 use wheel_polygon_core::track::TrackModel;
 
 use crate::common::{emit, model, print_line, read_limited, with_default, with_path, Failure};
+use wheel_polygon_app::files::JsonFile;
 
 pub fn default_track() -> Result<(), Failure> {
     print_line(&TrackModel::default().to_json());

@@ -9,6 +9,7 @@ use wheel_polygon_core::rotor::modal::MAX_CAMPBELL_SPEEDS;
 use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
 
 use crate::common::{emit, model, print_line, required, with_default, Failure};
+use wheel_polygon_app::files::JsonFile;
 
 /// Modes listed when `--count` is not given.
 const DEFAULT_COUNT: usize = 10;
@@ -185,6 +186,6 @@ impl Calibrate {
             .ok_or_else(|| Failure(format!("--range must be LOW:HIGH, got '{range}'")))?;
         let label = self.mode.as_deref().unwrap_or(DEFAULT_CALIBRATION_MODE);
         let target = required("calibrate", "target-hz", &FREQUENCY_HZ, self.target_hz.as_deref())?;
-        emit(&wheel_polygon_core::rotor::calibration::calibrate(&model, &pointers, label, target, lo, hi)?)
+        emit(&wheel_polygon_app::files::calibrate(&model, &pointers, label, target, lo, hi)?)
     }
 }

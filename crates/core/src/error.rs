@@ -128,7 +128,5 @@ mod tests {
         let c: Errors = Error::cancelled().into();
         assert!(c.is_cancelled() && !n.is_cancelled());
         assert_eq!(Errors::from(Error::limit("steps", "too many")).at("duration_s").0[0].field, "duration_s");
-        let j = serde_json::to_value(Error::limit("x", "m")).unwrap();
-        assert_eq!(j["kind"], "limit_exceeded");
     }
 }

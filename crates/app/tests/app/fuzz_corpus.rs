@@ -9,6 +9,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 
 use wheel_polygon_app::fuzzing;
+use wheel_polygon_app::files::JsonFile;
 
 type Harness = fn(&[u8]);
 

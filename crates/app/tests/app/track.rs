@@ -8,6 +8,7 @@ use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
 use wheel_polygon_core::rotor::{assemble, ALPHA};
 use wheel_polygon_core::track::coupled::{Case, Coupled, Rotation};
 use wheel_polygon_core::track::{Rail, RailFamily, RailEnds, TrackModel, VERT};
+use wheel_polygon_app::files::JsonFile;
 
 /// Lower root of the Timoshenko (shear and rotary inertia) frequency equation of a
 /// simply supported beam, mode n (Timoshenko 1921; e.g. Han, Benaroya & Wei, JSV 225,

@@ -6,7 +6,8 @@
 //! in rotor::calibration's unit tests and below.
 #![cfg(not(target_arch = "wasm32"))]
 
-use wheel_polygon_core::rotor::calibration::{calibrate, calibrate_wheelset, mode_frequency};
+use wheel_polygon_app::files::{calibrate, calibrate_wheelset};
+use wheel_polygon_core::rotor::calibration::mode_frequency;
 use wheel_polygon_core::rotor::modal::{ModalSolver, Plane, Solver};
 use wheel_polygon_core::rotor::wheelset::{WheelsetParameters, HUB_OUTER_DIAMETER_M};
 use wheel_polygon_core::rotor::{assemble, V};

@@ -1080,8 +1080,7 @@ mod tests {
         for mode in solver.modes(0.0, 4, Solver::Full).unwrap() {
             assert!(mode.damping_ratio == 0.0 && mode.damping_ratio.is_sign_positive(), "{}", mode.damping_ratio);
             assert!(mode.log_dec == 0.0 && mode.log_dec.is_sign_positive(), "{}", mode.log_dec);
-            let json = serde_json::to_string(&mode).unwrap();
-            assert!(json.contains("\"damping_ratio\":0.0") && json.contains("\"log_dec\":0.0"), "{json}");
+            // Its JSON (app::files tests): "damping_ratio":0.0, not -0.0.
         }
         // A damped mode keeps its sign: +ζ decaying (closed form in the test above).
         let damped = one_node([0.5, 2.0, 3.0, 0.7], [50.0, 800.0, 2700.0, 1120.0], [0.0, 24.0, 0.0, 0.0], 0.0);

@@ -97,19 +97,6 @@ fn check(errors: &mut Vec<Error>, field: String, limit: &Limit, value: f64) {
 }
 
 impl RotorModel {
-    /// Parses a model file, reporting the first JSON problem with its line and column.
-    pub fn from_json(text: &str) -> Result<Self, Errors> {
-        crate::limits::check_model_file_size(text.len() as f64)?;
-        let m: RotorModel = serde_json::from_str(text)
-            .map_err(|e| Errors::from(Error::new("model", format!("model file is not valid: {e}"))))?;
-        m.validate()?;
-        Ok(m)
-    }
-
-    pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).unwrap_or_default()
-    }
-
     pub fn effects(&self) -> Effects {
         Effects {
             shear_deformation: self.shear_deformation,
@@ -240,15 +227,6 @@ mod tests {
     }
 
     #[test]
-    fn json_round_trip_and_unknown_fields() {
-        let m = tiny();
-        assert_eq!(RotorModel::from_json(&m.to_json()).unwrap(), m);
-        let bad = m.to_json().replacen("\"name\"", "\"colour\": 1, \"name\"", 1);
-        let e = RotorModel::from_json(&bad).unwrap_err();
-        assert!(e.to_string().contains("unknown field `colour`"), "{e}");
-    }
-
-    #[test]
     fn element_count_is_bounded() {
         let mut m = tiny();
         m.shaft = vec![m.shaft[0]; MAX_ELEMENTS + 1];
@@ -282,8 +260,6 @@ mod tests {
             assert_eq!(e.0.len(), 1, "{e}");
             assert_eq!(e.0[0].field, "material.density_kg_m3");
             assert!(e.0[0].message.starts_with("material.density_kg_m3: density must be"), "{}", e.0[0].message);
-            // The model file reader refuses it too, before any solve.
-            assert!(RotorModel::from_json(&m.to_json()).is_err());
         }
         for density in [1.0, 7810.0, 1e5] {
             let mut m = tiny();

@@ -212,16 +212,6 @@ impl TrackModel {
         t
     }
 
-    pub fn from_json(text: &str) -> Result<Self, Errors> {
-        let t: Self = serde_json::from_str(text).map_err(|e| bad("track", format!("the track file is not valid: {e}")))?;
-        t.validate()?;
-        Ok(t)
-    }
-
-    pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("a track serialises")
-    }
-
     /// Checks every field against its allowed range, naming it.
     pub fn validate(&self) -> Result<(), Errors> {
         let r = &self.rail;
@@ -623,7 +613,5 @@ mod tests {
         assert_eq!(s.len(), 10);
         let t2 = TrackModel { wheel_position: WheelPosition::OverSleeper, ..t.clone() };
         assert_eq!(t2.sleepers().len(), 9);
-        let back = TrackModel::from_json(&t.to_json()).unwrap();
-        assert_eq!(back, t);
     }
 }
