@@ -41,17 +41,13 @@ const EXCEPTIONS: &[(&str, &str, &str)] = &[
     ("crates/core/src/units.rs", "_kmh", "the conversions between the units people type and SI name their arguments in those units"),
     ("crates/core/src/units.rs", "_mm", "as above"),
     ("crates/core/src/units.rs", "_km", "as above"),
+    ("crates/core/src/limits.rs", "_mm", "DIAMETER_FIELD names the wheel diameter as every form and error does (diameter_mm), so the core's own check names it the same"),
     ("crates/core/src/limits.rs", "km/h", "the allowed ranges in the units people type, shared by the application and the core's own checks (by design)"),
     (
         "crates/core/src/measured.rs",
         "_mm",
         "OrderLevel::wavelength_mm and BandLevel::{centre,low,high}_mm are fields of the measured-profile spectrum report \
          (JSON of the page and the CLI), and orders()/bands() take the diameter in mm; moving them into app::measured is open work",
-    ),
-    (
-        "crates/core/src/track/coupled.rs",
-        "_mm",
-        "Coupled::new refuses a wheel outside 400–1400 mm naming the form's diameter_mm: a second diameter range, open work of the workspace issue",
     ),
 ];
 

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use wheel_polygon_core::critical::{self, OrderAnalysis};
 use wheel_polygon_core::error::{Error, Errors};
-use wheel_polygon_core::limits::{check_frequencies, count_text, number_text, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, MAX_CRITICAL_DIAMETER_ROWS, ORDER, SPEED_KMH, TOLERANCE_HZ, WEAR_RATE_MM_PER_100000KM};
+use wheel_polygon_core::limits::{check_frequencies, check_tolerance, count_text, number_text, parse_frequencies, Limit, DIAMETER_MM, FREQUENCY_HZ, MAX_CRITICAL_DIAMETER_ROWS, ORDER, SPEED_KMH, TOLERANCE_HZ, WEAR_RATE_MM_PER_100000KM};
 use crate::decisions::{self, Action, WheelLife};
 use crate::records::{self, RecordInput};
 use wheel_polygon_core::units::{kmh_to_m_s, m_s_to_kmh, m_to_mm, mm_to_m};
@@ -281,12 +281,7 @@ impl CalculatorInput {
                 c.take(ORDER.check(key, f64::from(n)).map(drop), ());
             }
         }
-        c.take(
-            TOLERANCE_HZ
-                .check("tolerance_hz", self.tolerance_hz)
-                .map(drop),
-            (),
-        );
+        c.take(check_tolerance("tolerance_hz", self.tolerance_hz, &freqs).map(drop), ());
         if let Some(r) = self.diameter_wear_mm_per_100000km {
             c.take(WEAR_RATE_MM_PER_100000KM.check("diameter_wear_mm_per_100000km", r).map(drop), ());
         }
@@ -320,17 +315,6 @@ impl CalculatorInput {
             if self.diameter_limit_mm < self.diameter_new_mm {
                 if let Err(e) = check_diameter_rows("speed_kmh", self.speed_kmh, &freqs, (self.diameter_limit_mm, self.diameter_new_mm)) {
                     c.0.push(e);
-                }
-            }
-            if let Some(&fmin) = freqs.iter().min_by(|a, b| a.total_cmp(b)) {
-                if self.tolerance_hz >= fmin {
-                    c.push(
-                        "tolerance_hz",
-                        format!(
-                            "frequency tolerance must be smaller than the constant frequency ({fmin} Hz), got {} Hz",
-                            self.tolerance_hz
-                        ),
-                    );
                 }
             }
         }
@@ -456,7 +440,7 @@ pub fn order_action(input: &OrderInput) -> Result<OrderAnswer, Errors> {
     c.take(DIAMETER_MM.check("diameter_mm", input.diameter_mm).map(drop), ());
     c.take(SPEED_KMH.check("speed_kmh", input.speed_kmh).map(drop), ());
     let freqs = c.take(check_frequencies("frequency_hz", &input.frequency_hz), Vec::new());
-    c.take(TOLERANCE_HZ.check("tolerance_hz", input.tolerance_hz).map(drop), ());
+    c.take(check_tolerance("tolerance_hz", input.tolerance_hz, &freqs).map(drop), ());
     c.take(DIAMETER_MM.check("new_mm", input.new_mm).map(drop), ());
     c.take(DIAMETER_MM.check("limit_mm", input.limit_mm).map(drop), ());
     if let Some(r) = input.diameter_wear_mm_per_100000km {
@@ -467,11 +451,6 @@ pub fn order_action(input: &OrderInput) -> Result<OrderAnswer, Errors> {
             c.push("limit_mm", format!("limit diameter must be smaller than the new-wheel diameter ({} mm), got {} mm", number_text(input.new_mm), number_text(input.limit_mm)));
         } else if let Err(e) = check_diameter_rows("speed_kmh", input.speed_kmh, &freqs, (input.limit_mm, input.new_mm.max(input.diameter_mm))) {
             c.0.push(e);
-        }
-        if let Some(&fmin) = freqs.iter().min_by(|a, b| a.total_cmp(b)) {
-            if input.tolerance_hz >= fmin {
-                c.push("tolerance_hz", format!("frequency tolerance must be smaller than the constant frequency ({fmin} Hz), got {} Hz", input.tolerance_hz));
-            }
         }
     }
     c.finish(())?;
@@ -628,10 +607,7 @@ pub fn critical_speeds(
         check_frequencies("frequency_hz", frequencies_hz),
         Vec::new(),
     );
-    c.take(
-        TOLERANCE_HZ.check("tolerance_hz", tolerance_hz).map(drop),
-        (),
-    );
+    c.take(check_tolerance("tolerance_hz", tolerance_hz, &freqs).map(drop), ());
     match orders {
         Some(o) => check_orders(&mut c, o),
         None => {
@@ -661,10 +637,7 @@ pub fn critical_diameters(
         check_frequencies("frequency_hz", frequencies_hz),
         Vec::new(),
     );
-    c.take(
-        TOLERANCE_HZ.check("tolerance_hz", tolerance_hz).map(drop),
-        (),
-    );
+    c.take(check_tolerance("tolerance_hz", tolerance_hz, &freqs).map(drop), ());
     c.take(
         DIAMETER_MM.check("diameter_range_mm", range_mm.0).map(drop),
         (),

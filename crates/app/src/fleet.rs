@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::decisions::{status_at, status_of, Status};
 use wheel_polygon_core::critical::{analyse_order, critical_diameter_m};
 use wheel_polygon_core::error::{Error, Errors};
-use wheel_polygon_core::limits::{clip, count_text, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH, TOLERANCE_HZ};
+use wheel_polygon_core::limits::{check_tolerance, clip, count_text, Limit, DIAMETER_MM, FREQUENCY_HZ, ORDER, SPEED_KMH};
 use crate::table;
 use wheel_polygon_core::units::{kmh_to_m_s, m_to_mm, mm_to_m};
 
@@ -224,10 +224,9 @@ pub fn fleet_at(wheels: &[WheelInput], frequency_hz: f64, tolerance_hz: f64) -> 
 
 /// Checks f1 and its tolerance, both errors at once.
 fn check_band(frequency_hz: f64, tolerance_hz: f64) -> Result<(), Errors> {
-    let errors: Vec<Error> = [FREQUENCY_HZ.check("frequency_hz", frequency_hz).err(), TOLERANCE_HZ.check("tolerance_hz", tolerance_hz).err()]
-        .into_iter()
-        .flatten()
-        .collect();
+    let f1 = FREQUENCY_HZ.check("frequency_hz", frequency_hz);
+    let checked: &[f64] = if f1.is_ok() { &[frequency_hz] } else { &[] };
+    let errors: Vec<Error> = [f1.err(), check_tolerance("tolerance_hz", tolerance_hz, checked).err()].into_iter().flatten().collect();
     if errors.is_empty() {
         Ok(())
     } else {

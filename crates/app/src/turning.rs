@@ -12,7 +12,7 @@ use crate::calculator::{check_diameter_rows, DEFAULT_FREQUENCY_HZ};
 use crate::decisions::{self, clear_wear_of, diameter_bands, distance_km, DiameterBand, Status};
 use crate::fields::text;
 use wheel_polygon_core::error::{Error, Errors};
-use wheel_polygon_core::limits::{check_frequencies, Limit, DIAMETER_MM, SPEED_KMH, TOLERANCE_HZ, WEAR_RATE_MM_PER_100000KM};
+use wheel_polygon_core::limits::{check_frequencies, check_tolerance, Limit, DIAMETER_MM, SPEED_KMH, WEAR_RATE_MM_PER_100000KM};
 
 /// The cut a lathe pass takes from the diameter, mm: 0 (a wheel already clean) to
 /// 100 (more than any wheel's life: ../shared/reference/domain.md, 920 → 830 mm).
@@ -158,10 +158,11 @@ impl PlanInput {
         for &v in &self.speed_kmh {
             c.take(SPEED_KMH.check("speed_kmh", v));
         }
-        if let Err(e) = check_frequencies("frequency_hz", &self.frequency_hz) {
+        let freqs = check_frequencies("frequency_hz", &self.frequency_hz).unwrap_or_else(|e| {
             c.0.push(e);
-        }
-        c.take(TOLERANCE_HZ.check("tolerance_hz", self.tolerance_hz));
+            Vec::new()
+        });
+        c.take(check_tolerance("tolerance_hz", self.tolerance_hz, &freqs));
         c.take(CUT_MM.check("min_cut_mm", self.min_cut_mm));
         c.take(CUT_MM.check("max_extra_cut_mm", self.max_extra_cut_mm));
         c.take(STEP_MM.check("step_mm", self.step_mm));
@@ -170,13 +171,6 @@ impl PlanInput {
             c.take(WEAR_RATE_MM_PER_100000KM.check("diameter_wear_mm_per_100000km", r));
         }
         if c.0.is_empty() {
-            let fmin = self.frequency_hz.iter().fold(f64::INFINITY, |a, &b| a.min(b));
-            if self.tolerance_hz >= fmin {
-                c.0.push(Error::new(
-                    "tolerance_hz",
-                    format!("frequency tolerance must be smaller than the constant frequency ({} Hz), got {} Hz", text(fmin), text(self.tolerance_hz)),
-                ));
-            }
             let after = self.diameter_mm - self.min_cut_mm;
             if after < self.limit_mm {
                 c.0.push(Error::new(

@@ -6,7 +6,7 @@ use clap::Args;
 use wheel_polygon_app::calculator::DEFAULT_FREQUENCY_HZ;
 use wheel_polygon_app::fleet;
 use wheel_polygon_app::measured as profile;
-use wheel_polygon_core::limits::{DIAMETER_MM, FREQUENCY_HZ, TOLERANCE_HZ};
+use wheel_polygon_core::limits::{parse_frequency, DIAMETER_MM, FREQUENCY_HZ, TOLERANCE_HZ};
 
 use crate::common::{emit, optional, read_text, to_json, with_default, with_path, Failure};
 
@@ -90,7 +90,11 @@ pub struct Fleet {
 impl Fleet {
     pub fn run(&self) -> Result<(), Failure> {
         let (path, bytes) = read_text("fleet", "fleet", self.fleet.as_deref())?;
-        let f = optional("frequency-hz", &FREQUENCY_HZ, self.frequency_hz.as_deref(), DEFAULT_FREQUENCY_HZ)?;
+        // One f1, read by the list rule of every f1 option (`580,300` is two, refused).
+        let f = match self.frequency_hz.as_deref() {
+            Some(t) => parse_frequency("frequency-hz", t)?,
+            None => DEFAULT_FREQUENCY_HZ,
+        };
         let tol = optional("tolerance-hz", &TOLERANCE_HZ, self.tolerance_hz.as_deref(), fleet::DEFAULT_TOLERANCE_HZ)?;
         // The options before the file is parsed: a bad grid is answered without reading 100,000 wheels.
         let grid = self.speeds_kmh.as_deref().map(fleet::SpeedGrid::parse).transpose()?;

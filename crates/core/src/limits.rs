@@ -27,6 +27,8 @@ pub const DIAMETER_MM: Limit = Limit {
     max: 1500.0,
     min_inclusive: true,
 };
+/// The field that names a wheel diameter in every form, report and error.
+pub const DIAMETER_FIELD: &str = "diameter_mm";
 /// Running speed. At least 1 km/h, a shunting crawl: slower, no wheel wears a
 /// polygon, the order π D f1 / v runs into the tens of thousands (84,823 at 1 km/h
 /// on a 1500 mm wheel at 5000 Hz, still a safe whole number) and one revolution of a
@@ -70,6 +72,20 @@ pub const TOLERANCE_HZ: Limit = Limit {
     max: 200.0,
     min_inclusive: true,
 };
+/// The one tolerance rule of every command and panel: the tolerance is within
+/// [`TOLERANCE_HZ`] and below the lowest of the constant frequencies it widens
+/// (f1 − tolerance must stay above 0 Hz, or every band starts at 0 km/h). Give
+/// the frequencies already checked; with none, only the range is checked.
+pub fn check_tolerance(field: &str, tolerance_hz: f64, frequencies_hz: &[f64]) -> Result<f64, Error> {
+    let t = TOLERANCE_HZ.check(field, tolerance_hz)?;
+    match frequencies_hz.iter().copied().filter(|f| f.is_finite()).reduce(f64::min) {
+        Some(fmin) if t >= fmin => Err(Error::new(
+            field,
+            format!("frequency tolerance must be smaller than the constant frequency ({} Hz), got {} Hz", number_text(fmin), number_text(t)),
+        )),
+        _ => Ok(t),
+    }
+}
 /// Diameter wear per 100,000 km: above 0, at most 100 mm. Measured high-speed
 /// wheels lose 0.05–0.06 mm of radius per 10,000 km (about 1–1.2 mm of diameter
 /// per 100,000 km; ../shared/reference/domain.md, Hou et al. 2022); 100 mm is a
@@ -549,7 +565,8 @@ pub fn parse_numbers(field: &str, text: &str, limit: &Limit, max: usize, plural:
     }
     let reads = |t: &str| parse_numbers(field, t, limit, max, plural).is_ok();
     if parts.len() > max {
-        return Err(list.advise(Error::new(field, format!("give 1 to {max} {plural}, got {}", parts.len())), reads));
+        let want = if max == 1 { format!("give one {plural}") } else { format!("give 1 to {max} {plural}") };
+        return Err(list.advise(Error::new(field, format!("{want}, got {}", parts.len())), reads));
     }
     parts.iter().map(|p| limit.parse(field, p).map_err(|e| list.advise(e, reads))).collect()
 }
@@ -642,6 +659,14 @@ pub fn parse_frequencies(field: &str, text: &str) -> Result<Vec<f64>, Error> {
     parse_numbers(field, text, &FREQUENCY_HZ, MAX_FREQUENCIES, "constant frequencies")
 }
 
+/// One constant frequency, typed where a job takes a single f1 (the fleet table). Read
+/// by the same list rule as every f1 field ([`parse_frequencies`]): "580,300" is two
+/// frequencies here too, and refused with how to type a decimal comma ("580,3;" or
+/// 580.3), never silently 580.3 Hz.
+pub fn parse_frequency(field: &str, text: &str) -> Result<f64, Error> {
+    parse_numbers(field, text, &FREQUENCY_HZ, 1, "constant frequency").map(|v| v[0])
+}
+
 /// Checks a list of frequencies given as numbers (the JSON interface).
 pub fn check_frequencies(field: &str, values: &[f64]) -> Result<Vec<f64>, Error> {
     if values.is_empty() || values.len() > MAX_FREQUENCIES {
@@ -724,6 +749,39 @@ mod tests {
         assert!(parse_range(&DIAMETER_MM, "d", "diameter range", "830").is_err());
         assert!(parse_range(&DIAMETER_MM, "d", "diameter range", "830-830").is_err());
         assert!(parse_range(&DIAMETER_MM, "d", "diameter range", "100-920").is_err());
+    }
+
+    #[test]
+    fn the_tolerance_rule_is_its_range_and_below_the_lowest_f1() {
+        assert_eq!(check_tolerance("t", 5.0, &[580.0, 300.0]), Ok(5.0));
+        assert_eq!(check_tolerance("t", 0.0, &[580.0]), Ok(0.0));
+        assert_eq!(check_tolerance("t", 199.0, &[]), Ok(199.0), "no f1 checked: only the range");
+        let below = check_tolerance("t", 149.999, &[580.0, 150.0]);
+        assert_eq!(below, Ok(149.999), "just below the lowest f1");
+        for (t, f, needle) in [
+            (150.0, vec![580.0, 150.0], "smaller than the constant frequency (150 Hz), got 150 Hz"),
+            (150.0, vec![100.0], "smaller than the constant frequency (100 Hz), got 150 Hz"),
+            (250.0, vec![580.0], "between 0 and 200 Hz"),
+            (-1.0, vec![580.0], "between 0 and 200 Hz"),
+            (f64::NAN, vec![580.0], "frequency tolerance"),
+        ] {
+            let e = check_tolerance("tolerance_hz", t, &f).unwrap_err();
+            assert_eq!(e.field, "tolerance_hz");
+            assert!(e.message.contains(needle), "{t} against {f:?}: {}", e.message);
+        }
+    }
+
+    #[test]
+    fn one_frequency_follows_the_list_rule() {
+        // The same text means the same as in a list of f1 (issue 24).
+        assert_eq!(parse_frequency("f", "580").unwrap(), 580.0);
+        assert_eq!(parse_frequency("f", "580,3;").unwrap(), 580.3);
+        assert_eq!(parse_frequency("f", "580.3").unwrap(), 580.3);
+        assert_eq!(parse_frequencies("f", "580,300").unwrap(), vec![580.0, 300.0]);
+        let e = parse_frequency("frequency_hz", "580,300").unwrap_err();
+        assert!(e.message.starts_with("give one constant frequency, got 2; for a decimal comma"), "{}", e.message);
+        assert!(e.message.contains("580.300"), "{}", e.message);
+        assert!(parse_frequency("f", "").is_err() && parse_frequency("f", "0").is_err() && parse_frequency("f", "580; 300").is_err());
     }
 
     #[test]

@@ -269,3 +269,25 @@ fn bad_track_fields_are_named() {
     let input = wheel_polygon_app::track::CoupledModesInput { speed_kmh: Some(300.0), speed_rad_s: Some(100.0), ..Default::default() };
     assert!(wheel_polygon_app::track::coupled_modes(&model, &TrackModel::default(), &input).is_err());
 }
+
+/// One diameter range (issue 24): the coupled solve takes every wheel the calculator
+/// takes, 300 to 1500 mm; it had its own 400–1400 mm range, so a 350 mm wheel passed the
+/// application's check and was refused by the core's.
+#[test]
+fn the_coupled_solve_takes_the_calculators_diameter_range() {
+    let model = WheelsetParameters::default().model();
+    let track = TrackModel::default();
+    for d in [300.0, 350.0, 1450.0, 1500.0] {
+        assert!(wheel_polygon_app::track::coupled_system(&model, &track, Case::Flexible, d).is_ok(), "{d} mm");
+    }
+    for d in [299.0, 1501.0] {
+        let e = wheel_polygon_app::track::coupled_system(&model, &track, Case::Flexible, d).err().expect("refused");
+        assert_eq!(e.0[0].field, "diameter_mm");
+        assert!(e.0[0].message.contains("between 300 and 1500 mm"), "{e}");
+    }
+    // The core's own check is the same range, named the same.
+    let e = wheel_polygon_core::track::coupled::Coupled::new(&model, &track, Case::Flexible, 0.5 * 0.299).err().expect("refused");
+    assert_eq!(e.0[0].field, "diameter_mm");
+    assert!(e.0[0].message.contains("between 300 and 1500 mm"), "{e}");
+    assert!(wheel_polygon_core::track::coupled::Coupled::new(&model, &track, Case::Flexible, 0.5 * 0.350).is_ok());
+}

@@ -279,3 +279,52 @@ fn every_number_option_answers_a_non_number_with_its_range() {
     assert!(checked >= 30, "only {checked} number options found");
     assert!(missing.is_empty(), "{} messages without the option or its range:\n{}", missing.len(), missing.join("\n"));
 }
+
+/// One tolerance rule (issue 24): every command that takes `--tolerance-hz` refuses a
+/// tolerance at or above the lowest f1 it widens, naming the option, and accepts one
+/// just below it. Before, `order` refused it and `critical-speeds`, `critical-diameters`
+/// and `fleet` accepted it (every band then started at 0 km/h).
+#[test]
+fn every_command_refuses_a_tolerance_at_or_above_f1() {
+    let d = dir("tolerance");
+    let fleet = file(&d, "fleet.csv", "wheel_id,diameter_mm,speed_kmh\nA,880,300\n");
+    let commands: Vec<Vec<&str>> = vec![
+        vec!["order", "--diameter-mm", "880", "--speed-kmh", "300"],
+        vec!["critical-speeds", "--diameter-mm", "920"],
+        vec!["critical-diameters", "--speed-kmh", "300"],
+        vec!["plan-turning", "--diameter-mm", "880", "--speed-kmh", "300", "--min-cut-mm", "6"],
+        vec!["fleet", &fleet],
+    ];
+    for base in &commands {
+        for (f1, tol) in [("100", "100"), ("100", "150"), ("150", "150,5")] {
+            let mut args = base.clone();
+            args.extend(["--frequency-hz", f1, "--tolerance-hz", tol]);
+            let (code, _, err) = run(&args);
+            assert_eq!(code, 2, "{args:?} was accepted");
+            assert!(err.starts_with("wheel-polygon: --tolerance-hz: ") && err.contains("smaller than the constant frequency"), "{args:?}: {err}");
+        }
+        let mut ok = base.clone();
+        ok.extend(["--frequency-hz", "100", "--tolerance-hz", "99,5"]);
+        let (code, _, err) = run(&ok);
+        assert_eq!(code, 0, "{ok:?}: {err}");
+    }
+}
+
+/// One list rule (issue 24): `580,300` is two constant frequencies for every command.
+/// `order` and `critical-speeds` take the two; `fleet`, which ranks against one f1,
+/// refuses them with how to type a decimal comma, where it used to read 580.3 Hz.
+#[test]
+fn the_same_frequency_text_means_the_same_in_every_command() {
+    let d = dir("list-rule");
+    let fleet = file(&d, "fleet.csv", "wheel_id,diameter_mm,speed_kmh\nA,880,300\n");
+    let v = common::json(&["critical-speeds", "--diameter-mm", "920", "--frequency-hz", "580,300", "--orders", "20-21"]);
+    let f1: std::collections::BTreeSet<String> = v["critical_speeds"].as_array().unwrap().iter().map(|r| r["frequency_hz"].to_string()).collect();
+    assert_eq!(f1.len(), 2, "{v}");
+    let (code, _, err) = run(&["fleet", &fleet, "--frequency-hz", "580,300"]);
+    assert_eq!(code, 2);
+    assert!(err.starts_with("wheel-polygon: --frequency-hz: give one constant frequency, got 2") && err.contains("580.300"), "{err}");
+    for ok in ["580,3;", "580.3"] {
+        let v = common::json(&["fleet", &fleet, "--frequency-hz", ok]);
+        assert_eq!(v["frequency_hz"], 580.3, "{ok}");
+    }
+}

@@ -189,9 +189,9 @@ impl Coupled {
     /// is the lever of the wheel's tilt at the contact (lateral coupling).
     pub fn new(model: &RotorModel, track: &TrackModel, case: Case, wheel_radius_m: f64) -> Result<Self, Errors> {
         track.validate()?;
-        if !(wheel_radius_m.is_finite() && (0.2..=0.7).contains(&wheel_radius_m)) {
-            return Err(err("diameter_mm", format!("wheel diameter must be between 400 and 1400 mm, got {} mm", 2000.0 * wheel_radius_m)));
-        }
+        // The one wheel-diameter range of every job ([`crate::limits::DIAMETER_MM`], in mm
+        // as people type it); before, this solve had its own, 400–1400 mm.
+        crate::limits::DIAMETER_MM.check(crate::limits::DIAMETER_FIELD, 2000.0 * wheel_radius_m)?;
         let (free, found) = crate::wheel_rail::contacts_of(model)?;
         if found.len() != 2 {
             return Err(err("model", format!("the coupled analysis needs a wheelset with two wheels on track supports, the model has {}", found.len())));
