@@ -12,21 +12,19 @@ use crate::common::{emit, optional, required, with_default, Failure};
 
 #[derive(Args)]
 pub struct Order {
-    /// Wheel rolling-circle diameter, mm (300 to 1500) [required]
-    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true, help = format!("Wheel rolling-circle diameter, mm ({}) [required]", DIAMETER_MM.help_range()))]
     diameter_mm: Option<String>,
-    /// Train speed, km/h (1 to 600) [required]
-    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true, help = format!("Train speed, km/h ({}) [required]", SPEED_KMH.help_range()))]
     speed_kmh: Option<String>,
     #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
     frequency_hz: Option<String>,
     #[arg(long, value_name = "HZ", allow_hyphen_values = true, help = tolerance_help())]
     tolerance_hz: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Diameter of the new wheel, the start of its life, mm (300 to 1500)", CalculatorInput::default().diameter_new_mm))]
+          help = with_default(&format!("Diameter of the new wheel, the start of its life, mm ({})", DIAMETER_MM.help_range()), CalculatorInput::default().diameter_new_mm))]
     new_mm: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Limit diameter, the end of the wheel's life, mm (300 to 1500, below --new-mm)", CalculatorInput::default().diameter_limit_mm))]
+          help = with_default(&format!("Limit diameter, the end of the wheel's life, mm ({}, below --new-mm)", DIAMETER_MM.help_range()), CalculatorInput::default().diameter_limit_mm))]
     limit_mm: Option<String>,
     /// Diameter wear per 100,000 km, mm (above 0, at most 100): gives the distance to the next band [default: none]
     #[arg(long = "diameter-wear-mm-per-100000km", value_name = "MM", allow_hyphen_values = true)]
@@ -59,11 +57,9 @@ impl Order {
 
 #[derive(Args)]
 pub struct PlanTurning {
-    /// Wheel rolling-circle diameter before turning, mm (300 to 1500) [required]
-    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true, help = format!("Wheel rolling-circle diameter before turning, mm ({}) [required]", DIAMETER_MM.help_range()))]
     diameter_mm: Option<String>,
-    /// Cruise speeds of the line, km/h, comma-separated (up to 8, each 1 to 600): all count together [required]
-    #[arg(long, value_name = "KMH[,KMH...]", allow_hyphen_values = true)]
+    #[arg(long, value_name = "KMH[,KMH...]", allow_hyphen_values = true, help = format!("Cruise speeds of the line, km/h, comma-separated (up to 8, each {}): all count together [required]", SPEED_KMH.help_range()))]
     speed_kmh: Option<String>,
     #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
     frequency_hz: Option<String>,
@@ -79,7 +75,7 @@ pub struct PlanTurning {
           help = with_default("Step between candidate diameters, mm (0.01 to 50; at most 1,001 candidates)", PlanInput::default().step_mm))]
     step_mm: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Limit diameter, mm (300 to 1500): no candidate below it", PlanInput::default().limit_mm))]
+          help = with_default(&format!("Limit diameter, mm ({}): no candidate below it", DIAMETER_MM.help_range()), PlanInput::default().limit_mm))]
     limit_mm: Option<String>,
     /// Diameter wear per 100,000 km, mm (above 0, at most 100): gives clear distances [default: none]
     #[arg(long = "diameter-wear-mm-per-100000km", value_name = "MM", allow_hyphen_values = true)]
@@ -94,7 +90,7 @@ impl PlanTurning {
         let d = PlanInput::default();
         let speeds = match self.speed_kmh.as_deref() {
             Some(t) => parse_numbers("speed-kmh", t, &SPEED_KMH, turning::MAX_SPEEDS, "cruise speeds")?,
-            None => return Err(Failure::new("--speed-kmh is missing: 'plan-turning' needs the cruise speeds (1 to 600 km/h, comma-separated)")),
+            None => return Err(Failure::new(&format!("--speed-kmh is missing: 'plan-turning' needs the cruise speeds ({} km/h, comma-separated)", SPEED_KMH.help_range()))),
         };
         let input = PlanInput {
             diameter_mm: required("plan-turning", "diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref())?,
@@ -129,15 +125,14 @@ fn frequencies_help() -> String {
 
 fn tolerance_help() -> String {
     with_default(
-        "Half-width of the band around each f1 that counts as critical, Hz (0 to 200)",
+        &format!("Half-width of the band around each f1 that counts as critical, Hz ({})", TOLERANCE_HZ.help_range()),
         CalculatorInput::default().tolerance_hz,
     )
 }
 
 #[derive(Args)]
 pub struct CriticalSpeeds {
-    /// Wheel rolling-circle diameter, mm (300 to 1500) [required]
-    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true, help = format!("Wheel rolling-circle diameter, mm ({}) [required]", DIAMETER_MM.help_range()))]
     diameter_mm: Option<String>,
     #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
     frequency_hz: Option<String>,
@@ -149,7 +144,7 @@ pub struct CriticalSpeeds {
     #[arg(long, value_name = "MIN-MAX", allow_hyphen_values = true, help = {
         let d = CalculatorInput::default();
         with_default(
-            "Speeds searched for each f1's orders when --orders is not given, km/h, from-to (1 to 600; the danger map's range)",
+            &format!("Speeds searched for each f1's orders when --orders is not given, km/h, from-to ({}; the danger map's range)", SPEED_KMH.help_range()),
             format!("{}-{}", d.speed_min_kmh, d.speed_max_kmh),
         )
     })]
@@ -190,15 +185,14 @@ impl CriticalSpeeds {
 
 #[derive(Args)]
 pub struct CriticalDiameters {
-    /// Train speed, km/h (1 to 600) [required]
-    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true, help = format!("Train speed, km/h ({}) [required]", SPEED_KMH.help_range()))]
     speed_kmh: Option<String>,
     #[arg(long, value_name = "HZ[,HZ...]", allow_hyphen_values = true, help = frequencies_help())]
     frequency_hz: Option<String>,
     #[arg(long, value_name = "MIN-MAX", allow_hyphen_values = true, help = {
         let d = CalculatorInput::default();
         with_default(
-            "Wheel diameters searched, mm, from-to (300 to 1500; the default is the paper's wheel life, scrapping limit to new)",
+            &format!("Wheel diameters searched, mm, from-to ({}; the default is the paper's wheel life, scrapping limit to new)", DIAMETER_MM.help_range()),
             format!("{}-{}", d.diameter_limit_mm, d.diameter_new_mm),
         )
     })]

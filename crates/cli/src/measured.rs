@@ -6,7 +6,7 @@ use clap::Args;
 use wheel_polygon_app::calculator::DEFAULT_FREQUENCY_HZ;
 use wheel_polygon_app::fleet;
 use wheel_polygon_app::measured as profile;
-use wheel_polygon_core::limits::{parse_frequency, DIAMETER_MM, FREQUENCY_HZ, TOLERANCE_HZ};
+use wheel_polygon_core::limits::{parse_frequency, DIAMETER_MM, SPEED_KMH, TOLERANCE_HZ};
 
 use crate::common::{emit, optional, read_text, to_json, with_default, with_path, Failure};
 
@@ -18,8 +18,7 @@ pub struct Spectrum {
     #[arg(long, value_name = "N", allow_hyphen_values = true,
           help = with_default(&format!("Highest polygon order listed (1 to {})", profile::MAX_ORDER), profile::DEFAULT_MAX_ORDER))]
     max_order: Option<String>,
-    /// Wheel diameter, mm (300 to 1500): needed for arc_mm positions, and adds wavelengths and bands [default: none]
-    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true, help = format!("Wheel diameter, mm ({}): needed for arc_mm positions, and adds wavelengths and bands [default: none]", DIAMETER_MM.help_range()))]
     diameter_mm: Option<String>,
     /// Alarm levels by order band, dB re 1 µm: 'FROM-TO: LEVEL' separated by ';' (e.g. '15-25: 20,5; 1-5: 30') or by ',' [default: none]
     #[arg(long, value_name = "BANDS", allow_hyphen_values = true)]
@@ -80,10 +79,10 @@ pub struct Fleet {
           help = with_default("Constant frequency f1, Hz (above 0, at most 5000)", DEFAULT_FREQUENCY_HZ))]
     frequency_hz: Option<String>,
     #[arg(long, value_name = "HZ", allow_hyphen_values = true,
-          help = with_default("Half-width of the band around f1 each wheel's status (on, near, clear) is judged against, Hz (0 to 200)", fleet::DEFAULT_TOLERANCE_HZ))]
+          help = with_default(&format!("Half-width of the band around f1 each wheel's status (on, near, clear) is judged against, Hz ({})", TOLERANCE_HZ.help_range()), fleet::DEFAULT_TOLERANCE_HZ))]
     tolerance_hz: Option<String>,
     #[arg(long, value_name = "FROM:TO:COUNT", allow_hyphen_values = true,
-          help = format!("Candidate cruise speeds for the speed advice, km/h (each 1 to 600): COUNT (1 to {}) evenly spaced from FROM up to TO, e.g. 200:350:31, or one speed; adds speed_advice to the output [default: none]", fleet::MAX_ADVICE_SPEEDS))]
+          help = format!("Candidate cruise speeds for the speed advice, km/h (each {}): COUNT (1 to {}) evenly spaced from FROM up to TO, e.g. 200:350:31, or one speed; adds speed_advice to the output [default: none]", SPEED_KMH.help_range(), fleet::MAX_ADVICE_SPEEDS))]
     speeds_kmh: Option<String>,
 }
 

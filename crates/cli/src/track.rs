@@ -36,11 +36,9 @@ pub struct CoupledModes {
     /// Which parts are flexible (the paper's Table 3 columns)
     #[arg(long, value_enum, default_value = "flexible")]
     case: CaseArg,
-    /// Rolling at this train speed, km/h (1 to 600), with --diameter-mm: gyroscopic coupling and creep damping
-    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true, help = format!("Rolling at this train speed, km/h ({}), with --diameter-mm: gyroscopic coupling and creep damping", SPEED_KMH.help_range()))]
     speed_kmh: Option<String>,
-    /// Wheel diameter, mm (300 to 1500) [default: 920]
-    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true, help = format!("Wheel diameter, mm ({}) [default: 920]", DIAMETER_MM.help_range()))]
     diameter_mm: Option<String>,
     /// Turning at this wheel spin without rolling, rad/s (-2000 to 2000; the paper's Table 3 uses 180)
     #[arg(long, value_name = "RAD_S", allow_hyphen_values = true)]

@@ -9,7 +9,7 @@ use wheel_polygon_app::transient::{
     eccentricity_m_from_mm, transient_report_with_progress, wheel_load_n_from_kn, Contact, SimulationInput, RUN_ECCENTRICITY_MM, RUN_RAIL_ROUGHNESS_DB,
 };
 use wheel_polygon_app::wear::{self as app_wear, WearInput};
-use wheel_polygon_core::limits::{
+use wheel_polygon_core::limits::{ALARM_DB, 
     DIAMETER_MM, DISTANCE_KM, DURATION_S, ECCENTRICITY_MM, REVOLUTIONS, ROUGHNESS_DB, SPEED_KMH, TIME_STEP_S, TRACTION_CREEPAGE, WHEEL_LOAD_KN,
 };
 use wheel_polygon_core::wear;
@@ -37,11 +37,10 @@ pub struct Transient {
     /// The wheelset model file (JSON, SI units)
     #[arg(value_name = "MODEL.json")]
     model: Option<String>,
-    /// Train speed, km/h (1 to 600) [required]
-    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true, help = format!("Train speed, km/h ({}) [required]", SPEED_KMH.help_range()))]
     speed_kmh: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Wheel diameter, mm (300 to 1500)", SimulationInput::default().diameter_mm))]
+          help = with_default(&format!("Wheel diameter, mm ({})", DIAMETER_MM.help_range()), SimulationInput::default().diameter_mm))]
     diameter_mm: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
           help = with_default("Simulated time, s (above 0, at most 20)", SimulationInput::default().duration_s))]
@@ -125,7 +124,7 @@ fn or_none(x: Option<f64>) -> String {
 #[derive(Args)]
 pub struct WearOptions {
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Wheel diameter, mm (300 to 1500)", by_mode(|w| w.simulation.diameter_mm)))]
+          help = with_default(&format!("Wheel diameter, mm ({})", DIAMETER_MM.help_range()), by_mode(|w| w.simulation.diameter_mm)))]
     diameter_mm: Option<String>,
     /// How the polygon evolves: 'paper' (one run's wear, the paper's method) or 'feedback' (the worn profile fed back, step by step) [default: paper]
     #[arg(long, value_name = "paper|feedback", allow_hyphen_values = true)]
@@ -152,7 +151,7 @@ pub struct WearOptions {
           help = with_default("Integration time step, s (1e-7 to 1e-3, and at least 10 steps per period of the highest mode kept and per lobe of --max-order; the default is made finer when a small wheel at a high speed needs it)", by_mode(|w| format!("{:e}", w.simulation.time_step_s))))]
     time_step_s: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
-          help = with_default("Initial wheel roughness per order, dB re 1 µm (-60 to 40)", by_mode(|w| or_none(w.initial_roughness_db))))]
+          help = with_default(&format!("Initial wheel roughness per order, dB re 1 µm ({})", ROUGHNESS_DB.help_range()), by_mode(|w| or_none(w.initial_roughness_db))))]
     initial_roughness_db: Option<String>,
     #[arg(long, value_name = "XI", allow_hyphen_values = true,
           help = with_default("Mean longitudinal traction creepage, dimensionless (within ±0.1)", by_mode(|w| format!("{:e}", w.simulation.traction_creepage))))]
@@ -164,7 +163,7 @@ pub struct WearOptions {
           help = with_default("Rail roughness level per order, dB re 1 µm", by_mode(|w| or_none(w.simulation.rail_roughness_db))))]
     rail_roughness_db: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
-          help = with_default("Feedback mode: the alarm level each order's growth is timed to (distance_to_alarm_km), dB re 1 µm (-60 to 100); the default is an example, set the operator's own", by_mode(|w| w.alarm_level_db)))]
+          help = with_default(&format!("Feedback mode: the alarm level each order's growth is timed to (distance_to_alarm_km), dB re 1 µm ({}); the default is an example, set the operator's own", ALARM_DB.help_range()), by_mode(|w| w.alarm_level_db)))]
     alarm_db: Option<String>,
     #[arg(long, value_name = "NAMES", allow_hyphen_values = true,
           help = "Feedback mode, frequency engine: only these modes' motion wears the wheel, names separated by commas as the report's driving_mode gives them (e.g. 'vertical bending 3,longitudinal bending 3') [default: every mode]")]
@@ -249,8 +248,7 @@ pub struct Wear {
     /// The wheelset model file (JSON, SI units)
     #[arg(value_name = "MODEL.json")]
     model: Option<String>,
-    /// Train speed, km/h (1 to 600) [required]
-    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true, help = format!("Train speed, km/h ({}) [required]", SPEED_KMH.help_range()))]
     speed_kmh: Option<String>,
     #[command(flatten)]
     options: WearOptions,

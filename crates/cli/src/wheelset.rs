@@ -43,11 +43,9 @@ pub struct Modes {
     /// Spin speed, rpm (-100000 to 100000) [default: standstill]
     #[arg(long, value_name = "RPM", allow_hyphen_values = true)]
     speed_rpm: Option<String>,
-    /// Spin from the train speed, km/h (1 to 600), with --diameter-mm; instead of --speed-rpm
-    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true, help = format!("Spin from the train speed, km/h ({}), with --diameter-mm; instead of --speed-rpm", SPEED_KMH.help_range()))]
     speed_kmh: Option<String>,
-    /// Wheel diameter for --speed-kmh, mm (300 to 1500)
-    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true, help = format!("Wheel diameter for --speed-kmh, mm ({})", DIAMETER_MM.help_range()))]
     diameter_mm: Option<String>,
     #[arg(long, value_name = "N", allow_hyphen_values = true, help = count_help())]
     count: Option<String>,
@@ -113,8 +111,7 @@ pub struct Campbell {
     /// Train speeds, km/h, START:STOP:COUNT, with --diameter-mm; instead of --speeds-rpm
     #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
     speeds_kmh: Option<String>,
-    /// Wheel diameter for --speeds-kmh, mm (300 to 1500)
-    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true, help = format!("Wheel diameter for --speeds-kmh, mm ({})", DIAMETER_MM.help_range()))]
     diameter_mm: Option<String>,
     #[arg(long, value_name = "N", allow_hyphen_values = true, help = count_help())]
     count: Option<String>,

@@ -309,6 +309,16 @@ pub fn number_text(x: f64) -> String {
 }
 
 impl Limit {
+    /// The range as the command line's help gives it, without the unit: "300 to 1500"
+    /// (from `min` inclusive), "above 0, at most 5000". Help texts are written from it.
+    pub fn help_range(&self) -> String {
+        if self.min_inclusive {
+            format!("{} to {}", fmt_num(self.min), fmt_num(self.max))
+        } else {
+            format!("above {}, at most {}", fmt_num(self.min), fmt_num(self.max))
+        }
+    }
+
     /// "between 300 and 1500 mm", "above 0 and at most 600 km/h".
     pub fn range_text(&self) -> String {
         let unit = if self.unit.is_empty() {

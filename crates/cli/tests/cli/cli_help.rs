@@ -178,3 +178,28 @@ fn negative_and_inline_values_reach_the_validators() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("\"nearest_order\": 20"), "{out}");
 }
+
+/// One source per range (issue 24): the help states each shared quantity's range as
+/// `limits` gives it, and no source file of the command line types it again.
+#[test]
+fn help_ranges_are_written_from_the_limits() {
+    use wheel_polygon_core::limits::{ALARM_DB, DIAMETER_MM, ROUGHNESS_DB, SPEED_KMH, TOLERANCE_HZ};
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut text = String::new();
+    for e in std::fs::read_dir(&src).unwrap() {
+        text.push_str(&std::fs::read_to_string(e.unwrap().path()).unwrap());
+    }
+    for (limit, command) in [(DIAMETER_MM, "order"), (SPEED_KMH, "order"), (TOLERANCE_HZ, "order"), (ROUGHNESS_DB, "wear"), (ALARM_DB, "wear")] {
+        let range = limit.help_range();
+        // As a whole range: "0 to 200" is not in "-2000 to 2000".
+        let typed = text.match_indices(&range).any(|(at, _)| {
+            let before = text[..at].chars().next_back().is_some_and(|c| c.is_ascii_digit() || c == '-' || c == '.');
+            let after = text[at + range.len()..].chars().next().is_some_and(|c| c.is_ascii_digit());
+            !before && !after
+        });
+        assert!(!typed, "crates/cli/src types the {} range '{range}': write it from limits", limit.what);
+        let (code, out, _) = run(&[command, "--help"]);
+        assert_eq!(code, 0);
+        assert!(out.contains(&format!("({range}")), "{command} --help does not state the {} range {range}", limit.what);
+    }
+}
