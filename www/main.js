@@ -10,13 +10,13 @@ import { initPanels } from './panels.js';
 import { initReports, inputsOf, tableCopy, chartCopy } from './report.js';
 import { initOffline } from './offline.js';
 import { watchScrollers } from './scrollers.js';
+import { $, fmt, cell } from './lib/dom.js';
 
 // The calculator's fields (key, label, unit, default, range) come from the module.
 let FIELDS = [];
 let CATALOGUE = [];
 const SAMPLE_RECORDS = 'diameter_mm,speed_kmh,order\n915,300,20\n875,300,19\n830,300,18\n';
 
-const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
 const embed = params.get('embed') === '1';
 
@@ -32,14 +32,6 @@ const clearErrors = clearFieldErrors;
 function showErrors(err, fallbackId) {
   const rest = showFieldErrors(err, [...FIELDS, 'records']);
   if (rest.length) showFieldErrors({ errors: rest.map((message) => ({ field: fallbackId, message })) }, [fallbackId]);
-}
-
-const fmt = (x, digits = 1) => Number(x).toFixed(digits);
-
-function cell(row, text, cls) {
-  const td = row.insertCell();
-  td.textContent = text;
-  if (cls) td.className = cls;
 }
 
 // A band of speeds as the verdict lists it: whole km/h rounded outward, as the module says them.

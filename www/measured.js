@@ -3,23 +3,8 @@
 // the module (measuredFields), which also reads and checks what is typed. No physics here.
 import { describeFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
 import { inputsOf, tableCopy, chartCopy } from './report.js';
+import { $, fmt, cell, svgInto } from './lib/dom.js';
 
-const $ = (id) => document.getElementById(id);
-const fmt = (x, d = 1) => Number(x).toFixed(d);
-
-function cell(row, text, cls) {
-  const td = row.insertCell();
-  td.textContent = text;
-  if (cls) td.className = cls;
-}
-
-function svgInto(id, svgText) {
-  // The SVG is the module's own output: numbers and fixed labels, never file text.
-  const svg = document.createRange().createContextualFragment(svgText).firstElementChild;
-  svg.removeAttribute('height');
-  svg.setAttribute('width', '100%');
-  $(id).replaceChildren(svg);
-}
 
 const messages = (err) => errorList(err).map((e) => e.message);
 

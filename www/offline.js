@@ -1,7 +1,7 @@
 // Offline use: registers the service worker (sw.js) and shows "a new version is
 // available" with a Reload button when a newer build has been fetched.
+import { $ } from './lib/dom.js';
 
-const $ = (id) => document.getElementById(id);
 
 export function initOffline(state) {
   if (!('serviceWorker' in navigator)) return;

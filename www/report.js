@@ -2,8 +2,8 @@
 // chart, key table) and the inputs that produced it, under a head with the wheel or
 // vehicle id, the operator and the date. The print style sheet prints this sheet only,
 // never the forms. Each panel gives its parts through `report()`; nothing is computed here.
+import { $ } from './lib/dom.js';
 
-const $ = (id) => document.getElementById(id);
 const STORE = 'wheel-polygon:report-head';
 
 // The inputs of a form as [label, value] pairs, from the module's field catalogue.

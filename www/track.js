@@ -1,39 +1,25 @@
 // The wheelset panel's Track section: the wheelsets on the paper's flexible track
 // (section 5). Wires its form and the track file to the Worker's "coupled" job
-// (wear-worker.js, an instance of its own) and the answer to the DOM: the coupled
+// (track-worker.js) and the answer to the DOM: the coupled
 // mode table, each mode's shape (drawn by the module in the Worker) and the paper's
 // Table 3 beside the product's. The fields' labels, units, defaults and ranges come
 // from the module (trackFields), which also reads and checks the form; no physics here.
 import { describeFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
 import { inputsOf, tableCopy, chartCopy } from './report.js';
-
-const $ = (id) => document.getElementById(id);
-const fmt = (x, d = 1) => Number(x).toFixed(d);
-
-function cell(row, text, cls) {
-  const td = row.insertCell();
-  td.textContent = text;
-  if (cls) td.className = cls;
-  return td;
-}
-
-function svgInto(el, svgText) {
-  // The SVG is the module's own output (numbers and fixed labels), never file text.
-  const svg = document.createRange().createContextualFragment(svgText).firstElementChild;
-  svg.removeAttribute('height');
-  svg.setAttribute('width', '100%');
-  el.replaceChildren(svg);
-}
+import { $, fmt, cell, svgInto } from './lib/dom.js';
+import { WorkerJobs } from './lib/job.js';
 
 export function initTrack(wp, calc) {
   const fields = wp.trackFields();
   const keys = fields.map((f) => f.key);
   const defaultTrack = wp.defaultTrackJson();
   const st = {
-    trackJson: defaultTrack, trackName: 'the paper\'s section 5 track (default)', worker: null, job: 0, running: false, started: 0,
+    trackJson: defaultTrack, trackName: 'the paper\'s section 5 track (default)', started: 0,
     coupled: null, shapeSvgs: null, selected: null, table3: null, table3Key: null, lastMs: null, solveMs: null, ready: false,
   };
   window.wheelPolygon.track = st;
+  const jobs = new WorkerJobs(new URL('./track-worker.js', import.meta.url), 'track',
+    { run: ['track-run'], cancel: 'track-cancel', progress: 'track-progress', progressText: 'track-progress-text', status: 'track-status' });
 
   for (const f of fields) {
     const el = $(f.key);
@@ -64,28 +50,6 @@ export function initTrack(wp, calc) {
     $('track-status').textContent = st.coupled ? 'Not computed: the last results are still shown.' : 'Not computed.';
   }
 
-  function busy(on, label) {
-    $('track-run').disabled = on;
-    $('track-cancel').disabled = !on;
-    $('track-progress').hidden = !on;
-    $('track-progress').value = 0;
-    $('track-progress-text').textContent = '';
-    if (on) $('track-status').textContent = label;
-  }
-
-  function worker() {
-    if (!st.worker) {
-      st.worker = new Worker(new URL('./wear-worker.js', import.meta.url), { type: 'module' });
-      st.worker.onerror = (ev) => {
-        st.worker = null;
-        finish({ kind: 'error', message: ev.message
-          ? `The track worker failed: ${ev.message}.`
-          : 'The track worker could not be loaded: the page has no network and was not kept for offline use yet. Reload it once online.' });
-      };
-    }
-    return st.worker;
-  }
-
   function calcInput() {
     const { report } = calc();
     return report ? { speed_kmh: report.input.speed_kmh, diameter_mm: report.input.diameter_mm } : { speed_kmh: undefined, diameter_mm: undefined };
@@ -107,45 +71,25 @@ export function initTrack(wp, calc) {
         shape_width_px: Math.round($('coupled-shape').clientWidth || 600),
         table3: st.table3Key !== key,
       };
-      const id = ++st.job;
-      st.running = true;
       st.started = performance.now();
-      busy(true, 'Computing the coupled modes…');
-      const w = worker();
-      w.onmessage = (ev) => {
-        const m = ev.data;
-        if (m.id !== id) return;
-        if (m.kind === 'progress') {
-          $('track-progress').value = m.fraction;
-          $('track-progress-text').textContent = `${m.what} · ${fmt(100 * m.fraction, 0)} %`;
-        } else {
-          if (m.kind === 'done' && m.result.table3) st.table3Key = key;
-          finish(m);
-        }
-      };
-      w.postMessage({ id, job: 'coupled', payload });
+      jobs.start('coupled', payload, 'Computing the coupled modes…').then(({ result }) => {
+        if (result.table3) st.table3Key = key;
+        finish(result);
+      }, (e) => {
+        if (e?.kind === 'cancelled') $('track-status').textContent = st.coupled ? 'Cancelled: the last results are still shown.' : 'Cancelled.';
+        else showError(e);
+      });
     } catch (err) {
       showError(err);
     }
   }
 
   function cancel() {
-    if (!st.running) return;
-    st.worker?.terminate();
-    st.worker = null;
-    st.running = false;
-    busy(false);
-    $('track-status').textContent = st.coupled ? 'Cancelled: the last results are still shown.' : 'Cancelled.';
+    jobs.cancel();
   }
 
-  function finish(msg) {
-    st.running = false;
-    busy(false);
-    if (msg.kind === 'error') {
-      showError(msg);
-      return;
-    }
-    const { coupled, table3 } = msg.result;
+  function finish(result) {
+    const { coupled, table3 } = result;
     st.coupled = coupled.report;
     st.shapeSvgs = coupled.shapeSvgs;
     st.solveMs = coupled.solveMs;

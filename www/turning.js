@@ -2,9 +2,9 @@
 // plan (candidates, recommendation, CSV) and chart. No physics and no rules here.
 import { describeFields, readFields, clearFieldErrors, showFieldErrors } from './fields.js';
 import { tableCopy, chartCopy, inputsOf } from './report.js';
+import { $, fmt } from './lib/dom.js';
 
 export function initTurning(wp, calc) {
-  const $ = (id) => document.getElementById(id);
   const catalogue = wp.planFields();
   const keys = catalogue.map((f) => f.key);
   // The calculator's fields whose errors a plan can raise (the wheel comes from there).
@@ -21,7 +21,6 @@ export function initTurning(wp, calc) {
   for (const f of catalogue) $(f.key).value = params.get(f.key) ?? f.default;
   if (!rule.value) rule.value = 'pays-back';
 
-  const fmt = (x, d = 1) => Number(x).toFixed(d);
 
   function renderTable(plan) {
     const body = $('turning-table').tBodies[0];

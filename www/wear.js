@@ -4,31 +4,22 @@
 // units or limits here.
 import { describeFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
 import { inputsOf, tableCopy, chartCopy } from './report.js';
+import { $, fmt, svgInto, widthOf } from './lib/dom.js';
+import { WorkerJobs } from './lib/job.js';
 
-const $ = (id) => document.getElementById(id);
-const fmt = (x, d = 1) => Number(x).toFixed(d);
 const sci = (x) => (Math.abs(x) >= 0.01 && Math.abs(x) < 1e4 ? Number(x).toPrecision(3) : Number(x).toExponential(2));
 
 class InputProblem extends Error {
   constructor(field, message) { super(message); this.errors = [{ field, message }]; }
 }
 
-function svgInto(el, svgText) {
-  // The SVG is the module's own output (numbers and fixed labels), never file text.
-  const svg = document.createRange().createContextualFragment(svgText).firstElementChild;
-  svg.removeAttribute('height');
-  svg.setAttribute('width', '100%');
-  el.replaceChildren(svg);
-}
-
-function widthOf(el, min = 320, max = 1200) {
-  return Math.round(Math.min(max, Math.max(min, el.clientWidth || 800)));
-}
-
 export function initWear(wp, calc) {
   const fields = { paper: wp.wearFields('paper'), feedback: wp.wearFields('feedback') };
   const keys = fields.paper.map((f) => f.key);
-  const st = { worker: null, job: 0, running: null, polygons: null, sweep: null, sweepF1: null, selected: 0, lastError: null, started: 0 };
+  const st = { polygons: null, sweep: null, sweepF1: null, selected: 0, lastError: null };
+  const jobs = new WorkerJobs(new URL('./wear-worker.js', import.meta.url), 'wear',
+    { run: ['wear-run', 'wear-sweep-run'], cancel: 'wear-cancel', progress: 'wear-progress', progressText: 'wear-progress-text', status: 'wear-status' },
+    { timeLeft: true });
   window.wheelPolygon.wear = st;
 
   describeFields(fields.paper);
@@ -62,74 +53,26 @@ export function initWear(wp, calc) {
     $('wear-status').textContent = (st.polygons || st.sweep) ? 'Not run: the last results are still shown.' : 'Not run.';
   }
 
-  function busy(on, label) {
-    $('wear-run').disabled = on;
-    $('wear-sweep-run').disabled = on;
-    $('wear-cancel').disabled = !on;
-    $('wear-progress').hidden = !on;
-    $('wear-progress').value = 0;
-    $('wear-progress-text').textContent = '';
-    if (on) $('wear-status').textContent = label;
-  }
-
-  function worker() {
-    if (!st.worker) {
-      st.worker = new Worker(new URL('./wear-worker.js', import.meta.url), { type: 'module' });
-      // A worker script that cannot load (no network before the page was kept offline)
-      // gives an error event without a message.
-      st.worker.onerror = (ev) => {
-        st.worker = null;
-        finish({ kind: 'error', message: ev.message
-          ? `The wear worker failed: ${ev.message}.`
-          : 'The wear worker could not be loaded: the page has no network and was not kept for offline use yet. Reload it once online.' });
-      };
-    }
-    return st.worker;
-  }
-
-  function finish(msg) {
-    const job = st.running;
-    st.running = null;
-    busy(false);
-    if (msg.kind === 'error') {
-      showError(msg);
-      return;
-    }
-    const secs = (performance.now() - st.started) / 1000;
-    if (job === 'polygons') {
-      st.polygons = msg.result.polygons;
-      st.selected = 0;
-      renderPolygons();
-    } else {
-      st.sweep = msg.result.sweep;
-      renderSweep();
-    }
-    $('wear-status').textContent = `Done in ${fmt(secs, 1)} s.`;
-    st.lastSeconds = secs;
-  }
-
-  function start(job, payload) {
-    const id = ++st.job;
-    st.running = job;
-    st.started = performance.now();
-    busy(true, 'Starting…');
-    const w = worker();
-    w.onmessage = (ev) => {
-      const m = ev.data;
-      if (m.id !== id) return;
-      if (m.kind === 'progress') {
-        $('wear-progress').value = m.fraction;
-        const elapsed = (performance.now() - st.started) / 1000;
-        const left = m.fraction > 0.02 ? elapsed * (1 - m.fraction) / m.fraction : NaN;
-        // Progress goes beside the bar, not into the announced status: a screen reader
-        // hears "Starting…" and "Done", not every step.
-        $('wear-progress-text').textContent = `${m.what} · ${fmt(100 * m.fraction, 0)} % · `
-          + (Number.isFinite(left) ? `about ${fmt(left, 0)} s left` : 'estimating the time left…');
+  async function start(job, payload) {
+    try {
+      const { result, seconds } = await jobs.start(job, payload);
+      if (job === 'polygons') {
+        st.polygons = result.polygons;
+        st.selected = 0;
+        renderPolygons();
       } else {
-        finish(m);
+        st.sweep = result.sweep;
+        renderSweep();
       }
-    };
-    w.postMessage({ id, job, payload });
+      $('wear-status').textContent = `Done in ${fmt(seconds, 1)} s.`;
+      st.lastSeconds = seconds;
+    } catch (err) {
+      if (err?.kind === 'cancelled') {
+        $('wear-status').textContent = (st.polygons || st.sweep) ? 'Cancelled: the last results are still shown.' : 'Cancelled.';
+      } else {
+        showError(err);
+      }
+    }
   }
 
   function table() {
@@ -167,12 +110,7 @@ export function initWear(wp, calc) {
   }
 
   function cancel() {
-    if (!st.running) return;
-    st.worker?.terminate();
-    st.worker = null;
-    st.running = null;
-    busy(false);
-    $('wear-status').textContent = (st.polygons || st.sweep) ? 'Cancelled: the last results are still shown.' : 'Cancelled.';
+    jobs.cancel();
   }
 
   function renderPolygons() {

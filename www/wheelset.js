@@ -2,29 +2,8 @@
 // diagram. Wires inputs to the wheelset worker and its results to the DOM; no physics here.
 
 import { tableCopy, chartCopy } from './report.js';
+import { $, fmt, cell, svgInto, widthOf } from './lib/dom.js';
 
-const $ = (id) => document.getElementById(id);
-const fmt = (x, d = 1) => Number(x).toFixed(d);
-
-function cell(row, text, cls) {
-  const td = row.insertCell();
-  td.textContent = text;
-  if (cls) td.className = cls;
-  return td;
-}
-
-function svgInto(id, svgText) {
-  // The SVG is the module's own output (numbers and fixed labels), never file text.
-  const frag = document.createRange().createContextualFragment(svgText);
-  const svg = frag.firstElementChild;
-  svg.removeAttribute('height');
-  svg.setAttribute('width', '100%');
-  $(id).replaceChildren(svg);
-}
-
-function widthOf(id, min = 320, max = 1200) {
-  return Math.round(Math.min(max, Math.max(min, $(id).clientWidth || 800)));
-}
 
 export function initWheelset(wp, calc) {
   const columns = wp.modelColumns();
