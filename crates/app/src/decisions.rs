@@ -255,30 +255,20 @@ pub fn clear_wear_of(inside: Option<&InBand>, next: Option<&NextBand>, diameter_
 }
 
 /// The diameter wear a wheel of `diameter_mm` at `speed_kmh` runs before it enters
-/// a band of f1 ± tolerance (0 when it is on one), with that band's order, in closed
-/// form: the band it enters next is the largest order N whose large end
-/// N v / (π (f1 − tol)) lies below the diameter, N = ⌈π D (f1 − tol) / v⌉ − 1 (None
-/// when that is 0: no band lies below). O(1) per wheel, for the fleet table.
+/// a band of f1 ± tolerance (0 when it is on one), with that band's order: the core's
+/// closed form ([`critical::next_band_below`]) in mm (None: no band lies below).
 pub fn band_wear(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64, tolerance_hz: f64) -> (f64, Option<u32>) {
     if status_at(diameter_mm, speed_kmh, frequency_hz, tolerance_hz) == Status::On {
         let a = analyse_order(mm_to_m(diameter_mm), kmh_to_m_s(speed_kmh), frequency_hz);
         return (0.0, Some(a.nearest_order));
     }
-    let (d, v) = (mm_to_m(diameter_mm), kmh_to_m_s(speed_kmh));
-    let lo_f = frequency_hz - tolerance_hz;
-    if lo_f <= 0.0 {
+    if frequency_hz - tolerance_hz <= 0.0 {
         return (0.0, None);
     }
-    let mut n = (std::f64::consts::PI * d * lo_f / v).ceil() - 1.0;
-    // Guard the rounding at an exact edge: the large end must lie below the diameter.
-    while n >= 1.0 && critical::diameter_band_m(v, frequency_hz, tolerance_hz, n as u32).1 >= d {
-        n -= 1.0;
+    match critical::next_band_below(mm_to_m(diameter_mm), kmh_to_m_s(speed_kmh), frequency_hz, tolerance_hz) {
+        Some((n, end_m)) => (diameter_mm - m_to_mm(end_m), Some(n)),
+        None => (diameter_mm.max(0.0), None),
     }
-    if n < 1.0 {
-        return ((diameter_mm).max(0.0), None);
-    }
-    let enters = m_to_mm(critical::diameter_band_m(v, frequency_hz, tolerance_hz, n as u32).1);
-    (diameter_mm - enters, Some(n as u32))
 }
 
 /// The bands a wheel crosses over its life at one speed.

@@ -126,7 +126,7 @@ impl CoupledModesInput {
             (Some(v), None) => {
                 SPEED_KMH.check("speed_kmh", v)?;
                 let v_m_s = kmh_to_m_s(v);
-                let spin = 2.0 * v_m_s / mm_to_m(self.diameter_mm);
+                let spin = wheel_polygon_core::critical::angular_velocity_rad_s(v_m_s, mm_to_m(self.diameter_mm));
                 let creep = crate::wheelset::track_creep_law();
                 let c = wheel_polygon_core::wheel_rail::contact_damping_n_s_per_m(&creep, v_m_s);
                 Ok((Rotation { spin_rad_s: spin, contact_damping_n_s_per_m: c }, format!("rolling at {v} km/h on {} mm wheels: spin {spin:.1} rad/s and the creep damping {c:.3e} N·s/m of each wheel's contact", self.diameter_mm)))

@@ -23,7 +23,7 @@ const RPM_PER_RAD_S: f64 = 30.0 / std::f64::consts::PI;
 pub fn spin_from_train(speed_kmh: f64, diameter_mm: f64) -> Result<f64, Errors> {
     SPEED_KMH.check("speed_kmh", speed_kmh)?;
     DIAMETER_MM.check("diameter_mm", diameter_mm)?;
-    Ok(2.0 * kmh_to_m_s(speed_kmh) / mm_to_m(diameter_mm))
+    Ok(wheel_polygon_core::critical::angular_velocity_rad_s(kmh_to_m_s(speed_kmh), mm_to_m(diameter_mm)))
 }
 
 /// The page's wheelset panel: the modes it lists at the calculator's speed (with

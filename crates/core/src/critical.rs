@@ -209,6 +209,23 @@ pub fn diameter_band_m(speed_m_s: f64, frequency_hz: f64, tolerance_hz: f64, ord
     )
 }
 
+/// The band of f1 ± tolerance a wheel of `diameter_m` at `speed_m_s` enters next as it
+/// wears: the largest order N whose band's large end N v / (π (f1 − tol)) lies below
+/// the diameter, N = ⌈π D (f1 − tol) / v⌉ − 1, with that end, m. None when no band lies
+/// below, or f1 − tol ≤ 0. O(1): the fleet table asks it of every wheel.
+pub fn next_band_below(diameter_m: f64, speed_m_s: f64, frequency_hz: f64, tolerance_hz: f64) -> Option<(u32, f64)> {
+    let lo_f = frequency_hz - tolerance_hz;
+    if lo_f <= 0.0 {
+        return None;
+    }
+    let mut n = (PI * diameter_m * lo_f / speed_m_s).ceil() - 1.0;
+    // Guard the rounding at an exact edge: the large end must lie below the diameter.
+    while n >= 1.0 && diameter_band_m(speed_m_s, frequency_hz, tolerance_hz, n as u32).1 >= diameter_m {
+        n -= 1.0;
+    }
+    (n >= 1.0).then(|| (n as u32, diameter_band_m(speed_m_s, frequency_hz, tolerance_hz, n as u32).1))
+}
+
 /// The lowest and highest order whose band of diameters at this speed reaches
 /// [min_diameter_m, max_diameter_m]: ⌈π D_min (f1 − tol) / v⌉ … ⌊π D_max (f1 + tol) / v⌋,
 /// at least 1; None when no order's band does (or a number is not finite).
@@ -281,6 +298,35 @@ pub fn estimate_frequency(records: &[FieldRecord]) -> Option<FrequencyEstimate> 
         std_hz: std,
         per_record_hz: per,
     })
+}
+
+#[cfg(test)]
+mod next_band_tests {
+    use super::*;
+
+    #[test]
+    fn the_next_band_below_is_the_largest_order_a_scan_finds() {
+        // Second method: every order from 1 up, the largest whose band's large end lies
+        // below the diameter. Exact agreement over a grid of diameters, speeds and f1.
+        for d_mm in (300..=1500).step_by(37) {
+            for v_kmh in [1.0, 37.0, 120.0, 262.0, 300.0, 350.0, 600.0] {
+                for (f, tol) in [(580.0, 5.0), (300.0, 0.0), (60.0, 59.5), (5000.0, 200.0)] {
+                    let (d, v) = (f64::from(d_mm) * 1e-3, v_kmh / 3.6);
+                    let scan = (1..200_000u32).take_while(|&n| diameter_band_m(v, f, tol, n).1 < d).last();
+                    let got = next_band_below(d, v, f, tol);
+                    assert_eq!(got.map(|g| g.0), scan, "{d_mm} mm, {v_kmh} km/h, {f} ± {tol} Hz");
+                    if let Some((n, end)) = got {
+                        assert_eq!(end, diameter_band_m(v, f, tol, n).1);
+                        assert!(end < d && diameter_band_m(v, f, tol, n + 1).1 >= d);
+                    }
+                }
+            }
+        }
+        assert_eq!(next_band_below(0.92, 80.0, 5.0, 5.0), None, "f1 − tol = 0");
+        // On an exact edge (the large end equal to the diameter) that band is not below.
+        let edge = diameter_band_m(80.0, 580.0, 5.0, 20).1;
+        assert_eq!(next_band_below(edge, 80.0, 580.0, 5.0).map(|g| g.0), Some(19));
+    }
 }
 
 #[cfg(test)]

@@ -534,7 +534,7 @@ pub fn on_track(model: &RotorModel, speed_m_s: f64, diameter_m: f64, creep: &Cre
     for &(node, _, _) in &found {
         assembled.damping[(node * 4 + U, node * 4 + U)] += c;
     }
-    Ok(OnTrack { assembled, spin_rad_s: 2.0 * speed_m_s / diameter_m, contact_damping_n_s_per_m: c, wheel_nodes: found.iter().map(|f| f.0).collect() })
+    Ok(OnTrack { assembled, spin_rad_s: crate::critical::angular_velocity_rad_s(speed_m_s, diameter_m), contact_damping_n_s_per_m: c, wheel_nodes: found.iter().map(|f| f.0).collect() })
 }
 
 /// A run input that passes every check, for checking one part of another.
@@ -781,7 +781,7 @@ impl WheelTrack {
         let n = asm.dof();
         let speed_m_s = input.speed_m_s;
         let radius_m = 0.5 * input.diameter_m;
-        let omega = speed_m_s / radius_m;
+        let omega = crate::critical::angular_velocity_rad_s(speed_m_s, input.diameter_m);
         let d_full = &asm.damping + &asm.gyroscopic * omega;
         // The linear wheelset on its track: contact springs in K, creep dampers in C.
         let linear = on_track(model, speed_m_s, input.diameter_m, &input.creep)?;
