@@ -1,6 +1,9 @@
 //! Golden output: the JSON of every command-line example in the README, and the
-//! one-line message of a set of rejected inputs, byte for byte as recorded in
-//! `tests/golden/`. A refactor must leave them identical; a change that an issue
+//! one-line message of a set of rejected inputs, as recorded in `tests/golden/`:
+//! messages byte for byte; reports with every number rounded to six significant
+//! digits and every list of more than 12 numbers as its summary (count, first, last,
+//! min, max, mean), so a file holds what a reviewer reads, not thousands of raw
+//! floats (re-recorded this way once, issue 24). A refactor must leave them identical; a change that an issue
 //! asks for is recorded again with `GOLDEN_UPDATE=1 cargo test --test golden` and
 //! shows up in the diff of `tests/golden/*.out` for review.
 #![cfg(not(target_arch = "wasm32"))]
@@ -87,12 +90,98 @@ fn expand(arg: &str, model: &str, csv: &str) -> String {
         .replace("{csv}", csv)
 }
 
-/// What a case printed, as it is recorded: the exit status, then stdout, or the
-/// stderr line (with the machine's file paths made neutral).
+/// Six significant digits.
+fn round6(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    format!("{x:.5e}").parse().unwrap()
+}
+
+/// Lists longer than this are recorded as their summary.
+const LONG_LIST: usize = 12;
+
+/// A JSON number token (the whole trimmed text, or the value after `"key": `).
+fn number(t: &str) -> Option<f64> {
+    let t = t.trim().trim_end_matches(',');
+    (!t.is_empty() && t.bytes().all(|c| c.is_ascii_digit() || b"+-.eE".contains(&c))).then(|| t.parse().ok()).flatten()
+}
+
+/// A pretty-printed report as recorded, its field order kept: each number with a
+/// fraction or exponent to six significant digits, each list of more than
+/// [`LONG_LIST`] numbers as one line {n, first, last, min, max, mean}.
+fn summarise(text: &str) -> String {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = Vec::with_capacity(lines.len());
+    let round_token = |t: &str| -> String {
+        let comma = if t.ends_with(',') { "," } else { "" };
+        let core = t.trim_end_matches(',');
+        match number(core) {
+            Some(x) if core.contains(['.', 'e', 'E']) => format!("{}{comma}", serde_json::json!(round6(x))),
+            _ => t.to_string(),
+        }
+    };
+    let mut i = 0;
+    while i < lines.len() {
+        let line = lines[i];
+        if line.trim_end().ends_with('[') {
+            let mut j = i + 1;
+            let mut xs = Vec::new();
+            while j < lines.len() {
+                match number(lines[j]) {
+                    Some(x) => xs.push(x),
+                    None => break,
+                }
+                j += 1;
+            }
+            let close = lines.get(j).map(|l| l.trim());
+            if xs.len() > LONG_LIST && matches!(close, Some("]") | Some("],")) {
+                let (min, max) = xs.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &e| (lo.min(e), hi.max(e)));
+                let summary = serde_json::json!({"n": xs.len(), "first": round6(xs[0]), "last": round6(xs[xs.len() - 1]),
+                    "min": round6(min), "max": round6(max), "mean": round6(xs.iter().sum::<f64>() / xs.len() as f64)});
+                let head = line.trim_end().trim_end_matches('[');
+                let comma = if close == Some("],") { "," } else { "" };
+                out.push(format!("{head}{summary}{comma}"));
+                i = j + 1;
+                continue;
+            }
+        }
+        // A value after "key": , or a number alone on its line.
+        let new = match line.find("\": ") {
+            Some(k) => format!("{}{}", &line[..k + 3], round_token(&line[k + 3..])),
+            None => {
+                let indent = &line[..line.len() - line.trim_start().len()];
+                format!("{indent}{}", round_token(line.trim_start()))
+            }
+        };
+        out.push(new);
+        i += 1;
+    }
+    let mut s = out.join("\n");
+    if text.ends_with('\n') {
+        s.push('\n');
+    }
+    s
+}
+
+/// A CSV line with each number rounded as [`summarise`] rounds them.
+fn round_csv_line(line: &str) -> String {
+    line.split(',')
+        .map(|c| match c.parse::<f64>() {
+            Ok(x) if c.contains('.') || c.contains('e') => round6(x).to_string(),
+            _ => c.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// What a case printed, as it is recorded: the exit status, then stdout (a report,
+/// summarised) or the stderr line, with the machine's file paths made neutral.
 fn record(code: i32, out: &str, err: &str, model: &str) -> String {
     let d = dir();
     let neutral = |s: &str| s.replace(model, "MODEL.json").replace(d.to_str().unwrap(), "GOLDEN");
-    format!("exit {code}\n{}{}", neutral(out), neutral(err))
+    let out = summarise(out);
+    format!("exit {code}\n{}{}", neutral(&out), neutral(err))
 }
 
 #[test]
@@ -109,7 +198,7 @@ fn readme_examples_and_messages_are_unchanged() {
         if *name == "transient" {
             // The histories file the example writes is part of its output.
             let text = std::fs::read_to_string(&csv).unwrap();
-            let head: Vec<&str> = text.lines().take(40).collect();
+            let head: Vec<String> = text.lines().take(40).map(round_csv_line).collect();
             got.push_str(&format!("--- {} lines of CSV, first 40:\n{}\n", text.lines().count(), head.join("\n")));
         }
         let path = dir().join(format!("{name}.out"));
