@@ -10,6 +10,9 @@ export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
 echo "== native tests (cargo test)"
 cargo test --workspace --locked
 
+echo "== API docs (cargo doc, warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
+
 echo "== browser tests (wasm-bindgen-test in headless Chromium)"
 # wasm-bindgen-test-runner finds chromedriver on PATH; timeout so a hung driver cannot stall CI.
 CHROMEDRIVER="$(command -v chromedriver)" timeout 900 wasm-pack test --headless --chrome --mode no-install -- --locked --features extras
