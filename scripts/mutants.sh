@@ -18,4 +18,4 @@ fi
 if command -v mold >/dev/null; then
     export RUSTFLAGS="${RUSTFLAGS:-} -C link-arg=-fuse-ld=mold"
 fi
-exec cargo mutants --sharding round-robin "$@"
+exec cargo mutants --workspace --sharding round-robin "$@"

@@ -218,11 +218,10 @@ pub fn next_band_below(diameter_m: f64, speed_m_s: f64, frequency_hz: f64, toler
     if lo_f <= 0.0 {
         return None;
     }
-    let mut n = (PI * diameter_m * lo_f / speed_m_s).ceil() - 1.0;
-    // Guard the rounding at an exact edge: the large end must lie below the diameter.
-    while n >= 1.0 && diameter_band_m(speed_m_s, frequency_hz, tolerance_hz, n as u32).1 >= diameter_m {
-        n -= 1.0;
-    }
+    let guess = (PI * diameter_m * lo_f / speed_m_s).ceil() - 1.0;
+    // At an exact edge the rounding can leave the guess one order high (its large end
+    // reaching the diameter), never more: one step back is the whole correction.
+    let n = if guess >= 1.0 && diameter_band_m(speed_m_s, frequency_hz, tolerance_hz, guess as u32).1 >= diameter_m { guess - 1.0 } else { guess };
     (n >= 1.0).then(|| (n as u32, diameter_band_m(speed_m_s, frequency_hz, tolerance_hz, n as u32).1))
 }
 

@@ -782,6 +782,14 @@ mod tests {
     }
 
     #[test]
+    fn help_ranges_say_the_limits() {
+        assert_eq!(DIAMETER_MM.help_range(), "300 to 1500");
+        assert_eq!(TOLERANCE_HZ.help_range(), "0 to 200");
+        assert_eq!(FREQUENCY_HZ.help_range(), "above 0, at most 5000");
+        assert_eq!(ROUGHNESS_DB.help_range(), "-60 to 40");
+    }
+
+    #[test]
     fn one_frequency_follows_the_list_rule() {
         // The same text means the same as in a list of f1 (issue 24).
         assert_eq!(parse_frequency("f", "580").unwrap(), 580.0);
