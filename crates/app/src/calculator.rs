@@ -332,36 +332,19 @@ impl CalculatorInput {
     }
 }
 
-/// The order at one operating point: the CLI's `order` answer.
+/// The order at one operating point: the CLI's `order` answer. The core's analysis as
+/// it is, after the diameter and speed as they were typed.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OrderReport {
     pub diameter_mm: f64,
     pub speed_kmh: f64,
-    pub frequency_hz: f64,
-    pub rotation_frequency_hz: f64,
-    pub angular_velocity_rad_s: f64,
-    pub order: f64,
-    pub nearest_order: u32,
-    pub detuning_orders: f64,
-    /// f1 − N f2.
-    pub detuning_hz: f64,
-    pub passing_frequency_hz: f64,
+    #[serde(flatten)]
+    pub analysis: OrderAnalysis,
 }
 
 impl OrderReport {
     fn from_analysis(diameter_mm: f64, speed_kmh: f64, a: &OrderAnalysis) -> Self {
-        Self {
-            diameter_mm,
-            speed_kmh,
-            frequency_hz: a.frequency_hz,
-            rotation_frequency_hz: a.rotation_frequency_hz,
-            angular_velocity_rad_s: a.angular_velocity_rad_s,
-            order: a.order,
-            nearest_order: a.nearest_order,
-            detuning_orders: a.detuning_orders,
-            detuning_hz: a.detuning_hz(),
-            passing_frequency_hz: a.passing_frequency_hz,
-        }
+        Self { diameter_mm, speed_kmh, analysis: *a }
     }
 }
 
@@ -680,7 +663,7 @@ fn verdict(input: &CalculatorInput, f1: f64) -> Verdict {
     let v = kmh_to_m_s(input.speed_kmh);
     let a = critical::analyse_order(d_m, v, f1);
     let n = a.nearest_order;
-    let off_hz = a.detuning_hz().abs();
+    let off_hz = a.detuning_hz.abs();
     let tol = input.tolerance_hz;
     let status = super::decisions::status_of(off_hz, tol);
     let passing = format!("{n} × f2 = {:.1} Hz", a.passing_frequency_hz);
@@ -784,7 +767,7 @@ impl CalculatorReport {
             let side = self
                 .verdicts
                 .iter()
-                .filter(|v| v.order.frequency_hz == r.frequency_hz)
+                .filter(|v| v.order.analysis.frequency_hz == r.frequency_hz)
                 .flat_map(|v| v.action.avoid_speeds_kmh.iter())
                 .find(|b| b.order == r.order)
                 .map_or("", |b| match b.side {
@@ -802,7 +785,7 @@ impl CalculatorReport {
 
     /// "# status at 880 mm, 300 km/h: 580 Hz near\n": each f1's status, as the verdict.
     fn status_lines(&self) -> String {
-        let each: Vec<String> = self.verdicts.iter().map(|v| format!("{} Hz {}", v.order.frequency_hz, v.status.word())).collect();
+        let each: Vec<String> = self.verdicts.iter().map(|v| format!("{} Hz {}", v.order.analysis.frequency_hz, v.status.word())).collect();
         format!("# status at {} mm, {} km/h: {}\n", self.input.diameter_mm, self.input.speed_kmh, each.join(", "))
     }
 
@@ -816,7 +799,7 @@ impl CalculatorReport {
         for r in &self.critical_diameters {
             let d = self.input.diameter_mm;
             let next = self.verdicts.iter().any(|v| {
-                v.order.frequency_hz == r.frequency_hz && v.action.next_band.as_ref().is_some_and(|n| n.order == r.order)
+                v.order.analysis.frequency_hz == r.frequency_hz && v.action.next_band.as_ref().is_some_and(|n| n.order == r.order)
             });
             let mark = if r.band_mm[0] <= d && d <= r.band_mm[1] { "holds" } else if next { "next" } else { "" };
             s.push_str(&format!(

@@ -67,7 +67,7 @@ pub fn status_of(off_hz: f64, tolerance_hz: f64) -> Status {
 /// The status of a wheel of `diameter_mm` at `speed_kmh` against f1 ± tolerance.
 pub fn status_at(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64, tolerance_hz: f64) -> Status {
     let a = analyse_order(mm_to_m(diameter_mm), kmh_to_m_s(speed_kmh), frequency_hz);
-    status_of(a.detuning_hz().abs(), tolerance_hz)
+    status_of(a.detuning_hz.abs(), tolerance_hz)
 }
 
 /// Where a band of speeds lies against the cruise speed.
@@ -379,7 +379,7 @@ pub struct WheelLife {
 /// The action line at a checked operating point (diameter within the life).
 pub fn action(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64, tolerance_hz: f64, w: WheelLife) -> Action {
     let a = analyse_order(mm_to_m(diameter_mm), kmh_to_m_s(speed_kmh), frequency_hz);
-    let status = status_of(a.detuning_hz().abs(), tolerance_hz);
+    let status = status_of(a.detuning_hz.abs(), tolerance_hz);
     let avoid = avoid_speeds(diameter_mm, speed_kmh, frequency_hz, tolerance_hz);
     let (in_band, next_band) = wear_ahead(diameter_mm, speed_kmh, frequency_hz, tolerance_hz, w.limit_mm);
     let distance = match (&next_band, w.rate_mm_per_100000km) {

@@ -104,7 +104,7 @@ pub fn evaluate_at(w: &WheelInput, frequency_hz: f64, tolerance_hz: f64) -> Whee
         measured_order: w.measured_order,
         measured_level_db: w.measured_level_db,
         // decisions::status_at on the analysis already made.
-        status: status_of(a.detuning_hz().abs(), tolerance_hz),
+        status: status_of(a.detuning_hz.abs(), tolerance_hz),
         band_wear_mm: crate::decisions::band_wear(w.diameter_mm, w.speed_kmh, frequency_hz, tolerance_hz).0,
     }
 }

@@ -635,7 +635,7 @@ pub fn predicted_orders(input: &crate::calculator::CalculatorInput, wheel_diamet
     let r = crate::calculator::calculate(&at)?;
     Ok(r.verdicts
         .iter()
-        .map(|v| PredictedOrder { order: v.order.nearest_order, frequency_hz: v.order.frequency_hz, exact_order: v.order.order, status: v.status })
+        .map(|v| PredictedOrder { order: v.order.analysis.nearest_order, frequency_hz: v.order.analysis.frequency_hz, exact_order: v.order.analysis.order, status: v.status })
         .collect())
 }
 

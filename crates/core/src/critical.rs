@@ -9,6 +9,8 @@
 
 use std::f64::consts::PI;
 
+use serde::{Deserialize, Serialize};
+
 /// Wheel rotation frequency f2 = v / (π D), Hz.
 pub fn rotation_frequency_hz(speed_m_s: f64, diameter_m: f64) -> f64 {
     speed_m_s / (PI * diameter_m)
@@ -19,8 +21,10 @@ pub fn angular_velocity_rad_s(speed_m_s: f64, diameter_m: f64) -> f64 {
     2.0 * speed_m_s / diameter_m
 }
 
-/// Where an operating point sits relative to the integer orders.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Where an operating point sits relative to the integer orders. The application's
+/// order report embeds it as it is (`app::calculator::OrderReport`), with the inputs
+/// in the units people typed beside it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct OrderAnalysis {
     pub frequency_hz: f64,
     pub rotation_frequency_hz: f64,
@@ -31,15 +35,10 @@ pub struct OrderAnalysis {
     pub nearest_order: u32,
     /// m − N, in orders.
     pub detuning_orders: f64,
+    /// f1 − N f2: how far the constant frequency is from the nearest order's passing frequency.
+    pub detuning_hz: f64,
     /// N · f2, the frequency at which an N-lobed polygon excites the wheel, Hz.
     pub passing_frequency_hz: f64,
-}
-
-impl OrderAnalysis {
-    /// f1 − N f2: how far the constant frequency is from the nearest order's passing frequency.
-    pub fn detuning_hz(&self) -> f64 {
-        self.frequency_hz - self.passing_frequency_hz
-    }
 }
 
 /// The polygon order at one operating point (equation 3 with f2 = v / (π D)).
@@ -54,6 +53,7 @@ pub fn analyse_order(diameter_m: f64, speed_m_s: f64, frequency_hz: f64) -> Orde
         order,
         nearest_order: nearest as u32,
         detuning_orders: order - nearest,
+        detuning_hz: frequency_hz - nearest * f2,
         passing_frequency_hz: nearest * f2,
     }
 }

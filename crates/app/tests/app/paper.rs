@@ -163,9 +163,9 @@ fn several_frequencies() {
     assert_eq!(r.verdicts.len(), 2);
     // 300 Hz at 920 mm, 300 km/h: m = 300 / 28.83 = 10.41.
     assert!(
-        (r.verdicts[1].order.order - 10.406).abs() < 0.01,
+        (r.verdicts[1].order.analysis.order - 10.406).abs() < 0.01,
         "{}",
-        r.verdicts[1].order.order
+        r.verdicts[1].order.analysis.order
     );
     // Each f1 lists its own orders on the map: 15-30 at 580 Hz, 8-15 at 300 Hz.
     let orders = |f: f64| r.critical_speeds.iter().filter(|c| c.frequency_hz == f).map(|c| c.order).collect::<Vec<_>>();
