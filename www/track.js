@@ -94,9 +94,8 @@ export function initTrack(wp, calc) {
     st.shapeSvgs = coupled.shapeSvgs;
     st.solveMs = coupled.solveMs;
     if (table3) st.table3 = table3;
-    // The most coupled mode first: the largest smaller share of wheelset and track.
-    const share = (m) => Math.min(m.wheelset_energy_fraction, m.track_energy_fraction);
-    st.selected = st.coupled.modes.reduce((best, m, i, all) => (share(m) > share(all[best]) ? i : best), 0);
+    // The most coupled mode first, as the module chooses it.
+    st.selected = st.coupled.most_coupled;
     st.lastMs = performance.now() - st.started;
     renderCoupled();
     drawShape();

@@ -103,6 +103,10 @@ pub struct CoupledModesReport {
     pub rail_modes_kept: usize,
     pub coordinates: usize,
     pub modes: Vec<CoupledModeRow>,
+    /// The most coupled mode, the one the page shows first: the index in `modes` of the
+    /// mode whose smaller energy share (wheelsets or track) is the largest (the first of
+    /// equals).
+    pub most_coupled: usize,
     /// What the model is and is not (docs/track.md).
     pub basis: String,
 }
@@ -161,6 +165,8 @@ pub fn coupled_modes(model: &RotorModel, track: &TrackModel, input: &CoupledMode
     };
     let c = coupled_system(model, track, input.case, input.diameter_mm)?;
     let modes = c.modes(&rotation, around, input.count)?;
+    let share = |m: &wheel_polygon_core::track::coupled::CoupledMode| m.wheelset_energy_fraction.min(m.track_energy_fraction);
+    let most_coupled = (1..modes.len()).fold(0, |best, i| if share(&modes[i]) > share(&modes[best]) { i } else { best });
     Ok(CoupledModesReport {
         case: input.case,
         rotation: words,
@@ -186,6 +192,7 @@ pub fn coupled_modes(model: &RotorModel, track: &TrackModel, input: &CoupledMode
                 shape: input.shapes.then_some(m.shape),
             })
             .collect(),
+        most_coupled,
         basis: BASIS.into(),
     })
 }

@@ -291,3 +291,18 @@ fn the_coupled_solve_takes_the_calculators_diameter_range() {
     assert!(e.0[0].message.contains("between 300 and 1500 mm"), "{e}");
     assert!(wheel_polygon_core::track::coupled::Coupled::new(&model, &track, Case::Flexible, 0.5 * 0.350).is_ok());
 }
+
+/// The mode the page shows first is chosen by the module (issue 24: no decision in the
+/// page's JavaScript): the largest smaller share of wheelsets and track.
+#[test]
+fn the_report_names_the_most_coupled_mode() {
+    let model = WheelsetParameters::default().model();
+    let input = wheel_polygon_app::track::CoupledModesInput::default();
+    let r = wheel_polygon_app::track::coupled_modes(&model, &TrackModel::default(), &input).unwrap();
+    let share = |i: usize| r.modes[i].wheelset_energy_fraction.min(r.modes[i].track_energy_fraction);
+    assert!(r.modes.len() > 1);
+    for i in 0..r.modes.len() {
+        assert!(share(r.most_coupled) >= share(i), "mode {i} is more coupled than {}", r.most_coupled);
+    }
+    assert!((0..r.most_coupled).all(|i| share(i) < share(r.most_coupled)), "the first of equals");
+}
