@@ -110,27 +110,16 @@ pub fn calibrate_wheelset(
 #[cfg(test)]
 mod file_tests {
     use super::*;
-    use wheel_polygon_core::rotor::{Material, ShaftElement};
 
-    fn tiny() -> RotorModel {
-        RotorModel {
-            name: "t".into(),
-            material: Material { density_kg_m3: 7810.0, youngs_modulus_pa: 2.11e11, poisson_ratio: 0.3 },
-            shear_deformation: true,
-            rotary_inertia: true,
-            gyroscopic: true,
-            shaft: vec![ShaftElement { length_m: 0.5, outer_diameter_m: 0.05, inner_diameter_m: 0.0 }; 2],
-            disks: vec![],
-            supports: vec![],
-            proportional_damping: None,
-            modal_damping: Vec::new(),
-            notes: String::new(),
-        }
+    /// A model file to read and write: the default wheelset's (the core's own tests
+    /// keep a tiny model of their own for its checks).
+    fn model() -> RotorModel {
+        WheelsetParameters::default().model()
     }
 
     #[test]
     fn json_round_trip_and_unknown_fields() {
-        let m = tiny();
+        let m = model();
         assert_eq!(RotorModel::from_json(&m.to_json()).unwrap(), m);
         let bad = m.to_json().replacen("\"name\"", "\"colour\": 1, \"name\"", 1);
         let e = RotorModel::from_json(&bad).unwrap_err();
@@ -142,7 +131,7 @@ mod file_tests {
         // Moved from the core's density test (docs/hardening.md): the reader runs the
         // model's own checks before any solve.
         for density in [1e-300, 0.5, 0.0, -1.0, f64::NAN] {
-            let mut m = tiny();
+            let mut m = model();
             m.material.density_kg_m3 = density;
             assert!(RotorModel::from_json(&m.to_json()).is_err());
         }
