@@ -5,20 +5,19 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
-read -r TARGET OUT_DIR PROFILE < <(python3 - <<'PY'
+read -r TARGET OUT_DIR < <(python3 - <<'PY'
 import tomllib
 b = tomllib.load(open("wasm-pack.toml", "rb"))["build"]
-print(b["target"], b["out-dir"], b["profile"])
+print(b["target"], b["out-dir"])
 PY
 )
-# The module is wasm-pack's own build: the root package is a cdylib alone, so the profile's
-# LTO runs, and wasm-pack runs the pinned wasm-bindgen and wasm-opt on PATH (--mode
-# no-install: nothing is downloaded) with the wasm-opt arguments in Cargo.toml's
-# [package.metadata.wasm-pack.profile.custom] (any --profile NAME). The profile is
-# wasm-pack.toml's: size-optimised, while the native release profile stays fast
-# (docs/architecture.md "Size budget"). --no-pack: the page needs no package.json.
-echo "[build] wasm-pack build --profile $PROFILE --target $TARGET --out-dir $OUT_DIR"
-wasm-pack --quiet build --profile "$PROFILE" --target "$TARGET" --mode no-install --no-pack --out-dir "$OUT_DIR" . -- --locked
+# The module is wasm-pack's own release build: the root package is a cdylib alone, so the
+# profile's LTO runs; Cargo.toml's [profile.release] is size-optimised (the native command line
+# has --profile native); wasm-pack runs the pinned wasm-bindgen and wasm-opt on PATH (--mode
+# no-install: nothing is downloaded) with the arguments in Cargo.toml's
+# [package.metadata.wasm-pack.profile.release]. --no-pack: the page needs no package.json.
+echo "[build] wasm-pack build --release --target $TARGET --out-dir $OUT_DIR"
+wasm-pack --quiet build --release --target "$TARGET" --mode no-install --no-pack --out-dir "$OUT_DIR" . -- --locked
 printf "*" > "$OUT_DIR/.gitignore"
 WASM="$OUT_DIR/wheel_polygon_bg.wasm"
 # gzip -9 of stdin: no file name in the header. (The page test's budget check uses Node's

@@ -61,23 +61,25 @@ fn build_settings_are_present() {
     assert!(tool(&m, "wasm-pack").split('.').count() == 3);
 }
 
-/// scripts/build.sh builds with wasm-pack.toml's [build] profile: a size-optimised
-/// Cargo profile of its own, whose wasm-opt arguments wasm-pack reads from
-/// `[package.metadata.wasm-pack.profile.custom]` (any `--profile NAME`), while the
-/// native release profile stays optimised for speed.
+/// The shipped module is a plain `wasm-pack build --release`: Cargo's release profile is
+/// size-optimised with LTO, wasm-opt's arguments are wasm-pack's release ones, and the
+/// native command line has a speed profile of its own (`--profile native`).
 #[test]
-fn wasm_profile_is_for_size_and_native_release_for_speed() {
-    let m = manifest();
-    let profile = m["build"]["profile"].as_str().expect("build.profile");
+fn release_is_the_shipped_module_and_native_has_a_speed_profile() {
     let cargo: toml::Table = read("Cargo.toml").parse().unwrap();
     let profiles = cargo["profile"].as_table().expect("[profile] in Cargo.toml");
-    assert_eq!(profiles["release"]["opt-level"].as_integer(), Some(3));
-    assert!(!["dev", "release", "profiling"].contains(&profile), "{profile} is one of wasm-pack's own flags");
-    let p = profiles.get(profile).unwrap_or_else(|| panic!("[profile.{profile}] missing in Cargo.toml"));
-    assert_eq!(p["inherits"].as_str(), Some("release"));
-    assert_eq!(p["opt-level"].as_str(), Some("z"));
-    let args = cargo["package"]["metadata"]["wasm-pack"]["profile"]["custom"]["wasm-opt"]
+    assert_eq!(profiles["release"]["opt-level"].as_str(), Some("z"));
+    assert_eq!(profiles["release"]["lto"].as_bool(), Some(true));
+    assert_eq!(profiles["native"]["inherits"].as_str(), Some("release"));
+    assert_eq!(profiles["native"]["opt-level"].as_integer(), Some(3));
+    assert_eq!(profiles["bench"]["opt-level"].as_integer(), Some(3));
+    assert_eq!(cargo["lib"]["crate-type"].as_array().map(|a| a.len()), Some(1), "a cdylib alone, or cargo skips LTO");
+    let args = cargo["package"]["metadata"]["wasm-pack"]["profile"]["release"]["wasm-opt"]
         .as_array()
-        .expect("[package.metadata.wasm-pack.profile.custom] wasm-opt");
+        .expect("[package.metadata.wasm-pack.profile.release] wasm-opt");
     assert!(args.iter().any(|a| a.as_str() == Some("-Oz")), "{args:?}");
+    let build = read("scripts/build.sh");
+    assert!(build.contains("wasm-pack --quiet build --release --target"), "scripts/build.sh is wasm-pack's release build");
+    let line = build.lines().find(|l| l.starts_with("wasm-pack ")).expect("the wasm-pack line");
+    assert!(!line.contains("--profile"), "scripts/build.sh names no other profile: {line}");
 }
