@@ -18,11 +18,17 @@ PY
 # [package.metadata.wasm-pack.profile.release]. --no-pack: the page needs no package.json.
 echo "[build] wasm-pack build --release --target $TARGET --out-dir $OUT_DIR"
 wasm-pack --quiet build --release --target "$TARGET" --mode no-install --no-pack --out-dir "$OUT_DIR" . -- --locked
+# The second module: the same crate with the `full` feature (the solving handles and Worker
+# jobs, the whole API for embedding pages), in the folder's full/ (wasm-pack 0.15.1's
+# --out-name runs wasm-opt on the default name, the first module, so the name stays).
+echo "[build] wasm-pack build --release --target $TARGET --out-dir $OUT_DIR/full -- --features full"
+wasm-pack --quiet build --release --target "$TARGET" --mode no-install --no-pack --out-dir "$OUT_DIR/full" . -- --locked --features full
 printf "*" > "$OUT_DIR/.gitignore"
-WASM="$OUT_DIR/wheel_polygon_bg.wasm"
 # gzip -9 of stdin: no file name in the header. (The page test's budget check uses Node's
-# zlib at level 9, which gives about 1.5 % more for this module.)
-echo "[build] $WASM: $(stat -c %s "$WASM") bytes, $(gzip -9c < "$WASM" | wc -c) bytes gzipped"
+# zlib at level 9, which gives about 1.5 % more for these modules.)
+for WASM in "$OUT_DIR/wheel_polygon_bg.wasm" "$OUT_DIR/full/wheel_polygon_bg.wasm"; do
+  echo "[build] $WASM: $(stat -c %s "$WASM") bytes, $(gzip -9c < "$WASM" | wc -c) bytes gzipped"
+done
 # The docs the page links to, served beside it (www/docs is generated, not in git).
 rm -rf www/docs && mkdir -p www/docs && cp docs/*.md www/docs/
 # The service worker's list: every file the page, its Workers and the docs viewer load,
@@ -30,7 +36,7 @@ rm -rf www/docs && mkdir -p www/docs && cp docs/*.md www/docs/
 python3 - <<'PY'
 import hashlib, json, pathlib
 www = pathlib.Path("www")
-skip = {"sw.js", "pkg/precache.js", "pkg/.gitignore"}
+skip = {"sw.js", "pkg/precache.js", "pkg/.gitignore", "pkg/full/.gitignore"}
 files = sorted(p.relative_to(www).as_posix() for p in www.rglob("*")
                if p.is_file() and not p.name.endswith(".d.ts"))
 files = [f for f in files if f not in skip]

@@ -15,7 +15,7 @@ RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 
 echo "== browser tests (wasm-bindgen-test in headless Chromium)"
 # wasm-bindgen-test-runner finds chromedriver on PATH; timeout so a hung driver cannot stall CI.
-CHROMEDRIVER="$(command -v chromedriver)" timeout 900 wasm-pack test --headless --chrome --mode no-install -- --locked --features extras
+CHROMEDRIVER="$(command -v chromedriver)" timeout 900 wasm-pack test --headless --chrome --mode no-install -- --locked --features full
 
 echo "== release build"
 bash scripts/build.sh

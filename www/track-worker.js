@@ -1,6 +1,6 @@
 // The track worker: the Track section's coupled modes of the wheelsets on the flexible
 // track, off the page's main thread (lib/worker.js posts progress and the result).
-import * as wp from './pkg/wheel_polygon.js';
+import * as wp from './pkg/full/wheel_polygon.js';
 import { serveJobs } from './lib/worker.js';
 
 serveJobs({

@@ -1,7 +1,7 @@
 // The wear worker: the long wheel–track simulations of the predicted-polygons panel,
 // off the page's main thread, with progress (lib/worker.js posts it). The page cancels
 // a run by terminating this worker and starting a fresh one.
-import * as wp from './pkg/wheel_polygon.js';
+import * as wp from './pkg/full/wheel_polygon.js';
 import { serveJobs } from './lib/worker.js';
 
 serveJobs({
@@ -26,7 +26,11 @@ serveJobs({
     try {
       const n = s.len();
       while (s.step()) progress(s.done() / n, `${s.done()} of ${n} speeds`);
-      return { sweep: s.report() };
+      // v_N on the heat map at the model's own constant frequency (standstill).
+      const model = new wp.Wheelset(table);
+      let f1_hz;
+      try { f1_hz = model.constantFrequencyHz(); } finally { model.free(); }
+      return { sweep: s.report(), f1_hz };
     } finally {
       s.free();
     }

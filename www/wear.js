@@ -62,6 +62,7 @@ export function initWear(wp, calc) {
         renderPolygons();
       } else {
         st.sweep = result.sweep;
+        st.sweepF1 = result.f1_hz;
         renderSweep();
       }
       $('wear-status').textContent = `Done in ${fmt(seconds, 1)} s.`;
@@ -100,9 +101,6 @@ export function initWear(wp, calc) {
       const form = readForm();
       const diameter_mm = diameter();
       wp.checkWearForm(form, diameter_mm, true);
-      // v_N on the heat map at the model's own constant frequency (standstill).
-      const model = new wp.Wheelset(table());
-      try { st.sweepF1 = model.constantFrequencyHz(); } finally { model.free(); }
       start('sweep', { table: table(), form, diameter_mm });
     } catch (err) {
       showError(err);

@@ -3,7 +3,7 @@
 // shape, Campbell diagram; counts and chart heights are the module's) off the
 // page's main thread. The module measures text from bundled font metrics and
 // needs no DOM to draw the charts.
-import init, * as wp from './pkg/wheel_polygon.js';
+import init, * as wp from './pkg/full/wheel_polygon.js';
 
 const ready = init();
 

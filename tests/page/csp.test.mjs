@@ -91,9 +91,11 @@ test('time of each chart export in the page', async (t) => {
   await page.waitForFunction(() => window.wheelPolygon?.wheelsetReady === true, null, { timeout: 30000 });
   const times = await page.evaluate(async () => {
     const wp = await import('./pkg/wheel_polygon.js'); // the page's own, initialised instance
+    const full = await import('./pkg/full/wheel_polygon.js'); // the Workers' module
+    await full.default();
     const st = window.wheelPolygon.wheelset;
     // A handle of its own: it keeps the modes and the Campbell diagram it draws.
-    const w = new wp.Wheelset(st.table);
+    const w = new full.Wheelset(st.table);
     const modes = w.modes(300, 920, 12, true);
     const index = modes.modes.findIndex((m) => m.label === 'vertical bending 3');
     w.campbell(920, 200, 380, 37, 10, 15, 30);

@@ -76,6 +76,18 @@ export async function openPage({ base, browser }, query = '', viewport = { width
 }
 
 
+// Loads the full module (pkg/full: the solving handles and Worker jobs, the whole API)
+// into the page as `window.wheelPolygonFull`, beside the page's own module, for tests that
+// call the Workers' exports on the page's thread.
+export async function loadFull(page) {
+  await page.evaluate(async () => {
+    if (window.wheelPolygonFull) return;
+    const m = await import('./pkg/full/wheel_polygon.js');
+    await m.default();
+    window.wheelPolygonFull = m;
+  });
+}
+
 // With the panels open: a measured profile loaded (a 20-lobe wheel), a quick polygon
 // prediction at `speeds`, the Track section's coupled modes and the model editor open,
 // so every panel shows results.

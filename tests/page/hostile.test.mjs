@@ -5,7 +5,7 @@
 // the module must still answer correctly afterwards.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, openPage } from './harness.mjs';
+import { startServer, openPage, loadFull } from './harness.mjs';
 
 let env;
 before(async () => { env = await startServer(); });
@@ -14,15 +14,21 @@ after(async () => { await env?.stop(); });
 test('every export survives hostile values', async () => {
   const { page, context, problems } = await openPage(env, '?open=all');
   await page.waitForFunction(() => window.wheelPolygon?.wheelsetReady === true, null, { timeout: 30000 });
+  await loadFull(page);
   const result = await page.evaluate(() => {
-    const wp = window.wheelPolygon.wasm;
+    // Both modules: the page's own (its main thread) and the full one (its Workers,
+    // embedding pages), which has every export.
+    const pageModule = window.wheelPolygon.wasm;
+    const wp = window.wheelPolygonFull;
     const table = window.wheelPolygon.wheelset.table;
     const big = new Array(1_000_000).fill(1);
     const hostile = [undefined, null, NaN, Infinity, -Infinity, -1, 0, 1e308, 'abc', '', true, {}, [], big,
       { diameter_mm: NaN, speed_kmh: 'fast' }, { shaft: 'x' }, new Float64Array(3)];
     const sane = () => {
-      const r = wp.order(920, 300, 580);
-      if (r.nearest_order !== 20) throw new Error(`order() now answers ${JSON.stringify(r)}`);
+      for (const mod of [pageModule, wp]) {
+        const r = mod.order(920, 300, 580);
+        if (r.nearest_order !== 20) throw new Error(`order() now answers ${JSON.stringify(r)}`);
+      }
       const w = new wp.Wheelset(table);
       const m = w.modes(0, 920, 4, false);
       w.free();
@@ -45,9 +51,9 @@ test('every export survives hostile values', async () => {
       try { sane(); } catch (e) { report.bad.push(`after ${name}(${args}): ${e.message}`); throw e; }
     };
     const label = (v) => (Array.isArray(v) && v.length > 10 ? `[${v.length} entries]` : (() => { try { return JSON.stringify(v) ?? String(v); } catch { return String(v); } })());
-    for (const [name, f] of Object.entries(wp)) {
+    for (const [where, name, f] of [...Object.entries(pageModule).map(([n, f]) => ['page', n, f]), ...Object.entries(wp).map(([n, f]) => ['full', n, f])]) {
       if (typeof f !== 'function' || skip.has(name)) continue;
-      report.functions.push(name);
+      report.functions.push(`${where} ${name}`);
       const k = Math.max(f.length, 1);
       for (const v of hostile) {
         // All arguments hostile, then each one alone hostile with a valid table elsewhere.
@@ -61,11 +67,9 @@ test('every export survives hostile values', async () => {
     }
     for (const v of hostile) {
       judge('new FleetTable', label(v), () => new wp.FleetTable(v, v).free());
-      // The JSON-input constructor is in the module built with the `extras` feature only.
-      if (typeof wp.wearDefaults === 'function') {
-        judge('new WearSweep', label(v), () => new wp.WearSweep(v, v, v).free());
-        judge('new WearSweep', `speeds ${label(v)}`, () => new wp.WearSweep(table, wp.wearDefaults('paper'), v).free());
-      }
+      judge('new FleetTable (page module)', label(v), () => new pageModule.FleetTable(v, v).free());
+      judge('new WearSweep', label(v), () => new wp.WearSweep(v, v, v).free());
+      judge('new WearSweep', `speeds ${label(v)}`, () => new wp.WearSweep(table, wp.wearDefaults('paper'), v).free());
     }
     // The predicted-polygons form: hostile arguments, then each field hostile in a valid form.
     const form = Object.fromEntries(wp.wearFields('feedback').map((f) => [f.key, f.default]));
@@ -82,8 +86,8 @@ test('every export survives hostile values', async () => {
         }
       }
     }
-    // Hostile fields inside otherwise valid inputs (the JSON-input functions: the `extras` build).
-    if (typeof wp.wearPredict === 'function') {
+    // Hostile fields inside otherwise valid inputs (the JSON-input functions).
+    {
       for (const [path, v] of [['revolutions', 1e9], ['bins', -1], ['bins', 1e9], ['max_order', 0], ['distance_km', NaN], ['step_km', 0],
         ['simulation.time_step_s', 0], ['simulation.duration_s', Infinity], ['simulation.eccentricity_m', -1], ['simulation.creep', null],
         ['simulation.speed_kmh', 'fast'], ['law.band_width_m', 0], ['law.form', 'magic'], ['mode', 'both'], ['extra_field', 1]]) {
@@ -98,9 +102,10 @@ test('every export survives hostile values', async () => {
     }
     return report;
   });
-  console.log(`# hostile calls: ${result.calls} (${result.threw} threw a readable Error, ${result.answered} answered) over ${result.functions.length} functions and 4 classes`);
+  console.log(`# hostile calls: ${result.calls} (${result.threw} threw a readable Error, ${result.answered} answered) over ${result.functions.length} functions of the two modules and 4 classes`);
   assert.deepEqual(result.bad, []);
-  assert.ok(result.functions.length >= 30, `${result.functions}`);
+  assert.ok(result.functions.filter((f) => f.startsWith('page ')).length >= 30, `${result.functions}`);
+  assert.ok(result.functions.filter((f) => f.startsWith('full ')).length >= 50, `${result.functions}`);
   assert.deepEqual(problems.filter((p) => !p.startsWith('console warning')), []);
   await context.close();
 });

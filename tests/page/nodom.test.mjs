@@ -13,16 +13,25 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const pkg = path.join(root, 'www', 'pkg');
 let wp;
+let full;
 
 before(async () => {
   assert.equal(typeof globalThis.window, 'undefined');
   assert.equal(typeof globalThis.document, 'undefined');
   // www/pkg has no package.json (wasm-pack --no-pack): import the glue as .mjs so Node
   // does not warn about reparsing it as an ES module.
-  const glue = path.join(mkdtempSync(path.join(os.tmpdir(), 'wp-nodom-')), 'wheel_polygon.mjs');
-  copyFileSync(path.join(pkg, 'wheel_polygon.js'), glue);
-  wp = await import(pathToFileURL(glue).href);
-  wp.initSync({ module: readFileSync(path.join(pkg, 'wheel_polygon_bg.wasm')) });
+  // Both modules: the page's (its main thread's charts) and the full one (the Workers'
+  // handles, which draw the wheelset panel's charts).
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'wp-nodom-'));
+  const load = async (from, name) => {
+    const glue = path.join(dir, name);
+    copyFileSync(path.join(pkg, from, 'wheel_polygon.js'), glue);
+    const m = await import(pathToFileURL(glue).href);
+    m.initSync({ module: readFileSync(path.join(pkg, from, 'wheel_polygon_bg.wasm')) });
+    return m;
+  };
+  wp = await load('.', 'wheel_polygon.mjs');
+  full = await load('full', 'wheel_polygon_full.mjs');
 });
 
 const texts = (svg) => [...svg.matchAll(/<text[^>]*>([^<]*)<\/text>/g)].map((m) => m[1].trim());
@@ -55,12 +64,12 @@ test('every chart export draws under Node, without a DOM', (t) => {
   checkSvg(danger(), ['N=20', '920 mm, 300 km/h', 'Speed (km/h)']);
 
   const table = wp.wheelsetPresets()[0].table;
-  const handle = new wp.Wheelset(table);
+  const handle = new full.Wheelset(table);
   const axle = () => handle.axleSvg(900, 260);
   checkSvg(axle(), ['20 MN/m', 'pinned']);
 
   // The Wheelset handle keeps its last modes and Campbell diagram and draws them.
-  const w = new wp.Wheelset(table);
+  const w = new full.Wheelset(table);
   const modes = w.modes(300, 920, 12, true);
   const index = modes.modes.findIndex((m) => m.label === 'vertical bending 3');
   assert.ok(index >= 0, 'vertical bending 3 among the modes');
@@ -71,7 +80,7 @@ test('every chart export draws under Node, without a DOM', (t) => {
   w.campbell(920, 200, 380, 37, 10, 15, 30);
   const campbell = () => w.campbellSvg(900, 540);
   assert.throws(() => w.modeShapeSvg(99, 800, 440), /index/);
-  assert.throws(() => new wp.Wheelset(table).campbellSvg(900, 540), /campbell\(\)/);
+  assert.throws(() => new full.Wheelset(table).campbellSvg(900, 540), /campbell\(\)/);
   checkSvg(campbell(), ['N=18', '18×', 'vertical bending 3', 'Speed (km/h)', 'Frequency (Hz)']);
 
   const times = {

@@ -35,7 +35,7 @@ test('after one visit the page reloads, answers and predicts polygons with no ne
   assert.equal(cached.names.length, 1);
   assert.match(cached.names[0], /^wheel-polygon-[0-9a-f]{16}$/);
   for (const f of ['index.html', 'main.js', 'wear-worker.js', 'track-worker.js', 'lib/job.js', 'lib/worker.js', 'lib/dom.js', 'wheelset-worker.js', 'pkg/wheel_polygon.js',
-    'pkg/wheel_polygon_bg.wasm', 'style.css', 'manifest.webmanifest', 'icon-192.png', 'docs/wear.md']) {
+    'pkg/wheel_polygon_bg.wasm', 'pkg/full/wheel_polygon.js', 'pkg/full/wheel_polygon_bg.wasm', 'style.css', 'manifest.webmanifest', 'icon-192.png', 'docs/wear.md']) {
     assert.ok(cached.files.includes(f), `${f} is not kept for offline use (kept: ${cached.files.join(', ')})`);
   }
 

@@ -152,10 +152,14 @@ test('exports: tables as CSV, chart as SVG', async () => {
 });
 
 test('measured: release wasm size and full page update time', async () => {
-  const wasm = readFileSync(path.join(www, 'pkg', 'wheel_polygon_bg.wasm'));
-  const gz = gzipSync(wasm, { level: 9 }).length;
-  console.log(`# release wasm: ${wasm.length} bytes, ${gz} bytes gzipped (budget 400000)`);
-  assert.ok(gz <= 400_000, `gzipped wasm ${gz} bytes exceeds 400 KB (400,000 bytes)`);
+  // The page's module (its main thread: the first answer) and the full module (its
+  // Workers and embedding pages), docs/architecture.md "Two modules".
+  for (const [file, budget] of [['wheel_polygon_bg.wasm', 300_000], ['full/wheel_polygon_bg.wasm', 450_000]]) {
+    const wasm = readFileSync(path.join(www, 'pkg', file));
+    const gz = gzipSync(wasm, { level: 9 }).length;
+    console.log(`# release wasm pkg/${file}: ${wasm.length} bytes, ${gz} bytes gzipped (budget ${budget})`);
+    assert.ok(gz <= budget, `gzipped pkg/${file} is ${gz} bytes, over its budget of ${budget} bytes`);
+  }
   const { page, context, problems } = await openPage(env);
   const times = await page.evaluate(async () => {
     const input = document.getElementById('diameter_mm');

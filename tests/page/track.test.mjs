@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { writeFileSync, mkdtempSync } from 'node:fs';
 import path from 'node:path';
 import os from 'node:os';
-import { startServer, openPage, shots } from './harness.mjs';
+import { startServer, openPage, shots, loadFull } from './harness.mjs';
 
 let env;
 before(async () => { env = await startServer(); });
@@ -91,8 +91,9 @@ test('coupled modes, their shapes and Table 3, computed in the Worker', async ()
   // The in-browser time of one coupled solve of the default case: the Worker's own
   // measure, and the same solve on the page's thread (this test's measure only).
   const workerMs = await page.evaluate(() => window.wheelPolygon.track.solveMs);
+  await loadFull(page); // the Worker's module, on the page's thread
   const pageMs = await page.evaluate(() => {
-    const wp = window.wheelPolygon.wasm;
+    const wp = window.wheelPolygonFull;
     const table = window.wheelPolygon.wheelset.table;
     const track = wp.defaultTrackJson();
     // coupledPanel times its own solve (solveMs), apart from drawing the shapes.

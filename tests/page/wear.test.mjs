@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { startServer, openPage, shots } from './harness.mjs';
+import { startServer, openPage, shots, loadFull } from './harness.mjs';
 
 let env;
 before(async () => { env = await startServer(); });
@@ -92,8 +92,9 @@ test('speed sweep heat map in the feedback mode, and the in-browser timings', as
   // one simulated second at 2e-5 s, and the feedback sweep above.
   // One simulated second: a paper-mode prediction at 300 km/h of 29 revolutions
   // (29 × π × 0.92 m / 83.3 m/s = 1.006 s at the form's 2e-5 s step), as the page runs it.
+  await loadFull(page); // the Worker's module, on the page's thread
   const sim = await page.evaluate(() => {
-    const wp = window.wheelPolygon.wasm;
+    const wp = window.wheelPolygonFull;
     const table = window.wheelPolygon.wheelset.table;
     const form = Object.fromEntries(wp.wearFields('paper').map((f) => [f.key, f.default]));
     Object.assign(form, { wear_mode: 'paper', wear_speeds_kmh: '300', wear_revolutions: '29', wear_distance_km: '' });

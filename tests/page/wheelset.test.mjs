@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { writeFileSync, readFileSync, mkdtempSync, mkdirSync } from 'node:fs';
 import path from 'node:path';
 import os from 'node:os';
-import { startServer, openPage, shots } from './harness.mjs';
+import { startServer, openPage, shots, loadFull } from './harness.mjs';
 
 let env;
 before(async () => { env = await startServer(); });
@@ -118,8 +118,9 @@ test('editing, presets, bad values, save and load', async () => {
 test('measured: wheelset modes and a 100-speed Campbell diagram in Chromium', async () => {
   const { page, context, problems } = await openPage(env, '?open=all');
   await ready(page);
+  await loadFull(page); // the Worker's module, on the page's thread
   const t = await page.evaluate(() => {
-    const wp = window.wheelPolygon.wasm;
+    const wp = window.wheelPolygonFull;
     const table = window.wheelPolygon.wheelset.table;
     const time = (fn, n) => { fn(); const t0 = performance.now(); for (let i = 0; i < n; i += 1) fn(); return (performance.now() - t0) / n; };
     // The Wheelset handle, as the page's Worker holds it (the table parsed once).

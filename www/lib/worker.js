@@ -1,6 +1,6 @@
-// The Workers' side of lib/job.js: loads the module once, runs each posted job by its
+// The Workers' side of lib/job.js: loads the full module (pkg/full: the solving jobs) once, runs each posted job by its
 // name and posts its progress, result or error with the job's id.
-import init from '../pkg/wheel_polygon.js';
+import init from '../pkg/full/wheel_polygon.js';
 
 const ready = init();
 

@@ -1,0 +1,155 @@
+//! The calculator's exports: its form and fields, the danger map, the tables as CSV, the
+//! re-profiling planner, one operating point and f1 from field records.
+
+use super::*;
+use wheel_polygon_app::calculator::{self, CalculatorInput};
+use wheel_polygon_app::plot::danger_map;
+#[cfg(feature = "full")]
+use wheel_polygon_app::records::RecordInput;
+
+/// The default calculator input (the paper's wheelset at 300 km/h).
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = defaultInput)]
+pub fn default_input() -> Result<JsValue, JsValue> {
+    to_js(&CalculatorInput::default())
+}
+
+/// Runs the calculator on a typed input object
+/// (`{diameter_mm, speed_kmh, frequencies_hz: [...], …}`; missing fields take defaults).
+/// The calculator form's fields: `[{key, label, hint, unit, default, min, max,
+/// range, optional, integer, choices}]`, in the form's order.
+#[wasm_bindgen(js_name = calculatorFields)]
+pub fn calculator_fields() -> Result<JsValue, JsValue> {
+    to_js(&calculator::fields())
+}
+
+#[cfg(feature = "full")]
+#[wasm_bindgen]
+pub fn calculate(input: JsValue) -> Result<JsValue, JsValue> {
+    reject_unknown_keys(&input, &calculator::FORM_KEYS, "calculator input")?;
+    let input: CalculatorInput = from_js("input", "calculator input", input)?;
+    to_js(&calculator::calculate(&input).map_err(|e| js_error(&e))?)
+}
+
+/// Runs the calculator on the page's form (an object of strings keyed like the URL query).
+#[wasm_bindgen(js_name = calculateForm)]
+pub fn calculate_form(form: JsValue) -> Result<JsValue, JsValue> {
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(|e| js_error(&e))?;
+    to_js(&calculator::calculate(&input).map_err(|e| js_error(&e))?)
+}
+
+/// The danger map for the page's form, as an SVG document.
+#[wasm_bindgen(js_name = dangerMapSvg)]
+pub fn danger_map_svg(form: JsValue, width_px: f64, height_px: f64) -> Result<String, JsValue> {
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(|e| js_error(&e))?;
+    let px = |field: &str, v: f64| -> Result<u32, JsValue> {
+        if v.is_finite() && v >= 0.0 && v <= f64::from(u32::MAX) && v.fract() == 0.0 {
+            Ok(v as u32)
+        } else {
+            Err(js_error(
+                &Error::new(
+                    field,
+                    format!("chart size must be a whole number of pixels, got {v}"),
+                )
+                .into(),
+            ))
+        }
+    };
+    danger_map::danger_map_svg(
+        &input,
+        px("width_px", width_px)?,
+        px("height_px", height_px)?,
+    )
+    .map_err(|e| js_error(&e))
+}
+
+/// The two tables as CSV text: `{critical_speeds_csv, critical_diameters_csv}`.
+#[wasm_bindgen(js_name = tablesCsv)]
+pub fn tables_csv(form: JsValue) -> Result<JsValue, JsValue> {
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(|e| js_error(&e))?;
+    let r = calculator::calculate(&input).map_err(|e| js_error(&e))?;
+    #[derive(Serialize)]
+    struct Csv {
+        critical_speeds_csv: String,
+        critical_diameters_csv: String,
+    }
+    to_js(&Csv {
+        critical_speeds_csv: r.critical_speeds_csv(),
+        critical_diameters_csv: r.critical_diameters_csv(),
+    })
+}
+
+/// The re-profiling planner's fields (as [`calculator_fields`]).
+#[wasm_bindgen(js_name = planFields)]
+pub fn plan_fields() -> Result<JsValue, JsValue> {
+    to_js(&wheel_polygon_app::turning::fields())
+}
+
+fn plan_of(calc_form: JsValue, plan_form: JsValue) -> Result<wheel_polygon_app::turning::PlanReport, JsValue> {
+    let calc = CalculatorInput::from_form(&form_from_js(calc_form)?).map_err(|e| js_error(&e))?;
+    let plan = form_keys_from_js(plan_form, &wheel_polygon_app::turning::FORM_KEYS)?;
+    let input = wheel_polygon_app::turning::PlanInput::from_forms(&calc, &plan).map_err(|e| js_error(&e))?;
+    wheel_polygon_app::turning::plan(&input).map_err(|e| js_error(&e))
+}
+
+/// The re-profiling plan for the calculator's wheel (its form) and the planner's
+/// form: `{candidates, recommended, input, csv}`.
+#[wasm_bindgen(js_name = planTurning)]
+pub fn plan_turning(calc_form: JsValue, plan_form: JsValue) -> Result<JsValue, JsValue> {
+    let r = plan_of(calc_form, plan_form)?;
+    #[derive(Serialize)]
+    struct Out {
+        #[serde(flatten)]
+        report: wheel_polygon_app::turning::PlanReport,
+        csv: String,
+    }
+    to_js(&Out { csv: r.to_csv(), report: r })
+}
+
+/// The planner's chart (clear wear against cut) as an SVG document.
+#[wasm_bindgen(js_name = turningSvg)]
+pub fn turning_svg(calc_form: JsValue, plan_form: JsValue, width_px: u32, height_px: u32) -> Result<String, JsValue> {
+    let r = plan_of(calc_form, plan_form)?;
+    wheel_polygon_app::plot::turning::turning_svg(&r, width_px, height_px).map_err(|e| js_error(&e))
+}
+
+/// The order at one operating point.
+#[wasm_bindgen]
+pub fn order(diameter_mm: f64, speed_kmh: f64, frequency_hz: f64) -> Result<JsValue, JsValue> {
+    to_js(&calculator::order(diameter_mm, speed_kmh, frequency_hz).map_err(|e| js_error(&e))?)
+}
+
+/// f1 estimated from field records given as CSV text or bytes (header `diameter_mm,speed_kmh,order`).
+#[wasm_bindgen(js_name = estimateFrequencyCsv)]
+pub fn estimate_frequency_csv(text: JsValue) -> Result<JsValue, JsValue> {
+    let bytes = file_arg(text)?;
+    let (text, _) = wheel_polygon_app::table::decode("records", "field records", &bytes).map_err(|e| js_error(&e))?;
+    to_js(&calculator::estimate_csv(&text).map_err(|e| js_error(&e))?)
+}
+
+/// f1 estimated from an array of records `[{diameter_mm, speed_kmh, order}, …]`.
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = estimateFrequency)]
+pub fn estimate_frequency(records: JsValue) -> Result<JsValue, JsValue> {
+    if js_sys::Array::is_array(&records) {
+        let arr = js_sys::Array::from(&records);
+        if arr.length() as usize > wheel_polygon_app::table::MAX_ROWS {
+            return Err(js_error(
+                &Error::new(
+                    "records",
+                    format!(
+                        "at most {} field records at once, got {}",
+                        wheel_polygon_app::table::MAX_ROWS,
+                        arr.length()
+                    ),
+                )
+                .into(),
+            ));
+        }
+        for r in arr.iter() {
+            reject_unknown_keys(&r, &["diameter_mm", "speed_kmh", "order"], "a field record")?;
+        }
+    }
+    let records: Vec<RecordInput> = from_js("records", "field records", records)?;
+    to_js(&calculator::estimate(&records).map_err(|e| js_error(&e))?)
+}
