@@ -3,10 +3,10 @@
 //!
 //! Read a CSV of `angle_deg,deviation_um` (or `arc_mm,deviation_um` with the
 //! diameter given), one or more revolutions, rows in any order, extra columns as
-//! further measuring tracks. Each revolution is resampled to a uniform grid
-//! (periodic linear interpolation), the revolutions are averaged, the mean is
-//! removed, and per order n the Fourier coefficient c_n = (1/M) Σ r_k e^(−i n θ_k)
-//! gives the amplitude A_n = 2|c_n| (zero-to-peak), the phase (r = A cos(nθ + φ)),
+//! further measuring tracks. Per order n the Fourier coefficient c_n of each
+//! revolution, c_n = (1/M) Σ r_k e^(−i n θ_k) on evenly spaced samples (the trapezoidal
+//! rule on the samples' own positions when they are uneven), averaged over the
+//! revolutions with the mean removed, gives the amplitude A_n = 2|c_n| (zero-to-peak), the phase (r = A cos(nθ + φ)),
 //! and the level L_n = 20 log10((A_n/√2) / 1 µm) in dB re 1 µm (rms convention;
 //! an amplitude convention reads 3.01 dB higher).
 
@@ -18,11 +18,18 @@ use serde::{Deserialize, Serialize};
 use crate::fields::{text, Field};
 use wheel_polygon_core::error::{Error, Errors};
 pub use wheel_polygon_core::measured::{level_db, BandLevel, OrderLevel, GRID_POINTS, LEVEL_FLOOR_DB, MAX_ORDER};
-use wheel_polygon_core::measured::{bands, resample, OrderAnalyser};
+use wheel_polygon_core::measured::{bands, orders_of_revolutions, resample, OrderAnalyser};
 use wheel_polygon_core::limits::{clip, parse_number, split_list, Limit, DIAMETER_MM};
 use crate::table;
 
 pub const MAX_REVOLUTIONS: usize = 100;
+/// Samples count as evenly spaced when each lies within this fraction of a step of its
+/// place on an even grid: rounding to the precision written (3 decimals of a radian at 720
+/// samples per turn is 5.7 % of a step) passes, a device's uneven spacing does not. A
+/// position error of a tenth of a step moves order n's phase by at most n × 0.1 × 2π/M, so
+/// an order below a quarter of the samples' Nyquist order changes by under 1.2 % even when
+/// every error points one way (docs/measured.md, "Even and uneven samples").
+pub const UNIFORM_TOLERANCE: f64 = 0.1;
 /// Largest radial deviation a profile may hold, µm (±10 mm): ten times the deepest
 /// wheel flat a vehicle keeps running with, far beyond any out-of-roundness, and
 /// small enough that no sum of a profile overflows (docs/inputs.md, "Profile").
@@ -462,25 +469,35 @@ pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f
             })
             .collect()
     };
-    // Uniform samples, the same in every revolution, are used as they are: the DFT
-    // on them is exact. Otherwise periodic linear interpolation onto 0.5°.
+    // Evenly spaced samples, the same places in every revolution, are used as they are:
+    // the DFT on them is exact. "Evenly" within UNIFORM_TOLERANCE of a step, so positions
+    // rounded to the precision written (radians or arc lengths to a few decimals, an
+    // encoder's angles to 4 decimals) count as even. Otherwise each revolution's orders come
+    // from its samples as they are (`coefficients_of_samples`), never from a grid they were
+    // interpolated onto: a coarser grid would fold roughness above its Nyquist order onto
+    // the polygon orders.
     let first = rev_samples(0);
     let uniform = first.iter().all(|s| s.len() == first[0].len()) && first.iter().all(|s| {
         let n = s.len() as f64;
-        s.iter().enumerate().all(|(i, p)| (p.0 - first[0][0].0 - 360.0 * i as f64 / n).abs() < 1e-6)
-            && (s[0].0 - first[0][0].0).abs() < 1e-9
+        let tol = UNIFORM_TOLERANCE * 360.0 / n;
+        s.iter().enumerate().all(|(i, p)| (p.0 - first[0][0].0 - 360.0 * i as f64 / n).abs() <= tol)
     });
     let (points, offset) = if uniform { (first[0].len(), first[0][0].0) } else { (GRID_POINTS, 0.0) };
     if uniform {
         notes.push(format!("samples are uniform ({points} per revolution): used as they are, no resampling"));
     } else {
-        notes.push(format!("samples resampled by linear interpolation onto {GRID_POINTS} points per revolution"));
+        notes.push(format!(
+            "samples are unevenly spaced: each order from the samples at their own positions (trapezoidal rule); the plotted profile is interpolated onto {GRID_POINTS} points per revolution"
+        ));
     }
     let analyser = OrderAnalyser::new(points);
     let mut tracks = Vec::new();
     for (t, name) in profile.tracks.iter().enumerate() {
         let mut avg = vec![0.0; points];
-        for mut s in rev_samples(t) {
+        let revolutions = rev_samples(t);
+        // The orders of uneven samples: each revolution's coefficients, averaged.
+        let uneven = if uniform { Vec::new() } else { orders_of_revolutions(&revolutions, MAX_ORDER, diameter_mm) };
+        for mut s in revolutions {
             let grid = if uniform { s.iter().map(|p| p.1).collect() } else { resample(&mut s) };
             for (g, v) in avg.iter_mut().zip(grid) {
                 *g += v / revs as f64;
@@ -490,7 +507,11 @@ pub fn spectrum(profile: &MeasuredProfile, max_order: u32, diameter_mm: Option<f
         for v in avg.iter_mut() {
             *v -= mean;
         }
-        let all = analyser.orders(&avg, u32::MAX, offset, diameter_mm);
+        let all = if uniform {
+            analyser.orders(&avg, u32::MAX, offset, diameter_mm)
+        } else {
+            uneven
+        };
         let runout = avg.iter().copied().fold(f64::NEG_INFINITY, f64::max) - avg.iter().copied().fold(f64::INFINITY, f64::min);
         tracks.push(TrackSpectrum {
             track: name.clone(),

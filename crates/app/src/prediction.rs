@@ -388,6 +388,17 @@ impl WearInput {
             notes.push(format!("the wheels left the rail in {losses} time steps (contact force clipped to zero)"));
         }
         let first = wheels[0].clone();
+        // The headline is never from a step outside the linear model (issue 25): when the
+        // loop left it, the last step within it.
+        let (dominant_order, dominant_amplitude_um, dominant_at_km) = match growth.iter().rev().find(|g| g.within_model) {
+            Some(g) if growth.iter().any(|g| !g.within_model) => (g.dominant_order, g.dominant_amplitude_um, g.distance_km),
+            _ => (first.dominant_order, first.dominant_amplitude_um, distance_km),
+        };
+        if dominant_at_km != distance_km {
+            notes.push(format!(
+                "the dominant order and amplitude reported (order {dominant_order}, {dominant_amplitude_um:.3e} µm) are the last step within the model, at {dominant_at_km} km; the profile and orders are the run's end"
+            ));
+        }
         WearReport {
             speed_kmh: self.simulation.speed_kmh,
             diameter_mm: d_mm,
@@ -395,8 +406,9 @@ impl WearInput {
             mode: p.mode,
             engine: p.engine,
             law: describe_law(&self.law),
-            dominant_order: first.dominant_order,
-            dominant_amplitude_um: first.dominant_amplitude_um,
+            dominant_order,
+            dominant_amplitude_um,
+            dominant_at_km,
             orders: first.orders,
             profile_um: first.profile_um,
             wheels,
@@ -518,9 +530,16 @@ pub struct WearReport {
     /// The engine that ran (the time domain in paper mode).
     pub engine: Engine,
     pub law: String,
-    /// First wheel (the command line's contract).
+    /// First wheel (the command line's contract): the dominant order and its amplitude at
+    /// `dominant_at_km`, the end of the run, or the last step within the linear model
+    /// when the loop left it (a step outside the model is not a prediction).
     pub dominant_order: u32,
     pub dominant_amplitude_um: f64,
+    /// The distance the headline (`dominant_order`, `dominant_amplitude_um`) refers to, km.
+    #[serde(default)]
+    pub dominant_at_km: f64,
+    /// The first wheel's orders and profile at the end of the run (past the model when
+    /// the loop left it: the growth steps say where).
     pub orders: Vec<OrderLevel>,
     pub profile_um: Vec<f64>,
     pub wheels: Vec<WheelWear>,

@@ -47,8 +47,9 @@ pub struct SweepReport {
     pub notes: Vec<String>,
     /// Feedback: whether each speed's profile stayed inside the linear model over
     /// the whole distance (false: the loop stopped at the model's limit, and that
-    /// speed's amplitudes are those at `distance_run_km`, not a prediction at
-    /// `distance_km`). Always true in paper mode.
+    /// speed's dominant order and amplitudes are those of the last step within the
+    /// model, before `distance_run_km`, not a prediction at `distance_km`). Always true
+    /// in paper mode.
     #[serde(default)]
     pub within_model: Vec<bool>,
     /// Distance each speed's loop ran, km.
@@ -203,7 +204,10 @@ impl Sweep {
         let r = crate::prediction::predict_planned(&self.model, &w, &self.plan, &mut |_| true)?;
         self.report.dominant_order.push(r.dominant_order);
         self.report.dominant_amplitude_um.push(r.dominant_amplitude_um);
-        self.report.amplitudes_um.push(r.orders.iter().map(|o| o.amplitude_um).collect());
+        // The heat map at the headline's step: the last within the linear model when the
+        // loop left it (a step outside the model is not a prediction).
+        let headline = r.growth.iter().rev().find(|g| g.within_model && g.distance_km == r.dominant_at_km && r.dominant_at_km != r.distance_km);
+        self.report.amplitudes_um.push(headline.map(|g| g.amplitudes_um.clone()).unwrap_or_else(|| r.orders.iter().map(|o| o.amplitude_um).collect()));
         self.report.distance_km = self.input.wear.distance_km.unwrap_or(r.distance_km).max(r.distance_km);
         self.report.within_model.push(r.growth.iter().all(|g| g.within_model));
         self.report.distance_run_km.push(r.distance_km);
@@ -213,6 +217,10 @@ impl Sweep {
         for n in r.notes.into_iter() {
             // Notes that hold at every speed once, the others with their speed.
             let general = n.starts_with("frequency-domain growth") || n.starts_with("Δr =");
+            // `within_model` and `distance_run_km` say per speed where the headline is from.
+            if n.starts_with("the dominant order and amplitude reported") {
+                continue;
+            }
             let note = if general { n } else { format!("{v:.1} km/h: {n}") };
             if self.report.notes.len() < 20 && !self.report.notes.contains(&note) {
                 self.report.notes.push(note);

@@ -112,8 +112,8 @@ pub struct ModesReport {
     pub degrees_of_freedom: usize,
     pub modes: Vec<ModeRow>,
     /// Where the constant-frequency mode's frequency comes from, in words: for the
-    /// default wheelset, calibrated to the paper's measured constant frequency (not a
-    /// prediction of the model); for any other model, as the model computes it.
+    /// default wheelset, calibrated to the paper's beam-model value of it (581.6 Hz, its
+    /// Figure 8; not a prediction of this model); for any other model, as the model computes it.
     #[serde(default)]
     pub constant_frequency_basis: String,
 }
@@ -129,9 +129,10 @@ pub fn constant_frequency_basis(model: &RotorModel) -> String {
             wheel_polygon_core::rotor::calibration::mode_frequency(&paper, "vertical bending 3").map(|f| format!("{f:.1} Hz")).unwrap_or_else(|_| "—".into())
         });
         format!(
-            "The default wheelset's vertical bending 3 is calibrated to the paper's measured constant frequency (581.6 Hz at standstill): \
+            "The default wheelset's vertical bending 3 is calibrated to the paper's beam-model constant frequency (581.6 Hz at standstill, its Figure 8; \
+             the paper measured 575.6–580.1 Hz on the line and found 579.56 Hz in its transient run): \
              the wheel-seat hub section's outer diameter ({:.1} mm) was chosen to put it there; without that stiffening the model gives {without}. \
-             It is field data carried by the model, not the model's prediction: for another wheelset, calibrate to its own measured frequency.",
+             It is the paper's value carried by the model, not the model's prediction: for another wheelset, calibrate to its own measured frequency.",
             default.hub_outer_diameter_m * 1e3
         )
     } else {

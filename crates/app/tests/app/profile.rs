@@ -125,3 +125,88 @@ fn a_closing_point_at_360_degrees_belongs_to_the_first_revolution() {
     assert!(s.notes.iter().any(|n| n.contains("closes revolution 1")));
     assert!((s.orders[4].amplitude_um - 3.0).abs() < 1e-9);
 }
+
+/// Issue 25, "a spectrum that cannot invent polygons": a 920 mm wheel measured at 4096
+/// samples per turn with 4 mm-wavelength roughness (orders 718–726, 5 µm in all) and,
+/// when `polygon_um` > 0, a 23-lobe polygon of that amplitude; `revolutions` turns, the
+/// positions written in `unit` to `decimals` places, `jitter` (a fraction of a step) moving
+/// each sample off its even place before it is written.
+fn rough_profile(polygon_um: f64, revolutions: usize, unit: &str, decimals: usize, jitter: f64) -> String {
+    let d = 920.0;
+    let k = 4096;
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let rows: Vec<String> = (0..k * revolutions)
+        .map(|i| {
+            let deg = 360.0 * (i as f64 + jitter * (rng.next() - 0.5)) / k as f64;
+            let th = deg.to_radians();
+            let rough: f64 = (718..=726).map(|n| 5.0 / 9.0 * (f64::from(n) * th + 0.7 * f64::from(n)).cos()).sum();
+            let r = polygon_um * (23.0 * th + 0.4).cos() + rough;
+            let pos = match unit {
+                "angle_deg" => deg,
+                "angle_rad" => th,
+                _ => th / (2.0 * PI) * PI * d, // arc_mm
+            };
+            format!("{pos:.decimals$},{r:.4}")
+        })
+        .collect();
+    format!("{unit},deviation_um\n{}\n", rows.join("\n"))
+}
+
+#[test]
+fn roughness_alone_shows_no_polygon_however_the_positions_are_written() {
+    for (unit, decimals, jitter) in [("angle_deg", 4, 0.0), ("angle_deg", 6, 0.6), ("angle_rad", 5, 0.0), ("arc_mm", 2, 0.0), ("arc_mm", 4, 0.3)] {
+        let p = parse_csv(rough_profile(0.0, 1, unit, decimals, jitter), Some(920.0)).unwrap();
+        let s = spectrum(&p, 60, Some(920.0)).unwrap();
+        let worst = s.orders.iter().map(|o| o.amplitude_um).fold(0.0, f64::max);
+        assert!(worst < 0.2, "{unit} to {decimals} places, jitter {jitter}: order up to 60 shows {worst} µm ({:?})", s.notes);
+    }
+}
+
+#[test]
+fn a_30_um_polygon_under_roughness_reads_30_um_within_1_um() {
+    for revolutions in [1, 3] {
+        for (unit, decimals, jitter) in [("angle_deg", 4, 0.0), ("angle_deg", 6, 0.6), ("angle_rad", 4, 0.0), ("angle_rad", 6, 0.4), ("arc_mm", 2, 0.0)] {
+            let p = parse_csv(rough_profile(30.0, revolutions, unit, decimals, jitter), Some(920.0)).unwrap();
+            let s = spectrum(&p, 60, Some(920.0)).unwrap();
+            let o23 = s.orders[22].amplitude_um;
+            assert!((o23 - 30.0).abs() < 1.0, "{revolutions} turns, {unit} to {decimals} places, jitter {jitter}: order 23 reads {o23} µm");
+            let worst = s.orders.iter().filter(|o| o.order != 23).map(|o| o.amplitude_um).fold(0.0, f64::max);
+            assert!(worst < 0.3, "{unit}: another order shows {worst} µm");
+        }
+    }
+}
+
+/// Evenly spaced samples written in radians to 3 decimals (720 per turn: the rounding is
+/// up to 5.7 % of a step) count as uniform, and order 60 is not attenuated.
+#[test]
+fn evenly_spaced_positions_rounded_as_written_count_as_uniform() {
+    let rows: Vec<String> = (0..720)
+        .map(|k| {
+            let th = 2.0 * PI * k as f64 / 720.0;
+            format!("{th:.3},{:.5}", 10.0 * (60.0 * th).cos() + 4.0 * (7.0 * th).sin())
+        })
+        .collect();
+    let s = spectrum(&parse_csv(format!("angle_rad,deviation_um\n{}\n", rows.join("\n")), None).unwrap(), 60, None).unwrap();
+    assert!(s.notes.iter().any(|n| n.contains("uniform (720 per revolution)")), "{:?}", s.notes);
+    assert!((s.orders[59].amplitude_um - 10.0).abs() < 0.05, "order 60: {}", s.orders[59].amplitude_um);
+    assert!((s.orders[6].amplitude_um - 4.0).abs() < 0.02, "order 7: {}", s.orders[6].amplitude_um);
+}
+
+/// The worst case of the old reader: 5 µm of roughness at order 697 (4.1 mm on a 920 mm
+/// wheel) folds onto order 720 − 697 = 23 of a 720-point grid, the calculator's 23 lobes at
+/// 262 km/h: it read as a 4.5 µm polygon. Evenly spaced (angles to 4 decimals) and jittered
+/// samples now show nothing there.
+#[test]
+fn roughness_at_720_minus_23_is_not_read_as_23_lobes() {
+    for jitter in [0.0, 0.5] {
+        let mut rng = Rng(7);
+        let rows: Vec<String> = (0..4096)
+            .map(|i| {
+                let deg = 360.0 * (i as f64 + jitter * (rng.next() - 0.5)) / 4096.0;
+                format!("{deg:.4},{:.4}", 5.0 * (697.0 * deg.to_radians() + 1.0).cos())
+            })
+            .collect();
+        let s = spectrum(&parse_csv(format!("angle_deg,deviation_um\n{}\n", rows.join("\n")), None).unwrap(), 60, Some(920.0)).unwrap();
+        assert!(s.orders[22].amplitude_um < 0.05, "jitter {jitter}: order 23 reads {} µm", s.orders[22].amplitude_um);
+    }
+}

@@ -237,6 +237,18 @@ fn energy_fractions_split_the_kinetic_energy_between_wheelsets_and_rails() {
     let n = labels.len();
     labels.dedup();
     assert_eq!(labels.len(), n);
+    // A repeated composition is ranked from 2 ("X", "X (2)", "X (3)" …) after the mode it repeats.
+    let ranked: Vec<(usize, &str, u32)> = modes
+        .iter()
+        .enumerate()
+        .filter_map(|(i, m)| m.label.rsplit_once(" (").and_then(|(b, r)| r.strip_suffix(')')?.parse().ok().map(|r| (i, b, r))))
+        .collect();
+    assert!(!ranked.is_empty(), "no repeated composition among {n} modes: the test needs one");
+    for (i, base, r) in ranked {
+        assert!(r >= 2, "{base} ranked {r}");
+        let earlier = modes[..i].iter().filter(|m| m.label == base || m.label.starts_with(&format!("{base} ("))).count();
+        assert_eq!(earlier as u32, r - 1, "{base} ({r})");
+    }
 }
 
 #[test]

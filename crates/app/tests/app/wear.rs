@@ -97,10 +97,19 @@ fn figure_7_in_the_feedback_mode_and_where_it_departs() {
     print(&r);
     let initial_um = 1.0 * std::f64::consts::SQRT_2; // 0 dB rms per order
     for n in [18, 23] {
-        let (a, i) = peak_near(&r, critical_kmh(0.92, f1, n));
-        assert_eq!(r.dominant_order[i], n);
+        // Order N dominates at the grid's speed next to v_N. (Until issue 25 the test took the
+        // largest headline within ±2 % of v_N; the headline is now the last step within the
+        // linear model, so a fast-growing order that leaves the model after 10,000 km shows
+        // less than a slow one that stays in it for 50,000 km: amplitudes at different
+        // distances are not compared any more.)
+        let v_n = critical_kmh(0.92, f1, n);
+        let i = (0..r.speeds_kmh.len())
+            .filter(|&k| (r.speeds_kmh[k] - v_n).abs() <= 1.0)
+            .find(|&k| r.dominant_order[k] == n)
+            .unwrap_or_else(|| panic!("order {n} dominates at no speed within 1 km/h of v_N = {v_n:.2} km/h"));
+        let a = r.dominant_amplitude_um[i];
         // It grows until the linear model's limit stops the loop (vibration creepage
-        // above the mean creepage, 20 to 30 µm here, well before 50,000 km).
+        // above the mean creepage, well before 50,000 km).
         assert!(a > 10.0 * initial_um, "order {n} grows at its critical speed: {a:e} µm");
         // Within ±2 % of v_N, the band in which order N dominates is at most 2 km/h wide.
         let v_n = critical_kmh(0.92, f1, n);
@@ -319,4 +328,44 @@ fn wear_inputs_are_checked() {
     let mut bad = WearInput::paper();
     bad.revolutions = 100_000;
     assert!(predict(&m, &bad).unwrap_err().to_string().contains("400"));
+}
+
+/// Issue 25: at 336 km/h the feedback loop leaves the linear model after 10,000 km
+/// (the vibration creepage 3.9 times the mean at 15,000 km); the headline was that
+/// step's 122.7 µm. It is now the last step within the model, and says where it is.
+#[test]
+fn the_headline_is_never_from_a_step_outside_the_model() {
+    let wear = WearInput { engine: Engine::Frequency, simulation: SimulationInput { speed_kmh: 336.0, ..WearInput::feedback().simulation }, ..WearInput::feedback() };
+    let r = predict(&model(), &wear).unwrap();
+    let outside = r.growth.iter().position(|g| !g.within_model).expect("this run leaves the linear model");
+    assert!(outside > 0);
+    let last = &r.growth[outside - 1];
+    assert_eq!((r.dominant_order, r.dominant_amplitude_um, r.dominant_at_km), (last.dominant_order, last.dominant_amplitude_um, last.distance_km));
+    assert!(r.dominant_amplitude_um < r.growth[outside].dominant_amplitude_um);
+    assert!(r.notes.iter().any(|n| n.contains("last step within the model")), "{:?}", r.notes);
+    // Within the model to the end, the headline is the end of the run.
+    let short = WearInput { distance_km: Some(5_000.0), step_km: 5_000.0, ..wear };
+    let r = predict(&model(), &short).unwrap();
+    assert!(r.growth.iter().all(|g| g.within_model));
+    assert_eq!((r.dominant_amplitude_um, r.dominant_at_km), (r.wheels[0].dominant_amplitude_um, r.distance_km));
+}
+
+/// Both engines search the dominant order from `dominant_min_order` up, in every growth
+/// step (issue 25: the frequency engine's search was left untested).
+#[test]
+fn every_growth_step_searches_the_dominant_order_from_the_lowest_order_asked() {
+    for min in [2, 30] {
+        let wear = WearInput { engine: Engine::Frequency, dominant_min_order: min, ..WearInput::feedback() };
+        let r = predict(&model(), &wear).unwrap();
+        for g in &r.growth {
+            let (n, a) = g.amplitudes_um.iter().enumerate().skip(min as usize - 1).fold((0, f64::MIN), |b, (i, &a)| if a > b.1 { (i as u32 + 1, a) } else { b });
+            assert_eq!((g.dominant_order, g.dominant_amplitude_um), (n, a), "min {min}, {} km", g.distance_km);
+        }
+        // Orders below the lowest asked are larger at the start (the run-out orders):
+        // the search must skip them.
+        let g0 = &r.growth[0];
+        if min == 30 {
+            assert!(g0.amplitudes_um[..29].iter().any(|&x| x > g0.dominant_amplitude_um), "{:?}", &g0.amplitudes_um[..29]);
+        }
+    }
 }

@@ -270,3 +270,13 @@ fn the_unbalance_is_the_whole_wheel_mass_times_e_omega_squared() {
     // would be 18 % off.
     assert!(worst < 1e-12, "{worst:e}");
 }
+
+/// Issue 25: 581.6 Hz is the paper's beam-model value (its Figure 8), not a measurement;
+/// the paper measured 575.6–580.1 Hz (its Table 1) and 579.56 Hz in its transient run.
+#[test]
+fn the_constant_frequency_basis_names_581_6_hz_as_the_papers_model_value() {
+    let text = wheel_polygon_app::wheelset::constant_frequency_basis(&wheel_polygon_core::rotor::wheelset::WheelsetParameters::default().model());
+    assert!(text.contains("beam-model constant frequency (581.6 Hz"), "{text}");
+    assert!(text.contains("575.6–580.1 Hz") && text.contains("579.56 Hz"), "{text}");
+    assert!(!text.contains("measured constant frequency (581.6"), "{text}");
+}

@@ -535,3 +535,29 @@ impl Coupled {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotor::wheelset::WheelsetParameters;
+
+    /// Each column of `rigid_motions` moves the wheelset as a rigid body (bounce, roll,
+    /// lateral, yaw): the beam's elastic forces K t vanish for the model without supports.
+    #[test]
+    fn the_rigid_motions_strain_nothing() {
+        let mut m = WheelsetParameters::default().model();
+        m.supports.clear();
+        let asm = assemble(&m).unwrap();
+        let t = rigid_motions(&asm);
+        let k = &asm.stiffness;
+        for c in 0..4 {
+            let col = t.column(c);
+            let f = k * col;
+            assert!(col.norm() > 1.0, "column {c} is empty");
+            assert!(f.norm() < 1e-6 * k.norm() * col.norm(), "column {c}: |K t| = {:e}", f.norm());
+        }
+        // Bounce and lateral are unit translations; roll and yaw unit rotations.
+        assert!((t[(V, 0)] - 1.0).abs() < 1e-15 && (t[(ALPHA, 1)] - 1.0).abs() < 1e-15);
+        assert!((t[(U, 2)] - 1.0).abs() < 1e-15 && (t[(BETA, 3)] - 1.0).abs() < 1e-15);
+    }
+}
