@@ -27,7 +27,9 @@ test('modes, shape and Campbell diagram of the default wheelset', async () => {
   assert.ok(b3.every((f) => f > 575 && f < 590), `${b3}`);
   // Issue 14: the constant frequency is shown as calibrated to field data, with the calibration.
   const basis = await page.textContent('#f1-basis');
-  assert.match(basis, /calibrated to the paper's measured constant frequency/);
+  // Issue 25: 581.6 Hz is the paper's beam-model value (its Figure 8), not a measurement.
+  assert.match(basis, /calibrated to the paper's beam-model constant frequency \(581\.6 Hz/);
+  assert.match(basis, /575\.6–580\.1 Hz/);
   assert.match(basis, /295\.4 mm/);
   assert.match(basis, /469\.3 Hz/);
   const labels = await page.$$eval('#campbell svg text', (ts) => ts.map((t) => t.textContent.trim()));

@@ -142,7 +142,9 @@ mod file_tests {
         // Moved from the core's tests of the error kinds and of the undamped mode's +0.
         let j = serde_json::to_value(Error::limit("x", "m")).unwrap();
         assert_eq!(j["kind"], "limit_exceeded");
-        let asm = wheel_polygon_core::rotor::assemble(&WheelsetParameters { ..WheelsetParameters::default() }.model()).unwrap();
+        // The paper's undamped wheelset (structural damping 0: the default damps every mode).
+        let undamped_model = wheel_polygon_core::rotor::RotorModel { structural_damping_ratio: 0.0, ..WheelsetParameters::default().model() };
+        let asm = wheel_polygon_core::rotor::assemble(&undamped_model).unwrap();
         let modes = wheel_polygon_core::rotor::modal::ModalSolver::new(&asm).unwrap().modes(0.0, 6, wheel_polygon_core::rotor::modal::Solver::Full).unwrap();
         let undamped: Vec<_> = modes.iter().filter(|m| m.damping_ratio == 0.0).collect();
         assert!(!undamped.is_empty(), "the default wheelset has an undamped mode at standstill");

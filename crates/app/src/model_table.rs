@@ -63,8 +63,20 @@ pub struct ModelTable {
     /// Damping of chosen modes, carried through the table as the model file has it.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub modal_damping: Vec<wheel_polygon_core::rotor::model::ModalDamping>,
+    /// The structural damping ratio of each mode, carried as the model file has it (a
+    /// table without it takes the paper's 0, as a model file does).
+    #[serde(default = "structural_default", skip_serializing_if = "is_structural_default")]
+    pub structural_damping_ratio: f64,
     #[serde(default)]
     pub notes: String,
+}
+
+fn structural_default() -> f64 {
+    wheel_polygon_core::rotor::model::PAPER_STRUCTURAL_DAMPING_RATIO
+}
+
+fn is_structural_default(z: &f64) -> bool {
+    *z == structural_default()
 }
 
 /// Column headings with units, for each table, in the order of the fields.
@@ -129,6 +141,7 @@ impl ModelTable {
                 .collect(),
             proportional_damping: m.proportional_damping,
             modal_damping: m.modal_damping.clone(),
+            structural_damping_ratio: m.structural_damping_ratio,
             notes: m.notes.clone(),
         }
     }
@@ -185,6 +198,7 @@ impl ModelTable {
                 .collect(),
             proportional_damping: self.proportional_damping,
             modal_damping: self.modal_damping.clone(),
+            structural_damping_ratio: self.structural_damping_ratio,
             notes: self.notes.clone(),
         };
         m.validate().map_err(in_table_terms)?;

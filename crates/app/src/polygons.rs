@@ -9,6 +9,7 @@
 
 use std::collections::BTreeMap;
 
+use wheel_polygon_core::limits::number_text;
 use serde::Serialize;
 
 use super::fields::{text, Choice, Field};
@@ -313,6 +314,9 @@ pub struct PolygonRow {
     /// level, km; none in paper mode.
     pub fastest_order: Option<u32>,
     pub fastest_growth_db_per_10000km: Option<f64>,
+    /// Its growth with every mode's structural damping at the low and high end of the
+    /// published range (the report's `damping_range`), dB per 10,000 km.
+    pub fastest_growth_db_per_10000km_damping_range: Option<[f64; 2]>,
     pub distance_to_alarm_km: Option<f64>,
     /// False when the profile left the linear model (the amplitudes are then not a prediction).
     pub within_model: bool,
@@ -410,7 +414,7 @@ impl Polygons {
         let (i, n) = (self.done() as f64, self.len() as f64);
         let mut w = self.form.wear.clone();
         w.simulation.speed_kmh = v;
-        let r = super::prediction::predict_planned(&self.model, &w, &self.plan, &mut |f| progress((i + 0.8 * f) / n)).map_err(in_form_terms)?;
+        let r = super::prediction::predict_planned(&self.model, &w, &self.plan, &mut |f| progress((i + 0.8 * f) / n), true).map_err(in_form_terms)?;
         let mut t = super::transient::transient_report_planned(&self.model, &self.form.spectrum_run(v), &self.plan, &TRANSIENT_BUDGET)
             .map_err(in_form_terms)?;
         // Histories only for the first speed: they are large (one row per time step).
@@ -453,9 +457,13 @@ impl Polygons {
                     .max_by(|a, b| a.growth_db_per_10000km.total_cmp(&b.growth_db_per_10000km));
                 let plan = match fastest {
                     Some(o) if o.growth_db_per_10000km > 0.0 => format!(
-                        "Fastest growth: order {} at {} dB per 10,000 km{}.",
+                        "Fastest growth: order {} at {} dB per 10,000 km{}{}.",
                         o.order,
                         short(o.growth_db_per_10000km),
+                        match (o.growth_db_per_10000km_damping_range, r.damping_range) {
+                            (Some([lo, hi]), Some([zl, zh])) => format!(" ({} with {} % structural damping, {} with {} %)", short(lo), number_text(zl * 100.0), short(hi), number_text(zh * 100.0)),
+                            _ => String::new(),
+                        },
                         o.distance_to_alarm_km.map(|d| format!(", {} km from {} dB to the {} dB alarm", short(d), short(o.initial_level_db), short(r.alarm_level_db))).unwrap_or_default()
                     ),
                     Some(_) => "No order grows at this speed.".to_string(),
@@ -476,6 +484,7 @@ impl Polygons {
                     mean_wear_um: r.wheels.first().map_or(0.0, |w| w.mean_wear_um),
                     fastest_order: fastest.map(|o| o.order),
                     fastest_growth_db_per_10000km: fastest.map(|o| o.growth_db_per_10000km),
+                    fastest_growth_db_per_10000km_damping_range: fastest.and_then(|o| o.growth_db_per_10000km_damping_range),
                     distance_to_alarm_km: fastest.and_then(|o| o.distance_to_alarm_km),
                     within_model,
                     notes: notes.join(" "),
@@ -646,6 +655,27 @@ mod tests {
         assert!(r.rows[0].caption.starts_with("v = 262 km/h · f1/f2 = "), "{}", r.rows[0].caption);
         assert!(r.runs[0].csv.len() > 1000 && r.runs[1].csv.is_empty(), "histories for the first speed only");
         assert!(r.summary.starts_with("Paper mode: "), "{}", r.summary);
+    }
+
+    /// Issue 25: in feedback mode each speed's row gives the fastest order's growth with the
+    /// structural damping's range too, as the report has it, and says so in its notes.
+    #[test]
+    fn feedback_rows_carry_the_damping_range_of_the_fastest_growth() {
+        let model = wheel_polygon_core::rotor::wheelset::WheelsetParameters::default().model();
+        let mut f = form(Evolution::Feedback);
+        f.insert("wear_speeds_kmh".into(), "263".into());
+        f.insert("wear_engine".into(), "frequency".into());
+        f.insert("wear_distance_km".into(), "5000".into());
+        let read = WearForm::read(&f, 920.0).unwrap();
+        let mut job = Polygons::new(&model, read).unwrap();
+        while job.step(&mut |_| true).unwrap() {}
+        let r = job.report().unwrap();
+        let row = &r.rows[0];
+        let order = row.fastest_order.unwrap();
+        let og = &r.reports[0].order_growth[order as usize - 1];
+        assert_eq!(row.fastest_growth_db_per_10000km_damping_range, og.growth_db_per_10000km_damping_range);
+        let [lo, hi] = og.growth_db_per_10000km_damping_range.unwrap();
+        assert!(row.notes.contains(&format!("({} with 0.1 % structural damping, {} with 2 %)", short(lo), short(hi))), "{}", row.notes);
     }
 
     #[test]

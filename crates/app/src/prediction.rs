@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 use crate::transient::SimulationInput;
 use wheel_polygon_core::error::{Error, Errors};
 use wheel_polygon_core::measured::{wavelength_mm, OrderLevel};
+use wheel_polygon_core::rotor::model::{PAPER_STRUCTURAL_DAMPING_RATIO, STRUCTURAL_DAMPING_RANGE};
 use wheel_polygon_core::rotor::RotorModel;
 use wheel_polygon_core::units::{km_to_m, m_to_km};
 use wheel_polygon_core::wear::{self, Engine, Evolution, Progress, WearForm, WearLaw, WheelWear, MAX_STEPS, WEAR_TRACTION_CREEPAGE};
@@ -409,6 +410,8 @@ impl WearInput {
             dominant_order,
             dominant_amplitude_um,
             dominant_at_km,
+            damping: String::new(),
+            damping_range: None,
             orders: first.orders,
             profile_um: first.profile_um,
             wheels,
@@ -440,24 +443,31 @@ fn order_growth(rates_per_m: &[f64], growth: &[GrowthStep], alarm_db: f64) -> Ve
             let db_per_10000km = rate * 1e7 * DB_PER_NEPER;
             // Amplitude (zero to peak) to the rms level of domain.md.
             let level0 = wheel_polygon_core::measured::level_db(a0 / std::f64::consts::SQRT_2);
-            let to_alarm_km = if level0 >= alarm_db {
-                Some(0.0)
-            } else if db_per_10000km > 0.0 && level0.is_finite() {
-                Some((alarm_db - level0) / db_per_10000km * 1e4)
-            } else {
-                None
-            };
             OrderGrowth {
                 order: i as u32 + 1,
                 growth_db_per_10000km: db_per_10000km,
                 initial_level_db: level0,
-                distance_to_alarm_km: to_alarm_km,
+                distance_to_alarm_km: to_alarm_km(level0, alarm_db, db_per_10000km),
+                growth_db_per_10000km_damping_range: None,
+                distance_to_alarm_km_damping_range: None,
                 driving_mode: None,
                 driving_mode_hz: None,
                 driving_share: None,
             }
         })
         .collect()
+}
+
+/// Distance for an order at `level0_db` growing at `db_per_10000km` to reach `alarm_db`, km
+/// (0: already above it; none: it does not grow).
+fn to_alarm_km(level0_db: f64, alarm_db: f64, db_per_10000km: f64) -> Option<f64> {
+    if level0_db >= alarm_db {
+        Some(0.0)
+    } else if db_per_10000km > 0.0 && level0_db.is_finite() {
+        Some((alarm_db - level0_db) / db_per_10000km * 1e4)
+    } else {
+        None
+    }
 }
 
 /// How fast one order grows in the linear model, and when it reaches the alarm.
@@ -472,6 +482,14 @@ pub struct OrderGrowth {
     /// rate, km (0: already above it; none: it does not grow). A linear-model
     /// figure: growth past the model's limit is not predicted.
     pub distance_to_alarm_km: Option<f64>,
+    /// The same growth rate with every mode's structural damping at the low and the high
+    /// end of its published range (`WearReport::damping_range`), dB per 10,000 km, by the
+    /// frequency engine: how much of the growth rests on the damping. None in paper mode.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub growth_db_per_10000km_damping_range: Option<[f64; 2]>,
+    /// The distance to the alarm at those two growth rates, km.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub distance_to_alarm_km_damping_range: Option<[Option<f64>; 2]>,
     /// The mode that drives the order's growth most (the wheelset's standstill mode
     /// on the track, as named by the modal solver), its frequency, Hz, and its share
     /// of the growth rate; none when the order does not grow.
@@ -538,6 +556,14 @@ pub struct WearReport {
     /// The distance the headline (`dominant_order`, `dominant_amplitude_um`) refers to, km.
     #[serde(default)]
     pub dominant_at_km: f64,
+    /// The damping the run used, in words: the model's structural damping ratio, any mode
+    /// given its own, and the creep law's damper at this speed.
+    #[serde(default)]
+    pub damping: String,
+    /// The structural damping ratios the growth rates are also given at (low, high), when
+    /// they are (feedback mode).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping_range: Option<[f64; 2]>,
     /// The first wheel's orders and profile at the end of the run (past the model when
     /// the loop left it: the growth steps say where).
     pub orders: Vec<OrderLevel>,
@@ -607,16 +633,63 @@ pub fn predict(model: &RotorModel, input: &WearInput) -> Result<WearReport, Erro
 pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Progress) -> Result<WearReport, Errors> {
     input.check_job(model)?;
     let p = wear::predict_with_progress(model, &input.to_core(), progress)?;
-    Ok(input.report(p))
+    with_damping(model, input, input.report(p), true)
+}
+
+/// The report with the damping it used named and, in feedback mode when `range`, each
+/// order's growth rate and distance to the alarm at the ends of the structural damping's
+/// published range ([`STRUCTURAL_DAMPING_RANGE`]), by the frequency engine over one
+/// distance step (the rates are the linear model's, independent of the distance).
+fn with_damping(model: &RotorModel, input: &WearInput, mut r: WearReport, range: bool) -> Result<WearReport, Errors> {
+    let named: Vec<String> = model.modal_damping.iter().map(|d| format!("{} {}", d.mode, percent(d.damping_ratio))).collect();
+    let creep = wheel_rail::contact_damping_n_s_per_m(&input.simulation.creep, wheel_polygon_core::units::kmh_to_m_s(input.simulation.speed_kmh));
+    r.damping = format!(
+        "structural damping ζ = {} on each of the wheelset's lowest modes{}{}; the creep law's damper {creep:.4e} N·s/m on each wheel at {} km/h",
+        percent(model.structural_damping_ratio),
+        if model.structural_damping_ratio == PAPER_STRUCTURAL_DAMPING_RATIO { " (the paper's: none)" } else { "" },
+        if named.is_empty() { String::new() } else { format!(", {} of their own", named.join(", ")) },
+        input.simulation.speed_kmh
+    );
+    if !range || input.mode != Evolution::Feedback || r.order_growth.is_empty() {
+        return Ok(r);
+    }
+    let (lo, hi) = STRUCTURAL_DAMPING_RANGE;
+    let mut core = input.to_core();
+    core.engine = Engine::Frequency;
+    core.distance_m = Some(core.step_m);
+    let mut rates = Vec::with_capacity(2);
+    for z in [lo, hi] {
+        let m = RotorModel { structural_damping_ratio: z, ..model.clone() };
+        rates.push(wear::predict_with_progress(&m, &core, &mut |_| true)?.growth_rates_per_m);
+    }
+    for (i, o) in r.order_growth.iter_mut().enumerate() {
+        let db = [rates[0][i] * 1e7 * DB_PER_NEPER, rates[1][i] * 1e7 * DB_PER_NEPER];
+        o.growth_db_per_10000km_damping_range = Some(db);
+        o.distance_to_alarm_km_damping_range = Some(db.map(|d| to_alarm_km(o.initial_level_db, r.alarm_level_db, d)));
+    }
+    r.damping_range = Some([lo, hi]);
+    r.notes.push(format!(
+        "growth rates and distances to the alarm are also given with every mode's structural damping at {} and {} (the published range, docs/defaults.md), by the frequency engine",
+        percent(lo),
+        percent(hi)
+    ));
+    Ok(r)
+}
+
+/// A damping ratio as people write it, "0.5 %".
+fn percent(z: f64) -> String {
+    format!("{} %", number_text(z * 100.0))
 }
 
 /// As [`predict_with_progress`] for a job planned once for several speeds (a
 /// sweep, the polygons): the input checked against `plan` and [`WEAR_BUDGET`].
-pub(crate) fn predict_planned(model: &RotorModel, input: &WearInput, plan: &RunPlan, progress: Progress) -> Result<WearReport, Errors> {
+/// `damping_range`: also give each growth rate at the ends of the damping's range (the
+/// polygons do; a sweep, which would run three times as long, does not).
+pub(crate) fn predict_planned(model: &RotorModel, input: &WearInput, plan: &RunPlan, progress: Progress, damping_range: bool) -> Result<WearReport, Errors> {
     input.check()?;
     input.check_planned(plan, &WEAR_BUDGET)?;
     let p = wear::predict_with_progress(model, &input.to_core(), progress)?;
-    Ok(input.report(p))
+    with_damping(model, input, input.report(p), damping_range)
 }
 
 #[cfg(test)]

@@ -201,7 +201,7 @@ impl Sweep {
         let Some(&v) = self.input.speeds_kmh.get(self.next) else { return Ok(false) };
         let mut w = self.input.wear.clone();
         w.simulation.speed_kmh = v;
-        let r = crate::prediction::predict_planned(&self.model, &w, &self.plan, &mut |_| true)?;
+        let r = crate::prediction::predict_planned(&self.model, &w, &self.plan, &mut |_| true, false)?;
         self.report.dominant_order.push(r.dominant_order);
         self.report.dominant_amplitude_um.push(r.dominant_amplitude_um);
         // The heat map at the headline's step: the last within the linear model when the

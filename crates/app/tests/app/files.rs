@@ -136,3 +136,22 @@ fn a_header_that_is_missing_or_misspelt_is_named() {
     assert!(e.0[1].message.contains("misspelt column name: 'diamter_mm' for 'diameter_mm'?"), "{e}");
     assert!(e.to_string().len() < 400);
 }
+
+/// The structural damping ratio in a model file: read and written as given, the paper's 0
+/// when left out (and then not written), and a value out of range named by its field.
+#[test]
+fn a_model_file_carries_its_structural_damping_ratio() {
+    use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
+    use wheel_polygon_app::files::JsonFile;
+    use wheel_polygon_core::rotor::RotorModel;
+    let plain = WheelsetParameters::default().model().to_json();
+    assert!(!plain.contains("structural_damping_ratio"), "the paper's 0 is not written");
+    assert_eq!(RotorModel::from_json(&plain).unwrap().structural_damping_ratio, 0.0);
+    let damped = plain.replacen("\"name\":", "\"structural_damping_ratio\": 0.005,\n  \"name\":", 1);
+    let m = RotorModel::from_json(&damped).unwrap();
+    assert_eq!(m.structural_damping_ratio, 0.005);
+    assert!(m.to_json().contains("\"structural_damping_ratio\": 0.005"), "{}", m.to_json());
+    let bad = plain.replacen("\"name\":", "\"structural_damping_ratio\": 0.9,\n  \"name\":", 1);
+    let e = RotorModel::from_json(&bad).unwrap_err();
+    assert!(e.0.iter().any(|x| x.field == "structural_damping_ratio"), "{e}");
+}

@@ -369,3 +369,35 @@ fn every_growth_step_searches_the_dominant_order_from_the_lowest_order_asked() {
         }
     }
 }
+
+/// Issue 25: every feedback growth rate and distance to the alarm comes with the structural
+/// damping's published range (0.1 % and 2 %, `STRUCTURAL_DAMPING_RANGE`), and the report
+/// names the damping it used. The range's rates are those of a prediction with that damping
+/// (a second run, to 1e-9), and more damping never grows an order faster.
+#[test]
+fn growth_rates_come_with_the_damping_range_and_the_report_names_its_damping() {
+    use wheel_polygon_core::rotor::model::STRUCTURAL_DAMPING_RANGE;
+    let f1 = mode_frequency(&model(), "vertical bending 3").unwrap();
+    let v23 = critical_kmh(0.92, f1, 23);
+    let wear = WearInput { engine: Engine::Frequency, distance_km: Some(5_000.0), simulation: SimulationInput { speed_kmh: v23, ..WearInput::feedback().simulation }, ..WearInput::feedback() };
+    let r = predict(&model(), &wear).unwrap();
+    assert_eq!(r.damping_range, Some([STRUCTURAL_DAMPING_RANGE.0, STRUCTURAL_DAMPING_RANGE.1]));
+    assert!(r.damping.contains("structural damping ζ = 0 %") && r.damping.contains("(the paper's: none)") && r.damping.contains("N·s/m"), "{}", r.damping);
+    for (z, k) in [(STRUCTURAL_DAMPING_RANGE.0, 0), (STRUCTURAL_DAMPING_RANGE.1, 1)] {
+        let damped = predict(&RotorModel { structural_damping_ratio: z, ..model() }, &wear).unwrap();
+        assert!(damped.damping.contains(&format!("ζ = {} %", z * 100.0)), "{}", damped.damping);
+        for (o, d) in r.order_growth.iter().zip(&damped.order_growth) {
+            let range = o.growth_db_per_10000km_damping_range.unwrap();
+            assert!((range[k] - d.growth_db_per_10000km).abs() < 1e-9 * (1.0 + d.growth_db_per_10000km.abs()), "order {} at ζ {z}: {} vs {}", o.order, range[k], d.growth_db_per_10000km);
+            assert_eq!(o.distance_to_alarm_km_damping_range.unwrap()[k], d.distance_to_alarm_km, "order {}", o.order);
+        }
+    }
+    let o23 = &r.order_growth[22];
+    let [lo, hi] = o23.growth_db_per_10000km_damping_range.unwrap();
+    eprintln!("order 23 at v_23 = {v23:.2} km/h: {:.2} dB per 10,000 km undamped, {lo:.2} at 0.1 %, {hi:.2} at 2 %", o23.growth_db_per_10000km);
+    assert!(o23.growth_db_per_10000km > lo && lo > hi, "{} {lo} {hi}", o23.growth_db_per_10000km);
+    assert!(hi < 0.25 * o23.growth_db_per_10000km, "2 % damping leaves order 23 {hi} of {} dB", o23.growth_db_per_10000km);
+    // Paper mode has no growth rates, so no range; the damping is still named.
+    let p = predict(&model(), &WearInput { revolutions: 2, settle_revolutions: 1, ..WearInput::paper() }).unwrap();
+    assert!(p.damping_range.is_none() && p.damping.contains("structural damping"));
+}

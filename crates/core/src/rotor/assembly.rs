@@ -82,44 +82,53 @@ pub fn assemble(model: &RotorModel) -> Result<Assembled, Errors> {
         disk_nodes,
         disk_tilt_inertia: tilt,
     };
-    if !model.modal_damping.is_empty() {
-        asm.damping += modal_damping_matrix(&asm, &model.modal_damping)?;
+    if model.damps_modes() {
+        asm.damping += modal_damping_matrix(&asm, &model.modal_damping, model.structural_damping_ratio)?;
     }
     Ok(asm)
 }
 
-/// C of the model's modal damping ([`crate::rotor::model::ModalDamping`]): for each
-/// named mode of the undamped standstill solve of `asm`, M φ (2 ζ ω / φᵀ M φ) φᵀ M.
+/// C of the model's modal damping ([`crate::rotor::model::ModalDamping`]) and its
+/// structural damping ratio `structural`: for each of the lowest
+/// [`crate::rotor::calibration::MODES_SEARCHED`] modes of the undamped standstill solve of
+/// `asm`, M φ (2 ζ ω / φᵀ M φ) φᵀ M with ζ the ratio its name is given, else `structural`.
+/// Modes above those stay undamped.
 /// The wheel–track run calls it with the model as assembled on its supports, so that
 /// its modes are the model's whatever the run then takes out of K.
-pub fn modal_damping_matrix(asm: &Assembled, modal: &[crate::rotor::model::ModalDamping]) -> Result<DMatrix<f64>, Errors> {
+pub fn modal_damping_matrix(asm: &Assembled, modal: &[crate::rotor::model::ModalDamping], structural: f64) -> Result<DMatrix<f64>, Errors> {
     use crate::rotor::calibration::MODES_SEARCHED;
     use crate::rotor::modal::{ModalSolver, Solver};
     let n = asm.dof();
     let mut c = DMatrix::zeros(n, n);
-    if modal.is_empty() {
+    if modal.is_empty() && structural == 0.0 {
         return Ok(c);
     }
     let mut undamped = asm.clone();
     undamped.damping.fill(0.0);
     let modes = ModalSolver::new(&undamped)?.modes(0.0, MODES_SEARCHED, Solver::Reduced(usize::MAX))?;
     for (i, d) in modal.iter().enumerate() {
-        let Some(mode) = modes.iter().find(|m| m.label == d.mode) else {
+        if !modes.iter().any(|m| m.label == d.mode) {
             let names: Vec<&str> = modes.iter().map(|m| m.label.as_str()).collect();
             return Err(crate::error::Error::new(
                 &format!("modal_damping[{i}].mode"),
                 format!("modal_damping[{i}].mode: the model has no mode '{}' among its lowest {MODES_SEARCHED}: {}", d.mode, names.join(", ")),
             )
             .into());
-        };
+        }
+    }
+    for mode in &modes {
+        let zeta = modal.iter().find(|d| d.mode == mode.label).map_or(structural, |d| d.damping_ratio);
+        if zeta == 0.0 {
+            continue;
+        }
         let phi = DVector::from_iterator(n, mode.shape.iter().map(|z| z.re));
         let mphi = &asm.mass * &phi;
         let mu = phi.dot(&mphi);
         if !(mu > 0.0) {
-            return Err(Errors::numerical(format!("modal_damping[{i}]: the mode '{}' has no mass", d.mode)));
+            return Err(Errors::numerical(format!("the mode '{}' has no mass: it cannot be damped", mode.label)));
         }
         let w = 2.0 * std::f64::consts::PI * mode.frequency_hz;
-        c += &mphi * mphi.transpose() * (2.0 * d.damping_ratio * w / mu);
+        c += &mphi * mphi.transpose() * (2.0 * zeta * w / mu);
     }
     Ok(c)
 }
@@ -151,6 +160,7 @@ mod tests {
             supports: vec![],
             proportional_damping: None,
             modal_damping: Vec::new(),
+            structural_damping_ratio: 0.0,
             notes: String::new(),
         }
     }
@@ -318,6 +328,7 @@ mod tests {
             supports: vec![s],
             proportional_damping: Some(ProportionalDamping { mass_coefficient_per_s: alpha, stiffness_coefficient_s: beta }),
             modal_damping: Vec::new(),
+            structural_damping_ratio: 0.0,
             ..two_elements()
         };
         let a = assemble(&model).unwrap();
@@ -337,7 +348,7 @@ mod tests {
         // solve (Full) reads it back. Achieved 4e-13 on ζ, other modes below 1e-12.
         use crate::rotor::model::ModalDamping;
         use crate::rotor::modal::{ModalSolver, Solver};
-        let base = crate::rotor::wheelset::WheelsetParameters::default().model();
+        let base = RotorModel { structural_damping_ratio: 0.0, ..crate::rotor::wheelset::WheelsetParameters::default().model() };
         let model = RotorModel { modal_damping: vec![ModalDamping { mode: "vertical bending 3".into(), damping_ratio: 0.01 }], ..base.clone() };
         let asm = assemble(&model).unwrap();
         let modes = ModalSolver::new(&asm).unwrap().modes(0.0, 12, Solver::Full).unwrap();
@@ -363,5 +374,27 @@ mod tests {
         assert!(e.to_string().contains("is not a mode name"), "{e}");
         let twice = RotorModel { modal_damping: vec![ModalDamping { mode: "vertical bending 3".into(), damping_ratio: 0.01 }; 2], ..base.clone() };
         assert!(assemble(&twice).unwrap_err().to_string().contains("given twice"));
+    }
+
+    #[test]
+    fn the_structural_ratio_damps_each_of_the_lowest_modes_and_a_named_mode_keeps_its_own() {
+        // The same closed form: every one of the lowest MODES_SEARCHED standstill modes reads
+        // back ζ = 0.5 % in the damped solve, and the mode given its own ratio reads that.
+        use crate::rotor::model::{ModalDamping, SOURCED_STRUCTURAL_DAMPING_RATIO as STRUCTURAL_DAMPING_RATIO};
+        use crate::rotor::modal::{ModalSolver, Solver};
+        let base = RotorModel { structural_damping_ratio: STRUCTURAL_DAMPING_RATIO, ..crate::rotor::wheelset::WheelsetParameters::default().model() };
+        let model = RotorModel { modal_damping: vec![ModalDamping { mode: "vertical bending 3".into(), damping_ratio: 0.02 }], ..base.clone() };
+        let modes = ModalSolver::new(&assemble(&model).unwrap()).unwrap().modes(0.0, 16, Solver::Full).unwrap();
+        assert_eq!(modes.len(), 16);
+        for m in &modes {
+            let want = if m.label == "vertical bending 3" { 0.02 } else { STRUCTURAL_DAMPING_RATIO };
+            assert!((m.damping_ratio - want).abs() < 1e-9, "{}: ζ = {}", m.label, m.damping_ratio);
+        }
+        let e = assemble(&RotorModel { structural_damping_ratio: -0.1, ..base.clone() }).unwrap_err();
+        assert_eq!(e.0[0].field, "structural_damping_ratio", "{e}");
+        // 0 is the paper's undamped model: no damping matrix at all.
+        let undamped = RotorModel { structural_damping_ratio: 0.0, ..base };
+        assert!(!undamped.damps_modes());
+        assert!(assemble(&undamped).unwrap().damping.iter().all(|&x| x == 0.0));
     }
 }

@@ -41,6 +41,28 @@ pub struct ModalDamping {
 /// Most modes given their own damping.
 pub const MAX_MODAL_DAMPING: usize = 24;
 
+/// A sourced structural damping ratio of a wheelset's modes: 0.5 %. Secondary sources
+/// (../shared/reference/domain.md, "Damping"; neither read in full): measured ratios below 2 %
+/// for the first torsion and bending modes (Chaar, KTH thesis TRITA AVE 2007:17, §2.1) and
+/// 0.1–1.0 % for wheelset modes (Jin et al., Proc. IMechE F 230(3), 2016). The paper gives none,
+/// and zero is not defensible (the creep law alone damps the 580 Hz mode by ζ ≈ 0.08 % at
+/// 300 km/h), but the default model keeps the paper's 0 ([`PAPER_STRUCTURAL_DAMPING_RATIO`])
+/// until the growth it predicts is re-validated on damped modes (issue 25; docs/defaults.md).
+pub const SOURCED_STRUCTURAL_DAMPING_RATIO: f64 = 0.005;
+/// The paper's structural damping: none. The default model's and a model file's without the field.
+pub const PAPER_STRUCTURAL_DAMPING_RATIO: f64 = 0.0;
+/// The range of the structural damping ratio every feedback growth rate is also reported
+/// for (low, high): the ends of the published range above.
+pub const STRUCTURAL_DAMPING_RANGE: (f64, f64) = (0.001, 0.02);
+
+fn default_structural_damping() -> f64 {
+    PAPER_STRUCTURAL_DAMPING_RATIO
+}
+
+fn is_paper_structural_damping(z: &f64) -> bool {
+    *z == PAPER_STRUCTURAL_DAMPING_RATIO
+}
+
 fn yes() -> bool {
     true
 }
@@ -63,9 +85,14 @@ pub struct RotorModel {
     pub supports: Vec<Support>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub proportional_damping: Option<ProportionalDamping>,
-    /// Damping of chosen modes (none by default: the paper gives no structural damping).
+    /// Damping of chosen modes, which then take it instead of the structural ratio.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub modal_damping: Vec<ModalDamping>,
+    /// Structural damping ratio of each of the model's lowest modes on its supports (the
+    /// modes `modal_damping` names take theirs): the paper's 0 when a model file leaves it
+    /// out; [`SOURCED_STRUCTURAL_DAMPING_RATIO`] is the published value.
+    #[serde(default = "default_structural_damping", skip_serializing_if = "is_paper_structural_damping")]
+    pub structural_damping_ratio: f64,
     /// Free text: where the numbers come from.
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub notes: String,
@@ -119,6 +146,12 @@ impl RotorModel {
     }
 
     /// Checks every number and every node reference; all problems are reported.
+    /// Whether the model damps its modes (structurally or by name): the assembly then adds
+    /// their damping matrix ([`crate::rotor::assembly::modal_damping_matrix`]).
+    pub fn damps_modes(&self) -> bool {
+        self.structural_damping_ratio > 0.0 || !self.modal_damping.is_empty()
+    }
+
     pub fn validate(&self) -> Result<(), Errors> {
         let mut e = Vec::new();
         let m = &self.material;
@@ -187,6 +220,7 @@ impl RotorModel {
         if self.modal_damping.len() > MAX_MODAL_DAMPING {
             e.push(Error::new("modal_damping", format!("modal_damping: at most {MAX_MODAL_DAMPING} modes, got {}", self.modal_damping.len())));
         }
+        check(&mut e, "structural_damping_ratio".into(), &MODAL_ZETA, self.structural_damping_ratio);
         for (i, d) in self.modal_damping.iter().enumerate() {
             check(&mut e, format!("modal_damping[{i}].damping_ratio"), &MODAL_ZETA, d.damping_ratio);
             if crate::rotor::modal::ModeKey::parse(&d.mode).is_none() {
@@ -222,6 +256,7 @@ mod tests {
             supports: vec![],
             proportional_damping: None,
             modal_damping: Vec::new(),
+            structural_damping_ratio: 0.0,
             notes: String::new(),
         }
     }

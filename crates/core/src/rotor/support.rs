@@ -98,6 +98,7 @@ mod tests {
             supports: vec![Support { node: 0, ..s }, Support { node: 1, ..s }],
             proportional_damping: None,
             modal_damping: Vec::new(),
+            structural_damping_ratio: 0.0,
             notes: String::new(),
         }
     }

@@ -184,6 +184,7 @@ impl WheelsetParameters {
             supports: vec![journal(0), track(w0), track(w1), journal(last)],
             proportional_damping: None,
             modal_damping: Vec::new(),
+            structural_damping_ratio: crate::rotor::model::PAPER_STRUCTURAL_DAMPING_RATIO,
             notes: "Axle, journals, rolling circles, track stiffness and steel from the paper's Table 2; wheel and \
                     brake-disc masses and inertias and the support model are documented choices (docs/wheelset.md)."
                 .into(),

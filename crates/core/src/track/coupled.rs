@@ -201,8 +201,9 @@ impl Coupled {
         // symmetric solve; Solver::Full would bring a general inverse into the page's module).
         let wheelset_own = ModalSolver::new(&own_asm)?.modes(0.0, 24, Solver::Reduced(usize::MAX))?;
         let mut asm = assemble(&free)?;
-        if !model.modal_damping.is_empty() {
-            asm.damping += crate::rotor::assembly::modal_damping_matrix(&own_asm, &model.modal_damping)?;
+        if model.damps_modes() {
+            let undamped = assemble(&RotorModel { modal_damping: Vec::new(), structural_damping_ratio: 0.0, ..model.clone() })?;
+            asm.damping += crate::rotor::assembly::modal_damping_matrix(&undamped, &model.modal_damping, model.structural_damping_ratio)?;
         }
         let rail = Rail::new(track)?;
         let rail_modes = rail.modes()?;

@@ -125,8 +125,10 @@ mod tests {
         // the run's own linearised frequency response (its modal coordinates, contact
         // springs and creep dampers, WheelTrack::dynamic_stiffness): the vertical wheel
         // response to a vertical force at the wheel peaks at the lightly damped mode, and
-        // its half-power width is 2 ζ f.
-        let m = WheelsetParameters::default().model();
+        // its half-power width is 2 ζ f. On the paper's undamped wheelset (structural
+        // damping 0), so the two modes of the pair stay apart enough for the half-power
+        // width; the default's damping is checked below.
+        let m = RotorModel { structural_damping_ratio: 0.0, ..WheelsetParameters::default().model() };
         let run = input(0.01);
         let linear = on_track(&m, run.speed_m_s, run.diameter_m, &run.creep).unwrap();
         assert!((linear.contact_damping_n_s_per_m - 7.9e10 * 0.01 * 0.005 * 5.10 / (300.0 / 3.6)).abs() < 1e-6);
@@ -174,6 +176,28 @@ mod tests {
         assert!(heavy.vertical_energy_fraction < 0.1 && heavy.damping_ratio > 20.0 * light.damping_ratio, "{heavy:?}");
     }
 
+
+    /// Issue 25: with the sourced structural damping the on-track mode near 580 Hz at
+    /// 300 km/h is damped by at least 0.3 %: the structural 0.5 %
+    /// (rotor::model::SOURCED_STRUCTURAL_DAMPING_RATIO) and the creep law's 0.08 %; the
+    /// paper's model (the default still) has the creep law's alone.
+    #[test]
+    fn with_the_sourced_damping_the_580_hz_mode_on_the_track_is_damped_by_at_least_0_3_percent() {
+        let zeta_580 = |m: &RotorModel| {
+            let run = input(0.01);
+            let linear = on_track(m, run.speed_m_s, run.diameter_m, &run.creep).unwrap();
+            let solver = crate::rotor::modal::ModalSolver::new(&linear.assembled).unwrap();
+            let modes = solver.modes(linear.spin_rad_s, 12, crate::rotor::modal::Solver::Reduced(usize::MAX)).unwrap();
+            modes.iter().filter(|x| (x.damped_frequency_hz - 581.5).abs() < 3.0 && x.vertical_energy_fraction > 0.9).map(|x| x.damping_ratio).next().unwrap()
+        };
+        let d = RotorModel { structural_damping_ratio: crate::rotor::model::SOURCED_STRUCTURAL_DAMPING_RATIO, ..WheelsetParameters::default().model() };
+        let with = zeta_580(&d);
+        let creep_only = zeta_580(&RotorModel { structural_damping_ratio: 0.0, ..d.clone() });
+        eprintln!("ζ of the 580 Hz mode at 300 km/h: {with:.5} (creep law alone {creep_only:.5})");
+        assert!(with >= 0.003, "{with}");
+        // The structural ratio adds to the creep law's, within the pair's mixing.
+        assert!((with - creep_only - crate::rotor::model::SOURCED_STRUCTURAL_DAMPING_RATIO).abs() < 5e-4, "{with} − {creep_only}");
+    }
     #[test]
     fn at_rest_on_a_smooth_track_nothing_moves() {
         // Static load balanced by the precompression: the wheels stay at 0.

@@ -15,6 +15,7 @@ pub(crate) fn contacts_of(model: &RotorModel) -> Result<(RotorModel, Found), Err
     // The modal damping belongs to the model's own modes (with the track springs in
     // place); the run adds it back from those (see WheelTrack::new).
     free.modal_damping.clear();
+    free.structural_damping_ratio = 0.0;
     let mut found: Found = Vec::new();
     for s in free.supports.iter_mut() {
         if let Some(d) = model.disks.iter().find(|d| d.node == s.node) {

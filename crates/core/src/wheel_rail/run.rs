@@ -163,9 +163,9 @@ impl WheelTrack {
         check_input(input)?;
         let (free, found) = contacts_of(model)?;
         let mut asm = assemble(&free)?;
-        if !model.modal_damping.is_empty() {
-            let own = assemble(&RotorModel { modal_damping: Vec::new(), ..model.clone() })?;
-            asm.damping += crate::rotor::assembly::modal_damping_matrix(&own, &model.modal_damping)?;
+        if model.damps_modes() {
+            let own = assemble(&RotorModel { modal_damping: Vec::new(), structural_damping_ratio: 0.0, ..model.clone() })?;
+            asm.damping += crate::rotor::assembly::modal_damping_matrix(&own, &model.modal_damping, model.structural_damping_ratio)?;
         }
         let n = asm.dof();
         let speed_m_s = input.speed_m_s;

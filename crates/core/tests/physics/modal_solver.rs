@@ -6,11 +6,13 @@
 use nalgebra::DVector;
 use wheel_polygon_core::rotor::modal::{campbell, mac, ModalSolver, Plane, Solver, Whirl};
 use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
-use wheel_polygon_core::rotor::{assemble, Support};
+use wheel_polygon_core::rotor::{assemble, RotorModel, Support};
 
 #[test]
 fn reduced_basis_matches_full_state_space_within_0_01_percent() {
-    let asm = assemble(&WheelsetParameters::default().model()).unwrap();
+    // The paper's undamped wheelset (structural damping 0): at standstill a damped
+    // degenerate pair has no whirl to compare.
+    let asm = assemble(&RotorModel { structural_damping_ratio: 0.0, ..WheelsetParameters::default().model() }).unwrap();
     let s = ModalSolver::new(&asm).unwrap();
     let mut worst: f64 = 0.0;
     for w in [0.0, 50.0, 181.16, 300.0, 400.0] {
@@ -30,8 +32,9 @@ fn reduced_basis_matches_full_state_space_within_0_01_percent() {
 #[test]
 fn track_dampers_give_first_order_modal_damping_and_reduced_matches_full() {
     // Dampers of 5e4 N·s/m beside the track springs. The damped problem goes
-    // through the general (Schur) path, reduced and full.
-    let mut m = WheelsetParameters::default().model();
+    // through the general (Schur) path, reduced and full. On the paper's undamped
+    // wheelset (structural damping 0), so the dampers are the only damping.
+    let mut m = RotorModel { structural_damping_ratio: 0.0, ..WheelsetParameters::default().model() };
     let undamped = assemble(&m).unwrap();
     for s in m.supports.iter_mut().filter(|s| s.stiffness_vertical_n_m == 20e6) {
         s.damping_vertical_n_s_m = 5e4;

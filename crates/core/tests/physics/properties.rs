@@ -108,6 +108,7 @@ fn rotor_model() -> impl Strategy<Value = RotorModel> {
             proportional_damping: damping
                 .map(|(a, b)| ProportionalDamping { mass_coefficient_per_s: a, stiffness_coefficient_s: b }),
             modal_damping: Vec::new(),
+            structural_damping_ratio: 0.0,
             notes: String::new(),
         })
 }
@@ -210,6 +211,7 @@ proptest! {
                 ],
                 proportional_damping: None,
                 modal_damping: Vec::new(),
+                structural_damping_ratio: 0.0,
                 notes: String::new(),
             };
             let asm = assemble(&model).unwrap();

@@ -38,6 +38,7 @@ fn rotor(material: Material, shaft: Vec<ShaftElement>, disks: Vec<Disk>, support
         supports,
         proportional_damping: None,
         modal_damping: Vec::new(),
+        structural_damping_ratio: 0.0,
         notes: String::new(),
     }
 }

@@ -33,6 +33,7 @@ fn rotor1() -> RotorModel {
         supports: vec![bearing(0), bearing(6)],
         proportional_damping: Some(ProportionalDamping { mass_coefficient_per_s: 10.0, stiffness_coefficient_s: 1e-4 }),
         modal_damping: Vec::new(),
+        structural_damping_ratio: 0.0,
         notes: String::new(),
     }
 }
