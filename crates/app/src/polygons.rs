@@ -9,7 +9,6 @@
 
 use std::collections::BTreeMap;
 
-use wheel_polygon_core::limits::number_text;
 use serde::Serialize;
 
 use super::fields::{text, Choice, Field};
@@ -461,7 +460,7 @@ impl Polygons {
                         o.order,
                         short(o.growth_db_per_10000km),
                         match (o.growth_db_per_10000km_damping_range, r.damping_range) {
-                            (Some([lo, hi]), Some([zl, zh])) => format!(" ({} with {} % structural damping, {} with {} %)", short(lo), number_text(zl * 100.0), short(hi), number_text(zh * 100.0)),
+                            (Some([lo, hi]), Some([zl, zh])) => format!(" ({} with {} structural damping, {} with {})", short(lo), super::prediction::percent(zl), short(hi), super::prediction::percent(zh)),
                             _ => String::new(),
                         },
                         o.distance_to_alarm_km.map(|d| format!(", {} km from {} dB to the {} dB alarm", short(d), short(o.initial_level_db), short(r.alarm_level_db))).unwrap_or_default()

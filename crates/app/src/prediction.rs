@@ -389,11 +389,9 @@ impl WearInput {
             notes.push(format!("the wheels left the rail in {losses} time steps (contact force clipped to zero)"));
         }
         let first = wheels[0].clone();
-        // The headline is never from a step outside the linear model (issue 25): when the
-        // loop left it, the last step within it.
-        let (dominant_order, dominant_amplitude_um, dominant_at_km) = match growth.iter().rev().find(|g| g.within_model) {
-            Some(g) if growth.iter().any(|g| !g.within_model) => (g.dominant_order, g.dominant_amplitude_um, g.distance_km),
-            _ => (first.dominant_order, first.dominant_amplitude_um, distance_km),
+        let (dominant_order, dominant_amplitude_um, dominant_at_km) = match headline_step(&growth) {
+            Some(g) => (g.dominant_order, g.dominant_amplitude_um, g.distance_km),
+            None => (first.dominant_order, first.dominant_amplitude_um, distance_km),
         };
         if dominant_at_km != distance_km {
             notes.push(format!(
@@ -426,6 +424,16 @@ impl WearInput {
             notes,
         }
     }
+}
+
+/// The step a report's headline is from: the headline is never from a step outside the
+/// linear model (issue 25), so when the loop left it, the last step within it; none when
+/// every step stayed within (the headline is then the run's end).
+pub(crate) fn headline_step(growth: &[GrowthStep]) -> Option<&GrowthStep> {
+    if growth.iter().all(|g| g.within_model) {
+        return None;
+    }
+    growth.iter().rev().find(|g| g.within_model)
 }
 
 /// Decibels per neper of amplitude: 20 log10(e).
@@ -677,7 +685,7 @@ fn with_damping(model: &RotorModel, input: &WearInput, mut r: WearReport, range:
 }
 
 /// A damping ratio as people write it, "0.5 %".
-fn percent(z: f64) -> String {
+pub(crate) fn percent(z: f64) -> String {
     format!("{} %", number_text(z * 100.0))
 }
 

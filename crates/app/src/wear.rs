@@ -206,7 +206,7 @@ impl Sweep {
         self.report.dominant_amplitude_um.push(r.dominant_amplitude_um);
         // The heat map at the headline's step: the last within the linear model when the
         // loop left it (a step outside the model is not a prediction).
-        let headline = r.growth.iter().rev().find(|g| g.within_model && g.distance_km == r.dominant_at_km && r.dominant_at_km != r.distance_km);
+        let headline = crate::prediction::headline_step(&r.growth);
         self.report.amplitudes_um.push(headline.map(|g| g.amplitudes_um.clone()).unwrap_or_else(|| r.orders.iter().map(|o| o.amplitude_um).collect()));
         self.report.distance_km = self.input.wear.distance_km.unwrap_or(r.distance_km).max(r.distance_km);
         self.report.within_model.push(r.growth.iter().all(|g| g.within_model));

@@ -202,8 +202,8 @@ impl Coupled {
         let wheelset_own = ModalSolver::new(&own_asm)?.modes(0.0, 24, Solver::Reduced(usize::MAX))?;
         let mut asm = assemble(&free)?;
         if model.damps_modes() {
-            let undamped = assemble(&RotorModel { modal_damping: Vec::new(), structural_damping_ratio: 0.0, ..model.clone() })?;
-            asm.damping += crate::rotor::assembly::modal_damping_matrix(&undamped, &model.modal_damping, model.structural_damping_ratio)?;
+            // The model's own modes on its supports (the matrix takes them undamped).
+            asm.damping += crate::rotor::assembly::modal_damping_matrix(&own_asm, &model.modal_damping, model.structural_damping_ratio)?;
         }
         let rail = Rail::new(track)?;
         let rail_modes = rail.modes()?;
