@@ -79,6 +79,25 @@ fn from_js<T: DeserializeOwned>(field: &str, what: &str, value: JsValue) -> Resu
         .map_err(|e| js_error(&Error::new(field, format!("{what} is not valid: {e}")).into()))
 }
 
+/// The keys an input object of type `T` may carry: those of `T`'s default written
+/// out, so the type is the one list of its fields.
+#[cfg(feature = "full")]
+fn keys_of<T: Serialize + Default>() -> Vec<String> {
+    match serde_json::to_value(T::default()) {
+        Ok(serde_json::Value::Object(m)) => m.into_iter().map(|(k, _)| k).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Reads a JS object as `T`, each key checked against [`keys_of`] first (the
+/// error names the misspelt field).
+#[cfg(feature = "full")]
+fn strict_from_js<T: Serialize + Default + DeserializeOwned>(field: &str, what: &str, value: JsValue) -> Result<T, JsValue> {
+    let keys = keys_of::<T>();
+    reject_unknown_keys(&value, &keys.iter().map(String::as_str).collect::<Vec<_>>(), &format!("the {what}"))?;
+    from_js(field, what, value)
+}
+
 /// serde-wasm-bindgen reads only the fields a struct names, so `deny_unknown_fields`
 /// does not reach JS objects: check the keys here so a misspelt field is reported,
 /// not silently replaced by its default.

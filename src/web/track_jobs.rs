@@ -11,8 +11,7 @@ use wheel_polygon_app::track_panel;
 /// all optional), as the command line's `coupled-modes` prints them.
 #[wasm_bindgen(js_name = coupledModes)]
 pub fn coupled_modes(table: JsValue, track_json: JsValue, input: JsValue) -> Result<JsValue, JsValue> {
-    reject_unknown_keys(&input, &["case", "speed_kmh", "speed_rad_s", "diameter_mm", "count", "around_hz", "shapes"], "the coupled-modes input")?;
-    let input: app_track::CoupledModesInput = from_js("input", "coupled-modes input", input)?;
+    let input: app_track::CoupledModesInput = strict_from_js("input", "coupled-modes input", input)?;
     let m = table_from_js(table)?;
     let t = track_from_js(track_json)?;
     to_js(&app_track::coupled_modes(&m, &t, &input).map_err(errs)?)

@@ -18,12 +18,7 @@ pub fn wear_defaults(mode: JsValue) -> Result<JsValue, JsValue> {
 }
 
 fn wear_input_from_js(input: JsValue) -> Result<app_wear::WearInput, JsValue> {
-    reject_unknown_keys(
-        &input,
-        &["mode", "engine", "law", "simulation", "bins", "distance_km", "revolutions", "step_km", "settle_revolutions", "initial_roughness_db", "max_order", "dominant_min_order"],
-        "the wear input",
-    )?;
-    from_js("wear", "wear input", input)
+    strict_from_js("wear", "wear input", input)
 }
 
 /// One wear prediction on the wheelset table's model. `progress(fraction)` is
@@ -45,12 +40,7 @@ pub fn wear_predict(table: JsValue, input: JsValue, progress: &js_sys::Function)
 #[wasm_bindgen(js_name = transientRun)]
 pub fn transient_run(table: JsValue, input: JsValue) -> Result<JsValue, JsValue> {
     let m = table_from_js(table)?;
-    reject_unknown_keys(
-        &input,
-        &["speed_kmh", "diameter_mm", "duration_s", "time_step_s", "eccentricity_m", "wheel_load_n", "traction_creepage", "roughness_level_db", "roughness_max_order", "rail_roughness_db", "seed", "creep", "start", "coordinates"],
-        "the simulation input",
-    )?;
-    let s: wheel_polygon_app::transient::SimulationInput = from_js("simulation", "simulation input", input)?;
+    let s: wheel_polygon_app::transient::SimulationInput = strict_from_js("simulation", "simulation input", input)?;
     to_js(&wheel_polygon_app::transient::transient_report(&m, &s).map_err(errs)?)
 }
 

@@ -49,31 +49,20 @@ fn bench(c: &mut Criterion) {
     let mut t = c.benchmark_group("transient");
     t.sample_size(10);
     t.bench_function("wheel-track run, 0.1 s simulated at 2e-5 s, rail roughness", |b| {
-        let input = wheel_polygon_app::transient::SimulationInput {
-            duration_s: 0.1,
-            eccentricity_m: 1e-4,
-            rail_roughness_db: Some(0.0),
-            ..Default::default()
-        }
+        let input = Default::default().with(|r| { r.duration_s = 0.1; r.eccentricity_m = 1e-4; r.rail_roughness_db = Some(0.0); })
         .to_core();
         b.iter(|| wheel_polygon_core::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
     t.bench_function("wheel-track run, 1 s simulated at 2e-5 s, unbalance only (modal coordinates)", |b| {
-        let input = wheel_polygon_app::transient::SimulationInput { duration_s: 1.0, eccentricity_m: 1e-4, ..Default::default() }.to_core();
+        let input = Default::default().with(|r| { r.duration_s = 1.0; r.eccentricity_m = 1e-4; }).to_core();
         b.iter(|| wheel_polygon_core::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
     t.bench_function("wheel-track run, 1 s simulated at 2e-5 s, rail roughness (modal coordinates)", |b| {
-        let input = wheel_polygon_app::transient::SimulationInput { duration_s: 1.0, eccentricity_m: 1e-4, rail_roughness_db: Some(0.0), ..Default::default() }.to_core();
+        let input = Default::default().with(|r| { r.duration_s = 1.0; r.eccentricity_m = 1e-4; r.rail_roughness_db = Some(0.0); }).to_core();
         b.iter(|| wheel_polygon_core::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
     t.bench_function("wheel-track run, 0.1 s simulated at 2e-5 s, rail roughness, full coordinates", |b| {
-        let input = wheel_polygon_app::transient::SimulationInput {
-            duration_s: 0.1,
-            eccentricity_m: 1e-4,
-            rail_roughness_db: Some(0.0),
-            coordinates: wheel_polygon_core::wheel_rail::Coordinates::Full,
-            ..Default::default()
-        }
+        let input = Default::default().with(|r| { r.duration_s = 0.1; r.eccentricity_m = 1e-4; r.rail_roughness_db = Some(0.0); r.coordinates = wheel_polygon_core::wheel_rail::Coordinates::Full; })
         .to_core();
         b.iter(|| wheel_polygon_core::wheel_rail::simulate(model_ref, black_box(&input)).unwrap())
     });
@@ -88,7 +77,7 @@ fn bench(c: &mut Criterion) {
     let mut feedback = WearInput::feedback();
     feedback.simulation.speed_kmh = 263.0;
     w.bench_function("feedback, time domain, 263 km/h, 50,000 km in 10 steps", |b| b.iter(|| predict(model_ref, black_box(&feedback)).unwrap()));
-    let fast = SweepInput { speeds_kmh: parse_speed_range("240:350:111").unwrap(), wear: WearInput { engine: Engine::Frequency, ..WearInput::feedback() } };
+    let fast = SweepInput { speeds_kmh: parse_speed_range("240:350:111").unwrap(), wear: WearInput::feedback().with(|r| r.engine = Engine::Frequency) };
     w.bench_function("feedback sweep 240-350 km/h at 1 km/h, frequency engine", |b| b.iter(|| sweep(model_ref, black_box(&fast)).unwrap()));
     w.finish();
 }

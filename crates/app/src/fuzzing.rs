@@ -143,22 +143,22 @@ fn wear_steps(input: &WearInput) -> Option<f64> {
     let s = &input.simulation;
     let v = s.speed_kmh / 3.6;
     let r = 0.5e-3 * s.diameter_mm;
-    if !(v.is_finite() && v > 0.0 && r.is_finite() && r > 0.0 && s.time_step_s > 0.0) {
+    if !(v.is_finite() && v > 0.0 && r.is_finite() && r > 0.0 && s.run.time_step_s > 0.0) {
         return None;
     }
-    let per_rev = (2.0 * std::f64::consts::PI * r / v / s.time_step_s).round().max(1.0);
-    let revs = match input.mode {
-        Evolution::Paper => (input.settle_revolutions + input.revolutions) as f64,
+    let per_rev = (2.0 * std::f64::consts::PI * r / v / s.run.time_step_s).round().max(1.0);
+    let revs = match input.settings.mode {
+        Evolution::Paper => (input.settings.settle_revolutions + input.settings.revolutions) as f64,
         // The frequency engine takes no time steps; its distance steps are cheap
         // and bounded by the input's own check (at most 200).
-        Evolution::Feedback if input.engine == Engine::Frequency => 0.0,
+        Evolution::Feedback if input.settings.engine == Engine::Frequency => 0.0,
         Evolution::Feedback => {
             let distance_steps = (input.distance_km.unwrap_or(input.step_km) / input.step_km).ceil().max(1.0);
             if distance_steps.is_nan() || distance_steps > WEAR_MAX_DISTANCE_STEPS {
                 // Too many steps, or a step the input's check rejects: let it.
                 return if input.step_km.is_finite() && input.step_km > 0.0 { Some(f64::INFINITY) } else { None };
             }
-            input.settle_revolutions as f64 + distance_steps * input.revolutions as f64
+            input.settings.settle_revolutions as f64 + distance_steps * input.settings.revolutions as f64
         }
     };
     Some(per_rev * revs)
@@ -170,9 +170,9 @@ fn wear_steps(input: &WearInput) -> Option<f64> {
 pub fn wear_input_json(data: &[u8]) {
     let Some(t) = text(data) else { return };
     let Ok(mut input) = serde_json::from_str::<WearInput>(t) else { return };
-    input.revolutions = input.revolutions.min(2);
-    input.settle_revolutions = input.settle_revolutions.min(2);
-    input.simulation.time_step_s = input.simulation.time_step_s.max(1e-4);
+    input.settings.revolutions = input.settings.revolutions.min(2);
+    input.settings.settle_revolutions = input.settings.settle_revolutions.min(2);
+    input.simulation.run.time_step_s = input.simulation.run.time_step_s.max(1e-4);
     if wear_steps(&input).is_some_and(|n| n.is_nan() || n > WEAR_MAX_STEPS) {
         return;
     }
@@ -199,11 +199,11 @@ mod tests {
     fn long_wear_runs_are_skipped() {
         let mut w = WearInput::paper();
         w.simulation.speed_kmh = 1.0;
-        w.simulation.time_step_s = 1e-4;
+        w.simulation.run.time_step_s = 1e-4;
         assert!(wear_steps(&w).unwrap() > WEAR_MAX_STEPS);
-        let w = WearInput { revolutions: 1, settle_revolutions: 0, ..WearInput::paper() };
+        let w = WearInput::paper().with(|r| { r.revolutions = 1; r.settle_revolutions = 0; });
         let mut w = w;
-        w.simulation.time_step_s = 1e-4;
+        w.simulation.run.time_step_s = 1e-4;
         assert!(wear_steps(&w).unwrap() < WEAR_MAX_STEPS);
     }
 }

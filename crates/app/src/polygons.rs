@@ -74,16 +74,16 @@ pub fn fields(mode: Evolution) -> Vec<Field> {
             Choice { value: "frequency", label: "Frequency domain (fast, linear)" },
         ]),
         Field::number("wear_speeds_kmh", "Speeds for the polygons", &SPEED_KMH, DEFAULT_SPEEDS_KMH.into()).hint(SPEEDS_HINT),
-        Field::number("wear_eccentricity_mm", "Mass eccentricity per wheel", &ECCENTRICITY_MM, text(s.eccentricity_m * 1e3)),
-        Field::number("wear_revolutions", "Revolutions simulated", &REVOLUTIONS, d.revolutions.to_string())
+        Field::number("wear_eccentricity_mm", "Mass eccentricity per wheel", &ECCENTRICITY_MM, text(s.run.eccentricity_m * 1e3)),
+        Field::number("wear_revolutions", "Revolutions simulated", &REVOLUTIONS, d.settings.revolutions.to_string())
             .hint("per step in feedback")
             .integer()
             .unit("rev"),
         Field::number("wear_distance_km", "Distance", &DISTANCE_KM, opt_text(d.distance_km)).optional("blank: the simulated revolutions only"),
         Field::number("wear_step_km", "Distance step", &DISTANCE_KM, text(d.step_km)).hint("feedback"),
-        Field::number("wear_initial_roughness_db", "Initial wheel roughness per order", &ROUGHNESS_DB, opt_text(d.initial_roughness_db))
+        Field::number("wear_initial_roughness_db", "Initial wheel roughness per order", &ROUGHNESS_DB, opt_text(d.settings.initial_roughness_db))
             .optional("blank: round"),
-        Field::number("wear_rail_roughness_db", "Rail roughness", &ROUGHNESS_DB, opt_text(s.rail_roughness_db)).optional("blank: smooth"),
+        Field::number("wear_rail_roughness_db", "Rail roughness", &ROUGHNESS_DB, opt_text(s.run.rail_roughness_db)).optional("blank: smooth"),
         Field::choice("wear_form", "Wear law", "consistent", vec![
             Choice { value: "consistent", label: "K_w F_x ξ / (ρ b_w): friction work" },
             Choice { value: "paper_literal", label: "K_w F_x / (ρ b_w): as printed" },
@@ -92,9 +92,9 @@ pub fn fields(mode: Evolution) -> Vec<Field> {
             Choice { value: "paper", label: "Paper: a 10 mm, b 5 mm, C11 5.10" },
             Choice { value: "hertz", label: "Hertz at the current load (300 mm rail crown)" },
         ]),
-        Field::number("wear_coefficient", "Wear coefficient K_w", &WEAR_COEFFICIENT, text(d.law.coefficient_kg_per_n_m)),
-        Field::number("wear_band_mm", "Wear band width b_w", &BAND_WIDTH_MM, text(d.law.band_width_m * 1e3)),
-        Field::number("wear_traction", "Mean traction creepage", &TRACTION_CREEPAGE, text(s.traction_creepage)).unit("–"),
+        Field::number("wear_coefficient", "Wear coefficient K_w", &WEAR_COEFFICIENT, text(d.settings.law.coefficient_kg_per_n_m)),
+        Field::number("wear_band_mm", "Wear band width b_w", &BAND_WIDTH_MM, text(d.settings.law.band_width_m * 1e3)),
+        Field::number("wear_traction", "Mean traction creepage", &TRACTION_CREEPAGE, text(s.run.traction_creepage)).unit("–"),
         Field::number("wear_sweep_from_kmh", "Speed sweep: from", &SPEED_KMH, text(DEFAULT_SWEEP_KMH.0)),
         Field::number("wear_sweep_to_kmh", "Speed sweep: to", &SPEED_KMH, text(DEFAULT_SWEEP_KMH.1)),
         Field::number("wear_sweep_step_kmh", "Speed sweep: step", &SPEED_STEP_KMH, text(DEFAULT_SWEEP_KMH.2)),
@@ -223,31 +223,31 @@ impl WearForm {
         }
         wear.simulation.diameter_mm = diameter_mm;
         let engine = r.choice("wear_engine", "the feedback engine", &[("time_domain", Engine::TimeDomain), ("frequency", Engine::Frequency)]);
-        wear.engine = if wear.mode == Evolution::Feedback { engine.unwrap_or(Engine::TimeDomain) } else { Engine::TimeDomain };
+        wear.settings.engine = if wear.settings.mode == Evolution::Feedback { engine.unwrap_or(Engine::TimeDomain) } else { Engine::TimeDomain };
         let speeds_kmh = match wheel_polygon_core::limits::parse_numbers("wear_speeds_kmh", r.raw("wear_speeds_kmh"), &SPEED_KMH, MAX_POLYGONS, "speeds") {
             Ok(v) => v,
             Err(e) => r.fail(e, Vec::new()),
         };
-        wear.simulation.eccentricity_m = r.number("wear_eccentricity_mm", &ECCENTRICITY_MM) * 1e-3;
-        wear.revolutions = r.whole("wear_revolutions", &REVOLUTIONS);
+        wear.simulation.run.eccentricity_m = r.number("wear_eccentricity_mm", &ECCENTRICITY_MM) * 1e-3;
+        wear.settings.revolutions = r.whole("wear_revolutions", &REVOLUTIONS);
         wear.distance_km = r.optional("wear_distance_km", &DISTANCE_KM);
-        if wear.mode == Evolution::Feedback {
+        if wear.settings.mode == Evolution::Feedback {
             wear.step_km = r.number("wear_step_km", &DISTANCE_KM);
         }
-        wear.initial_roughness_db = r.optional("wear_initial_roughness_db", &ROUGHNESS_DB);
-        wear.simulation.rail_roughness_db = r.optional("wear_rail_roughness_db", &ROUGHNESS_DB);
+        wear.settings.initial_roughness_db = r.optional("wear_initial_roughness_db", &ROUGHNESS_DB);
+        wear.simulation.run.rail_roughness_db = r.optional("wear_rail_roughness_db", &ROUGHNESS_DB);
         if let Some(f) = r.choice("wear_form", "the wear law", &[("consistent", LawForm::Consistent), ("paper_literal", LawForm::PaperLiteral)]) {
-            wear.law.form = f;
+            wear.settings.law.form = f;
         }
         let contact = r.choice("wear_contact", "the contact patch", &[("paper", Contact::Paper), ("hertz", Contact::Hertz)]).unwrap_or(Contact::Paper);
-        wear.law.coefficient_kg_per_n_m = r.number("wear_coefficient", &WEAR_COEFFICIENT);
-        wear.law.band_width_m = r.number("wear_band_mm", &BAND_WIDTH_MM) * 1e-3;
-        wear.simulation.traction_creepage = r.number("wear_traction", &TRACTION_CREEPAGE);
+        wear.settings.law.coefficient_kg_per_n_m = r.number("wear_coefficient", &WEAR_COEFFICIENT);
+        wear.settings.law.band_width_m = r.number("wear_band_mm", &BAND_WIDTH_MM) * 1e-3;
+        wear.simulation.run.traction_creepage = r.number("wear_traction", &TRACTION_CREEPAGE);
         // The sweep's fields are read when a sweep is asked for ([`sweep_input`]).
         if !r.errors.is_empty() {
             return Err(Errors(r.errors));
         }
-        wear.simulation.creep = contact.creep_law(diameter_mm, wear.simulation.wheel_load_n).map_err(in_form_terms)?;
+        wear.simulation.run.creep = contact.creep_law(diameter_mm, wear.simulation.run.wheel_load_n).map_err(in_form_terms)?;
         // The form has no time step: the default one, refined if a small wheel at a
         // high speed needs it for the highest order (docs/hardening.md, "Time steps").
         wear.refine_time_step(&speeds_kmh);
@@ -261,9 +261,9 @@ impl WearForm {
     fn spectrum_run(&self, speed_kmh: f64) -> super::transient::SimulationInput {
         let mut s = self.wear.simulation.clone();
         s.speed_kmh = speed_kmh;
-        s.start = Start::SteadyUnbalance;
-        s.duration_s = SPECTRUM_RUN_S;
-        s.rail_roughness_db = Some(s.rail_roughness_db.unwrap_or(SPECTRUM_RAIL_ROUGHNESS_DB));
+        s.run.start = Start::SteadyUnbalance;
+        s.run.duration_s = SPECTRUM_RUN_S;
+        s.run.rail_roughness_db = Some(s.run.rail_roughness_db.unwrap_or(SPECTRUM_RAIL_ROUGHNESS_DB));
         s
     }
 }
@@ -358,7 +358,7 @@ pub fn short(x: f64) -> String {
 /// [`TRANSIENT_BUDGET`]), and their work in all against [`POLYGONS_BUDGET`]
 /// (docs/hardening.md, "Work per job"). The plan, made once for every speed.
 fn check_job(model: &RotorModel, form: &WearForm) -> Result<wheel_polygon_core::wheel_rail::RunPlan, Errors> {
-    let plan = wheel_polygon_core::wheel_rail::plan(model, form.wear.simulation.coordinates)?;
+    let plan = wheel_polygon_core::wheel_rail::plan(model, form.wear.simulation.run.coordinates)?;
     let mut total = 0.0;
     for &v in &form.speeds_kmh {
         let mut w = form.wear.clone();
@@ -452,7 +452,7 @@ impl Polygons {
                 let fastest = r
                     .order_growth
                     .iter()
-                    .filter(|o| o.order >= self.form.wear.dominant_min_order)
+                    .filter(|o| o.order >= self.form.wear.settings.dominant_min_order)
                     .max_by(|a, b| a.growth_db_per_10000km.total_cmp(&b.growth_db_per_10000km));
                 let plan = match fastest {
                     Some(o) if o.growth_db_per_10000km > 0.0 => format!(
@@ -513,7 +513,7 @@ impl Polygons {
             first.revolutions_simulated,
             first.time_step_s,
             first.coordinates,
-            self.form.wear.dominant_min_order,
+            self.form.wear.settings.dominant_min_order,
             first.orders.len()
         );
         Ok(PolygonsReport { reports: self.reports.clone(), runs: self.runs.clone(), rows, exaggeration, summary })
@@ -569,8 +569,8 @@ mod tests {
         f.insert("wear_sweep_from_kmh".into(), "240,5".into());
         let w = WearForm::read(&f, 920.0).unwrap();
         assert_eq!(w.speeds_kmh, vec![262.5, 300.0]);
-        assert!((w.wear.simulation.eccentricity_m - 2e-4).abs() < 1e-15);
-        assert!((w.wear.law.band_width_m - 0.0125).abs() < 1e-15);
+        assert!((w.wear.simulation.run.eccentricity_m - 2e-4).abs() < 1e-15);
+        assert!((w.wear.settings.law.band_width_m - 0.0125).abs() < 1e-15);
         assert_eq!(sweep_speeds(&f).unwrap()[0], 240.5);
         // Commas separate when there is no ';': 262,5 is two speeds, and 5 km/h... is a speed.
         f.insert("wear_speeds_kmh".into(), "262,5".into());
@@ -617,8 +617,8 @@ mod tests {
         let w = WearForm::read(&f, 920.0).unwrap();
         let paper = WearForm::read(&form(Evolution::Paper), 920.0).unwrap();
         assert_eq!(w.contact, Contact::Hertz);
-        assert_ne!(w.wear.simulation.creep, paper.wear.simulation.creep);
-        assert_eq!(w.wear.simulation.creep, Contact::Hertz.creep_law(920.0, w.wear.simulation.wheel_load_n).unwrap());
+        assert_ne!(w.wear.simulation.run.creep, paper.wear.simulation.run.creep);
+        assert_eq!(w.wear.simulation.run.creep, Contact::Hertz.creep_law(920.0, w.wear.simulation.run.wheel_load_n).unwrap());
     }
 
     #[test]

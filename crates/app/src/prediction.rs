@@ -13,12 +13,10 @@ use wheel_polygon_core::measured::{wavelength_mm, OrderLevel};
 use wheel_polygon_core::rotor::model::{PAPER_STRUCTURAL_DAMPING_RATIO, STRUCTURAL_DAMPING_RANGE};
 use wheel_polygon_core::rotor::RotorModel;
 use wheel_polygon_core::units::{km_to_m, m_to_km};
-use wheel_polygon_core::wear::{self, Engine, Evolution, Progress, WearForm, WearLaw, WheelWear, MAX_STEPS, WEAR_TRACTION_CREEPAGE};
+use wheel_polygon_core::wear::{self, Engine, Evolution, WearSettings, Progress, WearForm, WearLaw, WheelWear, MAX_STEPS, WEAR_TRACTION_CREEPAGE};
 use wheel_polygon_core::wheel_rail::{self, RunPlan, Start};
 use wheel_polygon_core::limits::{count_text, number_text, Budget, SWEEP_BUDGET, WEAR_BUDGET};
 
-/// Angular bins around the circumference by default (0.5°).
-pub const DEFAULT_BINS: usize = 720;
 /// Longest distance, km (about 6 reprofiling intervals of a high-speed wheel).
 pub const MAX_DISTANCE_KM: f64 = wear::MAX_DISTANCE_M / 1e3;
 
@@ -26,43 +24,28 @@ fn bad(field: &str, msg: impl Into<String>) -> Errors {
     Error::new(field, msg).into()
 }
 
-/// A wear prediction's inputs, as the page and the command line give them.
-/// `WearInput::paper()` and `WearInput::feedback()` give each mode's defaults
-/// (docs/wear.md); [`WearInput::to_core`] the core's [`wear::WearInput`].
+/// A wear prediction's inputs, as the page and the command line give them: the
+/// core's [`WearSettings`] (flattened into the same JSON object), the run in km/h
+/// and mm, the distances in km and the alarm level. `WearInput::paper()` and
+/// `WearInput::feedback()` give each mode's defaults (docs/wear.md);
+/// [`WearInput::to_core`] the core's [`wear::WearInput`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct WearInput {
-    pub mode: Evolution,
-    pub engine: Engine,
-    pub law: WearLaw,
+    /// Mode, engine, law, bins, revolutions and orders, as the core takes them.
+    #[serde(flatten)]
+    pub settings: WearSettings,
     /// The wheel–track run: speed, diameter, time step, excitation, contact.
     pub simulation: SimulationInput,
-    pub bins: usize,
     /// Distance run, km. Paper mode: the simulated revolutions' wear is repeated
     /// to this distance; None there means the simulated revolutions alone.
     pub distance_km: Option<f64>,
-    /// Revolutions simulated and mapped (paper mode), or simulated per distance step (feedback).
-    pub revolutions: usize,
     /// Feedback: the distance step, km.
     pub step_km: f64,
-    /// Feedback (time domain): revolutions run before wear is counted, to let the
-    /// response to the profile settle.
-    pub settle_revolutions: usize,
-    /// Level of each order of the wheels' initial roughness (orders 1 … simulation's
-    /// roughness_max_order), dB re 1 µm rms; None: round wheels.
-    pub initial_roughness_db: Option<f64>,
-    pub max_order: u32,
-    /// The dominant order is the largest of orders `dominant_min_order` … max_order:
-    /// high-order polygons; the low orders (eccentricity, ovality, run-out) are
-    /// in the spectrum but not candidates.
-    pub dominant_min_order: u32,
     /// Feedback: the level an order's growth is timed to, dB re 1 µm (the
     /// operator's alarm; the default 20 dB = 14.1 µm amplitude is an example,
     /// domain.md: no published alarm level exists).
     pub alarm_level_db: f64,
-    /// Feedback, frequency engine: only these modes' motion wears the wheel (the
-    /// modal solver's names, as the report's `driving_mode`); empty: every mode.
-    pub modes_in_loop: Vec<String>,
 }
 
 /// The default alarm level of [`WearInput::alarm_level_db`], dB re 1 µm: an example.
@@ -85,25 +68,15 @@ impl WearInput {
     /// Their wear is repeated to 10,000 km (no feedback).
     pub fn paper() -> Self {
         Self {
-            mode: Evolution::Paper,
-            engine: Engine::TimeDomain,
-            law: WearLaw::default(),
-            simulation: SimulationInput {
-                eccentricity_m: 1e-4,
-                traction_creepage: WEAR_TRACTION_CREEPAGE,
-                start: Start::Rest,
-                ..SimulationInput::default()
-            },
-            bins: DEFAULT_BINS,
+            settings: WearSettings::default(),
+            simulation: SimulationInput::default().with(|r| {
+                r.eccentricity_m = 1e-4;
+                r.traction_creepage = WEAR_TRACTION_CREEPAGE;
+                r.start = Start::Rest;
+            }),
             distance_km: Some(10_000.0),
-            revolutions: 20,
             step_km: 5000.0,
-            settle_revolutions: 1,
-            initial_roughness_db: None,
-            max_order: 60,
-            dominant_min_order: 10,
             alarm_level_db: EXAMPLE_ALARM_DB,
-            modes_in_loop: Vec::new(),
         }
     }
 
@@ -111,33 +84,29 @@ impl WearInput {
     /// (orders 1 … 60), 50,000 km in steps of 5,000 km, 8 revolutions counted per
     /// step after 10 to settle, starting from the steady unbalance response.
     pub fn feedback() -> Self {
+        let paper = Self::paper();
         Self {
-            mode: Evolution::Feedback,
+            settings: WearSettings { mode: Evolution::Feedback, revolutions: 8, settle_revolutions: 10, initial_roughness_db: Some(0.0), ..paper.settings },
             distance_km: Some(50_000.0),
-            revolutions: 8,
-            settle_revolutions: 10,
-            initial_roughness_db: Some(0.0),
-            simulation: SimulationInput { start: Start::SteadyUnbalance, ..Self::paper().simulation },
-            ..Self::paper()
+            simulation: paper.simulation.with(|r| r.start = Start::SteadyUnbalance),
+            ..paper
         }
+    }
+
+    /// This prediction with other settings (`change` edits a copy of them).
+    pub fn with(&self, change: impl FnOnce(&mut WearSettings)) -> Self {
+        let mut s = self.clone();
+        change(&mut s.settings);
+        s
     }
 
     /// The same prediction in SI for the core: the run converted, km → m.
     pub fn to_core(&self) -> wear::WearInput {
         wear::WearInput {
-            mode: self.mode,
-            engine: self.engine,
-            law: self.law,
+            settings: self.settings.clone(),
             simulation: self.simulation.to_core(),
-            bins: self.bins,
             distance_m: self.distance_km.map(km_to_m),
-            revolutions: self.revolutions,
             step_m: km_to_m(self.step_km),
-            settle_revolutions: self.settle_revolutions,
-            initial_roughness_db: self.initial_roughness_db,
-            max_order: self.max_order,
-            dominant_min_order: self.dominant_min_order,
-            modes_in_loop: self.modes_in_loop.clone(),
         }
     }
 
@@ -146,9 +115,9 @@ impl WearInput {
     /// `band_width_mm`, `step_km`, `bins`, …); what has no unit of its own is
     /// checked by the core's own checks. The core accepts whatever passes here.
     pub fn check(&self) -> Result<(), Errors> {
-        check_law(&self.law)?;
-        SimulationInput { duration_s: 1.0, ..self.simulation.clone() }.check()?;
-        if let Some(l) = self.initial_roughness_db {
+        check_law(&self.settings.law)?;
+        self.simulation.with(|r| r.duration_s = 1.0).check()?;
+        if let Some(l) = self.settings.initial_roughness_db {
             wheel_polygon_core::limits::ROUGHNESS_DB.check("initial_roughness_db", l)?;
         }
         let core = self.to_core();
@@ -158,7 +127,7 @@ impl WearInput {
                 return Err(bad("distance_km", format!("distance must be above 0 and at most {MAX_DISTANCE_KM} km, got {}", number_text(d))));
             }
         }
-        if self.mode == Evolution::Feedback {
+        if self.settings.mode == Evolution::Feedback {
             if !(self.step_km.is_finite() && self.step_km > 0.0) {
                 return Err(bad("step_km", format!("distance step must be above 0 km, got {}", number_text(self.step_km))));
             }
@@ -174,12 +143,12 @@ impl WearInput {
 
     /// The engine that runs: the time domain in paper mode.
     pub fn engine_run(&self) -> Engine {
-        if self.mode == Evolution::Paper { Engine::TimeDomain } else { self.engine }
+        if self.settings.mode == Evolution::Paper { Engine::TimeDomain } else { self.settings.engine }
     }
 
     /// Distance steps of the feedback loop (1 in paper mode), as the core counts them.
     pub fn distance_steps(&self) -> f64 {
-        match self.mode {
+        match self.settings.mode {
             Evolution::Paper => 1.0,
             Evolution::Feedback => (self.distance_km.unwrap_or(self.step_km) / self.step_km).ceil().max(1.0),
         }
@@ -188,8 +157,8 @@ impl WearInput {
     /// Wheel revolutions the run integrates: settling and counted ones, over every
     /// distance step in the time-domain feedback loop; none in the frequency engine.
     pub fn revolutions_run(&self) -> f64 {
-        let (settle, revs) = (self.settle_revolutions as f64, self.revolutions as f64);
-        match (self.mode, self.engine_run()) {
+        let (settle, revs) = (self.settings.settle_revolutions as f64, self.settings.revolutions as f64);
+        match (self.settings.mode, self.engine_run()) {
             (Evolution::Paper, _) => settle + revs,
             (Evolution::Feedback, Engine::TimeDomain) => settle + self.distance_steps() * revs,
             (Evolution::Feedback, Engine::Frequency) => 0.0,
@@ -203,7 +172,7 @@ impl WearInput {
 
     /// Time steps in one revolution, as the run rounds them.
     pub fn steps_per_revolution(&self) -> f64 {
-        (1.0 / (self.rotation_frequency_hz() * self.simulation.time_step_s)).round().max(1.0)
+        (1.0 / (self.rotation_frequency_hz() * self.simulation.run.time_step_s)).round().max(1.0)
     }
 
     /// The default time step made fine enough for the highest order asked at the
@@ -219,13 +188,13 @@ impl WearInput {
         }
         let fastest = speeds_kmh.iter().fold(0.0f64, |a, &v| a.max(v));
         let f2 = wheel_polygon_core::critical::rotation_frequency_hz(wheel_polygon_core::units::kmh_to_m_s(fastest), wheel_polygon_core::units::mm_to_m(self.simulation.diameter_mm));
-        let need = wheel_rail::max_time_step_s(f64::from(self.max_order) * f2);
-        if !(need.is_finite() && need > 0.0) || self.simulation.time_step_s <= need {
+        let need = wheel_rail::max_time_step_s(f64::from(self.settings.max_order) * f2);
+        if !(need.is_finite() && need > 0.0) || self.simulation.run.time_step_s <= need {
             return None;
         }
         let e = 10f64.powf(need.log10().floor() - 2.0);
         let dt = ((need / e).floor() * e).max(wheel_polygon_core::limits::TIME_STEP_S.min);
-        self.simulation.time_step_s = dt;
+        self.simulation.run.time_step_s = dt;
         Some(dt)
     }
 
@@ -233,16 +202,16 @@ impl WearInput {
     /// starts (docs/hardening.md, "Work per job").
     pub fn work(&self, plan: &RunPlan) -> WearWork {
         let time_steps = self.steps_per_revolution() * self.revolutions_run();
-        let rough = self.simulation.rail_roughness_db.is_some();
+        let rough = self.simulation.run.rail_roughness_db.is_some();
         let mut operations = wheel_rail::setup_operations(plan) + time_steps * wheel_rail::step_operations(plan, rough);
         if self.engine_run() == Engine::Frequency {
             // Per order: a complex r × r factorisation and one solve per wheel; per
             // distance step and order, a matrix exponential of (wheels + 1)²; the
             // Fourier analysis and synthesis of each wheel's profile.
-            let (r, w, n) = (plan.coordinates as f64, plan.wheels as f64, self.max_order as f64);
+            let (r, w, n) = (plan.coordinates as f64, plan.wheels as f64, self.settings.max_order as f64);
             operations += n * (3.0 * r.powi(3) + 10.0 * r * r * (w + 1.0))
                 + self.distance_steps() * n * 200.0 * (w + 1.0).powi(3)
-                + 16.0 * self.bins as f64 * n * w;
+                + 16.0 * self.settings.bins as f64 * n * w;
         }
         WearWork { time_steps, operations }
     }
@@ -250,14 +219,14 @@ impl WearInput {
     /// The field whose value makes this prediction's work largest, against the
     /// mode's defaults: the one a refusal names.
     fn work_field(&self) -> &'static str {
-        let d = match self.mode {
+        let d = match self.settings.mode {
             Evolution::Paper => Self::paper(),
             Evolution::Feedback => Self::feedback(),
         };
         let s = &self.simulation;
         let speed = (d.simulation.speed_kmh / s.speed_kmh) * (s.diameter_mm / d.simulation.diameter_mm);
-        let step = d.simulation.time_step_s / s.time_step_s;
-        let revs = (self.revolutions as f64 + self.settle_revolutions as f64) / (d.revolutions as f64 + d.settle_revolutions as f64);
+        let step = d.simulation.run.time_step_s / s.run.time_step_s;
+        let revs = (self.settings.revolutions as f64 + self.settings.settle_revolutions as f64) / (d.settings.revolutions as f64 + d.settings.settle_revolutions as f64);
         let distance = self.distance_steps() / d.distance_steps();
         let candidates = [("speed_kmh", speed), ("time_step_s", step), ("revolutions", revs), ("distance_km", distance)];
         candidates.iter().fold(("revolutions", 0.0), |best, c| if c.1 > best.1 { *c } else { best }).0
@@ -268,9 +237,9 @@ impl WearInput {
     pub fn check_planned(&self, plan: &RunPlan, budget: &Budget) -> Result<WearWork, Errors> {
         if self.engine_run() == Engine::TimeDomain {
             crate::transient::check_time_step(
-                self.simulation.time_step_s,
+                self.simulation.run.time_step_s,
                 plan,
-                Some((self.max_order, self.rotation_frequency_hz(), self.dominant_min_order)),
+                Some((self.settings.max_order, self.rotation_frequency_hz(), self.settings.dominant_min_order)),
             )?;
         }
         let w = self.work(plan);
@@ -286,11 +255,11 @@ impl WearInput {
             Engine::Frequency => format!(
                 "this wear prediction at {} km/h follows {} orders over {} distance steps",
                 crate::fields::text(self.simulation.speed_kmh),
-                self.max_order,
+                self.settings.max_order,
                 count_text(self.distance_steps())
             ),
         };
-        let advice = match (self.mode, self.engine_run()) {
+        let advice = match (self.settings.mode, self.engine_run()) {
             (Evolution::Feedback, Engine::TimeDomain) => {
                 "simulate fewer revolutions per step, take fewer distance steps (a longer step or a shorter distance), a larger time step or a higher speed, or use the frequency engine"
             }
@@ -304,7 +273,7 @@ impl WearInput {
     /// the time step and the work against [`WEAR_BUDGET`], before anything runs.
     pub fn check_job(&self, model: &RotorModel) -> Result<RunPlan, Errors> {
         self.check()?;
-        let plan = wheel_rail::plan(model, self.simulation.coordinates)?;
+        let plan = wheel_rail::plan(model, self.simulation.run.coordinates)?;
         self.check_planned(&plan, &WEAR_BUDGET)?;
         Ok(plan)
     }
@@ -348,11 +317,11 @@ impl WearInput {
             }
         }
         let distance_km = self.km(p.distance_m);
-        let mut notes = vec![describe_law(&self.law)];
+        let mut notes = vec![describe_law(&self.settings.law)];
         match (p.mode, p.engine) {
             (Evolution::Paper, _) if p.repeated != 1.0 => notes.push(format!(
                 "paper mode: the wear of {} simulated revolutions is repeated {:.4e} times to reach {} km (no feedback)",
-                self.revolutions, p.repeated, distance_km
+                self.settings.revolutions, p.repeated, distance_km
             )),
             (Evolution::Feedback, Engine::Frequency) => notes.push(
                 "frequency-domain growth: linearised about the static state (unsaturated creep, no loss of contact); orders above the highest order are not followed".into(),
@@ -368,10 +337,10 @@ impl WearInput {
             }
             _ => {}
         }
-        if !self.modes_in_loop.is_empty() {
+        if !self.settings.modes_in_loop.is_empty() {
             notes.push(format!(
                 "only the motion of {} wears the wheel here (the wheelset still responds with every mode); the paper's criterion looks at the constant frequency alone",
-                self.modes_in_loop.join(", ")
+                self.settings.modes_in_loop.join(", ")
             ));
         }
         if let Some(top) = growth.iter().find(|g| !g.within_model) {
@@ -404,7 +373,7 @@ impl WearInput {
             rotation_frequency_hz: p.rotation_frequency_hz,
             mode: p.mode,
             engine: p.engine,
-            law: describe_law(&self.law),
+            law: describe_law(&self.settings.law),
             dominant_order,
             dominant_amplitude_um,
             dominant_at_km,
@@ -594,7 +563,7 @@ pub struct WearReport {
 /// step and work ([`WearInput::check_planned`] against [`WEAR_BUDGET`]) and the
 /// sweep's work in all against [`SWEEP_BUDGET`]. The plan, made once for every speed.
 pub fn check_sweep(model: &RotorModel, wear: &WearInput, speeds_kmh: &[f64]) -> Result<RunPlan, Errors> {
-    let plan = wheel_rail::plan(model, wear.simulation.coordinates)?;
+    let plan = wheel_rail::plan(model, wear.simulation.run.coordinates)?;
     let mut total = 0.0;
     let mut steps = 0.0;
     for &v in speeds_kmh {
@@ -611,9 +580,9 @@ pub fn check_sweep(model: &RotorModel, wear: &WearInput, speeds_kmh: &[f64]) -> 
             count_text(steps),
             plan.coordinates
         ),
-        Engine::Frequency => format!("this sweep of {} speeds follows {} orders at each", speeds_kmh.len(), wear.max_order),
+        Engine::Frequency => format!("this sweep of {} speeds follows {} orders at each", speeds_kmh.len(), wear.settings.max_order),
     };
-    let advice = match (wear.mode, wear.engine_run()) {
+    let advice = match (wear.settings.mode, wear.engine_run()) {
         (Evolution::Feedback, Engine::TimeDomain) => "sweep fewer speeds, or use the frequency engine (--engine frequency)",
         _ => "sweep fewer speeds or simulate fewer revolutions",
     };
@@ -650,7 +619,7 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
 /// distance step (the rates are the linear model's, independent of the distance).
 fn with_damping(model: &RotorModel, input: &WearInput, mut r: WearReport, range: bool) -> Result<WearReport, Errors> {
     let named: Vec<String> = model.modal_damping.iter().map(|d| format!("{} {}", d.mode, percent(d.damping_ratio))).collect();
-    let creep = wheel_rail::contact_damping_n_s_per_m(&input.simulation.creep, wheel_polygon_core::units::kmh_to_m_s(input.simulation.speed_kmh));
+    let creep = wheel_rail::contact_damping_n_s_per_m(&input.simulation.run.creep, wheel_polygon_core::units::kmh_to_m_s(input.simulation.speed_kmh));
     r.damping = format!(
         "structural damping ζ = {} on each of the wheelset's lowest modes{}{}; the creep law's damper {creep:.4e} N·s/m on each wheel at {} km/h",
         percent(model.structural_damping_ratio),
@@ -658,12 +627,12 @@ fn with_damping(model: &RotorModel, input: &WearInput, mut r: WearReport, range:
         if named.is_empty() { String::new() } else { format!(", {} of their own", named.join(", ")) },
         input.simulation.speed_kmh
     );
-    if !range || input.mode != Evolution::Feedback || r.order_growth.is_empty() {
+    if !range || input.settings.mode != Evolution::Feedback || r.order_growth.is_empty() {
         return Ok(r);
     }
     let (lo, hi) = STRUCTURAL_DAMPING_RANGE;
     let mut core = input.to_core();
-    core.engine = Engine::Frequency;
+    core.settings.engine = Engine::Frequency;
     core.distance_m = Some(core.step_m);
     let mut rates = Vec::with_capacity(2);
     for z in [lo, hi] {
@@ -707,24 +676,24 @@ mod tests {
     #[test]
     fn the_estimated_steps_are_the_steps_the_engine_takes() {
         let model = wheel_polygon_core::rotor::wheelset::WheelsetParameters::default().model();
-        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
-        let paper = WearInput { revolutions: 2, settle_revolutions: 1, distance_km: None, ..WearInput::paper() };
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.run.coordinates).unwrap();
+        let paper = WearInput { distance_km: None, ..WearInput::paper().with(|r| { r.revolutions = 2; r.settle_revolutions = 1; }) };
         let mut feedback = WearInput::feedback();
-        feedback.revolutions = 1;
-        feedback.settle_revolutions = 1;
+        feedback.settings.revolutions = 1;
+        feedback.settings.settle_revolutions = 1;
         feedback.distance_km = Some(3.0 * feedback.step_km);
         for (mut w, speed) in [(paper, 300.0), (feedback, 350.0)] {
             w.simulation.speed_kmh = speed;
             let est = w.check_planned(&plan, &WEAR_BUDGET).unwrap();
             let r = predict(&model, &w).unwrap();
             let track = wheel_rail::WheelTrack::new(&model, &w.simulation.to_core()).unwrap();
-            assert_eq!(est.time_steps, (r.revolutions_simulated * track.steps_per_revolution()) as f64, "{:?}", w.mode);
+            assert_eq!(est.time_steps, (r.revolutions_simulated * track.steps_per_revolution()) as f64, "{:?}", w.settings.mode);
             assert_eq!(w.revolutions_run(), r.revolutions_simulated as f64);
             assert_eq!(plan.coordinates, r.coordinates);
         }
         // The frequency engine integrates no time steps.
         let mut f = WearInput::feedback();
-        f.engine = Engine::Frequency;
+        f.settings.engine = Engine::Frequency;
         assert_eq!(f.work(&plan).time_steps, 0.0);
         assert!(f.work(&plan).operations > 0.0);
     }
@@ -732,7 +701,7 @@ mod tests {
     #[test]
     fn a_default_step_is_refined_for_the_highest_order_and_then_passes() {
         let model = wheel_polygon_core::rotor::wheelset::WheelsetParameters::default().model();
-        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.run.coordinates).unwrap();
         let mut w = WearInput::paper();
         w.simulation.speed_kmh = 262.0;
         assert_eq!(w.refine_time_step(&[262.0]), None, "the paper's case is resolved already");
@@ -749,7 +718,7 @@ mod tests {
     #[test]
     fn the_defaults_fit_their_budgets_and_the_issue_cases_do_not() {
         let model = wheel_polygon_core::rotor::wheelset::WheelsetParameters::default().model();
-        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.coordinates).unwrap();
+        let plan = wheel_rail::plan(&model, WearInput::paper().simulation.run.coordinates).unwrap();
         let at = |mut w: WearInput, v: f64| {
             w.simulation.speed_kmh = v;
             w
@@ -762,7 +731,7 @@ mod tests {
         fb.distance_km = Some(50_000.0);
         assert!(fb.check_planned(&plan, &WEAR_BUDGET).is_ok(), "the README's feedback run");
         fb.distance_km = Some(1e6);
-        fb.revolutions = 400;
+        fb.settings.revolutions = 400;
         let e = fb.check_planned(&plan, &WEAR_BUDGET).unwrap_err();
         assert_eq!(e.0[0].field, "revolutions");
         let e = at(WearInput::paper(), 1.0).check_planned(&plan, &WEAR_BUDGET).unwrap_err();
@@ -770,9 +739,9 @@ mod tests {
         // The README's sweep: in the frequency engine within the budget, not in the time domain.
         let speeds = crate::wear::parse_speed_range("240:350:111").unwrap();
         let mut sweep = WearInput::feedback();
-        sweep.engine = Engine::Frequency;
+        sweep.settings.engine = Engine::Frequency;
         assert!(check_sweep(&model, &sweep, &speeds).is_ok());
-        sweep.engine = Engine::TimeDomain;
+        sweep.settings.engine = Engine::TimeDomain;
         assert_eq!(check_sweep(&model, &sweep, &speeds).unwrap_err().0[0].field, "speeds_kmh");
         // The page's default sweep (paper mode, 111 speeds) at the largest wheel.
         let mut page = WearInput::paper();
@@ -819,11 +788,11 @@ mod tests {
         assert_eq!(field(WearInput { simulation: SimulationInput { diameter_mm: 9200.0, ..p.simulation.clone() }, ..p.clone() }), "diameter_mm");
         assert_eq!(field(WearInput { distance_km: Some(-1.0), ..p.clone() }), "distance_km");
         assert_eq!(field(WearInput { step_km: 1.0, ..WearInput::feedback() }), "step_km");
-        assert_eq!(field(WearInput { law: WearLaw { band_width_m: 1.0, ..p.law }, ..p.clone() }), "band_width_mm");
+        assert_eq!(field(p.with(|r| r.law = WearLaw { band_width_m: 1.0, ..p.settings.law })), "band_width_mm");
         // The law is checked before the run, as before the core took SI.
-        let both = WearInput { law: WearLaw { density_kg_m3: 1.0, ..p.law }, simulation: SimulationInput { speed_kmh: -1.0, ..p.simulation.clone() }, ..p.clone() };
+        let both = WearInput { simulation: SimulationInput { speed_kmh: -1.0, ..p.simulation.clone() }, ..p.with(|r| r.law = WearLaw { density_kg_m3: 1.0, ..p.settings.law }) };
         assert_eq!(field(both), "density");
-        assert_eq!(field(WearInput { bins: 3, ..p }), "bins");
+        assert_eq!(field(p.with(|r| r.bins = 3)), "bins");
     }
 }
 
@@ -833,7 +802,6 @@ mod tests {
 mod core_checks {
     use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
     use wheel_polygon_core::wear::*;
-    use wheel_polygon_core::wheel_rail::SimulationInput;
 
     /// The application's paper-mode input in SI, the core's own entry point.
     fn paper() -> WearInput {
@@ -847,27 +815,27 @@ mod core_checks {
         let m = WheelsetParameters::default().model();
         let feedback = crate::wear::WearInput::feedback().to_core();
         let cases: Vec<(WearInput, &str)> = vec![
-            (WearInput { bins: 8, ..paper() }, "bins"),
-            (WearInput { bins: MAX_BINS + 1, ..paper() }, "bins"),
-            (WearInput { revolutions: 0, ..paper() }, "revolutions"),
-            (WearInput { revolutions: MAX_SIMULATED_REVOLUTIONS + 1, ..paper() }, "revolutions"),
-            (WearInput { settle_revolutions: MAX_SIMULATED_REVOLUTIONS + 1, ..paper() }, "settle_revolutions"),
+            (paper().with(|r| r.bins = 8), "bins"),
+            (paper().with(|r| r.bins = MAX_BINS + 1), "bins"),
+            (paper().with(|r| r.revolutions = 0), "revolutions"),
+            (paper().with(|r| r.revolutions = MAX_SIMULATED_REVOLUTIONS + 1), "revolutions"),
+            (paper().with(|r| r.settle_revolutions = MAX_SIMULATED_REVOLUTIONS + 1), "settle_revolutions"),
             (WearInput { distance_m: Some(0.0), ..paper() }, "distance_m"),
             (WearInput { distance_m: Some(MAX_DISTANCE_M * 1.01), ..paper() }, "distance_m"),
             (WearInput { distance_m: Some(f64::NAN), ..paper() }, "distance_m"),
             (WearInput { step_m: 0.0, ..feedback.clone() }, "step_m"),
             (WearInput { distance_m: Some(1e6), step_m: 1e6 / (MAX_STEPS as f64 + 0.5), ..feedback.clone() }, "step_m"),
             (
-                WearInput { engine: Engine::Frequency, simulation: SimulationInput { traction_creepage: 0.0, ..feedback.simulation.clone() }, ..feedback.clone() },
+                WearInput { simulation: feedback.simulation.with(|r| r.traction_creepage = 0.0), ..feedback.with(|r| r.engine = Engine::Frequency) },
                 "traction_creepage",
             ),
-            (WearInput { initial_roughness_db: Some(41.0), ..paper() }, "initial_roughness_db"),
-            (WearInput { initial_roughness_db: Some(f64::INFINITY), ..paper() }, "initial_roughness_db"),
-            (WearInput { dominant_min_order: 0, ..paper() }, "dominant_min_order"),
-            (WearInput { max_order: MAX_ORDER + 1, ..paper() }, "max_order"),
-            (WearInput { bins: 64, max_order: 32, dominant_min_order: 2, ..paper() }, "max_order"),
-            (WearInput { law: WearLaw { band_width_m: 0.0, ..WearLaw::default() }, ..paper() }, "band_width_m"),
-            (WearInput { simulation: SimulationInput { time_step_s: 0.0, ..paper().simulation }, ..paper() }, "time_step_s"),
+            (paper().with(|r| r.initial_roughness_db = Some(41.0)), "initial_roughness_db"),
+            (paper().with(|r| r.initial_roughness_db = Some(f64::INFINITY)), "initial_roughness_db"),
+            (paper().with(|r| r.dominant_min_order = 0), "dominant_min_order"),
+            (paper().with(|r| r.max_order = MAX_ORDER + 1), "max_order"),
+            (paper().with(|r| { r.bins = 64; r.max_order = 32; r.dominant_min_order = 2; }), "max_order"),
+            (paper().with(|r| r.law = WearLaw { band_width_m: 0.0, ..WearLaw::default() }), "band_width_m"),
+            (WearInput { simulation: paper().simulation.with(|r| r.time_step_s = 0.0), ..paper() }, "time_step_s"),
         ];
         for (input, field) in cases {
             let e = predict(&m, &input).unwrap_err();
@@ -877,14 +845,14 @@ mod core_checks {
         // highest order just below half the bins, -60 and 40 dB.
         for ok in [
             WearInput { distance_m: Some(1e6), step_m: 1e6 / MAX_STEPS as f64, ..feedback.clone() },
-            WearInput { bins: 16, max_order: 7, dominant_min_order: 2, ..paper() },
-            WearInput { bins: MAX_BINS, ..paper() },
-            WearInput { bins: 64, max_order: 31, dominant_min_order: 2, ..paper() },
-            WearInput { initial_roughness_db: Some(-60.0), ..paper() },
-            WearInput { initial_roughness_db: Some(40.0), ..paper() },
-            WearInput { revolutions: MAX_SIMULATED_REVOLUTIONS, settle_revolutions: MAX_SIMULATED_REVOLUTIONS, ..paper() },
+            paper().with(|r| { r.bins = 16; r.max_order = 7; r.dominant_min_order = 2; }),
+            paper().with(|r| r.bins = MAX_BINS),
+            paper().with(|r| { r.bins = 64; r.max_order = 31; r.dominant_min_order = 2; }),
+            paper().with(|r| r.initial_roughness_db = Some(-60.0)),
+            paper().with(|r| r.initial_roughness_db = Some(40.0)),
+            paper().with(|r| { r.revolutions = MAX_SIMULATED_REVOLUTIONS; r.settle_revolutions = MAX_SIMULATED_REVOLUTIONS; }),
             // The run's own duration is not the wear's input: the revolutions set it.
-            WearInput { simulation: SimulationInput { duration_s: 0.0, ..paper().simulation }, ..paper() },
+            WearInput { simulation: paper().simulation.with(|r| r.duration_s = 0.0), ..paper() },
         ] {
             assert!(ok.check().is_ok(), "{:?}", ok.check());
         }

@@ -13,56 +13,26 @@ use crate::wheelset::CONSTANT_FREQUENCY_MODE;
 use wheel_polygon_core::rotor::RotorModel;
 use wheel_polygon_core::units::{kmh_to_m_s, mm_to_m};
 use wheel_polygon_core::wheel_rail::contact::CreepLaw;
-use wheel_polygon_core::wheel_rail::{self, Coordinates, RunPlan, Start};
+use wheel_polygon_core::wheel_rail::{self, RunPlan, RunSettings};
 
-/// The wheel–track run as people give it: speed in km/h and diameter in mm (the
-/// rest in SI, as the core takes it), with the defaults of docs/transient.md.
-/// This is the JSON the page, the CLI and the wear input's `simulation` carry;
-/// [`SimulationInput::to_core`] gives the core's [`wheel_rail::SimulationInput`].
+/// The wheel–track run as people give it: speed in km/h and diameter in mm,
+/// beside the core's [`RunSettings`] (SI, flattened into the same JSON object),
+/// with the defaults of docs/transient.md. This is the JSON the page, the CLI and
+/// the wear input's `simulation` carry; [`SimulationInput::to_core`] gives the
+/// core's [`wheel_rail::SimulationInput`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SimulationInput {
     pub speed_kmh: f64,
     pub diameter_mm: f64,
-    pub duration_s: f64,
-    pub time_step_s: f64,
-    /// Mass eccentricity of every wheel disk, m (replaces the model's values).
-    pub eccentricity_m: f64,
-    /// Static load on each wheel, N.
-    pub wheel_load_n: f64,
-    /// Mean traction creepage (0 for coasting).
-    pub traction_creepage: f64,
-    /// Level of the wheels' initial roughness per order, dB re 1 µm (rms); None: smooth.
-    pub roughness_level_db: Option<f64>,
-    /// Highest order of that roughness.
-    pub roughness_max_order: u32,
-    /// Rms of the rails' random roughness, dB re 1 µm; None: smooth rails
-    /// (see [`wheel_rail::RAIL_WAVELENGTHS_M`]).
-    pub rail_roughness_db: Option<f64>,
-    pub seed: u64,
-    pub creep: CreepLaw,
-    pub start: Start,
-    pub coordinates: Coordinates,
+    /// Duration, time step, excitation, contact and coordinates, as the core takes them.
+    #[serde(flatten)]
+    pub run: RunSettings,
 }
 
 impl Default for SimulationInput {
     fn default() -> Self {
-        Self {
-            speed_kmh: 300.0,
-            diameter_mm: 920.0,
-            duration_s: 0.5,
-            time_step_s: 2e-5,
-            eccentricity_m: 0.0,
-            wheel_load_n: 70e3,
-            traction_creepage: 0.0,
-            roughness_level_db: None,
-            roughness_max_order: 60,
-            rail_roughness_db: None,
-            seed: 1,
-            creep: CreepLaw::paper(),
-            start: Start::SteadyUnbalance,
-            coordinates: Coordinates::default(),
-        }
+        Self { speed_kmh: 300.0, diameter_mm: 920.0, run: RunSettings::default() }
     }
 }
 
@@ -78,31 +48,22 @@ impl SimulationInput {
     /// prediction's) with the wheel [`RUN_ECCENTRICITY_MM`] eccentric on rails rough at
     /// [`RUN_RAIL_ROUGHNESS_DB`].
     pub fn transient_run() -> Self {
-        Self {
-            eccentricity_m: mm_to_m(RUN_ECCENTRICITY_MM),
-            rail_roughness_db: Some(RUN_RAIL_ROUGHNESS_DB),
-            ..Self::default()
-        }
+        Self::default().with(|r| {
+            r.eccentricity_m = mm_to_m(RUN_ECCENTRICITY_MM);
+            r.rail_roughness_db = Some(RUN_RAIL_ROUGHNESS_DB);
+        })
     }
 
     /// The same run in SI for the core: km/h → m/s, mm → m.
     pub fn to_core(&self) -> wheel_rail::SimulationInput {
-        wheel_rail::SimulationInput {
-            speed_m_s: kmh_to_m_s(self.speed_kmh),
-            diameter_m: mm_to_m(self.diameter_mm),
-            duration_s: self.duration_s,
-            time_step_s: self.time_step_s,
-            eccentricity_m: self.eccentricity_m,
-            wheel_load_n: self.wheel_load_n,
-            traction_creepage: self.traction_creepage,
-            roughness_level_db: self.roughness_level_db,
-            roughness_max_order: self.roughness_max_order,
-            rail_roughness_db: self.rail_roughness_db,
-            seed: self.seed,
-            creep: self.creep,
-            start: self.start,
-            coordinates: self.coordinates,
-        }
+        wheel_rail::SimulationInput { speed_m_s: kmh_to_m_s(self.speed_kmh), diameter_m: mm_to_m(self.diameter_mm), run: self.run.clone() }
+    }
+
+    /// This run with other settings (`change` edits a copy of them).
+    pub fn with(&self, change: impl FnOnce(&mut RunSettings)) -> Self {
+        let mut s = self.clone();
+        change(&mut s.run);
+        s
     }
 
     /// Checks the run: the speed and the diameter in km/h and mm ([`SPEED_KMH`],
@@ -116,7 +77,7 @@ impl SimulationInput {
 
     /// Time steps of the run.
     pub fn steps(&self) -> f64 {
-        (self.duration_s / self.time_step_s).round()
+        (self.run.duration_s / self.run.time_step_s).round()
     }
 
     /// Rotation frequency f2 = v / (π D), Hz.
@@ -126,22 +87,22 @@ impl SimulationInput {
 
     /// Operations of this run planned as `plan` (docs/hardening.md, "Work per job").
     pub fn operations(&self, plan: &RunPlan) -> f64 {
-        wheel_rail::setup_operations(plan) + self.steps() * wheel_rail::step_operations(plan, self.rail_roughness_db.is_some())
+        wheel_rail::setup_operations(plan) + self.steps() * wheel_rail::step_operations(plan, self.run.rail_roughness_db.is_some())
     }
 
     /// Checks the time step against the modes of `plan` (and the wheel roughness's
     /// orders, when the wheels are rough) and the run's work against `budget`.
     pub fn check_planned(&self, plan: &RunPlan, budget: &Budget) -> Result<(), Errors> {
-        let orders = self.roughness_level_db.map(|_| (self.roughness_max_order, self.rotation_frequency_hz(), 1));
-        check_time_step(self.time_step_s, plan, orders)?;
+        let orders = self.run.roughness_level_db.map(|_| (self.run.roughness_max_order, self.rotation_frequency_hz(), 1));
+        check_time_step(self.run.time_step_s, plan, orders)?;
         let d = Self::default();
-        let field = if d.time_step_s / self.time_step_s > self.duration_s / d.duration_s { "time_step_s" } else { "duration_s" };
+        let field = if d.run.time_step_s / self.run.time_step_s > self.run.duration_s / d.run.duration_s { "time_step_s" } else { "duration_s" };
         let what = format!(
             "this run integrates {} time steps of {} coordinates ({} s at {} s a step)",
             count_text(self.steps()),
             plan.coordinates,
-            crate::fields::text(self.duration_s),
-            self.time_step_s
+            crate::fields::text(self.run.duration_s),
+            self.run.time_step_s
         );
         budget.check(field, self.operations(plan), &what, "shorten the run or lengthen the time step")?;
         Ok(())
@@ -345,7 +306,7 @@ pub fn amplitude_at_hz(x: &[f64], dt: f64, f_hz: f64) -> f64 {
 /// (`TrackModel::for_runs` is the paper's track with published pads).
 pub fn transient_report_on_track(model: &RotorModel, input: &SimulationInput, track: &wheel_polygon_core::track::TrackModel, progress: &mut dyn FnMut(f64)) -> Result<TransientReport, Errors> {
     input.check()?;
-    let plan = wheel_rail::plan(model, input.coordinates)?;
+    let plan = wheel_rail::plan(model, input.run.coordinates)?;
     report_planned_on(model, input, &plan, &TRANSIENT_BUDGET, track, progress)
 }
 
@@ -368,7 +329,7 @@ pub fn transient_report(model: &RotorModel, input: &SimulationInput) -> Result<T
 /// As [`transient_report`], calling `progress` with the fraction of the run done.
 pub fn transient_report_with_progress(model: &RotorModel, input: &SimulationInput, progress: &mut dyn FnMut(f64)) -> Result<TransientReport, Errors> {
     input.check()?;
-    let plan = wheel_rail::plan(model, input.coordinates)?;
+    let plan = wheel_rail::plan(model, input.run.coordinates)?;
     report_planned(model, input, &plan, &TRANSIENT_BUDGET, progress)
 }
 
@@ -414,7 +375,7 @@ fn report_of(model: &RotorModel, input: &SimulationInput, r: wheel_rail::Simulat
     }
     // The constant-frequency mode of the wheelset on its track at this speed and creep law.
     let mode = crate::wheelset::Wheelset::new(model.clone())
-        .and_then(|w| w.modes_on_track_with(input.speed_kmh, input.diameter_mm, &input.creep, 12, false, true))
+        .and_then(|w| w.modes_on_track_with(input.speed_kmh, input.diameter_mm, &input.run.creep, 12, false, true))
         .ok()
         .and_then(|r| r.modes.into_iter().find(|m| m.constant_frequency))
         .map(|m| m.mode);
@@ -490,7 +451,7 @@ mod tests {
         let field = |s: SimulationInput| s.check().unwrap_err().0[0].field.clone();
         assert_eq!(field(SimulationInput { speed_kmh: 601.0, ..s.clone() }), "speed_kmh");
         assert_eq!(field(SimulationInput { diameter_mm: 0.92, ..s.clone() }), "diameter_mm");
-        assert_eq!(field(SimulationInput { time_step_s: 0.0, ..s.clone() }), "time_step_s");
+        assert_eq!(field(s.with(|r| r.time_step_s = 0.0)), "time_step_s");
         // The bounds in km/h and mm pass the core's own check once converted.
         for (v, d) in [(600.0, 300.0), (1.0, 1500.0)] {
             let at = SimulationInput { speed_kmh: v, diameter_mm: d, ..s.clone() };
@@ -508,8 +469,8 @@ mod tests {
     fn the_estimated_steps_are_the_steps_the_run_takes() {
         let m = model();
         for dt in [2e-5, 3e-5] {
-            let s = SimulationInput { duration_s: 0.01, time_step_s: dt, ..SimulationInput::default() };
-            let plan = wheel_rail::plan(&m, s.coordinates).unwrap();
+            let s = SimulationInput::default().with(|r| { r.duration_s = 0.01; r.time_step_s = dt; });
+            let plan = wheel_rail::plan(&m, s.run.coordinates).unwrap();
             let r = wheel_rail::simulate(&m, &s.to_core()).unwrap();
             // One sample at the start, then one per step.
             assert_eq!(s.steps() as usize + 1, r.vertical_m[0].len(), "{dt} s");
@@ -522,7 +483,7 @@ mod tests {
     fn a_time_step_must_resolve_the_highest_mode_and_order() {
         let m = model();
         let s = SimulationInput::default();
-        let plan = wheel_rail::plan(&m, s.coordinates).unwrap();
+        let plan = wheel_rail::plan(&m, s.run.coordinates).unwrap();
         assert!(plan.top_mode_hz > 1000.0 && plan.top_mode_hz <= wheel_rail::DEFAULT_MODAL_CUTOFF_HZ, "{plan:?}");
         let dt = wheel_rail::max_time_step_s(plan.top_mode_hz);
         assert!((dt * wheel_rail::STEPS_PER_PERIOD * plan.top_mode_hz - 1.0).abs() < 1e-12);
@@ -536,6 +497,6 @@ mod tests {
         assert!(check_time_step(wheel_rail::max_time_step_s(6000.0), &plan, Some((60, 100.0, 10))).is_ok());
         // The default run passes; 1 ms is refused.
         assert!(s.check_planned(&plan, &TRANSIENT_BUDGET).is_ok());
-        assert!(SimulationInput { time_step_s: 1e-3, ..s }.check_planned(&plan, &TRANSIENT_BUDGET).is_err());
+        assert!(s.with(|r| r.time_step_s = 1e-3).check_planned(&plan, &TRANSIENT_BUDGET).is_err());
     }
 }

@@ -43,10 +43,10 @@ pub struct Transient {
           help = with_default(&format!("Wheel diameter, mm ({})", DIAMETER_MM.help_range()), SimulationInput::default().diameter_mm))]
     diameter_mm: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
-          help = with_default("Simulated time, s (above 0, at most 20)", SimulationInput::default().duration_s))]
+          help = with_default("Simulated time, s (above 0, at most 20)", SimulationInput::default().run.duration_s))]
     duration_s: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
-          help = with_default("Integration time step, s (1e-7 to 1e-3)", format!("{:e}", SimulationInput::default().time_step_s)))]
+          help = with_default("Integration time step, s (1e-7 to 1e-3)", format!("{:e}", SimulationInput::default().run.time_step_s)))]
     time_step_s: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
           help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", RUN_ECCENTRICITY_MM))]
@@ -55,7 +55,7 @@ pub struct Transient {
           help = with_default("Rail roughness level per order, dB re 1 µm", RUN_RAIL_ROUGHNESS_DB))]
     rail_roughness_db: Option<String>,
     #[arg(long, value_name = "KN", allow_hyphen_values = true,
-          help = with_default("Static wheel load, kN (above 0, at most 500)", SimulationInput::default().wheel_load_n * 1e-3))]
+          help = with_default("Static wheel load, kN (above 0, at most 500)", SimulationInput::default().run.wheel_load_n * 1e-3))]
     wheel_load_kn: Option<String>,
     #[arg(long, value_name = "paper|hertz", allow_hyphen_values = true, help = CONTACT_HELP)]
     contact: Option<String>,
@@ -74,14 +74,15 @@ impl Transient {
         let mut input = SimulationInput {
             speed_kmh: required("transient", "speed-kmh", &SPEED_KMH, self.speed_kmh.as_deref())?,
             diameter_mm: optional("diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref(), d.diameter_mm)?,
-            duration_s: optional("duration-s", &DURATION_S, self.duration_s.as_deref(), d.duration_s)?,
-            time_step_s: optional("time-step-s", &TIME_STEP_S, self.time_step_s.as_deref(), d.time_step_s)?,
-            eccentricity_m: eccentricity_m_from_mm(optional("eccentricity-mm", &ECCENTRICITY_MM, self.eccentricity_mm.as_deref(), RUN_ECCENTRICITY_MM)?)?,
-            rail_roughness_db: Some(optional("rail-roughness-db", &ROUGHNESS_DB, self.rail_roughness_db.as_deref(), d.rail_roughness_db.unwrap_or(RUN_RAIL_ROUGHNESS_DB))?),
-            wheel_load_n: wheel_load_n_from_kn(optional("wheel-load-kn", &WHEEL_LOAD_KN, self.wheel_load_kn.as_deref(), d.wheel_load_n * 1e-3)?)?,
-            ..d
+            ..d.clone()
         };
-        input.creep = contact(self.contact.as_deref())?.creep_law(input.diameter_mm, input.wheel_load_n)?;
+        let r = &mut input.run;
+        r.duration_s = optional("duration-s", &DURATION_S, self.duration_s.as_deref(), d.run.duration_s)?;
+        r.time_step_s = optional("time-step-s", &TIME_STEP_S, self.time_step_s.as_deref(), d.run.time_step_s)?;
+        r.eccentricity_m = eccentricity_m_from_mm(optional("eccentricity-mm", &ECCENTRICITY_MM, self.eccentricity_mm.as_deref(), RUN_ECCENTRICITY_MM)?)?;
+        r.rail_roughness_db = Some(optional("rail-roughness-db", &ROUGHNESS_DB, self.rail_roughness_db.as_deref(), d.run.rail_roughness_db.unwrap_or(RUN_RAIL_ROUGHNESS_DB))?);
+        r.wheel_load_n = wheel_load_n_from_kn(optional("wheel-load-kn", &WHEEL_LOAD_KN, self.wheel_load_kn.as_deref(), d.run.wheel_load_n * 1e-3)?)?;
+        input.run.creep = contact(self.contact.as_deref())?.creep_law(input.diameter_mm, input.run.wheel_load_n)?;
         let mut progress = Progress::new(format!("wheel–track run at {} km/h", input.speed_kmh));
         let report = match self.track.as_deref() {
             Some("paper") => wheel_polygon_app::transient::transient_report_on_track(&model, &input, &wheel_polygon_core::track::TrackModel::for_runs(), &mut |f| { progress.update(f); })?,
@@ -136,7 +137,7 @@ pub struct WearOptions {
           help = with_default("Distance run, km; in paper mode instead of --revolutions", by_mode(|w| or_none(w.distance_km))))]
     distance_km: Option<String>,
     #[arg(long, value_name = "K", allow_hyphen_values = true,
-          help = with_default("Wheel revolutions simulated (per step in feedback mode); in paper mode instead of --distance-km", by_mode(|w| w.revolutions)))]
+          help = with_default("Wheel revolutions simulated (per step in feedback mode); in paper mode instead of --distance-km", by_mode(|w| w.settings.revolutions)))]
     revolutions: Option<String>,
     #[arg(long, value_name = "KM", allow_hyphen_values = true,
           help = with_default("Distance between profile updates in feedback mode, km", by_mode(|w| w.step_km)))]
@@ -145,22 +146,22 @@ pub struct WearOptions {
     #[arg(long, value_name = "consistent|paper", allow_hyphen_values = true)]
     wear_form: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", by_mode(|w| w.simulation.eccentricity_m * 1e3)))]
+          help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", by_mode(|w| w.simulation.run.eccentricity_m * 1e3)))]
     eccentricity_mm: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
-          help = with_default("Integration time step, s (1e-7 to 1e-3, and at least 10 steps per period of the highest mode kept and per lobe of --max-order; the default is made finer when a small wheel at a high speed needs it)", by_mode(|w| format!("{:e}", w.simulation.time_step_s))))]
+          help = with_default("Integration time step, s (1e-7 to 1e-3, and at least 10 steps per period of the highest mode kept and per lobe of --max-order; the default is made finer when a small wheel at a high speed needs it)", by_mode(|w| format!("{:e}", w.simulation.run.time_step_s))))]
     time_step_s: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
-          help = with_default(&format!("Initial wheel roughness per order, dB re 1 µm ({})", ROUGHNESS_DB.help_range()), by_mode(|w| or_none(w.initial_roughness_db))))]
+          help = with_default(&format!("Initial wheel roughness per order, dB re 1 µm ({})", ROUGHNESS_DB.help_range()), by_mode(|w| or_none(w.settings.initial_roughness_db))))]
     initial_roughness_db: Option<String>,
     #[arg(long, value_name = "XI", allow_hyphen_values = true,
-          help = with_default("Mean longitudinal traction creepage, dimensionless (within ±0.1)", by_mode(|w| format!("{:e}", w.simulation.traction_creepage))))]
+          help = with_default("Mean longitudinal traction creepage, dimensionless (within ±0.1)", by_mode(|w| format!("{:e}", w.simulation.run.traction_creepage))))]
     traction_creepage: Option<String>,
     #[arg(long, value_name = "N", allow_hyphen_values = true,
-          help = with_default(&format!("Highest polygon order reported (1 to {})", wheel_polygon_core::wear::MAX_ORDER), by_mode(|w| w.max_order)))]
+          help = with_default(&format!("Highest polygon order reported (1 to {})", wheel_polygon_core::wear::MAX_ORDER), by_mode(|w| w.settings.max_order)))]
     max_order: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
-          help = with_default("Rail roughness level per order, dB re 1 µm", by_mode(|w| or_none(w.simulation.rail_roughness_db))))]
+          help = with_default("Rail roughness level per order, dB re 1 µm", by_mode(|w| or_none(w.simulation.run.rail_roughness_db))))]
     rail_roughness_db: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
           help = with_default(&format!("Feedback mode: the alarm level each order's growth is timed to (distance_to_alarm_km), dB re 1 µm ({}); the default is an example, set the operator's own", ALARM_DB.help_range()), by_mode(|w| w.alarm_level_db)))]
@@ -180,12 +181,12 @@ impl WearOptions {
             "feedback" => WearInput::feedback(),
             other => return Err(Failure(format!("--mode must be 'paper' or 'feedback', got '{other}'"))),
         };
-        w.engine = match self.engine.as_deref() {
+        w.settings.engine = match self.engine.as_deref() {
             None | Some("time") => wear::Engine::TimeDomain,
             Some("frequency") => wear::Engine::Frequency,
             Some(other) => return Err(Failure(format!("--engine must be 'time' or 'frequency', got '{other}'"))),
         };
-        w.law.form = match self.wear_form.as_deref() {
+        w.settings.law.form = match self.wear_form.as_deref() {
             None | Some("consistent") => wear::WearForm::Consistent,
             Some("paper") => wear::WearForm::PaperLiteral,
             Some(other) => {
@@ -194,7 +195,7 @@ impl WearOptions {
                 )))
             }
         };
-        if self.distance_km.is_some() && self.revolutions.is_some() && w.mode == wear::Evolution::Paper {
+        if self.distance_km.is_some() && self.revolutions.is_some() && w.settings.mode == wear::Evolution::Paper {
             return Err(Failure::new("give --distance-km or --revolutions, not both"));
         }
         w.simulation.diameter_mm = optional("diameter-mm", &DIAMETER_MM, self.diameter_mm.as_deref(), w.simulation.diameter_mm)?;
@@ -202,8 +203,8 @@ impl WearOptions {
             w.distance_km = Some(DISTANCE_KM.parse("distance-km", d)?);
         }
         if let Some(k) = self.revolutions.as_deref() {
-            w.revolutions = REVOLUTIONS.parse_integer("revolutions", k)? as usize;
-            if w.mode == wear::Evolution::Paper {
+            w.settings.revolutions = REVOLUTIONS.parse_integer("revolutions", k)? as usize;
+            if w.settings.mode == wear::Evolution::Paper {
                 w.distance_km = None;
             }
         }
@@ -211,23 +212,23 @@ impl WearOptions {
             w.step_km = DISTANCE_KM.parse("step-km", s)?;
         }
         if let Some(e) = self.eccentricity_mm.as_deref() {
-            w.simulation.eccentricity_m = eccentricity_m_from_mm(ECCENTRICITY_MM.parse("eccentricity-mm", e)?)?;
+            w.simulation.run.eccentricity_m = eccentricity_m_from_mm(ECCENTRICITY_MM.parse("eccentricity-mm", e)?)?;
         }
         if let Some(dt) = self.time_step_s.as_deref() {
-            w.simulation.time_step_s = TIME_STEP_S.parse("time-step-s", dt)?;
+            w.simulation.run.time_step_s = TIME_STEP_S.parse("time-step-s", dt)?;
         }
         if let Some(l) = self.initial_roughness_db.as_deref() {
-            w.initial_roughness_db = Some(ROUGHNESS_DB.parse("initial-roughness-db", l)?);
+            w.settings.initial_roughness_db = Some(ROUGHNESS_DB.parse("initial-roughness-db", l)?);
         }
         if let Some(l) = self.rail_roughness_db.as_deref() {
-            w.simulation.rail_roughness_db = Some(ROUGHNESS_DB.parse("rail-roughness-db", l)?);
+            w.simulation.run.rail_roughness_db = Some(ROUGHNESS_DB.parse("rail-roughness-db", l)?);
         }
         if let Some(x) = self.traction_creepage.as_deref() {
-            w.simulation.traction_creepage = TRACTION_CREEPAGE.parse("traction-creepage", x)?;
+            w.simulation.run.traction_creepage = TRACTION_CREEPAGE.parse("traction-creepage", x)?;
         }
         if let Some(m) = self.modes_in_loop.as_deref() {
-            w.modes_in_loop = m.split(',').map(|x| x.trim().to_string()).filter(|x| !x.is_empty()).collect();
-            if w.modes_in_loop.is_empty() {
+            w.settings.modes_in_loop = m.split(',').map(|x| x.trim().to_string()).filter(|x| !x.is_empty()).collect();
+            if w.settings.modes_in_loop.is_empty() {
                 return Err(Failure::new("--modes-in-loop: give mode names separated by commas, like 'vertical bending 3,longitudinal bending 3'"));
             }
         }
@@ -235,10 +236,10 @@ impl WearOptions {
             w.alarm_level_db = wheel_polygon_core::limits::ALARM_DB.parse("alarm-db", l)?;
         }
         if let Some(n) = whole("max-order", self.max_order.as_deref())? {
-            w.max_order = n.min(u32::MAX as usize) as u32;
+            w.settings.max_order = n.min(u32::MAX as usize) as u32;
         }
-        w.simulation.creep =
-            contact(self.contact.as_deref())?.creep_law(w.simulation.diameter_mm, w.simulation.wheel_load_n)?;
+        w.simulation.run.creep =
+            contact(self.contact.as_deref())?.creep_law(w.simulation.diameter_mm, w.simulation.run.wheel_load_n)?;
         Ok(w)
     }
 }

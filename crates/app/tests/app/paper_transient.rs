@@ -19,15 +19,7 @@ fn figures_5_and_6_unbalance_and_constant_frequency() {
     let mut low = Vec::new();
     let mut high = Vec::new();
     for e_mm in [0.01, 0.1, 0.5, 1.0] {
-        let input = SimulationInput {
-            speed_kmh,
-            diameter_mm: 920.0,
-            duration_s: 0.5,
-            time_step_s: 2e-5,
-            eccentricity_m: e_mm * 1e-3,
-            rail_roughness_db: Some(0.0),
-            ..Default::default()
-        };
+        let input = SimulationInput { speed_kmh, diameter_mm: 920.0, ..SimulationInput::default().with(|r| { r.duration_s = 0.5; r.time_step_s = 2e-5; r.eccentricity_m = e_mm * 1e-3; r.rail_roughness_db = Some(0.0); }) };
         let r = simulate(&model, &input.to_core()).unwrap();
         assert!((r.rotation_frequency_hz - 30.0).abs() < 1e-9);
         let s = amplitude_spectrum(&r.vertical_m[0], r.time_step_s).unwrap();
@@ -86,7 +78,7 @@ fn the_constant_frequency_is_the_mode_on_the_track_not_a_roughness_line() {
         ("three brake discs, 300 km/h, 2 s", &discs, 300.0, 2.0),
         ("three brake discs, 300 km/h, 4 s", &discs, 300.0, 4.0),
     ] {
-        let input = SimulationInput { speed_kmh, duration_s, ..SimulationInput::transient_run() };
+        let input = SimulationInput { speed_kmh, ..SimulationInput::transient_run().with(|r| r.duration_s = duration_s) };
         let r = transient_report(model, &input).unwrap();
         let c = r.constant_frequency.clone().expect("the model has the mode");
         let fit = c.response_fit_hz.expect("a fit on rough rails");

@@ -3,25 +3,10 @@
 
 use wheel_polygon_core::rotor::wheelset::WheelsetParameters;
 use wheel_polygon_core::track::TrackModel;
-use wheel_polygon_core::wheel_rail::{self, contact::CreepLaw, Coordinates, SimulationInput, Start};
+use wheel_polygon_core::wheel_rail::{self, Coordinates, RunSettings, SimulationInput};
 
 fn input(duration_s: f64, dt: f64) -> SimulationInput {
-    SimulationInput {
-        speed_m_s: 300.0 / 3.6,
-        diameter_m: 0.92,
-        duration_s,
-        time_step_s: dt,
-        eccentricity_m: 0.0,
-        wheel_load_n: 70e3,
-        traction_creepage: 0.0,
-        roughness_level_db: None,
-        roughness_max_order: 1,
-        rail_roughness_db: None,
-        seed: 1,
-        creep: CreepLaw::paper(),
-        start: Start::SteadyUnbalance,
-        coordinates: Coordinates::Full,
-    }
+    SimulationInput { speed_m_s: 300.0 / 3.6, diameter_m: 0.92, run: RunSettings { duration_s, time_step_s: dt, roughness_max_order: 1, coordinates: Coordinates::Full, ..RunSettings::default() } }
 }
 
 use wheel_polygon_app::transient::amplitude_at_hz as amplitude_at;
@@ -48,8 +33,8 @@ fn on_a_stiff_rail_the_run_is_the_spring_tracks() {
     // force's deviation from the load within 1.24e-2.
     let model = WheelsetParameters::default().model();
     let mut inp = input(0.2, 2e-5);
-    inp.eccentricity_m = 1e-4;
-    inp.rail_roughness_db = Some(0.0);
+    inp.run.eccentricity_m = 1e-4;
+    inp.run.rail_roughness_db = Some(0.0);
     let a = wheel_rail::simulate_on_track_with_progress(&model, &inp, &stiff(), 16, &mut |_| {}).unwrap();
     let b = wheel_rail::simulate(&model, &inp).unwrap();
     assert!(a.rail_modes > 0 && b.rail_modes == 0);
@@ -82,14 +67,14 @@ fn at_low_speed_the_sleeper_passing_force_is_the_quasi_static_one() {
     inp.speed_m_s = 30.0 / 3.6;
     let run = wheel_rail::simulate_on_track_with_progress(&model, &inp, &track, 16, &mut |_| {}).unwrap();
     let fs = inp.speed_m_s / track.sleeper_spacing_m;
-    let simulated = amplitude_at(&run.normal_force_n[0], inp.time_step_s, fs);
+    let simulated = amplitude_at(&run.normal_force_n[0], inp.run.time_step_s, fs);
     let free = WheelsetParameters { track_stiffness_vertical_n_m: 0.0, ..WheelsetParameters::default() }.model();
     let asm = assemble(&free).unwrap();
     let mut f = nalgebra::DVector::zeros(asm.dof());
     f[2 * 4 + V] = 1.0;
     f[12 * 4 + V] = 1.0;
     let cw = asm.stiffness.clone().lu().solve(&f).unwrap()[2 * 4 + V];
-    let ring = wheel_polygon_core::track::moving::RailRing::new(&track, 16, inp.time_step_s).unwrap();
+    let ring = wheel_polygon_core::track::moving::RailRing::new(&track, 16, inp.run.time_step_s).unwrap();
     let (kr, w) = (20e6, 70e3);
     let g = |x: f64| -ring.static_deflection_m(x, 1.0);
     let n = 400;

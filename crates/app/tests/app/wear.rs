@@ -92,7 +92,7 @@ fn figure_7_in_the_feedback_mode_and_where_it_departs() {
     // paper's, and the 760–790 Hz disk-rocking modes grow orders of their own.
     let m = model();
     let f1 = mode_frequency(&m, "vertical bending 3").unwrap();
-    let wear = WearInput { engine: Engine::Frequency, ..WearInput::feedback() };
+    let wear = WearInput::feedback().with(|r| r.engine = Engine::Frequency);
     let r = sweep(&m, &SweepInput { speeds_kmh: parse_speed_range("240:350:111").unwrap(), wear }).unwrap();
     print(&r);
     let initial_um = 1.0 * std::f64::consts::SQRT_2; // 0 dB rms per order
@@ -147,12 +147,12 @@ fn worn_orders(input: &WearInput) -> Vec<f64> {
     // Amplitudes change by the wear's projection; compare the wear itself through
     // the profile's change in each order (phases kept by the report's profile).
     let before = wheel_polygon_core::wheel_rail::WheelProfile::from_roughness(
-        &wheel_polygon_core::wheel_rail::Roughness::seeded(input.initial_roughness_db.unwrap(), input.simulation.roughness_max_order, input.simulation.seed),
-        input.bins,
+        &wheel_polygon_core::wheel_rail::Roughness::seeded(input.settings.initial_roughness_db.unwrap(), input.simulation.run.roughness_max_order, input.simulation.run.seed),
+        input.settings.bins,
     );
-    let mean = before.radius_deviation_m.iter().sum::<f64>() / input.bins as f64;
+    let mean = before.radius_deviation_m.iter().sum::<f64>() / input.settings.bins as f64;
     let diff: Vec<f64> = r.profile_um.iter().zip(&before.radius_deviation_m).map(|(a, b)| a - (b - mean) * 1e6).collect();
-    let o = wheel_polygon_core::measured::OrderAnalyser::new(input.bins).orders(&diff, 60, 0.0, None);
+    let o = wheel_polygon_core::measured::OrderAnalyser::new(input.settings.bins).orders(&diff, 60, 0.0, None);
     assert_eq!(g.len(), 2);
     o[9..].iter().map(|x| x.amplitude_um).collect()
 }
@@ -165,11 +165,11 @@ fn frequency_domain_growth_matches_the_time_domain() {
     // 5e-6 s: at 2e-5 s the trapezoidal rule's period error, (ω Δt)²/12 = 0.04 %,
     // moves the third vertical bending by 0.26 Hz, half its resonance width.
     for kmh in [300.0, 275.0] {
-        let base = WearInput { distance_km: Some(200.0), step_km: 200.0, settle_revolutions: 40, revolutions: 8, ..WearInput::feedback() };
+        let base = WearInput { distance_km: Some(200.0), step_km: 200.0, ..WearInput::feedback().with(|r| { r.settle_revolutions = 40; r.revolutions = 8; }) };
         let mut time = base.clone();
         time.simulation.speed_kmh = kmh;
-        time.simulation.time_step_s = 5e-6;
-        let freq = WearInput { engine: Engine::Frequency, ..time.clone() };
+        time.simulation.run.time_step_s = 5e-6;
+        let freq = time.with(|r| r.engine = Engine::Frequency);
         let (t, f) = (worn_orders(&time), worn_orders(&freq));
         let top = f.iter().cloned().fold(0.0, f64::max);
         let mut worst: f64 = 0.0;
@@ -202,14 +202,10 @@ fn paper_mode_distance_repeats_what_simulating_longer_gives() {
     // ripple around it (1e-6 of the mean) does not repeat exactly, because the
     // lightly damped modes still ring after the steady start, so it is not compared.
     let m = model();
-    let steady = WearInput {
-        simulation: SimulationInput { speed_kmh: 3.6 * PI * 0.92 / (2000.0 * 2e-5), time_step_s: 2e-5, traction_creepage: 0.0, start: wheel_polygon_core::wheel_rail::Start::SteadyUnbalance, ..WearInput::paper().simulation },
-        settle_revolutions: 0,
-        ..WearInput::paper()
-    };
+    let steady = WearInput { simulation: SimulationInput { speed_kmh: 3.6 * PI * 0.92 / (2000.0 * 2e-5), ..WearInput::paper().simulation.with(|r| { r.time_step_s = 2e-5; r.traction_creepage = 0.0; r.start = wheel_polygon_core::wheel_rail::Start::SteadyUnbalance; }) }, ..WearInput::paper().with(|r| r.settle_revolutions = 0) };
     let forty = PI * 0.92 * 40.0 / 1e3;
-    let repeated = predict(&m, &WearInput { revolutions: 10, distance_km: Some(forty), ..steady.clone() }).unwrap();
-    let simulated = predict(&m, &WearInput { revolutions: 40, distance_km: None, ..steady.clone() }).unwrap();
+    let repeated = predict(&m, &WearInput { distance_km: Some(forty), ..steady.with(|r| r.revolutions = 10) }).unwrap();
+    let simulated = predict(&m, &WearInput { distance_km: None, ..steady.with(|r| r.revolutions = 40) }).unwrap();
     let (a, b) = (repeated.wheels[0].mean_wear_um, simulated.wheels[0].mean_wear_um);
     assert!(b > 0.0 && (a / b - 1.0).abs() < 2e-5, "{a} µm against {b} µm");
     // Without feedback the wear is linear in the distance: twice the distance, twice
@@ -229,9 +225,9 @@ fn paper_mode_distance_repeats_what_simulating_longer_gives() {
 /// alone wears off over `distance_m`, m (equation 2 as domain.md writes it, with
 /// Kalker's linear creep force C ξ0 at the mean creepage ξ0; no vibration).
 fn closed_form_mean_wear_m(input: &WearInput, distance_m: f64) -> f64 {
-    let law = input.law;
-    let c = input.simulation.creep.stiffness_n();
-    let xi0 = input.simulation.traction_creepage;
+    let law = input.settings.law;
+    let c = input.simulation.run.creep.stiffness_n();
+    let xi0 = input.simulation.run.traction_creepage;
     law.coefficient_kg_per_n_m / (law.density_kg_m3 * law.band_width_m) * c * xi0 * xi0 * distance_m / (PI * input.simulation.diameter_mm * 1e-3)
 }
 
@@ -245,13 +241,13 @@ fn mean_wear_is_the_friction_work_rolled_over_the_distance() {
     let input = WearInput { simulation: SimulationInput { speed_kmh: 263.0, ..WearInput::paper().simulation }, ..WearInput::paper() };
     let report = predict(&m, &input).unwrap();
     // The paper's procedure: 1 revolution let go, 20 mapped.
-    assert_eq!((input.settle_revolutions, input.revolutions, report.revolutions_simulated), (1, 20, 21));
+    assert_eq!((input.settings.settle_revolutions, input.settings.revolutions, report.revolutions_simulated), (1, 20, 21));
     let core = input.to_core();
     let dt = report.time_step_s;
     let per_rev = (1.0 / report.rotation_frequency_hz / dt).round() as usize;
-    let (skip, n) = (per_rev * input.settle_revolutions, per_rev * input.revolutions);
-    let run = wheel_polygon_core::wheel_rail::simulate(&m, &wheel_polygon_core::wheel_rail::SimulationInput { duration_s: (skip + n) as f64 * dt, ..core.simulation.clone() }).unwrap();
-    let law = input.law;
+    let (skip, n) = (per_rev * input.settings.settle_revolutions, per_rev * input.settings.revolutions);
+    let run = wheel_polygon_core::wheel_rail::simulate(&m, &core.simulation.with(|r| r.duration_s = (skip + n) as f64 * dt)).unwrap();
+    let law = input.settings.law;
     let d_m = 10_000e3;
     let revs = d_m / (PI * 0.92);
     for w in 0..2 {
@@ -280,17 +276,10 @@ fn feedback_takes_the_wear_off_the_wheel() {
     // mean): the mean radius goes down by about the mean creepage's closed-form wear
     // (the vibration adds a little), never up.
     let m = model();
-    let base = WearInput {
-        simulation: SimulationInput { speed_kmh: 300.0, ..WearInput::feedback().simulation },
-        distance_km: Some(10_000.0),
-        step_km: 5_000.0,
-        revolutions: 4,
-        settle_revolutions: 4,
-        ..WearInput::feedback()
-    };
+    let base = WearInput { simulation: SimulationInput { speed_kmh: 300.0, ..WearInput::feedback().simulation }, distance_km: Some(10_000.0), step_km: 5_000.0, ..WearInput::feedback().with(|r| { r.revolutions = 4; r.settle_revolutions = 4; }) };
     let closed = closed_form_mean_wear_m(&base, 10_000e3) * 1e6;
     for engine in [Engine::TimeDomain, Engine::Frequency] {
-        let r = predict(&m, &WearInput { engine, ..base.clone() }).unwrap();
+        let r = predict(&m, &base.with(|r| r.engine = engine)).unwrap();
         for w in &r.wheels {
             let excess = w.mean_wear_um / closed - 1.0;
             eprintln!("{engine:?}: mean wear {:.6} µm, closed form {closed:.6} µm, excess {excess:.3e}", w.mean_wear_um);
@@ -312,21 +301,21 @@ fn feedback_takes_the_wear_off_the_wheel() {
 fn wear_inputs_are_checked() {
     let m = model();
     let mut bad = WearInput::paper();
-    bad.bins = 3;
+    bad.settings.bins = 3;
     assert!(predict(&m, &bad).is_err());
     let mut bad = WearInput::feedback();
     bad.step_km = 1.0;
     let e = predict(&m, &bad).unwrap_err().to_string();
     assert!(e.contains("200"), "{e}");
     let mut bad = WearInput::feedback();
-    bad.engine = Engine::Frequency;
-    bad.simulation.traction_creepage = 0.0;
+    bad.settings.engine = Engine::Frequency;
+    bad.simulation.run.traction_creepage = 0.0;
     assert!(predict(&m, &bad).unwrap_err().to_string().contains("traction creepage"));
     let mut bad = WearInput::paper();
-    bad.law.band_width_m = f64::NAN;
+    bad.settings.law.band_width_m = f64::NAN;
     assert!(predict(&m, &bad).is_err());
     let mut bad = WearInput::paper();
-    bad.revolutions = 100_000;
+    bad.settings.revolutions = 100_000;
     assert!(predict(&m, &bad).unwrap_err().to_string().contains("400"));
 }
 
@@ -335,7 +324,7 @@ fn wear_inputs_are_checked() {
 /// step's 122.7 µm. It is now the last step within the model, and says where it is.
 #[test]
 fn the_headline_is_never_from_a_step_outside_the_model() {
-    let wear = WearInput { engine: Engine::Frequency, simulation: SimulationInput { speed_kmh: 336.0, ..WearInput::feedback().simulation }, ..WearInput::feedback() };
+    let wear = WearInput { simulation: SimulationInput { speed_kmh: 336.0, ..WearInput::feedback().simulation }, ..WearInput::feedback().with(|r| r.engine = Engine::Frequency) };
     let r = predict(&model(), &wear).unwrap();
     let outside = r.growth.iter().position(|g| !g.within_model).expect("this run leaves the linear model");
     assert!(outside > 0);
@@ -355,7 +344,7 @@ fn the_headline_is_never_from_a_step_outside_the_model() {
 #[test]
 fn every_growth_step_searches_the_dominant_order_from_the_lowest_order_asked() {
     for min in [2, 30] {
-        let wear = WearInput { engine: Engine::Frequency, dominant_min_order: min, ..WearInput::feedback() };
+        let wear = WearInput::feedback().with(|r| { r.engine = Engine::Frequency; r.dominant_min_order = min; });
         let r = predict(&model(), &wear).unwrap();
         for g in &r.growth {
             let (n, a) = g.amplitudes_um.iter().enumerate().skip(min as usize - 1).fold((0, f64::MIN), |b, (i, &a)| if a > b.1 { (i as u32 + 1, a) } else { b });
@@ -379,7 +368,7 @@ fn growth_rates_come_with_the_damping_range_and_the_report_names_its_damping() {
     use wheel_polygon_core::rotor::model::STRUCTURAL_DAMPING_RANGE;
     let f1 = mode_frequency(&model(), "vertical bending 3").unwrap();
     let v23 = critical_kmh(0.92, f1, 23);
-    let wear = WearInput { engine: Engine::Frequency, distance_km: Some(5_000.0), simulation: SimulationInput { speed_kmh: v23, ..WearInput::feedback().simulation }, ..WearInput::feedback() };
+    let wear = WearInput { distance_km: Some(5_000.0), simulation: SimulationInput { speed_kmh: v23, ..WearInput::feedback().simulation }, ..WearInput::feedback().with(|r| r.engine = Engine::Frequency) };
     let r = predict(&model(), &wear).unwrap();
     assert_eq!(r.damping_range, Some([STRUCTURAL_DAMPING_RANGE.0, STRUCTURAL_DAMPING_RANGE.1]));
     assert!(r.damping.contains("structural damping ζ = 0 %") && r.damping.contains("(the paper's: none)") && r.damping.contains("N·s/m"), "{}", r.damping);
@@ -398,6 +387,6 @@ fn growth_rates_come_with_the_damping_range_and_the_report_names_its_damping() {
     assert!(o23.growth_db_per_10000km > lo && lo > hi, "{} {lo} {hi}", o23.growth_db_per_10000km);
     assert!(hi < 0.25 * o23.growth_db_per_10000km, "2 % damping leaves order 23 {hi} of {} dB", o23.growth_db_per_10000km);
     // Paper mode has no growth rates, so no range; the damping is still named.
-    let p = predict(&model(), &WearInput { revolutions: 2, settle_revolutions: 1, ..WearInput::paper() }).unwrap();
+    let p = predict(&model(), &WearInput::paper().with(|r| { r.revolutions = 2; r.settle_revolutions = 1; })).unwrap();
     assert!(p.damping_range.is_none() && p.damping.contains("structural damping"));
 }

@@ -15,12 +15,7 @@ use wheel_polygon_core::wear::Engine;
 /// starts at 0.014 µm and the unbalance adds no order-1 wear), 50,000 km in 5,000 km steps.
 fn linear(speed_kmh: f64, engine: Engine) -> WearInput {
     let f = WearInput::feedback();
-    WearInput {
-        engine,
-        initial_roughness_db: Some(-40.0),
-        simulation: SimulationInput { speed_kmh, eccentricity_m: 0.0, ..f.simulation.clone() },
-        ..f
-    }
+    WearInput { simulation: SimulationInput { speed_kmh, ..f.simulation.with(|r| r.eccentricity_m = 0.0) }, ..f.with(|r| { r.engine = engine; r.initial_roughness_db = Some(-40.0); }) }
 }
 
 fn run(input: &WearInput) -> WearReport {
@@ -81,7 +76,7 @@ fn the_time_domain_converges_in_time_step_and_distance_step() {
     // of the period error, 1.1 %), and 5,000 km against 2,500 km steps within 0.5 %.
     let at = |dt: f64, step_km: f64| {
         let mut input = linear(335.0, Engine::TimeDomain);
-        input.simulation.time_step_s = dt;
+        input.simulation.run.time_step_s = dt;
         input.step_km = step_km;
         *history(&run(&input), 18).last().unwrap()
     };
@@ -104,7 +99,7 @@ fn each_order_reports_its_growth_rate_and_the_distance_to_the_alarm() {
     // two differ by the other eigenvector's share: achieved 26.98 against 26.1 dB
     // per 10,000 km), and the distance to the 20 dB example alarm from 0 dB against
     // (20 − 0) / rate × 10,000 km, written out.
-    let input = WearInput { engine: Engine::Frequency, ..WearInput::feedback() };
+    let input = WearInput::feedback().with(|r| r.engine = Engine::Frequency);
     let input = WearInput { simulation: SimulationInput { speed_kmh: 263.1, ..input.simulation.clone() }, ..input };
     let r = run(&input);
     let fastest = r.order_growth.iter().max_by(|a, b| a.growth_db_per_10000km.total_cmp(&b.growth_db_per_10000km)).unwrap();
@@ -136,7 +131,7 @@ fn each_growing_order_names_the_mode_that_drives_it() {
     // 8 by bending 2 at 229.1 Hz (8 f2 = 230.7 Hz), order 27 by disk rocking at 772.8 Hz
     // (778.5 Hz); 240 km/h order 10 by bending 2 (230.7 Hz).
     for (v, n, family, tol_hz) in [(263.1, 23u32, "bending 3", 1.0), (300.0, 8, "bending 2", 3.0), (300.0, 27, "disk rocking", 8.0), (240.0, 10, "bending 2", 3.0)] {
-        let input = WearInput { engine: Engine::Frequency, ..WearInput::feedback() };
+        let input = WearInput::feedback().with(|r| r.engine = Engine::Frequency);
         let input = WearInput { simulation: SimulationInput { speed_kmh: v, ..input.simulation.clone() }, ..input };
         let r = run(&input);
         let o = &r.order_growth[n as usize - 1];
@@ -149,7 +144,7 @@ fn each_growing_order_names_the_mode_that_drives_it() {
         assert!(o.driving_share.unwrap() > 0.5, "{o:?}");
     }
     // An order that wears away names no mode.
-    let r = run(&WearInput { engine: Engine::Frequency, ..WearInput::feedback() });
+    let r = run(&WearInput::feedback().with(|r| r.engine = Engine::Frequency));
     assert!(r.order_growth.iter().filter(|o| o.growth_db_per_10000km <= 0.0).all(|o| o.driving_mode.is_none()));
 }
 
@@ -174,7 +169,7 @@ fn modal_damping_lowers_and_widens_the_growth_peak() {
         ..base.clone()
     };
     let speeds: Vec<f64> = (0..=100).map(|i| 262.0 + 0.02 * i as f64).collect();
-    let wear = WearInput { engine: Engine::Frequency, distance_km: Some(5000.0), ..WearInput::feedback() };
+    let wear = WearInput { distance_km: Some(5000.0), ..WearInput::feedback().with(|r| r.engine = Engine::Frequency) };
     let peak_and_band = |m: &wheel_polygon_core::rotor::RotorModel| {
         let s = sweep(m, &SweepInput { speeds_kmh: speeds.clone(), wear: wear.clone() }).unwrap();
         let g: Vec<f64> = s.growth_db_per_10000km.iter().map(|g| g[22]).collect();
@@ -199,7 +194,7 @@ fn the_loop_restricted_to_chosen_modes() {
     // in the full loop (11.6 dB per 10,000 km), no longer grows (achieved 0.005).
     let pair = vec!["vertical bending 3".to_string(), "longitudinal bending 3".to_string()];
     let at = |v: f64, modes: Vec<String>| {
-        let input = WearInput { engine: Engine::Frequency, modes_in_loop: modes, ..WearInput::feedback() };
+        let input = WearInput::feedback().with(|r| { r.engine = Engine::Frequency; r.modes_in_loop = modes; });
         run(&WearInput { simulation: SimulationInput { speed_kmh: v, ..input.simulation.clone() }, ..input })
     };
     let full = at(263.1, Vec::new());
@@ -216,14 +211,14 @@ fn the_loop_restricted_to_chosen_modes() {
     eprintln!("order 8 at 300 km/h: full {g_full:.3}, pair only {g_pair:.4}");
     assert!(g_full > 10.0 && g_pair.abs() < 0.05, "{g_full} {g_pair}");
     // Refused: a name the run does not have, and the time domain.
-    let input = WearInput { engine: Engine::Frequency, modes_in_loop: vec!["vertical bending 33".into()], ..WearInput::feedback() };
+    let input = WearInput::feedback().with(|r| { r.engine = Engine::Frequency; r.modes_in_loop = vec!["vertical bending 33".into()]; });
     let e = predict(&WheelsetParameters::default().model(), &input).unwrap_err();
     assert!(e.0[0].field == "modes_in_loop" && e.to_string().contains("vertical bending 3"), "{e}");
-    let input = WearInput { modes_in_loop: vec!["vertical bending 3".into()], ..WearInput::feedback() };
+    let input = WearInput::feedback().with(|r| r.modes_in_loop = vec!["vertical bending 3".into()]);
     assert_eq!(predict(&WheelsetParameters::default().model(), &input).unwrap_err().0[0].field, "modes_in_loop");
     // At most 24 names (the edge allowed, one more refused, before anything runs).
     let names = |n: usize| (0..n).map(|i| format!("vertical bending {}", i + 1)).collect::<Vec<_>>();
-    let core = |n: usize| WearInput { engine: Engine::Frequency, modes_in_loop: names(n), ..WearInput::feedback() }.to_core();
+    let core = |n: usize| WearInput::feedback().with(|r| { r.engine = Engine::Frequency; r.modes_in_loop = names(n); }).to_core();
     assert!(core(24).check_engine().is_ok());
     assert_eq!(core(25).check_engine().unwrap_err().0[0].field, "modes_in_loop");
 }
@@ -236,7 +231,7 @@ fn without_a_mean_creepage_no_linear_rates_are_reported() {
     let f = WearInput::feedback();
     let input = WearInput {
         distance_km: Some(5000.0),
-        simulation: SimulationInput { traction_creepage: 0.0, ..f.simulation.clone() },
+        simulation: f.simulation.with(|r| r.traction_creepage = 0.0),
         ..f
     };
     let r = run(&input);

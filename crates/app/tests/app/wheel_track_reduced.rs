@@ -12,17 +12,9 @@ fn modal_coordinates_reproduce_the_full_model() {
     let model = WheelsetParameters::default().model();
     // A start from rest rings every mode; unbalance, rail roughness and a saturating
     // mean creepage load the run as hard as the wear runs do.
-    let input = SimulationInput {
-        speed_kmh: 300.0,
-        duration_s: 0.25,
-        eccentricity_m: 1e-4,
-        rail_roughness_db: Some(0.0),
-        traction_creepage: 1.444e-4,
-        start: Start::Rest,
-        ..Default::default()
-    }
+    let input = SimulationInput { speed_kmh: 300.0, ..SimulationInput::default().with(|r| { r.duration_s = 0.25; r.eccentricity_m = 1e-4; r.rail_roughness_db = Some(0.0); r.traction_creepage = 1.444e-4; r.start = Start::Rest; }) }
     .to_core();
-    let full = simulate(&model, &wheel_polygon_core::wheel_rail::SimulationInput { coordinates: Coordinates::Full, ..input.clone() }).unwrap();
+    let full = simulate(&model, &input.with(|r| r.coordinates = Coordinates::Full)).unwrap();
     let fast = simulate(&model, &input).unwrap();
     assert_eq!(full.coordinates, 60);
     assert!(fast.coordinates < 24, "{} modes kept", fast.coordinates);

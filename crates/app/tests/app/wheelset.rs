@@ -152,7 +152,7 @@ fn on_the_track_the_order_23_crossing_is_where_the_feedback_grows_order_23() {
     // The feedback's growth of order 23 over 50,000 km, every 0.1 km/h around it.
     use wheel_polygon_app::wear::{sweep as wear_sweep, SweepInput, WearInput};
     let around: Vec<f64> = (0..=60).map(|i| (v23 - 3.0) + 0.1 * i as f64).collect();
-    let s = wear_sweep(&model, &SweepInput { speeds_kmh: around.clone(), wear: WearInput { engine: wheel_polygon_core::wear::Engine::Frequency, ..WearInput::feedback() } }).unwrap();
+    let s = wear_sweep(&model, &SweepInput { speeds_kmh: around.clone(), wear: WearInput::feedback().with(|r| r.engine = wheel_polygon_core::wear::Engine::Frequency) }).unwrap();
     let g23: Vec<f64> = s.growth_db_per_10000km.iter().map(|g| g[22]).collect();
     let gmax = g23.iter().cloned().fold(f64::MIN, f64::max);
     // The band of growth: the speeds at which order 23 grows at least half as fast as
@@ -215,7 +215,7 @@ fn the_unbalance_is_the_whole_wheel_mass_times_e_omega_squared() {
     // model's `longitudinal_response` at the spin speed in full coordinates.
     use nalgebra::{Complex, DMatrix, DVector};
     use wheel_polygon_core::wheel_rail::contact::CreepLaw;
-    use wheel_polygon_core::wheel_rail::{Coordinates, SimulationInput, Start, WheelTrack};
+    use wheel_polygon_core::wheel_rail::{Coordinates, RunSettings, SimulationInput, WheelTrack};
     let p = WheelsetParameters::default();
     let model = p.model();
     let (hub, _, _) = p.hub_share();
@@ -225,22 +225,7 @@ fn the_unbalance_is_the_whole_wheel_mass_times_e_omega_squared() {
     }
     let (v, diameter, e) = (300.0 / 3.6, 0.92, 1e-4);
     let creep = CreepLaw::paper();
-    let input = SimulationInput {
-        speed_m_s: v,
-        diameter_m: diameter,
-        duration_s: 0.01,
-        time_step_s: 2e-5,
-        eccentricity_m: e,
-        wheel_load_n: 70e3,
-        traction_creepage: 0.0,
-        roughness_level_db: None,
-        roughness_max_order: 60,
-        rail_roughness_db: None,
-        seed: 1,
-        creep,
-        start: Start::SteadyUnbalance,
-        coordinates: Coordinates::Full,
-    };
+    let input = SimulationInput { speed_m_s: v, diameter_m: diameter, run: RunSettings { duration_s: 0.01, eccentricity_m: e, creep, coordinates: Coordinates::Full, ..RunSettings::default() } };
     let track = WheelTrack::new(&model, &input).unwrap();
     let omega = v / (0.5 * diameter);
     let (_, u) = track.longitudinal_response(omega).unwrap();

@@ -16,8 +16,8 @@ use crate::wheel_rail::{WheelProfile, WheelTrack};
 pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile]) -> Result<Evolved, Errors> {
     let input = cx.input;
     let (total_m, steps) = feedback_steps(input);
-    let g = Growth::restricted(cx.track, &input.law, input.max_order, &input.modes_in_loop)?;
-    let mut coeffs: Vec<Vec<Complex<f64>>> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.max_order)).collect();
+    let g = Growth::restricted(cx.track, &input.settings.law, input.settings.max_order, &input.settings.modes_in_loop)?;
+    let mut coeffs: Vec<Vec<Complex<f64>>> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.settings.max_order)).collect();
     let mut growth = vec![cx.step_record(0.0, &profiles[0].radius_deviation_m).with_creepage_ratio(g.creepage_ratio(&coeffs))];
     let mut mean_wear = vec![0.0; profiles.len()];
     let mut run_m = 0.0;
@@ -37,7 +37,7 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile]) -> Result<Evol
         let (n, a) = amplitudes_um
             .iter()
             .enumerate()
-            .filter(|(i, _)| *i as u32 + 1 >= input.dominant_min_order)
+            .filter(|(i, _)| *i as u32 + 1 >= input.settings.dominant_min_order)
             .max_by(|x, y| x.1.total_cmp(y.1))
             .map(|(i, a)| (i as u32 + 1, *a))
             .unwrap_or((0, 0.0));
@@ -48,7 +48,7 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile]) -> Result<Evol
         }
     }
     for (p, c) in profiles.iter_mut().zip(&coeffs) {
-        p.radius_deviation_m = synthesise(c, input.bins);
+        p.radius_deviation_m = synthesise(c, input.settings.bins);
     }
     Ok(Evolved { rates_per_passage: g.rates(), driving_modes: g.driving_modes(), growth, mean_worn_m: mean_wear, distance_m: run_m, revolutions_simulated: 0, contact_losses: 0, repeated: 1.0 })
 }
@@ -168,8 +168,8 @@ impl Growth {
             chosen
         };
         let input = track.input();
-        let c = input.creep.stiffness_n();
-        let xi0 = input.traction_creepage;
+        let c = input.run.creep.stiffness_n();
+        let xi0 = input.run.traction_creepage;
         let beta = law.slope_m(c, xi0);
         let v = track.speed_m_s;
         let k_r: Vec<f64> = track.contact_stiffness();

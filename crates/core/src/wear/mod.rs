@@ -77,24 +77,47 @@ pub enum Engine {
     Frequency,
 }
 
-/// A wear prediction's inputs, in SI. The application's `app::wear::WearInput`
-/// is the same in the units people type (km/h, mm, km), with each mode's
-/// defaults, and converts to this.
+/// A wear prediction's inputs, in SI: the run, the distances and the
+/// [`WearSettings`]. The application's `app::wear::WearInput` embeds the same
+/// settings beside the run and the distances in the units people type (km/h, mm,
+/// km), with each mode's defaults, and converts to this.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WearInput {
-    pub mode: Evolution,
-    pub engine: Engine,
-    pub law: WearLaw,
+    /// The mode, engine, law, bins, revolutions and orders.
+    pub settings: WearSettings,
     /// The wheel–track run: speed, diameter, time step, excitation, contact.
     pub simulation: SimulationInput,
-    pub bins: usize,
     /// Distance run, m. Paper mode: the simulated revolutions' wear is repeated
     /// to this distance; None there means the simulated revolutions alone.
     pub distance_m: Option<f64>,
-    /// Revolutions simulated and mapped (paper mode), or simulated per distance step (feedback).
-    pub revolutions: usize,
     /// Feedback: the distance step, m.
     pub step_m: f64,
+}
+
+impl WearInput {
+    /// This prediction with other settings (`change` edits a copy of them).
+    pub fn with(&self, change: impl FnOnce(&mut WearSettings)) -> Self {
+        let mut s = self.clone();
+        change(&mut s.settings);
+        s
+    }
+}
+
+/// Angular bins around the circumference by default (0.5°).
+pub const DEFAULT_BINS: usize = 720;
+
+/// A wear prediction's settings that have no unit to convert: the same in the
+/// core and in the application's JSON (flattened there). The default is the
+/// paper mode's (docs/wear.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct WearSettings {
+    pub mode: Evolution,
+    pub engine: Engine,
+    pub law: WearLaw,
+    pub bins: usize,
+    /// Revolutions simulated and mapped (paper mode), or simulated per distance step (feedback).
+    pub revolutions: usize,
     /// Feedback (time domain): revolutions run before wear is counted, to let the
     /// response to the profile settle.
     pub settle_revolutions: usize,
@@ -111,6 +134,23 @@ pub struct WearInput {
     pub modes_in_loop: Vec<String>,
 }
 
+impl Default for WearSettings {
+    fn default() -> Self {
+        Self {
+            mode: Evolution::Paper,
+            engine: Engine::TimeDomain,
+            law: WearLaw::default(),
+            bins: DEFAULT_BINS,
+            revolutions: 20,
+            settle_revolutions: 1,
+            initial_roughness_db: None,
+            max_order: 60,
+            dominant_min_order: 10,
+            modes_in_loop: Vec::new(),
+        }
+    }
+}
+
 /// Mean traction creepage of the wear runs: makes the mean friction work F_x ξ
 /// = G a b C11 ξ0² = 0.42 N that domain.md's 0.05 mm per 10,000 km rests on.
 pub const WEAR_TRACTION_CREEPAGE: f64 = 1.444e-4;
@@ -120,8 +160,8 @@ impl WearInput {
     /// application checks the quantities it takes in other units first, in its
     /// units, and calls the unit-free parts below in the same order.
     pub fn check(&self) -> Result<(), Errors> {
-        self.law.check()?;
-        crate::wheel_rail::check_input(&SimulationInput { duration_s: 1.0, ..self.simulation.clone() })?;
+        self.settings.law.check()?;
+        crate::wheel_rail::check_input(&self.simulation.with(|r| r.duration_s = 1.0))?;
         self.check_runs()?;
         self.check_distance()?;
         self.check_engine()?;
@@ -130,14 +170,14 @@ impl WearInput {
 
     /// Bins, revolutions simulated and settling revolutions.
     pub fn check_runs(&self) -> Result<(), Errors> {
-        if !(16..=MAX_BINS).contains(&self.bins) {
-            return Err(bad("bins", format!("angular bins must be 16 to {MAX_BINS}, got {}", self.bins)));
+        if !(16..=MAX_BINS).contains(&self.settings.bins) {
+            return Err(bad("bins", format!("angular bins must be 16 to {MAX_BINS}, got {}", self.settings.bins)));
         }
-        if self.revolutions == 0 || self.revolutions > MAX_SIMULATED_REVOLUTIONS {
-            return Err(bad("revolutions", format!("revolutions simulated must be 1 to {MAX_SIMULATED_REVOLUTIONS}, got {}", self.revolutions)));
+        if self.settings.revolutions == 0 || self.settings.revolutions > MAX_SIMULATED_REVOLUTIONS {
+            return Err(bad("revolutions", format!("revolutions simulated must be 1 to {MAX_SIMULATED_REVOLUTIONS}, got {}", self.settings.revolutions)));
         }
-        if self.settle_revolutions > MAX_SIMULATED_REVOLUTIONS {
-            return Err(bad("settle_revolutions", format!("settling revolutions must be at most {MAX_SIMULATED_REVOLUTIONS}, got {}", self.settle_revolutions)));
+        if self.settings.settle_revolutions > MAX_SIMULATED_REVOLUTIONS {
+            return Err(bad("settle_revolutions", format!("settling revolutions must be at most {MAX_SIMULATED_REVOLUTIONS}, got {}", self.settings.settle_revolutions)));
         }
         Ok(())
     }
@@ -149,7 +189,7 @@ impl WearInput {
                 return Err(bad("distance_m", format!("distance must be above 0 and at most {MAX_DISTANCE_M} m, got {d}")));
             }
         }
-        if self.mode == Evolution::Feedback {
+        if self.settings.mode == Evolution::Feedback {
             if !(self.step_m.is_finite() && self.step_m > 0.0) {
                 return Err(bad("step_m", format!("distance step must be above 0 m, got {}", self.step_m)));
             }
@@ -163,13 +203,13 @@ impl WearInput {
 
     /// The frequency engine needs a mean traction creepage.
     pub fn check_engine(&self) -> Result<(), Errors> {
-        if !self.modes_in_loop.is_empty() && !(self.mode == Evolution::Feedback && self.engine == Engine::Frequency) {
+        if !self.settings.modes_in_loop.is_empty() && !(self.settings.mode == Evolution::Feedback && self.settings.engine == Engine::Frequency) {
             return Err(bad("modes_in_loop", "restricting the loop to chosen modes needs the feedback mode's frequency engine (the time domain wears with every mode)"));
         }
-        if self.modes_in_loop.len() > crate::rotor::model::MAX_MODAL_DAMPING {
-            return Err(bad("modes_in_loop", format!("at most {} modes in the loop, got {}", crate::rotor::model::MAX_MODAL_DAMPING, self.modes_in_loop.len())));
+        if self.settings.modes_in_loop.len() > crate::rotor::model::MAX_MODAL_DAMPING {
+            return Err(bad("modes_in_loop", format!("at most {} modes in the loop, got {}", crate::rotor::model::MAX_MODAL_DAMPING, self.settings.modes_in_loop.len())));
         }
-        if self.mode == Evolution::Feedback && self.engine == Engine::Frequency && self.simulation.traction_creepage == 0.0 {
+        if self.settings.mode == Evolution::Feedback && self.settings.engine == Engine::Frequency && self.simulation.run.traction_creepage == 0.0 {
             return Err(bad("traction_creepage", "the frequency-domain growth needs a mean traction creepage: with none, wear is quadratic in the vibration (use the time domain)"));
         }
         Ok(())
@@ -177,16 +217,16 @@ impl WearInput {
 
     /// The initial roughness and the orders analysed.
     pub fn check_orders(&self) -> Result<(), Errors> {
-        if let Some(l) = self.initial_roughness_db {
+        if let Some(l) = self.settings.initial_roughness_db {
             if !(l.is_finite() && (-60.0..=40.0).contains(&l)) {
                 return Err(bad("initial_roughness_db", format!("initial roughness must be between -60 and 40 dB re 1 µm, got {l}")));
             }
         }
-        if self.dominant_min_order == 0 || self.dominant_min_order > self.max_order {
-            return Err(bad("dominant_min_order", format!("the lowest order searched for the dominant one must be 1 to the highest order {}, got {}", self.max_order, self.dominant_min_order)));
+        if self.settings.dominant_min_order == 0 || self.settings.dominant_min_order > self.settings.max_order {
+            return Err(bad("dominant_min_order", format!("the lowest order searched for the dominant one must be 1 to the highest order {}, got {}", self.settings.max_order, self.settings.dominant_min_order)));
         }
-        if self.max_order == 0 || self.max_order > MAX_ORDER || self.max_order as usize >= self.bins / 2 {
-            return Err(bad("max_order", format!("highest order must be 1 to {} (and below half the bins), got {}", MAX_ORDER.min(self.bins as u32 / 2 - 1), self.max_order)));
+        if self.settings.max_order == 0 || self.settings.max_order > MAX_ORDER || self.settings.max_order as usize >= self.settings.bins / 2 {
+            return Err(bad("max_order", format!("highest order must be 1 to {} (and below half the bins), got {}", MAX_ORDER.min(self.settings.bins as u32 / 2 - 1), self.settings.max_order)));
         }
         Ok(())
     }
@@ -321,12 +361,12 @@ fn mean_free_um(profile_m: &[f64]) -> (Vec<f64>, f64) {
 /// The wheels' initial profiles: seeded roughness per wheel (seed, seed + 1, …), or round.
 fn initial_profiles(input: &WearInput, wheels: usize) -> Vec<WheelProfile> {
     (0..wheels)
-        .map(|w| match input.initial_roughness_db {
+        .map(|w| match input.settings.initial_roughness_db {
             Some(l) => WheelProfile::from_roughness(
-                &Roughness::seeded(l, input.simulation.roughness_max_order, input.simulation.seed.wrapping_add(w as u64)),
-                input.bins,
+                &Roughness::seeded(l, input.simulation.run.roughness_max_order, input.simulation.run.seed.wrapping_add(w as u64)),
+                input.settings.bins,
             ),
-            None => WheelProfile { radius_deviation_m: vec![0.0; input.bins] },
+            None => WheelProfile { radius_deviation_m: vec![0.0; input.settings.bins] },
         })
         .collect()
 }
@@ -356,33 +396,33 @@ impl Context<'_> {
     /// A profile (m) without its mean, µm; its mean, µm; its orders.
     fn orders_of(&self, profile_m: &[f64]) -> (Vec<f64>, f64, Vec<OrderLevel>) {
         let (p_um, mean_um) = mean_free_um(profile_m);
-        let o = self.analyser.orders(&p_um, self.input.max_order, 0.0, None);
+        let o = self.analyser.orders(&p_um, self.input.settings.max_order, 0.0, None);
         (p_um, mean_um, o)
     }
 
     /// The growth record of the first wheel's profile after `distance_m`.
     fn step_record(&self, distance_m: f64, profile_m: &[f64]) -> GrowthStep {
         let (_, _, o) = self.orders_of(profile_m);
-        let (n, a) = dominant(&o, self.input.dominant_min_order);
+        let (n, a) = dominant(&o, self.input.settings.dominant_min_order);
         GrowthStep { distance_m, dominant_order: n, dominant_amplitude_um: a, amplitudes_um: o.iter().map(|x| x.amplitude_um).collect(), creepage_ratio: None }
     }
 
     /// Wear of one time step at one wheel, m per passage.
     fn depth_m(&self, s: &ContactSample) -> f64 {
-        self.input.law.depth_m(s.creep_force_n, s.creepage)
+        self.input.settings.law.depth_m(s.creep_force_n, s.creepage)
     }
 
     /// Wear per passage of a wheel rolling steadily at the static load and the
     /// mean creepage, m: the uniform part of every passage's wear.
     fn base_depth_m(&self) -> f64 {
         let sim = &self.input.simulation;
-        let xi0 = sim.traction_creepage;
-        self.input.law.depth_m(sim.creep.force_n(xi0, sim.wheel_load_n), xi0)
+        let xi0 = sim.run.traction_creepage;
+        self.input.settings.law.depth_m(sim.run.creep.force_n(xi0, sim.run.wheel_load_n), xi0)
     }
 
     /// Empty bins for this run.
     fn bins(&self, wheels: usize) -> Bins {
-        Bins::new(wheels, self.input.bins, self.track.spin_rad_s, self.track.time_step_s(), self.base_depth_m())
+        Bins::new(wheels, self.input.settings.bins, self.track.spin_rad_s, self.track.time_step_s(), self.base_depth_m())
     }
 }
 
@@ -435,11 +475,11 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
         track: &track,
         diameter_m: 2.0 * track.radius_m,
         per_rev: track.steps_per_revolution(),
-        analyser: OrderAnalyser::new(input.bins),
+        analyser: OrderAnalyser::new(input.settings.bins),
     };
     let mut profiles = initial_profiles(input, nodes.len());
-    let engine = if input.mode == Evolution::Paper { Engine::TimeDomain } else { input.engine };
-    let evolved = match (input.mode, engine) {
+    let engine = if input.settings.mode == Evolution::Paper { Engine::TimeDomain } else { input.settings.engine };
+    let evolved = match (input.settings.mode, engine) {
         (Evolution::Paper, _) => paper::evolve(&cx, &mut profiles, progress)?,
         (Evolution::Feedback, Engine::TimeDomain) => time_domain::evolve(&cx, &mut profiles, progress)?,
         (Evolution::Feedback, Engine::Frequency) => frequency::evolve(&cx, &mut profiles)?,
@@ -450,13 +490,13 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
         .zip(&evolved.mean_worn_m)
         .map(|((p, &node), worn_m)| {
             let (p_um, _, o) = cx.orders_of(&p.radius_deviation_m);
-            let (n, a) = dominant(&o, input.dominant_min_order);
+            let (n, a) = dominant(&o, input.settings.dominant_min_order);
             WheelWear { node, profile_um: p_um, orders: o, dominant_order: n, dominant_amplitude_um: a, mean_wear_um: worn_m * 1e6 }
         })
         .collect();
     Ok(Prediction {
         rotation_frequency_hz: track.spin_rad_s / (2.0 * PI),
-        mode: input.mode,
+        mode: input.settings.mode,
         engine,
         wheels,
         growth: evolved.growth,
@@ -468,7 +508,7 @@ pub fn predict_with_progress(model: &RotorModel, input: &WearInput, progress: Pr
         repeated: evolved.repeated,
         growth_rates_per_m: evolved.rates_per_passage.iter().map(|r| r / (PI * cx.diameter_m)).collect(),
         driving_modes: evolved.driving_modes,
-        stopped_short_of_m: (input.mode == Evolution::Feedback && evolved.distance_m < feedback_steps(input).0 * (1.0 - 1e-12)).then(|| feedback_steps(input).0),
+        stopped_short_of_m: (input.settings.mode == Evolution::Feedback && evolved.distance_m < feedback_steps(input).0 * (1.0 - 1e-12)).then(|| feedback_steps(input).0),
     })
 }
 

@@ -15,11 +15,11 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Prog
     let mut bins = cx.bins(profiles.len());
     let mut state = track.initial_state();
     let chunk = per_rev;
-    let skip = per_rev * input.settle_revolutions;
+    let skip = per_rev * input.settings.settle_revolutions;
     if skip > 0 {
         losses += track.run(&mut state, Some(&*profiles), skip, |_| {})?.iter().sum::<usize>();
     }
-    let total = per_rev * input.revolutions;
+    let total = per_rev * input.settings.revolutions;
     let mut done = 0;
     while done < total {
         let n = chunk.min(total - done);
@@ -31,19 +31,19 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Prog
         }
     }
     let scale = match input.distance_m {
-        Some(d) => revolutions_in(d, cx.diameter_m) / input.revolutions as f64,
+        Some(d) => revolutions_in(d, cx.diameter_m) / input.settings.revolutions as f64,
         None => 1.0,
     };
-    let distance_m = input.distance_m.unwrap_or(input.revolutions as f64 * PI * cx.diameter_m);
+    let distance_m = input.distance_m.unwrap_or(input.settings.revolutions as f64 * PI * cx.diameter_m);
     let mut mean_worn_m = vec![0.0; profiles.len()];
-    take_off(profiles, &mut mean_worn_m, &bins.wear_m, bins.base_m * input.revolutions as f64, scale);
+    take_off(profiles, &mut mean_worn_m, &bins.wear_m, bins.base_m * input.settings.revolutions as f64, scale);
     Ok(Evolved {
         growth: vec![cx.step_record(distance_m, &profiles[0].radius_deviation_m)],
         mean_worn_m,
         rates_per_passage: Vec::new(),
         driving_modes: Vec::new(),
         distance_m,
-        revolutions_simulated: input.settle_revolutions + input.revolutions,
+        revolutions_simulated: input.settings.settle_revolutions + input.settings.revolutions,
         contact_losses: losses,
         repeated: scale,
     })

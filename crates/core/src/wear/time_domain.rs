@@ -24,29 +24,29 @@ use crate::wheel_rail::WheelProfile;
 pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Progress) -> Result<Evolved, Errors> {
     let (input, track, per_rev) = (cx.input, cx.track, cx.per_rev);
     let (total_m, steps) = feedback_steps(input);
-    let growth_law = Growth::new(track, &input.law, input.max_order)?;
-    let response = track.profile_response(input.max_order)?;
+    let growth_law = Growth::new(track, &input.settings.law, input.settings.max_order)?;
+    let response = track.profile_response(input.settings.max_order)?;
     // The profiles' low orders, kept from one step to the next (the run does not change them).
-    let mut r0: Vec<_> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.max_order)).collect();
+    let mut r0: Vec<_> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.settings.max_order)).collect();
     let mut growth = vec![cx.step_record(0.0, &profiles[0].radius_deviation_m).with_creepage_ratio(growth_law.creepage_ratio(&r0))];
     let mut losses = 0usize;
     let mut simulated = 0usize;
     // The wheelset has been rolling on these profiles: start from their steady response.
     let mut state = track.initial_state();
     response.shift(&mut state, &r0);
-    let settle = per_rev * input.settle_revolutions;
-    let work = settle + steps * per_rev * input.revolutions;
+    let settle = per_rev * input.settings.settle_revolutions;
+    let work = settle + steps * per_rev * input.settings.revolutions;
     if settle > 0 {
         losses += track.run(&mut state, Some(&*profiles), settle, |_| {})?.iter().sum::<usize>();
     }
-    simulated += input.settle_revolutions;
+    simulated += input.settings.settle_revolutions;
     let mut done_steps = settle;
     let mut run_m = 0.0;
     let mut mean_worn_m = vec![0.0; profiles.len()];
     for _ in 0..steps {
         let step = input.step_m.min(total_m - run_m);
         let mut bins = cx.bins(profiles.len());
-        for _ in 0..input.revolutions {
+        for _ in 0..input.settings.revolutions {
             losses += track.run(&mut state, Some(&*profiles), per_rev, |s| bins.add(s, cx.depth_m(s)))?.iter().sum::<usize>();
             simulated += 1;
             done_steps += per_rev;
@@ -55,9 +55,9 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Prog
             }
         }
         let passages = revolutions_in(step, cx.diameter_m);
-        let per_passage: Vec<Vec<f64>> = bins.wear_m.iter().map(|w| w.iter().map(|d| d / input.revolutions as f64).collect()).collect();
+        let per_passage: Vec<Vec<f64>> = bins.wear_m.iter().map(|w| w.iter().map(|d| d / input.settings.revolutions as f64).collect()).collect();
         // The simulated wear's low orders (the profile's, r0, are from before the step).
-        let w: Vec<_> = per_passage.iter().map(|p| fourier(p, input.max_order)).collect();
+        let w: Vec<_> = per_passage.iter().map(|p| fourier(p, input.settings.max_order)).collect();
         // The plain update first (every order, the mean counted apart) …
         take_off(profiles, &mut mean_worn_m, &per_passage, bins.base_m, passages);
         // … then the low orders moved from R − W P to the exponential step's value.
@@ -67,12 +67,12 @@ pub(super) fn evolve(cx: &Context, profiles: &mut [WheelProfile], progress: Prog
         growth_law.advance_forced(&mut r1, passages, Some(&remainder), false);
         for (((p, a), b), wi) in profiles.iter_mut().zip(&r1).zip(&r0).zip(&w) {
             let fix: Vec<_> = a.iter().zip(b).zip(wi).map(|((a, b), wi)| a - (b - wi * passages)).collect();
-            for (x, d) in p.radius_deviation_m.iter_mut().zip(synthesise(&fix, input.bins)) {
+            for (x, d) in p.radius_deviation_m.iter_mut().zip(synthesise(&fix, input.settings.bins)) {
                 *x += d;
             }
         }
         // The response follows the profile: the state moves to the new profile's.
-        let r_new: Vec<_> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.max_order)).collect();
+        let r_new: Vec<_> = profiles.iter().map(|p| fourier(&p.radius_deviation_m, input.settings.max_order)).collect();
         let delta: Vec<Vec<_>> = r_new.iter().zip(&r0).map(|(a, b)| a.iter().zip(b).map(|(a, b)| a - b).collect()).collect();
         response.shift(&mut state, &delta);
         run_m += step;

@@ -1,16 +1,28 @@
 //! What a run takes besides the model (in SI), and its checks.
 
 use super::*;
+use crate::limits::{DURATION_S, ROUGHNESS_DB, TIME_STEP_S, TRACTION_CREEPAGE, WHEEL_LOAD_KN};
 
-/// Everything a run needs besides the model, in SI. The application's
-/// `app::transient::SimulationInput` is the same run in the units people type
-/// (km/h, mm), with the defaults of docs/transient.md, and converts to this.
+/// Everything a run needs besides the model, in SI: the rolling (speed and
+/// diameter) and the [`RunSettings`]. The application's
+/// `app::transient::SimulationInput` embeds the same settings beside the speed in
+/// km/h and the diameter in mm, and converts to this.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulationInput {
     /// Train speed, m/s.
     pub speed_m_s: f64,
     /// Wheel rolling-circle diameter, m.
     pub diameter_m: f64,
+    /// Duration, time step, excitation, contact and coordinates.
+    pub run: RunSettings,
+}
+
+/// A run's settings that have no unit to convert: the same in the core, in the
+/// application's JSON (flattened beside `speed_kmh` and `diameter_mm`) and on the
+/// command line. The defaults are docs/transient.md's (the wear prediction's run).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RunSettings {
     pub duration_s: f64,
     pub time_step_s: f64,
     /// Mass eccentricity of every wheel disk, m (replaces the model's values).
@@ -31,6 +43,34 @@ pub struct SimulationInput {
     pub creep: CreepLaw,
     pub start: Start,
     pub coordinates: Coordinates,
+}
+
+impl Default for RunSettings {
+    fn default() -> Self {
+        Self {
+            duration_s: 0.5,
+            time_step_s: 2e-5,
+            eccentricity_m: 0.0,
+            wheel_load_n: 70e3,
+            traction_creepage: 0.0,
+            roughness_level_db: None,
+            roughness_max_order: 60,
+            rail_roughness_db: None,
+            seed: 1,
+            creep: CreepLaw::paper(),
+            start: Start::SteadyUnbalance,
+            coordinates: Coordinates::default(),
+        }
+    }
+}
+
+impl SimulationInput {
+    /// This run with other settings (`change` edits a copy of them).
+    pub fn with(&self, change: impl FnOnce(&mut RunSettings)) -> Self {
+        let mut s = self.clone();
+        change(&mut s.run);
+        s
+    }
 }
 
 /// How the wheel–track run begins.
@@ -96,26 +136,18 @@ pub fn check_rolling(input: &SimulationInput) -> Result<(), Errors> {
 /// Checks everything but the speed and the diameter: duration, time step,
 /// excitation, contact and coordinates (fields named as in the input).
 pub fn check_run(input: &SimulationInput) -> Result<(), Errors> {
-    if !(input.duration_s.is_finite() && input.duration_s > 0.0 && input.duration_s <= 20.0) {
-        return Err(bad("duration_s", format!("duration must be above 0 and at most 20 s, got {}", number_text(input.duration_s))));
-    }
-    if !(input.time_step_s.is_finite() && input.time_step_s >= 1e-7 && input.time_step_s <= 1e-3) {
-        return Err(bad("time_step_s", format!("time step must be between 1e-7 and 1e-3 s, got {}", number_text(input.time_step_s))));
-    }
+    let input = &input.run;
+    // The ranges are the limits' (crate::limits), in their units; the fields are the SI ones.
+    DURATION_S.check("duration_s", input.duration_s)?;
+    TIME_STEP_S.check("time_step_s", input.time_step_s)?;
     if !(input.eccentricity_m.is_finite() && (0.0..=0.01).contains(&input.eccentricity_m)) {
         return Err(bad("eccentricity_m", format!("eccentricity must be between 0 and 0.01 m, got {} m", number_text(input.eccentricity_m))));
     }
-    if !(input.wheel_load_n.is_finite() && input.wheel_load_n > 0.0 && input.wheel_load_n <= 5e5) {
-        return Err(bad("wheel_load_n", format!("wheel load must be above 0 and at most 500000 N, got {} N", number_text(input.wheel_load_n))));
-    }
-    if !(input.traction_creepage.is_finite() && input.traction_creepage.abs() <= 0.1) {
-        return Err(bad("traction_creepage", format!("traction creepage must be within ±0.1, got {}", number_text(input.traction_creepage))));
-    }
+    WHEEL_LOAD_KN.check("wheel_load_n", input.wheel_load_n * 1e-3)?;
+    TRACTION_CREEPAGE.check("traction_creepage", input.traction_creepage)?;
     for (name, level) in [("roughness_level_db", input.roughness_level_db), ("rail_roughness_db", input.rail_roughness_db)] {
         if let Some(l) = level {
-            if !(l.is_finite() && (-60.0..=40.0).contains(&l)) {
-                return Err(bad(name, format!("roughness level must be between -60 and 40 dB re 1 µm, got {}", number_text(l))));
-            }
+            ROUGHNESS_DB.check(name, l)?;
         }
     }
     if input.roughness_max_order == 0 || input.roughness_max_order > crate::measured::MAX_ORDER {
@@ -145,17 +177,6 @@ pub(super) fn rolling_only() -> SimulationInput {
     SimulationInput {
         speed_m_s: 1.0,
         diameter_m: 0.92,
-        duration_s: 1.0,
-        time_step_s: 1e-5,
-        eccentricity_m: 0.0,
-        wheel_load_n: 1.0,
-        traction_creepage: 0.0,
-        roughness_level_db: None,
-        roughness_max_order: 1,
-        rail_roughness_db: None,
-        seed: 1,
-        creep: CreepLaw::paper(),
-        start: Start::SteadyUnbalance,
-        coordinates: Coordinates::Full,
+        run: RunSettings { duration_s: 1.0, time_step_s: 1e-5, wheel_load_n: 1.0, roughness_max_order: 1, coordinates: Coordinates::Full, ..RunSettings::default() },
     }
 }

@@ -46,29 +46,14 @@ mod tests {
 
     /// 300 km/h on 920 mm wheels, 70 kN per wheel, smooth, the paper's contact.
     fn input(duration_s: f64) -> SimulationInput {
-        SimulationInput {
-            speed_m_s: 300.0 / 3.6,
-            diameter_m: 0.92,
-            duration_s,
-            time_step_s: 2e-5,
-            eccentricity_m: 0.0,
-            wheel_load_n: 70e3,
-            traction_creepage: 0.0,
-            roughness_level_db: None,
-            roughness_max_order: 60,
-            rail_roughness_db: None,
-            seed: 1,
-            creep: CreepLaw::paper(),
-            start: Start::SteadyUnbalance,
-            coordinates: Coordinates::default(),
-        }
+        SimulationInput { speed_m_s: 300.0 / 3.6, diameter_m: 0.92, run: RunSettings { duration_s, ..RunSettings::default() } }
     }
 
     #[test]
     fn a_plan_is_the_run_it_plans() {
         let m = WheelsetParameters::default().model();
         for coordinates in [Coordinates::default(), Coordinates::Full, Coordinates::Modal { max_frequency_hz: 1000.0 }] {
-            let run = SimulationInput { coordinates, ..input(0.01) };
+            let run = input(0.01).with(|r| r.coordinates = coordinates);
             let p = plan(&m, coordinates).unwrap();
             let track = WheelTrack::new(&m, &run).unwrap();
             assert_eq!(p.coordinates, track.coordinates(), "{coordinates:?}");
@@ -130,7 +115,7 @@ mod tests {
         // width; the default's damping is checked below.
         let m = RotorModel { structural_damping_ratio: 0.0, ..WheelsetParameters::default().model() };
         let run = input(0.01);
-        let linear = on_track(&m, run.speed_m_s, run.diameter_m, &run.creep).unwrap();
+        let linear = on_track(&m, run.speed_m_s, run.diameter_m, &run.run.creep).unwrap();
         assert!((linear.contact_damping_n_s_per_m - 7.9e10 * 0.01 * 0.005 * 5.10 / (300.0 / 3.6)).abs() < 1e-6);
         assert!((linear.spin_rad_s - 2.0 * 300.0 / 3.6 / 0.92).abs() < 1e-12);
         let solver = crate::rotor::modal::ModalSolver::new(&linear.assembled).unwrap();
@@ -185,7 +170,7 @@ mod tests {
     fn with_the_sourced_damping_the_580_hz_mode_on_the_track_is_damped_by_at_least_0_3_percent() {
         let zeta_580 = |m: &RotorModel| {
             let run = input(0.01);
-            let linear = on_track(m, run.speed_m_s, run.diameter_m, &run.creep).unwrap();
+            let linear = on_track(m, run.speed_m_s, run.diameter_m, &run.run.creep).unwrap();
             let solver = crate::rotor::modal::ModalSolver::new(&linear.assembled).unwrap();
             let modes = solver.modes(linear.spin_rad_s, 12, crate::rotor::modal::Solver::Reduced(usize::MAX)).unwrap();
             modes.iter().filter(|x| (x.damped_frequency_hz - 581.5).abs() < 3.0 && x.vertical_energy_fraction > 0.9).map(|x| x.damping_ratio).next().unwrap()
@@ -286,7 +271,7 @@ mod tests {
         // the normal force varies, and the force follows it. The time average of the
         // normal force is the wheel load (no mean acceleration; achieved 0.018 %).
         let m = WheelsetParameters::default().model();
-        let run = SimulationInput { traction_creepage: 0.01, roughness_level_db: Some(10.0), roughness_max_order: 30, ..input(0.05) };
+        let run = input(0.05).with(|r| { r.traction_creepage = 0.01; r.roughness_level_db = Some(10.0); r.roughness_max_order = 30; });
         let r = simulate(&m, &run).unwrap();
         assert_eq!(r.contact_losses, vec![0, 0]);
         for w in 0..2 {
@@ -304,7 +289,7 @@ mod tests {
         }
         // Below saturation (ξ = 1e-4) the force is linear: −G a b C11 ξ = −2014.5 N while
         // the wheel is still at rest (the first step; then the traction sets it moving).
-        let linear = simulate(&m, &SimulationInput { traction_creepage: 1e-4, ..input(2e-4) }).unwrap();
+        let linear = simulate(&m, &input(2e-4).with(|r| r.traction_creepage = 1e-4)).unwrap();
         assert!((linear.creep_force_n[0][0] + 2014.5).abs() < 1e-6, "{:?}", &linear.creep_force_n[0][..3]);
     }
 
@@ -318,7 +303,7 @@ mod tests {
         // is then exactly the damper the linear solve uses. Achieved 3.1e-5 (the
         // trapezoidal rule's period error at f2 and the start's ringing).
         let m = WheelsetParameters::default().model();
-        let run = SimulationInput { eccentricity_m: 1e-4, duration_s: 1.0, ..input(1.0) };
+        let run = input(1.0).with(|r| { r.eccentricity_m = 1e-4; r.duration_s = 1.0; });
         let track = WheelTrack::new(&m, &run).unwrap();
         let (_, xu) = track.longitudinal_response(track.spin_rad_s).unwrap();
         // Not at another frequency: the unbalance turns with the wheel.
@@ -346,7 +331,7 @@ mod tests {
         // run from step to step): 2 × 400 steps continued against 800 in one go, with
         // roughness, unbalance and traction so every term moves: equal to round-off.
         let m = WheelsetParameters::default().model();
-        let run = SimulationInput { eccentricity_m: 1e-4, traction_creepage: 1e-4, roughness_level_db: Some(5.0), ..input(1.0) };
+        let run = input(1.0).with(|r| { r.eccentricity_m = 1e-4; r.traction_creepage = 1e-4; r.roughness_level_db = Some(5.0); });
         let track = WheelTrack::new(&m, &run).unwrap();
         let collect = |state: &mut RunState, steps: usize, out: &mut Vec<(f64, f64, f64)>| {
             track.run(state, None, steps, |s| if s.wheel == 0 { out.push((s.time_s, s.vertical_m, s.creep_force_n)) }).unwrap();
@@ -386,10 +371,10 @@ mod tests {
             SimulationInput { speed_m_s: f64::NAN, ..ok.clone() },
             SimulationInput { speed_m_s: 200.0, ..ok.clone() },
             SimulationInput { diameter_m: 0.2, ..ok.clone() },
-            SimulationInput { time_step_s: 0.0, ..ok.clone() },
-            SimulationInput { duration_s: 1e9, ..ok.clone() },
-            SimulationInput { eccentricity_m: -1.0, ..ok.clone() },
-            SimulationInput { duration_s: 20.0, time_step_s: 1e-7, ..ok.clone() },
+            ok.with(|r| r.time_step_s = 0.0),
+            ok.with(|r| r.duration_s = 1e9),
+            ok.with(|r| r.eccentricity_m = -1.0),
+            ok.with(|r| { r.duration_s = 20.0; r.time_step_s = 1e-7; }),
         ] {
             assert!(simulate(&m, &bad).is_err());
         }
@@ -435,21 +420,21 @@ mod tests {
         // (field named, the input with x in it, values just outside the range and NaN,
         // values on its bounds): the first refused naming the field, the second never for it.
         let cases: Vec<(&str, Make, Vec<f64>, Vec<f64>)> = vec![
-            ("duration_s", with(|i, x| i.duration_s = x), vec![0.0, -1.0, 20.000001, f64::NAN], vec![1e-9, 20.0]),
-            ("time_step_s", with(|i, x| i.time_step_s = x), vec![0.99e-7, -1.0, 1.0001e-3, f64::NAN], vec![1e-7, 1e-3]),
-            ("eccentricity_m", with(|i, x| i.eccentricity_m = x), vec![-1e-12, 0.0100001, f64::NAN], vec![0.0, 0.01]),
-            ("wheel_load_n", with(|i, x| i.wheel_load_n = x), vec![0.0, -1.0, 500_000.1, f64::NAN], vec![1e-9, 500_000.0]),
-            ("traction_creepage", with(|i, x| i.traction_creepage = x), vec![0.1000001, -0.1000001, f64::NAN, f64::INFINITY], vec![0.1, -0.1, 0.0]),
-            ("roughness_level_db", with(|i, x| i.roughness_level_db = Some(x)), vec![-60.001, 40.001, f64::NAN], vec![-60.0, 40.0]),
-            ("rail_roughness_db", with(|i, x| i.rail_roughness_db = Some(x)), vec![-60.001, 40.001, f64::NAN], vec![-60.0, 40.0]),
-            ("roughness_max_order", with(|i, x| i.roughness_max_order = x as u32), vec![0.0, f64::from(crate::measured::MAX_ORDER) + 1.0], vec![1.0, f64::from(crate::measured::MAX_ORDER)]),
-            ("creep", with(|i, x| i.creep.shear_modulus_pa = x), vec![0.0, -1.0, f64::NAN], vec![1.0]),
-            ("creep", with(|i, x| i.creep.a_m = x), vec![0.0, 0.1, f64::NAN], vec![1e-6, 0.0999]),
-            ("creep", with(|i, x| i.creep.b_m = x), vec![0.0, 0.1, f64::NAN], vec![1e-6, 0.0999]),
-            ("creep", with(|i, x| i.creep.c11 = x), vec![0.0, 100.0, f64::NAN], vec![1e-6, 99.9]),
-            ("creep", with(|i, x| i.creep.friction = x), vec![0.0, 1.0000001, f64::NAN], vec![1e-6, 1.0]),
-            ("creep", with(|i, x| i.creep.hertz_reference_load_n = Some(x)), vec![0.0, 500_000.1, f64::NAN], vec![1e-9, 500_000.0]),
-            ("coordinates", with(|i, x| i.coordinates = Coordinates::Modal { max_frequency_hz: x }), vec![99.99, 100_000.1, f64::NAN], vec![100.0, 1e5]),
+            ("duration_s", with(|i, x| i.run.duration_s = x), vec![0.0, -1.0, 20.000001, f64::NAN], vec![1e-9, 20.0]),
+            ("time_step_s", with(|i, x| i.run.time_step_s = x), vec![0.99e-7, -1.0, 1.0001e-3, f64::NAN], vec![1e-7, 1e-3]),
+            ("eccentricity_m", with(|i, x| i.run.eccentricity_m = x), vec![-1e-12, 0.0100001, f64::NAN], vec![0.0, 0.01]),
+            ("wheel_load_n", with(|i, x| i.run.wheel_load_n = x), vec![0.0, -1.0, 500_000.1, f64::NAN], vec![1e-9, 500_000.0]),
+            ("traction_creepage", with(|i, x| i.run.traction_creepage = x), vec![0.1000001, -0.1000001, f64::NAN, f64::INFINITY], vec![0.1, -0.1, 0.0]),
+            ("roughness_level_db", with(|i, x| i.run.roughness_level_db = Some(x)), vec![-60.001, 40.001, f64::NAN], vec![-60.0, 40.0]),
+            ("rail_roughness_db", with(|i, x| i.run.rail_roughness_db = Some(x)), vec![-60.001, 40.001, f64::NAN], vec![-60.0, 40.0]),
+            ("roughness_max_order", with(|i, x| i.run.roughness_max_order = x as u32), vec![0.0, f64::from(crate::measured::MAX_ORDER) + 1.0], vec![1.0, f64::from(crate::measured::MAX_ORDER)]),
+            ("creep", with(|i, x| i.run.creep.shear_modulus_pa = x), vec![0.0, -1.0, f64::NAN], vec![1.0]),
+            ("creep", with(|i, x| i.run.creep.a_m = x), vec![0.0, 0.1, f64::NAN], vec![1e-6, 0.0999]),
+            ("creep", with(|i, x| i.run.creep.b_m = x), vec![0.0, 0.1, f64::NAN], vec![1e-6, 0.0999]),
+            ("creep", with(|i, x| i.run.creep.c11 = x), vec![0.0, 100.0, f64::NAN], vec![1e-6, 99.9]),
+            ("creep", with(|i, x| i.run.creep.friction = x), vec![0.0, 1.0000001, f64::NAN], vec![1e-6, 1.0]),
+            ("creep", with(|i, x| i.run.creep.hertz_reference_load_n = Some(x)), vec![0.0, 500_000.1, f64::NAN], vec![1e-9, 500_000.0]),
+            ("coordinates", with(|i, x| i.run.coordinates = Coordinates::Modal { max_frequency_hz: x }), vec![99.99, 100_000.1, f64::NAN], vec![100.0, 1e5]),
         ];
         for (name, make, bad, good) in &cases {
             for &x in bad {

@@ -59,7 +59,7 @@ pub fn contact_damping_n_s_per_m(creep: &CreepLaw, speed_m_s: f64) -> f64 {
 /// (speed and diameter checked as a run checks them, fields `speed_m_s` and `diameter_m`).
 pub fn on_track(model: &RotorModel, speed_m_s: f64, diameter_m: f64, creep: &CreepLaw) -> Result<OnTrack, Errors> {
     check_rolling(&SimulationInput { speed_m_s, diameter_m, ..rolling_only() })?;
-    check_run(&SimulationInput { creep: *creep, ..rolling_only() })?;
+    check_run(&rolling_only().with(|r| r.creep = *creep))?;
     let (_, found) = contacts_of(model)?;
     let mut assembled = assemble(model)?;
     let c = contact_damping_n_s_per_m(creep, speed_m_s);

@@ -45,9 +45,9 @@ const EXTRA_FREE: usize = 2;
 /// model's frequencies, so the fitted f_d needs no mapping back. None on smooth rails
 /// with nothing ringing, when the run is shorter than a period, or when the fit's pole falls outside the band.
 pub fn identify_resonance(input: &SimulationInput, wheels: usize, response: &[f64], guess_hz: f64, half_band_hz: f64) -> Option<Resonance> {
-    let dt = input.time_step_s;
+    let dt = input.run.time_step_s;
     let rails = rails_of(input, wheels);
-    let m = ((input.duration_s / dt).round() as usize).max(RAIL_MIN_PERIOD_SAMPLES);
+    let m = ((input.run.duration_s / dt).round() as usize).max(RAIL_MIN_PERIOD_SAMPLES);
     if response.len() < m || !(guess_hz.is_finite() && guess_hz > 0.0 && guess_hz < 0.45 / dt) {
         return None;
     }

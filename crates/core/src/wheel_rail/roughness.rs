@@ -134,9 +134,9 @@ impl RailRoughness {
 /// track (`wheels`), seeds `seed + 1000 + wheel`, periodic over the run's duration (at
 /// least [`RAIL_MIN_PERIOD_SAMPLES`] time steps), sampled at the distance of one time step.
 pub fn rails_of(input: &SimulationInput, wheels: usize) -> Option<Vec<RailRoughness>> {
-    let period = ((input.duration_s / input.time_step_s).round() as usize).max(RAIL_MIN_PERIOD_SAMPLES);
-    let dx = input.speed_m_s * input.time_step_s;
+    let period = ((input.run.duration_s / input.run.time_step_s).round() as usize).max(RAIL_MIN_PERIOD_SAMPLES);
+    let dx = input.speed_m_s * input.run.time_step_s;
     input
-        .rail_roughness_db
-        .map(|l| (0..wheels).map(|w| RailRoughness::seeded(l, input.seed.wrapping_add(1000 + w as u64), period, dx)).collect())
+        .run.rail_roughness_db
+        .map(|l| (0..wheels).map(|w| RailRoughness::seeded(l, input.run.seed.wrapping_add(1000 + w as u64), period, dx)).collect())
 }

@@ -173,10 +173,10 @@ impl WheelTrack {
         let omega = crate::critical::angular_velocity_rad_s(speed_m_s, input.diameter_m);
         let d_full = &asm.damping + &asm.gyroscopic * omega;
         // The linear wheelset on its track: contact springs in K, creep dampers in C.
-        let linear = on_track(model, speed_m_s, input.diameter_m, &input.creep)?;
+        let linear = on_track(model, speed_m_s, input.diameter_m, &input.run.creep)?;
         let track_asm = &linear.assembled;
         let mut coordinate_modes = Vec::new();
-        let basis = match input.coordinates {
+        let basis = match input.run.coordinates {
             Coordinates::Full => DMatrix::identity(n, n),
             Coordinates::Modal { max_frequency_hz } => {
                 // Mass-normalised standstill modes of the wheelset on its track springs.
@@ -215,8 +215,8 @@ impl WheelTrack {
         }
         // Prewarped so that the rule's period error does not move the modes (see
         // newmark::prewarped_stiffness); the frequency-domain response uses K as it is.
-        let k_lin = crate::wheel_rail::newmark::prewarped_stiffness(&reduced.0, &k_lin, input.time_step_s);
-        let integ = Integrator::new(&reduced.0, &d_lin, &k_lin, Newmark::average_acceleration(input.time_step_s))?;
+        let k_lin = crate::wheel_rail::newmark::prewarped_stiffness(&reduced.0, &k_lin, input.run.time_step_s);
+        let integ = Integrator::new(&reduced.0, &d_lin, &k_lin, Newmark::average_acceleration(input.run.time_step_s))?;
         let contacts: Vec<Contact> = found
             .iter()
             .map(|&(node, k_r, mass)| Contact {
@@ -231,7 +231,7 @@ impl WheelTrack {
         // the contact's linear part, the prewarped K), so that a steady start starts
         // exactly steady; the creep law acts as a damper G a b C11 / v on each wheel's
         // longitudinal motion.
-        let e = input.eccentricity_m;
+        let e = input.run.eccentricity_m;
         let r = basis.ncols();
         let steady = if e > 0.0 {
             let mut fu = DVector::from_element(r, Complex::new(0.0, 0.0));
@@ -251,7 +251,7 @@ impl WheelTrack {
         let loaded = {
             let mut f = DVector::zeros(n);
             for c in &contacts {
-                f[c.node * 4 + V] = input.wheel_load_n;
+                f[c.node * 4 + V] = input.run.wheel_load_n;
             }
             let x = track_asm.stiffness.clone().lu().solve(&f).ok_or_else(|| Errors::numerical("the wheelset on its track is not held: check the supports"))?;
             let mp = &asm.mass * &basis;
@@ -262,10 +262,10 @@ impl WheelTrack {
         // on each wheel at the static load): a steady run is already deflected by it;
         // starting without it would apply the whole traction at t = 0 as a step that
         // rings the wheelset's modes.
-        let steady = if input.traction_creepage != 0.0 {
+        let steady = if input.run.traction_creepage != 0.0 {
             let mut f = DVector::zeros(r);
             for c in &contacts {
-                f.axpy(input.creep.force_n(input.traction_creepage, input.wheel_load_n), &c.row_u, 1.0);
+                f.axpy(input.run.creep.force_n(input.run.traction_creepage, input.run.wheel_load_n), &c.row_u, 1.0);
             }
             let eta = k_lin.clone().lu().solve(&f).ok_or_else(|| Errors::numerical("the wheelset on its track is not held: check the supports"))?;
             (steady.0 + eta, steady.1)
@@ -297,9 +297,9 @@ impl WheelTrack {
             }
         }
         let mut run = Self::new(&model, input)?;
-        let ring = crate::track::moving::RailRing::new(track, ring_spans, input.time_step_s)?;
+        let ring = crate::track::moving::RailRing::new(track, ring_spans, input.run.time_step_s)?;
         let start_m = 0.0;
-        let rest = ring.static_state(start_m, input.wheel_load_n);
+        let rest = ring.static_state(start_m, input.run.wheel_load_n);
         let mut shape = vec![0.0; ring.modes()];
         ring.shape_at(start_m, &mut shape);
         let offset_m = ring.displacement_m(&rest, &shape);
@@ -338,7 +338,7 @@ impl WheelTrack {
                 h[i][j] = u;
             }
         }
-        let e = self.input.eccentricity_m;
+        let e = self.input.run.eccentricity_m;
         let unbalance = if e > 0.0 && (w - self.spin_rad_s).abs() <= 1e-9 * w.abs().max(1.0) {
             let mut f = DVector::from_element(r, Complex::new(0.0, 0.0));
             for c in &self.contacts {
@@ -399,7 +399,7 @@ impl WheelTrack {
     pub(super) fn dynamic_stiffness(&self, w: f64) -> DMatrix<Complex<f64>> {
         let (m, d, k) = &self.reduced;
         let r = m.nrows();
-        let creep_damper = contact_damping_n_s_per_m(&self.input.creep, self.speed_m_s);
+        let creep_damper = contact_damping_n_s_per_m(&self.input.run.creep, self.speed_m_s);
         let mut z = DMatrix::from_fn(r, r, |i, j| Complex::new(k[(i, j)] - w * w * m[(i, j)], w * d[(i, j)]));
         for c in &self.contacts {
             for i in 0..r {
@@ -425,22 +425,22 @@ impl WheelTrack {
     }
 
     pub fn time_step_s(&self) -> f64 {
-        self.input.time_step_s
+        self.input.run.time_step_s
     }
 
     /// Steps in one revolution of the wheel (rounded).
     pub fn steps_per_revolution(&self) -> usize {
-        (2.0 * PI / self.spin_rad_s / self.input.time_step_s).round().max(1.0) as usize
+        (2.0 * PI / self.spin_rad_s / self.input.run.time_step_s).round().max(1.0) as usize
     }
 
     /// The state at t = 0 set by `input.start`.
     pub fn initial_state(&self) -> RunState {
         let r = self.basis.ncols();
         let rails = match &self.flexible {
-            Some(f) => vec![f.ring.static_state(f.start_m, self.input.wheel_load_n); self.contacts.len()],
+            Some(f) => vec![f.ring.static_state(f.start_m, self.input.run.wheel_load_n); self.contacts.len()],
             None => Vec::new(),
         };
-        match self.input.start {
+        match self.input.run.start {
             Start::SteadyUnbalance => RunState { time_s: 0.0, q: self.steady.0.clone(), v: self.steady.1.clone(), rails },
             Start::Rest => RunState { time_s: 0.0, q: -self.loaded.clone(), v: DVector::zeros(r), rails },
         }
@@ -466,17 +466,17 @@ impl WheelTrack {
         let input = &self.input;
         let omega = self.spin_rad_s;
         let v = self.speed_m_s;
-        let e = input.eccentricity_m;
+        let e = input.run.eccentricity_m;
         let t0 = state.time_s;
-        let dt = input.time_step_s;
+        let dt = input.run.time_step_s;
         let nw = self.contacts.len();
         if let Some(p) = profiles {
             if p.len() != nw {
                 return Err(bad("profiles", format!("the model has {nw} wheels on the track, {} profiles were given", p.len())));
             }
         }
-        let rough = input.roughness_level_db.map(|l| Roughness::seeded(l, input.roughness_max_order, input.seed));
-        let damper = contact_damping_n_s_per_m(&input.creep, v);
+        let rough = input.run.roughness_level_db.map(|l| Roughness::seeded(l, input.run.roughness_max_order, input.run.seed));
+        let damper = contact_damping_n_s_per_m(&input.run.creep, v);
         // The track's total roughness under each wheel at the current step (set by
         // the force evaluation, read by the observer of the same step).
         let now: Vec<std::cell::Cell<f64>> = (0..nw).map(|_| std::cell::Cell::new(0.0)).collect();
@@ -498,9 +498,9 @@ impl WheelTrack {
             }
         }
         let contact = |c: &Contact, vert: f64, vel_u: f64, r: f64| {
-            let fz = (c.k_r * (input.wheel_load_n / c.k_r - vert + r)).max(0.0);
-            let xi = input.traction_creepage + vel_u / v;
-            (fz, input.creep.force_n(xi, fz), xi)
+            let fz = (c.k_r * (input.run.wheel_load_n / c.k_r - vert + r)).max(0.0);
+            let xi = input.run.traction_creepage + vel_u / v;
+            (fz, input.run.creep.force_n(xi, fz), xi)
         };
         let mut last = (state.q.clone(), state.v.clone());
         let first = t0 == 0.0;
@@ -536,7 +536,7 @@ impl WheelTrack {
                     let fe = c.mass * e * omega * omega;
                     // Contact forces less their linear part, which the matrices carry.
                     let fu = fe * theta.cos() + fx + damper * vel_u;
-                    let fv = fe * theta.sin() + fz - input.wheel_load_n + c.k_r * vert;
+                    let fv = fe * theta.sin() + fz - input.run.wheel_load_n + c.k_r * vert;
                     f.axpy(fu, &c.row_u, 1.0);
                     f.axpy(fv, &c.row_v, 1.0);
                 }
@@ -582,7 +582,7 @@ pub fn simulate(model: &RotorModel, input: &SimulationInput) -> Result<Simulatio
 /// 4096 steps (the run itself is the same).
 pub fn simulate_with_progress(model: &RotorModel, input: &SimulationInput, progress: &mut dyn FnMut(f64)) -> Result<SimulationResult, Errors> {
     check_input(input)?;
-    let steps = (input.duration_s / input.time_step_s).round() as usize;
+    let steps = (input.run.duration_s / input.run.time_step_s).round() as usize;
     if steps > 2_000_000 {
         return Err(Error::limit("duration_s", format!("{steps} time steps is more than the 2000000 allowed: shorten the run or lengthen the step")).into());
     }
@@ -599,7 +599,7 @@ pub fn simulate_on_track_with_progress(
     progress: &mut dyn FnMut(f64),
 ) -> Result<SimulationResult, Errors> {
     check_input(input)?;
-    let steps = (input.duration_s / input.time_step_s).round() as usize;
+    let steps = (input.run.duration_s / input.run.time_step_s).round() as usize;
     if steps > 2_000_000 {
         return Err(Error::limit("duration_s", format!("{steps} time steps is more than the 2000000 allowed: shorten the run or lengthen the step")).into());
     }
@@ -613,7 +613,7 @@ fn record(track: &WheelTrack, input: &SimulationInput, steps: usize, progress: &
     let mut out = SimulationResult {
         rotation_frequency_hz: track.spin_rad_s / (2.0 * PI),
         spin_rad_s: track.spin_rad_s,
-        time_step_s: input.time_step_s,
+        time_step_s: input.run.time_step_s,
         wheel_nodes: track.wheel_nodes(),
         vertical_m: vec![Vec::with_capacity(steps + 1); nw],
         longitudinal_m: vec![Vec::with_capacity(steps + 1); nw],
