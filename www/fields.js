@@ -1,19 +1,35 @@
-// A form's labels, hints, units and allowed ranges, as the module's field
-// catalogue gives them (calculatorFields, wearFields, measuredFields). No values
-// of its own: every word and number here comes from the catalogue.
+// A form's fields written from the module's field catalogue (calculatorFields,
+// planFields, trackFields, wearFields, measuredFields, fleetAdviceFields): the page
+// holds only a placeholder <div class="field" data-field="key"> where each goes. Every
+// word, unit, choice and range comes from the catalogue; the markup is the same for all:
+// a label (with its hint), a select or an input with its unit, and the box its errors
+// go in.
+const el = (tag, props = {}, ...children) => {
+  const e = Object.assign(document.createElement(tag), props);
+  e.append(...children);
+  return e;
+};
 
-export function describeFields(catalogue) {
+export function renderFields(catalogue) {
   for (const f of catalogue) {
-    const input = document.getElementById(f.key);
-    if (!input) continue;
-    const label = document.querySelector(`label[for="${f.key}"]`);
-    if (label) {
-      label.replaceChildren(f.label);
-      if (f.hint) label.append(' ', Object.assign(document.createElement('span'), { className: 'hint', textContent: `(${f.hint})` }));
+    const box = document.querySelector(`[data-field="${f.key}"]`);
+    if (!box) continue;
+    const label = el('label', { htmlFor: f.key }, f.label);
+    if (f.hint) label.append(' ', el('span', { className: 'hint', textContent: `(${f.hint})` }));
+    let control;
+    if (f.choices.length) {
+      control = el('select', { id: f.key, name: f.key }, ...f.choices.map((c) => new Option(c.label, c.value)));
+    } else {
+      control = el('input', { id: f.key, name: f.key });
+      if (!f.list) control.inputMode = f.integer ? 'numeric' : 'decimal';
+      if (f.range) control.title = `Allowed: ${f.range}${f.optional ? ', or blank' : ''}`;
     }
-    const unit = input.parentElement.querySelector('.unit');
-    if (unit && f.unit) unit.textContent = f.unit;
-    if (f.range) input.title = `Allowed: ${f.range}${f.optional ? ', or blank' : ''}`;
+    control.setAttribute('aria-describedby', `${f.key}-err`);
+    const field = f.choices.length ? control : el('div', { className: 'with-unit' }, control);
+    if (!f.choices.length && f.unit) field.append(el('span', { className: 'unit', textContent: f.unit }));
+    box.replaceChildren(label, field, el('p', { className: 'error', id: `${f.key}-err` }));
+    box.lastChild.setAttribute('role', 'alert');
+    control.value = f.default;
   }
 }
 

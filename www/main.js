@@ -5,7 +5,7 @@ import { initTrack } from './track.js';
 import { initMeasured, initFleet } from './measured.js';
 import { initWear } from './wear.js';
 import { initTurning } from './turning.js';
-import { describeFields, readFields, clearFieldErrors, showFieldErrors } from './fields.js';
+import { renderFields, readFields, clearFieldErrors, showFieldErrors } from './fields.js';
 import { initPanels } from './panels.js';
 import { initReports, inputsOf, tableCopy, chartCopy } from './report.js';
 import { initOffline } from './offline.js';
@@ -168,7 +168,7 @@ function scheduleUrl(report) {
 // The danger map is drawn in the next animation frame, after the verdicts and
 // tables are on screen, so one input never costs one long task for both.
 let chartFrame = 0;
-function scheduleChart(form) {
+function scheduleChart(calculator) {
   cancelAnimationFrame(chartFrame);
   const n = state.updates;
   chartFrame = requestAnimationFrame(() => {
@@ -176,7 +176,7 @@ function scheduleChart(form) {
     try {
       const [w, h] = chartSize();
       // state.chartOverride: the page test's way to make the chart fail.
-      renderChart(state.chartOverride ? state.chartOverride() : wp.dangerMapSvg(form, w, h));
+      renderChart(state.chartOverride ? state.chartOverride() : calculator.dangerMapSvg(w, h));
     } catch (err) {
       chartFailed($('chart'), 'The danger map', err);
     }
@@ -189,10 +189,15 @@ function update() {
   const t0 = performance.now();
   const form = readForm();
   clearErrors(FIELDS);
+  let calculator;
   let report;
   try {
-    report = wp.calculateForm(form);
+    // The form is read and checked once; the chart, the tables' CSV, the planner and
+    // the measured wheel take this handle.
+    calculator = new wp.Calculator(form);
+    report = calculator.report();
   } catch (err) {
+    state.calculator = null;
     showErrors(err, 'diameter_mm');
     $('stale').hidden = state.report == null;
     state.lastUpdateMs = performance.now() - t0;
@@ -203,8 +208,9 @@ function update() {
   scheduleUrl(report);
   $('stale').hidden = true;
   state.report = report;
+  state.calculator = calculator;
   state.updates += 1;
-  scheduleChart(form);
+  scheduleChart(calculator);
   state.lastUpdateMs = performance.now() - t0;
   if (panels?.isOpen('wheelset')) wheelset?.schedule();
   turning?.update();
@@ -260,9 +266,13 @@ function download(name, text, type) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
+// The handle for the form as it is now: the last update's, or (when the form has an
+// error) a new one, which throws that error for the caller to show.
+const currentCalculator = () => state.calculator ?? new wp.Calculator(readForm());
+
 function exportCsv(which) {
   try {
-    const t = wp.tablesCsv(readForm());
+    const t = currentCalculator().tablesCsv();
     if (which === 'speeds') download('critical-speeds.csv', t.critical_speeds_csv, 'text/csv');
     else download('critical-diameters.csv', t.critical_diameters_csv, 'text/csv');
   } catch (err) {
@@ -272,7 +282,7 @@ function exportCsv(which) {
 
 function exportSvg() {
   try {
-    download('danger-map.svg', wp.dangerMapSvg(readForm(), 1000, 600), 'image/svg+xml');
+    download('danger-map.svg', currentCalculator().dangerMapSvg(1000, 600), 'image/svg+xml');
   } catch (err) {
     showErrors(err, 'diameter_mm');
   }
@@ -352,7 +362,7 @@ async function main() {
   CATALOGUE = wp.calculatorFields();
   FIELDS = CATALOGUE.map((f) => f.key);
   $('version').textContent = wp.version();
-  describeFields(CATALOGUE);
+  renderFields(CATALOGUE);
   fillForm();
   $('inputs').addEventListener('input', update);
   $('turning-form').addEventListener('input', () => { if (state.report) scheduleUrl(state.report); });
@@ -382,7 +392,7 @@ async function main() {
     },
     onChange: () => { if (state.report) writeUrl(state.report); },
   });
-  const calc = () => ({ form: readForm(), report: state.report });
+  const calc = () => ({ form: readForm(), report: state.report, get calculator() { return currentCalculator(); } });
   calc.download = download;
   calc.setFrequency = (hz) => { $('frequencies_hz').value = hz; update(); };
   calc.catalogue = () => CATALOGUE;

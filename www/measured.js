@@ -1,7 +1,7 @@
 // The measured-wheel and fleet panels: files read in the browser, wired to the
 // wasm calls; results to the DOM. The form's labels, defaults and ranges come from
 // the module (measuredFields), which also reads and checks what is typed. No physics here.
-import { describeFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
+import { renderFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
 import { inputsOf, tableCopy, chartCopy } from './report.js';
 import { $, fmt, cell, svgInto } from './lib/dom.js';
 
@@ -23,7 +23,7 @@ export function initMeasured(wp, calc) {
   // The wheel's diameter starts at the calculator's.
   const catalogue = wp.measuredFields(calc().report?.input.diameter_mm);
   const keys = catalogue.map((f) => f.key);
-  describeFields(catalogue);
+  renderFields(catalogue);
   for (const f of catalogue) $(f.key).value = f.default;
 
   function run() {
@@ -34,7 +34,7 @@ export function initMeasured(wp, calc) {
     const w = Math.min(1000, wp.chartBox($('profile-bars').clientWidth || 700, 0.5)[0]);
     let r;
     try {
-      r = wp.measuredWheel(st.text, readFields(keys), calc().form, w);
+      r = calc().calculator.measuredWheel(st.text, readFields(keys), w);
     } catch (err) {
       // Each error under the field it names (the form's keys), the rest under the file.
       const fileErrors = showFieldErrors(err, keys);
@@ -167,7 +167,7 @@ export function initFleet(wp, calc) {
   // The speed advice: the form's text to the module, its sentence, chart and rows back.
   const adviceFields = wp.fleetAdviceFields();
   const adviceKeys = adviceFields.map((f) => f.key);
-  describeFields(adviceFields);
+  renderFields(adviceFields);
   for (const f of adviceFields) $(f.key).value = f.default;
 
   function clearAdvice(note) {

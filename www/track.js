@@ -4,9 +4,9 @@
 // mode table, each mode's shape (drawn by the module in the Worker) and the paper's
 // Table 3 beside the product's. The fields' labels, units, defaults and ranges come
 // from the module (trackFields), which also reads and checks the form; no physics here.
-import { describeFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
+import { renderFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
 import { inputsOf, tableCopy, chartCopy } from './report.js';
-import { $, fmt, cell, svgInto } from './lib/dom.js';
+import { $, fmt, cell, drawOrSay, selectRow } from './lib/dom.js';
 import { WorkerJobs } from './lib/job.js';
 
 export function initTrack(wp, calc) {
@@ -21,14 +21,7 @@ export function initTrack(wp, calc) {
   const jobs = new WorkerJobs(new URL('./track-worker.js', import.meta.url), 'track',
     { run: ['track-run'], cancel: 'track-cancel', progress: 'track-progress', progressText: 'track-progress-text', status: 'track-status' });
 
-  for (const f of fields) {
-    const el = $(f.key);
-    if (f.choices.length) {
-      for (const c of f.choices) el.append(Object.assign(document.createElement('option'), { value: c.value, textContent: c.label }));
-    }
-    el.value = f.default;
-  }
-  describeFields(fields);
+  renderFields(fields);
   const spinUsed = () => { $('track_speed_rad_s').disabled = $('track_rotation').value !== 'spin'; };
   $('track_rotation').addEventListener('change', spinUsed);
   spinUsed();
@@ -134,10 +127,7 @@ export function initTrack(wp, calc) {
   function choose(i) {
     if (!st.coupled || i === st.selected) return;
     st.selected = i;
-    [...$('coupled-table').tBodies[0].rows].forEach((tr, k) => {
-      tr.classList.toggle('selected', k === i);
-      tr.querySelector('button.mode')?.setAttribute('aria-pressed', String(k === i));
-    });
+    selectRow('coupled-table', i);
     drawShape();
   }
 
@@ -146,11 +136,7 @@ export function initTrack(wp, calc) {
     if (!svg) return;
     const m = st.coupled.modes[st.selected];
     $('coupled-shape').setAttribute('aria-label', `Shape of the coupled mode ${m.label} at ${fmt(m.damped_frequency_hz, 1)} Hz: the wheelsets along the axle (m), the rails along the track (m)`);
-    try {
-      svgInto($('coupled-shape'), svg);
-    } catch (err) {
-      $('coupled-shape').textContent = `The mode shape could not be drawn: ${err?.message ?? err}`;
-    }
+    drawOrSay('coupled-shape', svg, 'The mode shape');
   }
 
   function renderTable3() {

@@ -1,6 +1,6 @@
 // The re-profiling planner panel: its form and the calculator's wheel -> the module's
 // plan (candidates, recommendation, CSV) and chart. No physics and no rules here.
-import { describeFields, readFields, clearFieldErrors, showFieldErrors } from './fields.js';
+import { renderFields, readFields, clearFieldErrors, showFieldErrors } from './fields.js';
 import { tableCopy, chartCopy, inputsOf } from './report.js';
 import { $, fmt } from './lib/dom.js';
 
@@ -12,12 +12,8 @@ export function initTurning(wp, calc) {
   const params = new URLSearchParams(location.search);
   const st = { plan: null, frame: 0 };
 
+  renderFields(catalogue);
   const rule = $('rule');
-  for (const f of catalogue.filter((c) => c.choices?.length)) {
-    const select = $(f.key);
-    for (const c of f.choices) select.append(new Option(c.label, c.value));
-  }
-  describeFields(catalogue);
   for (const f of catalogue) $(f.key).value = params.get(f.key) ?? f.default;
   if (!rule.value) rule.value = 'pays-back';
 
@@ -38,14 +34,14 @@ export function initTurning(wp, calc) {
     }
   }
 
-  function drawChart(calcForm, form) {
+  function drawChart(calculator, form) {
     cancelAnimationFrame(st.frame);
     st.frame = requestAnimationFrame(() => {
       const box = $('turning-chart');
       try {
         const w = box.clientWidth || 700;
         const [cw, ch] = wp.chartBox(w, w < 560 ? 0.7 : 0.4);
-        const frag = document.createRange().createContextualFragment(wp.turningSvg(calcForm, form, cw, ch));
+        const frag = document.createRange().createContextualFragment(calculator.turningSvg(form, cw, ch));
         const svg = frag.firstElementChild;
         svg.removeAttribute('height');
         svg.setAttribute('width', '100%');
@@ -60,7 +56,7 @@ export function initTurning(wp, calc) {
 
   // Runs after every valid calculator update and on every planner input.
   function update() {
-    const { form: calcForm, report } = calc();
+    const { report } = calc();
     clearFieldErrors(keys);
     $('turning-err').textContent = '';
     if (!report) {
@@ -69,8 +65,10 @@ export function initTurning(wp, calc) {
     }
     const form = readFields(keys);
     let plan;
+    let calculator;
     try {
-      plan = wp.planTurning(calcForm, form);
+      calculator = calc().calculator;
+      plan = calculator.planTurning(form);
     } catch (err) {
       const rest = showFieldErrors(err, keys);
       const wheel = (err?.errors ?? []).filter((e) => wheelKeys.includes(e.field)).map((e) => e.message);
@@ -82,7 +80,7 @@ export function initTurning(wp, calc) {
     st.plan = plan;
     $('turning-answer').textContent = `Recommended: ${plan.recommended.reason}.`;
     renderTable(plan);
-    drawChart(calcForm, form);
+    drawChart(calculator, form);
   }
 
   $('turning-form').addEventListener('input', update);

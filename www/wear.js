@@ -2,7 +2,7 @@
 // results to the charts. The fields' labels, units, defaults and ranges come from
 // the module (wearFields), which also reads and checks the form; no physics,
 // units or limits here.
-import { describeFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
+import { renderFields, readFields, clearFieldErrors, showFieldErrors, errorList } from './fields.js';
 import { inputsOf, tableCopy, chartCopy } from './report.js';
 import { $, fmt, svgInto, widthOf } from './lib/dom.js';
 import { WorkerJobs } from './lib/job.js';
@@ -22,7 +22,7 @@ export function initWear(wp, calc) {
     { timeLeft: true });
   window.wheelPolygon.wear = st;
 
-  describeFields(fields.paper);
+  renderFields(fields.paper);
 
   // Every field on the first load; on a mode change, the fields whose default differs.
   function fill(mode, all = false) {

@@ -2,7 +2,7 @@
 // diagram. Wires inputs to the wheelset worker and its results to the DOM; no physics here.
 
 import { tableCopy, chartCopy } from './report.js';
-import { $, fmt, cell, svgInto, widthOf } from './lib/dom.js';
+import { $, fmt, cell, svgInto, widthOf, drawOrSay, selectRow } from './lib/dom.js';
 
 
 export function initWheelset(wp, calc) {
@@ -90,22 +90,14 @@ export function initWheelset(wp, calc) {
   function choose(i) {
     if (!st.modes || i === st.selected) return;
     st.selected = i;
-    const body = $('modes-table').tBodies[0];
-    [...body.rows].forEach((tr, k) => {
-      tr.classList.toggle('selected', k === i);
-      tr.querySelector('button.mode')?.setAttribute('aria-pressed', String(k === i));
-    });
+    selectRow('modes-table', i);
     drawShape();
   }
 
   function drawShape() {
     const svg = st.shapeSvgs?.[st.selected];
     if (!svg) return;
-    try {
-      svgInto('mode-shape', svg);
-    } catch (err) {
-      $('mode-shape').textContent = `The mode shape could not be drawn: ${err?.message ?? err}`;
-    }
+    drawOrSay('mode-shape', svg, 'The mode shape');
   }
 
   // The print report's parts: the constant-frequency mode, the Campbell diagram and the

@@ -20,10 +20,16 @@ pub fn measured_fields(diameter_mm: Option<f64>) -> Result<JsValue, JsValue> {
 /// SVG. Errors name the form's keys.
 #[wasm_bindgen(js_name = measuredWheel)]
 pub fn measured_wheel(text: JsValue, profile_form: JsValue, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(errs)?;
+    measured_wheel_for(text, profile_form, &input, width_px)
+}
+
+/// [`measured_wheel`] for a calculator input already read (the `Calculator` handle's).
+pub(super) fn measured_wheel_for(text: JsValue, profile_form: JsValue, input: &CalculatorInput, width_px: u32) -> Result<JsValue, JsValue> {
     let text = file_arg(text)?;
     let keys = [profile::FORM_DIAMETER, profile::FORM_MAX_ORDER, profile::FORM_ALARMS];
     let pf = profile::ProfileForm::read(&form_keys_from_js(profile_form, &keys)?).map_err(errs)?;
-    measured_out(&text, &pf, form, width_px)
+    measured_out(&text, &pf, input, width_px)
 }
 
 /// [`measured_wheel`] with the diameter, highest order and alarms as separate
@@ -39,12 +45,12 @@ pub fn measured_profile(text: JsValue, diameter_mm: JsValue, max_order: JsValue,
     }
     let pf = profile::ProfileForm::read(&form_keys_from_js(o.into(), &[profile::FORM_DIAMETER, profile::FORM_MAX_ORDER, profile::FORM_ALARMS])?)
         .map_err(errs)?;
-    measured_out(&text, &pf, form, width_px)
+    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(errs)?;
+    measured_out(&text, &pf, &input, width_px)
 }
 
-fn measured_out(text: &[u8], pf: &profile::ProfileForm, form: JsValue, width_px: u32) -> Result<JsValue, JsValue> {
-    let input = CalculatorInput::from_form(&form_from_js(form)?).map_err(errs)?;
-    let a = profile::analyse(text, pf, &input).map_err(errs)?;
+fn measured_out(text: &[u8], pf: &profile::ProfileForm, input: &CalculatorInput, width_px: u32) -> Result<JsValue, JsValue> {
+    let a = profile::analyse(text, pf, input).map_err(errs)?;
     let p = &a.spectrum.tracks[0].profile_um;
     let (polar, exaggeration) = wheel_polygon_app::plot::profile::polar_svg(p, pf.diameter_mm, None, width_px.min(700)).map_err(errs)?;
     // Sizes the charts accept at any box width (a phone's 360 px too): the page's chart box.

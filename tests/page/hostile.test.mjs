@@ -34,7 +34,7 @@ test('every export survives hostile values', async () => {
       w.free();
       if (m.modes.length !== 4) throw new Error('Wheelset.modes no longer answers');
     };
-    const skip = new Set(['default', 'initSync', 'start', 'FleetTable', 'WearSweep', 'PolygonsJob', 'Wheelset']);
+    const skip = new Set(['default', 'initSync', 'start', 'Calculator', 'FleetTable', 'WearSweep', 'PolygonsJob', 'Wheelset']);
     const report = { calls: 0, threw: 0, answered: 0, bad: [], functions: [] };
     const judge = (name, args, fn) => {
       report.calls += 1;
@@ -65,7 +65,14 @@ test('every export survives hostile values', async () => {
       }
       judge(name, 'no arguments', () => f());
     }
+    const calculator = new pageModule.Calculator({ diameter_mm: '920' });
     for (const v of hostile) {
+      judge('new Calculator', label(v), () => new wp.Calculator(v).free());
+      judge('new Calculator (page module)', label(v), () => new pageModule.Calculator(v).free());
+      judge('Calculator.dangerMapSvg', label(v), () => calculator.dangerMapSvg(v, v));
+      judge('Calculator.planTurning', label(v), () => calculator.planTurning(v));
+      judge('Calculator.turningSvg', label(v), () => calculator.turningSvg(v, v, v));
+      judge('Calculator.measuredWheel', label(v), () => calculator.measuredWheel(v, v, v));
       judge('new FleetTable', label(v), () => new wp.FleetTable(v, v).free());
       judge('new FleetTable (page module)', label(v), () => new pageModule.FleetTable(v, v).free());
       judge('new WearSweep', label(v), () => new wp.WearSweep(v, v, v).free());
@@ -102,7 +109,7 @@ test('every export survives hostile values', async () => {
     }
     return report;
   });
-  console.log(`# hostile calls: ${result.calls} (${result.threw} threw a readable Error, ${result.answered} answered) over ${result.functions.length} functions of the two modules and 4 classes`);
+  console.log(`# hostile calls: ${result.calls} (${result.threw} threw a readable Error, ${result.answered} answered) over ${result.functions.length} functions of the two modules and 5 classes`);
   assert.deepEqual(result.bad, []);
   assert.ok(result.functions.filter((f) => f.startsWith('page ')).length >= 30, `${result.functions}`);
   assert.ok(result.functions.filter((f) => f.startsWith('full ')).length >= 50, `${result.functions}`);

@@ -78,6 +78,33 @@ test('typing updates the verdict, the tables and the URL', async () => {
   await context.close();
 });
 
+test('one keystroke is read once: every calculator view comes from one handle', async () => {
+  const { page, context, problems } = await openPage(env);
+  await typeInto(page, 'diameter_mm', '915');
+  const same = await page.evaluate(() => {
+    const st = window.wheelPolygon;
+    const wp = st.wasm;
+    const form = Object.fromEntries([...document.querySelectorAll('#inputs [data-field] input, #inputs [data-field] select')].map((e) => [e.id, e.value]));
+    const calc = st.calculator;
+    return {
+      isHandle: calc instanceof wp.Calculator,
+      report: JSON.stringify(calc.report()) === JSON.stringify(wp.calculateForm(form)),
+      shown: calc.report().input.diameter_mm,
+      map: calc.dangerMapSvg(640, 400) === wp.dangerMapSvg(form, 640, 400),
+      csv: JSON.stringify(calc.tablesCsv()) === JSON.stringify(wp.tablesCsv(form)),
+    };
+  });
+  assert.deepEqual(same, { isHandle: true, report: true, shown: 915, map: true, csv: true });
+  // Every field is written from the module's catalogue: the page types no label or unit.
+  const fields = await page.evaluate(() => window.wheelPolygon.wasm.calculatorFields().map((f) => [f.key, f.label, f.unit]));
+  for (const [key, label, unit] of fields) {
+    assert.equal(await page.evaluate((k) => document.querySelector(`label[for="${k}"]`).firstChild.textContent, key), label, key);
+    assert.equal(await page.evaluate((k) => document.getElementById(k).parentElement.querySelector('.unit')?.textContent ?? '', key), unit, key);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('an input error shows by its field and keeps the last good result', async () => {
   const { page, context, problems } = await openPage(env);
   await typeInto(page, 'diameter_mm', '915');

@@ -25,6 +25,24 @@ export function svgInto(target, svgText) {
   element(target).replaceChildren(svg);
 }
 
+/// Draws an SVG document into `target` as svgInto does; if it cannot, says so there
+/// (`what` names the chart: "The mode shape").
+export function drawOrSay(target, svgText, what) {
+  try {
+    svgInto(target, svgText);
+  } catch (err) {
+    element(target).textContent = `${what} could not be drawn: ${err?.message ?? err}`;
+  }
+}
+
+/// Marks row `i` of `table`'s body as the selected one (its mode button pressed).
+export function selectRow(table, i) {
+  [...element(table).tBodies[0].rows].forEach((tr, k) => {
+    tr.classList.toggle('selected', k === i);
+    tr.querySelector('button.mode')?.setAttribute('aria-pressed', String(k === i));
+  });
+}
+
 /// The width to draw a chart at in `target`'s box, px, within [min, max].
 export function widthOf(target, min = 320, max = 1200) {
   return Math.round(Math.min(max, Math.max(min, element(target).clientWidth || 800)));

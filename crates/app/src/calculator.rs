@@ -141,7 +141,7 @@ pub fn fields() -> Vec<super::fields::Field> {
     vec![
         f("diameter_mm", "Wheel diameter", &DIAMETER_MM),
         f("speed_kmh", "Cruise speed", &SPEED_KMH),
-        Field { default: d["frequencies_hz"].replace(',', ", "), ..f("frequencies_hz", "f1, one or more", &FREQUENCY_HZ).hint("separated by commas; by ';' when a value has a decimal comma: 580,5; 300") },
+        Field { default: d["frequencies_hz"].replace(',', ", "), ..f("frequencies_hz", "f1, one or more", &FREQUENCY_HZ).hint("separated by commas; by ';' when a value has a decimal comma: 580,5; 300").list() },
         f("diameter_new_mm", "New", &DIAMETER_MM),
         f("diameter_limit_mm", "Limit", &DIAMETER_MM),
         f("speed_min_kmh", "Speed from", &SPEED_KMH),
@@ -517,13 +517,11 @@ pub fn check_diameter_rows(field: &str, speed_kmh: f64, freqs: &[f64], range_mm:
             crate::fields::text(range_mm.0.min(range_mm.1)),
             crate::fields::text(range_mm.0.max(range_mm.1)),
             count_text(rows),
-            count_text((PI_F * d1 * fmax / v).floor()),
+            count_text((fmax / critical::rotation_frequency_hz(v, d1)).floor()),
             count_text(MAX_CRITICAL_DIAMETER_ROWS as f64)
         ),
     ))
 }
-
-const PI_F: f64 = std::f64::consts::PI;
 
 fn diameter_rows(
     speed_kmh: f64,

@@ -34,6 +34,9 @@ pub struct Field {
     pub optional: bool,
     /// Whether the numbers must be whole.
     pub integer: bool,
+    /// Whether the field takes a list (several values separated by commas or ';'):
+    /// the page then offers the full keyboard, not the number pad.
+    pub list: bool,
     /// The choices of a select field; empty for a typed one.
     pub choices: Vec<Choice>,
 }
@@ -52,12 +55,13 @@ impl Field {
             range: limit.range_text(),
             optional: false,
             integer: false,
+            list: false,
             choices: Vec::new(),
         }
     }
 
-    /// A select field.
-    pub fn choice(key: &'static str, label: &'static str, default: &str, choices: Vec<Choice>) -> Self {
+    /// A select field: its choices as (value, label) pairs.
+    pub fn choice(key: &'static str, label: &'static str, default: &str, choices: &[(&'static str, &'static str)]) -> Self {
         Self {
             key,
             label,
@@ -69,7 +73,8 @@ impl Field {
             range: String::new(),
             optional: false,
             integer: false,
-            choices,
+            list: false,
+            choices: choices.iter().map(|&(value, label)| Choice { value, label }).collect(),
         }
     }
 
@@ -82,6 +87,12 @@ impl Field {
     pub fn optional(mut self, hint: &'static str) -> Self {
         self.optional = true;
         self.hint = hint;
+        self
+    }
+
+    /// A list of values (commas, or ';' with decimal commas).
+    pub fn list(mut self) -> Self {
+        self.list = true;
         self
     }
 

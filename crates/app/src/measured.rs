@@ -697,6 +697,7 @@ pub fn fields(diameter_mm: f64) -> Vec<Field> {
             range: format!("FROM-TO: LEVEL; …, orders 1 to {MAX_ORDER}, levels −60 to 100 dB re 1 µm (with ';' between alarms a level may have a decimal comma: 15-30: 20,5)"),
             optional: false,
             integer: false,
+            list: true,
             choices: Vec::new(),
         }
         .optional("orders: dB re 1 µm, alarms separated by ';' (a level may have a decimal comma); your own, not a standard; blank: none"),

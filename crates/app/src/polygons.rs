@@ -11,7 +11,7 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use super::fields::{text, Choice, Field};
+use super::fields::{text, Field};
 use super::transient::{Contact, PeakKind, TransientReport};
 use super::wear::{speeds_by_step, SweepInput};
 use wheel_polygon_core::error::{Error, Errors};
@@ -65,15 +65,9 @@ pub fn fields(mode: Evolution) -> Vec<Field> {
     let d = defaults(mode);
     let s = &d.simulation;
     vec![
-        Field::choice("wear_mode", "Evolution", mode_name(mode), vec![
-            Choice { value: "paper", label: "Paper (no feedback)" },
-            Choice { value: "feedback", label: "Feedback (profile updated)" },
-        ]),
-        Field::choice("wear_engine", "Feedback engine", "time_domain", vec![
-            Choice { value: "time_domain", label: "Time domain (Newmark)" },
-            Choice { value: "frequency", label: "Frequency domain (fast, linear)" },
-        ]),
-        Field::number("wear_speeds_kmh", "Speeds for the polygons", &SPEED_KMH, DEFAULT_SPEEDS_KMH.into()).hint(SPEEDS_HINT),
+        Field::choice("wear_mode", "Evolution", mode_name(mode), &[("paper", "Paper (no feedback)"), ("feedback", "Feedback (profile updated)")]),
+        Field::choice("wear_engine", "Feedback engine", "time_domain", &[("time_domain", "Time domain (Newmark)"), ("frequency", "Frequency domain (fast, linear)")]),
+        Field::number("wear_speeds_kmh", "Speeds for the polygons", &SPEED_KMH, DEFAULT_SPEEDS_KMH.into()).hint(SPEEDS_HINT).list(),
         Field::number("wear_eccentricity_mm", "Mass eccentricity per wheel", &ECCENTRICITY_MM, text(s.run.eccentricity_m * 1e3)),
         Field::number("wear_revolutions", "Revolutions simulated", &REVOLUTIONS, d.settings.revolutions.to_string())
             .hint("per step in feedback")
@@ -84,14 +78,8 @@ pub fn fields(mode: Evolution) -> Vec<Field> {
         Field::number("wear_initial_roughness_db", "Initial wheel roughness per order", &ROUGHNESS_DB, opt_text(d.settings.initial_roughness_db))
             .optional("blank: round"),
         Field::number("wear_rail_roughness_db", "Rail roughness", &ROUGHNESS_DB, opt_text(s.run.rail_roughness_db)).optional("blank: smooth"),
-        Field::choice("wear_form", "Wear law", "consistent", vec![
-            Choice { value: "consistent", label: "K_w F_x ξ / (ρ b_w): friction work" },
-            Choice { value: "paper_literal", label: "K_w F_x / (ρ b_w): as printed" },
-        ]),
-        Field::choice("wear_contact", "Contact patch", "paper", vec![
-            Choice { value: "paper", label: "Paper: a 10 mm, b 5 mm, C11 5.10" },
-            Choice { value: "hertz", label: "Hertz at the current load (300 mm rail crown)" },
-        ]),
+        Field::choice("wear_form", "Wear law", "consistent", &[("consistent", "K_w F_x ξ / (ρ b_w): friction work"), ("paper_literal", "K_w F_x / (ρ b_w): as printed")]),
+        Field::choice("wear_contact", "Contact patch", "paper", &[("paper", "Paper: a 10 mm, b 5 mm, C11 5.10"), ("hertz", "Hertz at the current load (300 mm rail crown)")]),
         Field::number("wear_coefficient", "Wear coefficient K_w", &WEAR_COEFFICIENT, text(d.settings.law.coefficient_kg_per_n_m)),
         Field::number("wear_band_mm", "Wear band width b_w", &BAND_WIDTH_MM, text(d.settings.law.band_width_m * 1e3)),
         Field::number("wear_traction", "Mean traction creepage", &TRACTION_CREEPAGE, text(s.run.traction_creepage)).unit("–"),

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::fields::{Choice, Field};
+use crate::fields::Field;
 use crate::track::{CoupledModesInput, CoupledModesReport, DEFAULT_COUPLED_MODES, MAX_COUPLED_MODES, PAPER_SPIN_RAD_S, SPEED_RAD_S};
 use wheel_polygon_core::error::{Error, Errors};
 use wheel_polygon_core::limits::Limit;
@@ -29,28 +29,10 @@ pub const SHAPE_ASPECT: f64 = 0.8;
 /// The Track section's fields.
 pub fn fields() -> Vec<Field> {
     vec![
-        Field::choice(
-            FORM_CASE,
-            "Case",
-            "flexible",
-            vec![
-                Choice { value: "flexible", label: "Flexible wheelset, flexible track" },
-                Choice { value: "rigid_track", label: "Flexible wheelset, rigid track" },
-                Choice { value: "rigid_wheelset", label: "Rigid wheelset, flexible track" },
-            ],
-        ),
-        Field::choice(
-            FORM_ROTATION,
-            "Rotation",
-            "standstill",
-            vec![
-                Choice { value: "standstill", label: "Standstill" },
-                Choice { value: "spin", label: "Turning at a wheel spin (not rolling)" },
-                Choice { value: "speed", label: "Rolling at the calculator's speed and diameter" },
-            ],
-        ),
+        Field::choice(FORM_CASE, "Case", "flexible", &[("flexible", "Flexible wheelset, flexible track"), ("rigid_track", "Flexible wheelset, rigid track"), ("rigid_wheelset", "Rigid wheelset, flexible track")]),
+        Field::choice(FORM_ROTATION, "Rotation", "standstill", &[("standstill", "Standstill"), ("spin", "Turning at a wheel spin (not rolling)"), ("speed", "Rolling at the calculator's speed and diameter")]),
         Field::number(FORM_SPIN, "Wheel spin", &SPEED_RAD_S, crate::fields::text(PAPER_SPIN_RAD_S)).hint("used when turning"),
-        Field::number(FORM_COUNT, "Modes listed", &COUNT, DEFAULT_COUPLED_MODES.to_string()).integer().hint("nearest the constant frequency"),
+        Field::number(FORM_COUNT, "Modes listed", &COUNT, DEFAULT_COUPLED_MODES.to_string()).integer().unit("modes").hint("nearest the constant frequency"),
     ]
 }
 

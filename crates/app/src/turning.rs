@@ -219,24 +219,16 @@ pub const FORM_KEYS: [&str; 5] = ["min_cut_mm", "max_extra_cut_mm", "step_mm", "
 
 /// The planner panel's fields, in [`FORM_KEYS`]' order, with the defaults.
 pub fn fields() -> Vec<crate::fields::Field> {
-    use crate::fields::{Choice, Field};
+    use crate::fields::Field;
     let d = PlanInput::default();
     vec![
         Field::number("min_cut_mm", "Minimum cut", &CUT_MM, text(d.min_cut_mm)).hint("removes the defects"),
         Field::number("max_extra_cut_mm", "Extra cut up to", &CUT_MM, text(d.max_extra_cut_mm)),
         Field::number("step_mm", "Step", &STEP_MM, text(d.step_mm)),
         Field { default: String::new(), ..Field::number("plan_speeds_kmh", "Line speeds", &SPEED_KMH, String::new()) }
-            .optional("blank: cruise speed"),
-        Field::choice(
-            "rule",
-            "Recommend",
-            "pays-back",
-            vec![
-                Choice { value: "pays-back", label: "a cut that pays back" },
-                Choice { value: "most-clear", label: "the most clear wear" },
-                Choice { value: "min-cut", label: "the minimum cut" },
-            ],
-        ),
+            .optional("blank: cruise speed")
+            .list(),
+        Field::choice("rule", "Recommend", "pays-back", &[("pays-back", "a cut that pays back"), ("most-clear", "the most clear wear"), ("min-cut", "the minimum cut")]),
     ]
 }
 

@@ -580,7 +580,7 @@ impl Wheelset {
             let f = &report.modes[t].frequencies_hz;
             let d_m = mm_to_m(diameter_mm);
             for n in orders.0..=orders.1 {
-                let excite = |v_kmh: f64| f64::from(n) * kmh_to_m_s(v_kmh) / (std::f64::consts::PI * d_m);
+                let excite = |v_kmh: f64| f64::from(n) * wheel_polygon_core::critical::rotation_frequency_hz(kmh_to_m_s(v_kmh), d_m);
                 for i in 1..speeds_kmh.len() {
                     let (v0, v1) = (speeds_kmh[i - 1], speeds_kmh[i]);
                     let (g0, g1) = (f[i - 1] - excite(v0), f[i] - excite(v1));

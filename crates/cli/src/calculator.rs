@@ -69,10 +69,10 @@ pub struct PlanTurning {
     #[arg(long, value_name = "MM", allow_hyphen_values = true)]
     min_cut_mm: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Deepest extra cut tried beyond the minimum, mm of diameter (0 to 100)", PlanInput::default().max_extra_cut_mm))]
+          help = with_default(&format!("Deepest extra cut tried beyond the minimum, mm of diameter ({})", wheel_polygon_app::turning::CUT_MM.help_range()), PlanInput::default().max_extra_cut_mm))]
     max_extra_cut_mm: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Step between candidate diameters, mm (0.01 to 50; at most 1,001 candidates)", PlanInput::default().step_mm))]
+          help = with_default(&format!("Step between candidate diameters, mm ({}; at most 1,001 candidates)", wheel_polygon_app::turning::STEP_MM.help_range()), PlanInput::default().step_mm))]
     step_mm: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
           help = with_default(&format!("Limit diameter, mm ({}): no candidate below it", DIAMETER_MM.help_range()), PlanInput::default().limit_mm))]

@@ -76,7 +76,7 @@ pub struct Fleet {
     #[arg(value_name = "FLEET.csv")]
     fleet: Option<String>,
     #[arg(long, value_name = "HZ", allow_hyphen_values = true,
-          help = with_default("Constant frequency f1, Hz (above 0, at most 5000)", DEFAULT_FREQUENCY_HZ))]
+          help = with_default(&format!("Constant frequency f1, Hz ({})", wheel_polygon_core::limits::FREQUENCY_HZ.help_range()), DEFAULT_FREQUENCY_HZ))]
     frequency_hz: Option<String>,
     #[arg(long, value_name = "HZ", allow_hyphen_values = true,
           help = with_default(&format!("Half-width of the band around f1 each wheel's status (on, near, clear) is judged against, Hz ({})", TOLERANCE_HZ.help_range()), fleet::DEFAULT_TOLERANCE_HZ))]

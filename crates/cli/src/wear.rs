@@ -43,19 +43,19 @@ pub struct Transient {
           help = with_default(&format!("Wheel diameter, mm ({})", DIAMETER_MM.help_range()), SimulationInput::default().diameter_mm))]
     diameter_mm: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
-          help = with_default("Simulated time, s (above 0, at most 20)", SimulationInput::default().run.duration_s))]
+          help = with_default(&format!("Simulated time, s ({})", DURATION_S.help_range()), SimulationInput::default().run.duration_s))]
     duration_s: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
-          help = with_default("Integration time step, s (1e-7 to 1e-3)", format!("{:e}", SimulationInput::default().run.time_step_s)))]
+          help = with_default(&format!("Integration time step, s ({})", TIME_STEP_S.help_range()), format!("{:e}", SimulationInput::default().run.time_step_s)))]
     time_step_s: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", RUN_ECCENTRICITY_MM))]
+          help = with_default(&format!("Wheel eccentricity (unbalance), mm ({})", ECCENTRICITY_MM.help_range()), RUN_ECCENTRICITY_MM))]
     eccentricity_mm: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
           help = with_default("Rail roughness level per order, dB re 1 µm", RUN_RAIL_ROUGHNESS_DB))]
     rail_roughness_db: Option<String>,
     #[arg(long, value_name = "KN", allow_hyphen_values = true,
-          help = with_default("Static wheel load, kN (above 0, at most 500)", SimulationInput::default().run.wheel_load_n * 1e-3))]
+          help = with_default(&format!("Static wheel load, kN ({})", WHEEL_LOAD_KN.help_range()), SimulationInput::default().run.wheel_load_n * 1e-3))]
     wheel_load_kn: Option<String>,
     #[arg(long, value_name = "paper|hertz", allow_hyphen_values = true, help = CONTACT_HELP)]
     contact: Option<String>,
@@ -146,10 +146,10 @@ pub struct WearOptions {
     #[arg(long, value_name = "consistent|paper", allow_hyphen_values = true)]
     wear_form: Option<String>,
     #[arg(long, value_name = "MM", allow_hyphen_values = true,
-          help = with_default("Wheel eccentricity (unbalance), mm (0 to 10)", by_mode(|w| w.simulation.run.eccentricity_m * 1e3)))]
+          help = with_default(&format!("Wheel eccentricity (unbalance), mm ({})", ECCENTRICITY_MM.help_range()), by_mode(|w| w.simulation.run.eccentricity_m * 1e3)))]
     eccentricity_mm: Option<String>,
     #[arg(long, value_name = "S", allow_hyphen_values = true,
-          help = with_default("Integration time step, s (1e-7 to 1e-3, and at least 10 steps per period of the highest mode kept and per lobe of --max-order; the default is made finer when a small wheel at a high speed needs it)", by_mode(|w| format!("{:e}", w.simulation.run.time_step_s))))]
+          help = with_default(&format!("Integration time step, s ({}, and at least 10 steps per period of the highest mode kept and per lobe of --max-order; the default is made finer when a small wheel at a high speed needs it)", TIME_STEP_S.help_range()), by_mode(|w| format!("{:e}", w.simulation.run.time_step_s))))]
     time_step_s: Option<String>,
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
           help = with_default(&format!("Initial wheel roughness per order, dB re 1 µm ({})", ROUGHNESS_DB.help_range()), by_mode(|w| or_none(w.settings.initial_roughness_db))))]

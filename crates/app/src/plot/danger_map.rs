@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, clip_polygon, CRITICAL, draw_error, fit_title, place_labels, runs_priority, text_box, LabelBox, Legend, Swatch, SERIES_COLOURS};
+use super::{svg_with_legend, check_size, clip_polygon, CRITICAL, draw_error, fit_title, place_labels, runs_priority, text_box, LabelBox, Legend, Swatch, SERIES_COLOURS};
 use crate::calculator::CalculatorInput;
 use wheel_polygon_core::error::Errors;
 
@@ -114,13 +114,9 @@ pub fn danger_map_svg(
     );
     let margin = 12;
     let (title, title_px) = fit_title(&["Danger map: critical speed bands by wheel diameter", "Critical speed bands"], 20, w - 2 * margin);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
-        root.fill(&WHITE).map_err(draw_error)?;
-        let (upper, lower) = root.split_vertically(h);
+    svg_with_legend(w, h, &legend, |root, upper| {
         // x is −D so that the axis runs from the new wheel (left) to the limit (right).
-        let mut chart = ChartBuilder::on(&upper)
+        let mut chart = ChartBuilder::on(upper)
             .caption(title, ("sans-serif", title_px))
             .margin(margin)
             .x_label_area_size(52)
@@ -245,10 +241,8 @@ pub fn danger_map_svg(
             ))
             .map_err(draw_error)?;
         }
-        legend.draw(&lower, plot.x as i32)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(svg)
+        Ok(plot.x as i32)
+    })
 }
 
 #[cfg(test)]

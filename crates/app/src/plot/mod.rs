@@ -21,6 +21,58 @@ use plotters::prelude::*;
 
 use wheel_polygon_core::error::{Error, Errors};
 
+/// A chart `w × h` px with `legend` below it, as an SVG document. `draw` gets the
+/// whole area (for labels placed in pixels) and the chart's upper part, draws the
+/// chart and returns the x at which the legend's entries start.
+pub(crate) fn svg_with_legend(
+    w: u32,
+    h: u32,
+    legend: &Legend,
+    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>, &DrawingArea<SVGBackend<'_>, Shift>) -> Result<i32, Errors>,
+) -> Result<String, Errors> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_error)?;
+        let (upper, lower) = root.split_vertically(h);
+        let x = draw(&root, &upper)?;
+        legend.draw(&lower, x)?;
+        root.present().map_err(draw_error)?;
+    }
+    Ok(svg)
+}
+
+/// The axes of an order spectrum on `area`: orders 0 … `top_order` + 1 along, the
+/// level in dB re 1 µm (`levels_db`, axis named `level_desc`) up, under the first of
+/// `titles` that fits.
+pub(crate) fn order_axes<'a, 'b>(
+    area: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    titles: &[&str],
+    top_order: u32,
+    levels_db: std::ops::Range<f64>,
+    level_desc: &str,
+) -> Result<ChartContext<'a, SVGBackend<'b>, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>, Errors> {
+    let (title, title_px) = fit_title(titles, 15, area.dim_in_pixel().0 - 20);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", title_px))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0.0..f64::from(top_order) + 1.0, levels_db)
+        .map_err(draw_error)?;
+    chart
+        .configure_mesh()
+        .x_desc("Order (lobes per revolution)")
+        .y_desc(level_desc)
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0}"))
+        .label_style(("sans-serif", 12))
+        .light_line_style(RGBColor(240, 240, 240))
+        .draw()
+        .map_err(draw_error)?;
+    Ok(chart)
+}
+
 /// Wraps a plotters drawing failure as an input error the page can show.
 pub(crate) fn draw_error<E: std::error::Error + Send + Sync>(e: plotters::drawing::DrawingAreaErrorKind<E>) -> Errors {
     Errors::numerical(format!("the chart could not be drawn: {e}"))

@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error, fit_title, text_box, Dash, Legend, SeriesStyle, Swatch, CRITICAL};
+use super::{order_axes, svg_with_legend, check_size, draw_error, fit_title, text_box, Dash, Legend, SeriesStyle, Swatch, CRITICAL};
 use wheel_polygon_core::error::{Error, Errors};
 use crate::measured::{exceedances, Alarm, OrderLevel, PredictedOrder};
 pub use crate::measured::{exaggeration_for, exaggeration_text};
@@ -131,29 +131,8 @@ pub fn spectrum_svg(orders: &[OrderLevel], predicted: &[PredictedOrder], alarms:
         entries.push(("predicted order".to_string(), Swatch::Marker(ink)));
     }
     let legend = Legend::new(entries, 11, w);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
-        root.fill(&WHITE).map_err(draw_error)?;
-        let (upper, lower) = root.split_vertically(h);
-        let (title, title_px) = fit_title(&["Order spectrum, level in dB re 1 µm (rms)", "Order spectrum, dB re 1 µm (rms)"], 15, w - 20);
-        let mut chart = ChartBuilder::on(&upper)
-            .caption(title, ("sans-serif", title_px))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(55)
-            .build_cartesian_2d(0.0..f64::from(top) + 1.0, lo..hi)
-            .map_err(draw_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("Order (lobes per revolution)")
-            .y_desc("Level (dB re 1 µm)")
-            .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{v:.0}"))
-            .label_style(("sans-serif", 12))
-            .light_line_style(RGBColor(240, 240, 240))
-            .draw()
-            .map_err(draw_error)?;
+    svg_with_legend(w, h, &legend, |root, upper| {
+        let mut chart = order_axes(upper, &["Order spectrum, level in dB re 1 µm (rms)", "Order spectrum, dB re 1 µm (rms)"], top, lo..hi, "Level (dB re 1 µm)")?;
         chart
             .draw_series(orders.iter().map(|o| {
                 let x = f64::from(o.order);
@@ -189,8 +168,6 @@ pub fn spectrum_svg(orders: &[OrderLevel], predicted: &[PredictedOrder], alarms:
             root.draw(&Rectangle::new([(x - 1, y + 2), (x + tw as i32 + 1, y + th as i32)], WHITE.mix(0.75).filled())).map_err(draw_error)?;
             root.draw(&Text::new(text, (x, y), ("sans-serif", 11).into_font().color(&RGBColor(150, 100, 0)))).map_err(draw_error)?;
         }
-        legend.draw(&lower, xr.start)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(svg)
+        Ok(xr.start)
+    })
 }

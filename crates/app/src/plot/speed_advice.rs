@@ -5,7 +5,7 @@
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error, fit_title, text_box, Dash, LabelBox, Legend, SeriesStyle, Swatch, CRITICAL, SERIES_COLOURS};
+use super::{svg_with_legend, check_size, draw_error, fit_title, text_box, Dash, LabelBox, Legend, SeriesStyle, Swatch, CRITICAL, SERIES_COLOURS};
 use crate::fleet::SpeedAdvice;
 use wheel_polygon_core::error::{Error, Errors};
 
@@ -58,12 +58,8 @@ pub fn speed_advice_svg(a: &SpeedAdvice, width_px: u32, height_px: u32) -> Resul
         16,
         w - 2 * margin,
     );
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
-        root.fill(&WHITE).map_err(draw_error)?;
-        let (upper, lower) = root.split_vertically(h);
-        let mut chart = ChartBuilder::on(&upper)
+    svg_with_legend(w, h, &legend, |_, upper| {
+        let mut chart = ChartBuilder::on(upper)
             .caption(title, ("sans-serif", title_px))
             .margin(margin)
             .x_label_area_size(40)
@@ -122,10 +118,8 @@ pub fn speed_advice_svg(a: &SpeedAdvice, width_px: u32, height_px: u32) -> Resul
                 .map_err(draw_error)?;
         }
         let (lx, _) = chart.backend_coord(&(x0, 0.0));
-        legend.draw(&lower, lx)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(svg)
+        Ok(lx)
+    })
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error, fit_title, Legend, Swatch, CRITICAL};
+use super::{svg_with_legend, check_size, draw_error, fit_title, Legend, Swatch, CRITICAL};
 use crate::decisions::Status;
 use crate::turning::PlanReport;
 use wheel_polygon_core::error::{Error, Errors};
@@ -39,13 +39,9 @@ pub fn turning_svg(r: &PlanReport, width_px: u32, height_px: u32) -> Result<Stri
         13,
         w,
     );
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
-        root.fill(&WHITE).map_err(draw_error)?;
-        let (upper, lower) = root.split_vertically(h);
+    svg_with_legend(w, h, &legend, |_, upper| {
         let (title, title_px) = fit_title(&["Re-profiling: clear wear after each cut", "Clear wear after each cut"], 17, w - 24);
-        let mut chart = ChartBuilder::on(&upper)
+        let mut chart = ChartBuilder::on(upper)
             .caption(title, ("sans-serif", title_px))
             .margin(12)
             .x_label_area_size(46)
@@ -87,8 +83,6 @@ pub fn turning_svg(r: &PlanReport, width_px: u32, height_px: u32) -> Result<Stri
             let (_, py) = chart.backend_coord(&(k.cut_mm, (y + top * 0.04).min(top * 0.93)));
             upper.draw(&Text::new(text, (x.round() as i32, py - 14), ("sans-serif", 13))).map_err(draw_error)?;
         }
-        legend.draw(&lower, 12)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(svg)
+        Ok(12)
+    })
 }

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error, fit_title, run_priority, series_style, text_box, thin_labels, LabelBox, Legend, Swatch};
+use super::{order_axes, svg_with_legend, check_size, draw_error, fit_title, run_priority, series_style, text_box, thin_labels, LabelBox, Legend, Swatch};
 use wheel_polygon_core::error::{Error, Errors};
 use crate::transient::SpectrumLine;
 use wheel_polygon_core::measured::OrderLevel;
@@ -46,24 +46,7 @@ pub fn orders_svg(orders: &[OrderLevel], dominant_order: u32, caption: &str, wid
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
-        let (caption, caption_px) = fit_title(&[caption], 15, w - 20);
-        let mut chart = ChartBuilder::on(&root)
-            .caption(caption, ("sans-serif", caption_px))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(55)
-            .build_cartesian_2d(0.0..f64::from(top) + 1.0, lo..hi)
-            .map_err(draw_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("Order (lobes per revolution)")
-            .y_desc("Level (dB re 1 µm, rms)")
-            .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{v:.0}"))
-            .label_style(("sans-serif", 12))
-            .light_line_style(RGBColor(240, 240, 240))
-            .draw()
-            .map_err(draw_error)?;
+        let mut chart = order_axes(&root, &[caption], top, lo..hi, "Level (dB re 1 µm, rms)")?;
         let blue = RGBColor(0, 114, 178);
         let red = RGBColor(179, 38, 30);
         chart
@@ -247,17 +230,13 @@ pub fn spectra_svg(lines: &[SpectrumLine], max_frequency_hz: f64, width_px: u32,
     let top = all.iter().flatten().map(|p| p.1).fold(0.0, f64::max).max(1e-12) * 3.0;
     let bottom = top * 1e-7;
     let legend = Legend::new(lines.iter().enumerate().map(|(i, l)| (l.label.clone(), Swatch::Line(series_style(i), 2))).collect(), 11, w);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (w, h + legend.height())).into_drawing_area();
-        root.fill(&WHITE).map_err(draw_error)?;
-        let (upper, lower) = root.split_vertically(h);
+    svg_with_legend(w, h, &legend, |_, upper| {
         let (title, title_px) = fit_title(
             &["Left wheel's vertical displacement spectrum (Hann window)", "Left wheel's vertical displacement spectrum", "Displacement spectrum"],
             15,
             w - 20,
         );
-        let mut chart = ChartBuilder::on(&upper)
+        let mut chart = ChartBuilder::on(upper)
             .caption(title, ("sans-serif", title_px))
             .margin(10)
             // Room for the last frequency's tick label, centred on the right edge.
@@ -280,10 +259,8 @@ pub fn spectra_svg(lines: &[SpectrumLine], max_frequency_hz: f64, width_px: u32,
             series_style(i).draw(&mut chart, pts.into_iter().map(|(f, a)| (f, a.max(bottom))), 1)?;
         }
         let (xr, _) = chart.plotting_area().get_pixel_range();
-        legend.draw(&lower, xr.start)?;
-        root.present().map_err(draw_error)?;
-    }
-    Ok(svg)
+        Ok(xr.start)
+    })
 }
 
 #[cfg(test)]

@@ -149,20 +149,8 @@ mod tests {
     /// Euler–Bernoulli (no shear, no rotary inertia), so the entries have closed forms.
     fn two_elements() -> RotorModel {
         let el = |(l, od, id): (f64, f64, f64)| ShaftElement { length_m: l, outer_diameter_m: od, inner_diameter_m: id };
-        RotorModel {
-            name: "two elements".into(),
-            material: Material { density_kg_m3: RHO, youngs_modulus_pa: E, poisson_ratio: 0.3 },
-            shear_deformation: false,
-            rotary_inertia: false,
-            gyroscopic: true,
-            shaft: vec![el(E1), el(E2)],
-            disks: vec![],
-            supports: vec![],
-            proportional_damping: None,
-            modal_damping: Vec::new(),
-            structural_damping_ratio: 0.0,
-            notes: String::new(),
-        }
+        let material = Material { density_kg_m3: RHO, youngs_modulus_pa: E, poisson_ratio: 0.3 };
+        RotorModel { shear_deformation: false, rotary_inertia: false, ..crate::rotor::model::free_shaft("two elements", material, vec![el(E1), el(E2)]) }
     }
 
     /// EI and ρA of an element, from π(OD⁴ − ID⁴)/64 and π(OD² − ID²)/4.

@@ -240,25 +240,33 @@ impl RotorModel {
     }
 }
 
+/// A free shaft for the crate's tests: Timoshenko elements, gyroscopic, no disks,
+/// supports or damping.
+#[cfg(test)]
+pub(crate) fn free_shaft(name: &str, material: Material, shaft: Vec<ShaftElement>) -> RotorModel {
+    RotorModel {
+        name: name.into(),
+        material,
+        shear_deformation: true,
+        rotary_inertia: true,
+        gyroscopic: true,
+        shaft,
+        disks: vec![],
+        supports: vec![],
+        proportional_damping: None,
+        modal_damping: Vec::new(),
+        structural_damping_ratio: 0.0,
+        notes: String::new(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn tiny() -> RotorModel {
-        RotorModel {
-            name: "t".into(),
-            material: Material { density_kg_m3: 7810.0, youngs_modulus_pa: 2.11e11, poisson_ratio: 0.3 },
-            shear_deformation: true,
-            rotary_inertia: true,
-            gyroscopic: true,
-            shaft: vec![ShaftElement { length_m: 0.5, outer_diameter_m: 0.05, inner_diameter_m: 0.0 }; 2],
-            disks: vec![],
-            supports: vec![],
-            proportional_damping: None,
-            modal_damping: Vec::new(),
-            structural_damping_ratio: 0.0,
-            notes: String::new(),
-        }
+        let steel = Material { density_kg_m3: 7810.0, youngs_modulus_pa: 2.11e11, poisson_ratio: 0.3 };
+        free_shaft("t", steel, vec![ShaftElement { length_m: 0.5, outer_diameter_m: 0.05, inner_diameter_m: 0.0 }; 2])
     }
 
     #[test]
