@@ -19,4 +19,11 @@ serveJobs({
     }
     return { coupled: { ...panel, ms }, table3: t3 };
   },
+  // The track's vertical point receptance for the receptance form, drawn for the page's box.
+  receptance({ track, form, width_px }, progress) {
+    progress(0, 'track receptance');
+    const t0 = performance.now();
+    const out = wp.trackReceptance(track, form, width_px);
+    return { ...out, ms: performance.now() - t0 };
+  },
 });

@@ -206,6 +206,36 @@ export function initTrack(wp, calc) {
   });
   $('track-run').addEventListener('click', run);
   $('track-cancel').addEventListener('click', cancel);
+
+  // The track's receptance: its own Worker job (the same script), so it runs beside the
+  // coupled solve; the fields, the solve, the chart and the CSV come from the module.
+  const receptanceFields = wp.receptanceFields();
+  const receptanceKeys = receptanceFields.map((f) => f.key);
+  renderFields(receptanceFields);
+  const receptanceJobs = new WorkerJobs(new URL('./track-worker.js', import.meta.url), 'track',
+    { run: ['receptance-run'], cancel: 'receptance-cancel', progress: 'receptance-progress', progressText: 'receptance-progress-text', status: 'receptance-status' });
+  function runReceptance() {
+    $('receptance-err').textContent = '';
+    clearFieldErrors(receptanceKeys);
+    const payload = { track: st.trackJson, form: readFields(receptanceKeys), width_px: Math.round($('receptance-chart').clientWidth || 700) };
+    receptanceJobs.start('receptance', payload, 'Computing the receptance…').then(({ result }) => {
+      st.receptance = result;
+      drawOrSay('receptance-chart', result.svg, 'The receptance chart');
+      const r = result.report;
+      const peaks = r.peaks.slice(0, 3).map((p) => `${fmt(p.frequency_hz, 0)} Hz (${p.receptance_m_per_n.toExponential(2)} m/N)`).join(', ');
+      $('receptance-status').textContent = `${r.points.length} frequencies; largest peaks: ${peaks || 'none'}. ${r.note} Solved in ${fmt(result.ms, 0)} ms.`;
+      $('receptance-export').disabled = false;
+      window.wheelPolygon.receptanceReady = true;
+    }, (e) => {
+      if (e?.kind === 'cancelled') { $('receptance-status').textContent = 'Cancelled.'; return; }
+      const rest = showFieldErrors(e, receptanceKeys);
+      $('receptance-err').textContent = rest.join(' ');
+      $('receptance-status').textContent = 'Not computed.';
+    });
+  }
+  $('receptance-run').addEventListener('click', runReceptance);
+  $('receptance-cancel').addEventListener('click', () => receptanceJobs.cancel());
+  $('receptance-export').addEventListener('click', () => calc.download('track-receptance.csv', st.receptance.csv, 'text/csv'));
   for (const k of keys) {
     $(k).addEventListener('keydown', (ev) => { if (ev.key === 'Enter' && ev.target.tagName === 'INPUT') { ev.preventDefault(); run(); } });
   }

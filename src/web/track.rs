@@ -32,6 +32,12 @@ pub fn track_fields() -> Result<JsValue, JsValue> {
     to_js(&track_panel::fields())
 }
 
+/// The receptance form's fields (`track_receptance_position`, `track_receptance_hz`).
+#[wasm_bindgen(js_name = receptanceFields)]
+pub fn receptance_fields() -> Result<JsValue, JsValue> {
+    to_js(&track_panel::receptance_fields())
+}
+
 pub(super) fn track_form_from_js(form: JsValue, speed_kmh: Option<f64>, diameter_mm: Option<f64>) -> Result<app_track::CoupledModesInput, JsValue> {
     let map = form_keys_from_js(form, &track_panel::FORM_KEYS)?;
     track_panel::read_form(&map, speed_kmh, diameter_mm).map_err(errs)

@@ -56,3 +56,21 @@ pub fn table3(table: JsValue, track_json: JsValue) -> Result<JsValue, JsValue> {
     let t = track_from_js(track_json)?;
     to_js(&app_track::table3(&m, &t).map_err(errs)?)
 }
+
+/// The track's vertical point receptance for the Track section's receptance form,
+/// drawn for a box `width_px` wide: `{report, svg, csv}` (as `track-receptance`).
+#[wasm_bindgen(js_name = trackReceptance)]
+pub fn track_receptance(track_json: JsValue, form: JsValue, width_px: f64) -> Result<JsValue, JsValue> {
+    let map = form_keys_from_js(form, &track_panel::RECEPTANCE_FORM_KEYS)?;
+    let t = track_from_js(track_json)?;
+    let report = track_panel::receptance_of_form(&t, &map).map_err(errs)?;
+    let (w, h) = wheel_polygon_app::plot::chart_box(width_px, wheel_polygon_app::plot::receptance::RECEPTANCE_ASPECT);
+    let svg = wheel_polygon_app::plot::receptance::receptance_svg(&report, w, h).map_err(errs)?;
+    #[derive(Serialize)]
+    struct Out {
+        csv: String,
+        report: app_track::ReceptanceReport,
+        svg: String,
+    }
+    to_js(&Out { csv: report.to_csv(), report, svg })
+}

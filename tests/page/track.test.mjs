@@ -205,3 +205,41 @@ for (const [width, height] of [[390, 844], [768, 1024], [1366, 900]]) {
     await context.close();
   });
 }
+
+test('the track receptance: chart, peaks, CSV and errors by their fields', async () => {
+  const { page, context, problems } = await openPage(env, '?open=wheelset', { width: 1366, height: 900 });
+  await ready(page);
+  const receptance = async () => {
+    await page.evaluate(() => { window.wheelPolygon.receptanceReady = false; });
+    await page.click('#receptance-run');
+    await page.waitForFunction(() => window.wheelPolygon.receptanceReady === true || document.getElementById('receptance-status').textContent === 'Not computed.', null, { timeout: 30000 });
+  };
+  // The fields come from the module's catalogue.
+  assert.equal(await page.inputValue('#track_receptance_hz'), '20:3000:300');
+  assert.equal(await page.inputValue('#track_receptance_position'), 'mid_span');
+  const t0 = Date.now();
+  await receptance();
+  const ms = Date.now() - t0;
+  const texts = await page.$$eval('#receptance-chart svg text', (ts) => ts.map((t) => t.textContent.trim()));
+  assert.ok(texts.includes('Receptance (m/N)') && texts.includes('Frequency (Hz)'), JSON.stringify(texts.slice(0, 8)));
+  assert.ok(texts.some((t) => /^Track receptance mid-span/.test(t)), JSON.stringify(texts.slice(0, 8)));
+  // The paper's track (undamped pads given a run's damping, and said so): the
+  // pinned–pinned peak near 1.05 kHz.
+  const status = await page.textContent('#receptance-status');
+  assert.match(status, /largest peaks: 10[4-7]\d Hz/);
+  assert.match(status, /undamped/);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#receptance-export')]);
+  assert.equal(download.suggestedFilename(), 'track-receptance.csv');
+  console.log(`# track receptance (300 frequencies, 30 m of rail) in the Worker, click to chart: ${ms} ms`);
+  await (await page.$('#receptance-chart')).screenshot({ path: path.join(shots, 'track-receptance.png') });
+  // Over a sleeper; then a bad field is marked where it was typed.
+  await page.selectOption('#track_receptance_position', 'over_sleeper');
+  await receptance();
+  assert.ok((await page.$$eval('#receptance-chart svg text', (ts) => ts.map((t) => t.textContent))).some((t) => /over a sleeper/.test(t)));
+  await page.fill('#track_receptance_hz', '3000:20:10');
+  await receptance();
+  assert.match(await page.textContent('#track_receptance_hz-err'), /frequencies must rise from START to STOP/);
+  assert.equal(await page.getAttribute('#track_receptance_hz', 'aria-invalid'), 'true');
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -391,7 +391,7 @@ impl SpeedGrid {
             })?;
             return Ok(SpeedGrid { from_kmh: v, to_kmh: v, count: 1 });
         }
-        let v = wheel_polygon_core::limits::parse_steps(SPEEDS_FIELD, t, &SPEED_KMH, (1, MAX_ADVICE_SPEEDS), "200:350:31")?;
+        let v = wheel_polygon_core::limits::parse_steps(SPEEDS_FIELD, t, &SPEED_KMH, (1, MAX_ADVICE_SPEEDS), "200:350:31", "speeds")?;
         Ok(SpeedGrid { from_kmh: v[0], to_kmh: v[v.len() - 1], count: v.len() })
     }
 

@@ -9,7 +9,8 @@ use wheel_polygon_core::error::{Error, Errors};
 use wheel_polygon_core::limits::{Limit, DIAMETER_MM, SPEED_KMH};
 use wheel_polygon_core::rotor::RotorModel;
 use wheel_polygon_core::track::coupled::{Case, Coupled, CoupledShape, ModePart, Rotation};
-use wheel_polygon_core::track::TrackModel;
+use wheel_polygon_core::track::receptance::{vertical_receptance, ReceptancePoint, MAX_RECEPTANCE_FREQUENCIES, RECEPTANCE_LENGTH_M};
+use wheel_polygon_core::track::{TrackModel, WheelPosition, RUN_FASTENER_DAMPING_N_S_M};
 use wheel_polygon_core::units::{kmh_to_m_s, mm_to_m};
 use crate::files::JsonFile;
 
@@ -259,4 +260,73 @@ pub fn table3(model: &RotorModel, track: &TrackModel) -> Result<Table3Report, Er
 pub fn read_track_file(bytes: &[u8]) -> Result<TrackModel, Errors> {
     let text = std::str::from_utf8(bytes).map_err(|_| bad("track", "the track file is not UTF-8 text".into()))?;
     TrackModel::from_json(text)
+}
+
+/// A receptance's frequencies, Hz (each of START:STOP:COUNT).
+pub const RECEPTANCE_HZ: Limit = Limit { what: "frequency", unit: "Hz", min: 1.0, max: 5000.0, min_inclusive: true };
+/// The frequencies of a receptance when none are given: 20 Hz to 3 kHz, 300 points.
+pub const DEFAULT_RECEPTANCE_HZ: &str = "20:3000:300";
+
+/// One local maximum of the receptance.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ReceptancePeak {
+    pub frequency_hz: f64,
+    pub receptance_m_per_n: f64,
+}
+
+/// The track's vertical point receptance, as `track-receptance` prints it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReceptanceReport {
+    pub track: String,
+    pub position: WheelPosition,
+    /// The length of free-ended rail solved, m.
+    pub rail_length_m: f64,
+    /// The pads' vertical damping the receptance used, N·s/m per fastener.
+    pub pad_damping_n_s_m: f64,
+    /// What was taken beyond the track file, if anything (undamped pads get a run's damping).
+    pub note: String,
+    pub points: Vec<ReceptancePoint>,
+    /// The local maxima of |w/F| among the points, largest first (at most 5): the rail
+    /// bouncing on its pads, and at mid-span the pinned–pinned resonance.
+    pub peaks: Vec<ReceptancePeak>,
+    pub basis: String,
+}
+
+/// What a receptance report rests on.
+pub const RECEPTANCE_BASIS: &str = "The rail head's vertical displacement per unit vertical force (|w/F| and its phase behind the force), the force harmonic in time at a fixed point: the track file's rail (a Timoshenko beam) on its discrete damped fasteners over rigid sleepers, 30 m of rail with free ends so that waves die out before they return (docs/track.md, \"Receptance\"). Only the rail's vertical plane is solved (it does not couple with the lateral and twist motion).";
+
+/// The vertical receptance of `track` at `position` over the frequencies typed as
+/// START:STOP:COUNT in Hz ([`wheel_polygon_core::limits::parse_steps`], field `field`).
+pub fn receptance(track: &TrackModel, position: WheelPosition, frequencies: &str, field: &str) -> Result<ReceptanceReport, Errors> {
+    let f = wheel_polygon_core::limits::parse_steps(field, frequencies, &RECEPTANCE_HZ, (1, MAX_RECEPTANCE_FREQUENCIES), DEFAULT_RECEPTANCE_HZ, "frequencies")?;
+    // Undamped pads (the paper's modal track) would leave 30 m of rail ringing at its own
+    // modes: they take the damping a wheel–track run gives them, and the report says so.
+    let (track, note) = if track.fastener.vertical_damping_n_s_m > 0.0 {
+        (track.clone(), String::new())
+    } else {
+        let mut t = track.clone();
+        t.fastener.vertical_damping_n_s_m = RUN_FASTENER_DAMPING_N_S_M;
+        (t, format!("The track file's pads are undamped; the receptance takes {RUN_FASTENER_DAMPING_N_S_M:e} N·s/m per fastener, as a wheel–track run does (Zhai, Wang & Lin 2004)."))
+    };
+    let track = &track;
+    let points = vertical_receptance(track, position, &f)?;
+    let r: Vec<f64> = points.iter().map(|p| p.receptance_m_per_n).collect();
+    let mut peaks: Vec<ReceptancePeak> = (1..r.len().saturating_sub(1))
+        .filter(|&i| r[i] > r[i - 1] && r[i] >= r[i + 1])
+        .map(|i| ReceptancePeak { frequency_hz: points[i].frequency_hz, receptance_m_per_n: r[i] })
+        .collect();
+    wheel_polygon_core::sorting::sort_by(&mut peaks, |a, b| b.receptance_m_per_n.total_cmp(&a.receptance_m_per_n));
+    peaks.truncate(5);
+    Ok(ReceptanceReport { track: track.name.clone(), position, rail_length_m: RECEPTANCE_LENGTH_M, pad_damping_n_s_m: track.fastener.vertical_damping_n_s_m, note, points, peaks, basis: RECEPTANCE_BASIS.into() })
+}
+
+impl ReceptanceReport {
+    /// The points as CSV: `frequency_hz,receptance_m_per_n,phase_rad`.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("frequency_hz,receptance_m_per_n,phase_rad\n");
+        for p in &self.points {
+            s.push_str(&format!("{},{:e},{}\n", p.frequency_hz, p.receptance_m_per_n, p.phase_rad));
+        }
+        s
+    }
 }

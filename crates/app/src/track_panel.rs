@@ -137,3 +137,54 @@ mod tests {
         assert_eq!(e.0[0].field, "speed_kmh");
     }
 }
+
+/// The receptance form's keys.
+pub const FORM_RECEPTANCE_POSITION: &str = "track_receptance_position";
+pub const FORM_RECEPTANCE_HZ: &str = "track_receptance_hz";
+pub const RECEPTANCE_FORM_KEYS: [&str; 2] = [FORM_RECEPTANCE_POSITION, FORM_RECEPTANCE_HZ];
+
+/// The receptance form's fields: where the force acts and the frequencies.
+pub fn receptance_fields() -> Vec<Field> {
+    vec![
+        Field::choice(FORM_RECEPTANCE_POSITION, "Force at", "mid_span", &[("mid_span", "Mid-span (between sleepers)"), ("over_sleeper", "Over a sleeper")]),
+        Field::number(FORM_RECEPTANCE_HZ, "Frequencies", &crate::track::RECEPTANCE_HZ, crate::track::DEFAULT_RECEPTANCE_HZ.into())
+            .hint("START:STOP:COUNT")
+            .list(),
+    ]
+}
+
+/// The receptance of `track` for the page's receptance form, errors named by its keys.
+pub fn receptance_of_form(track: &wheel_polygon_core::track::TrackModel, form: &BTreeMap<String, String>) -> Result<crate::track::ReceptanceReport, Errors> {
+    use wheel_polygon_core::track::WheelPosition;
+    let get = |k: &str| form.get(k).map(|s| s.trim()).filter(|s| !s.is_empty());
+    let position = match get(FORM_RECEPTANCE_POSITION).unwrap_or("mid_span") {
+        "mid_span" => WheelPosition::MidSpan,
+        "over_sleeper" => WheelPosition::OverSleeper,
+        other => {
+            return Err(Error::new(FORM_RECEPTANCE_POSITION, format!("the position must be mid_span or over_sleeper, got '{}'", wheel_polygon_core::limits::clip(other))).into());
+        }
+    };
+    crate::track::receptance(track, position, get(FORM_RECEPTANCE_HZ).unwrap_or(crate::track::DEFAULT_RECEPTANCE_HZ), FORM_RECEPTANCE_HZ)
+}
+
+#[cfg(test)]
+mod receptance_form_tests {
+    use super::*;
+
+    #[test]
+    fn the_receptance_form_reads_its_fields_and_names_them_in_errors() {
+        let t = wheel_polygon_core::track::TrackModel::default();
+        let form = |p: &str, f: &str| BTreeMap::from([(FORM_RECEPTANCE_POSITION.to_string(), p.to_string()), (FORM_RECEPTANCE_HZ.to_string(), f.to_string())]);
+        let r = receptance_of_form(&t, &form("over_sleeper", "100:200:3")).unwrap();
+        assert_eq!((r.position, r.points.len()), (wheel_polygon_core::track::WheelPosition::OverSleeper, 3));
+        assert_eq!(receptance_of_form(&t, &form("", "")).unwrap().points.len(), 300);
+        assert_eq!(receptance_of_form(&t, &form("middle", "100:200:3")).unwrap_err().0[0].field, FORM_RECEPTANCE_POSITION);
+        for bad in ["200:100:3", "0:100:3", "1:2", "100:200:0", "100,5:200:3x"] {
+            assert_eq!(receptance_of_form(&t, &form("mid_span", bad)).unwrap_err().0[0].field, FORM_RECEPTANCE_HZ, "{bad}");
+        }
+        // A decimal comma is read as everywhere (limits::parse_steps).
+        assert_eq!(receptance_of_form(&t, &form("mid_span", "100,5:200:2")).unwrap().points[0].frequency_hz, 100.5);
+        let keys: Vec<&str> = receptance_fields().iter().map(|f| f.key).collect();
+        assert_eq!(keys, RECEPTANCE_FORM_KEYS);
+    }
+}

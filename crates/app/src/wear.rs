@@ -64,7 +64,7 @@ pub struct SweepReport {
 /// Speeds from "START:STOP:COUNT" (km/h), by the rule every sweep follows
 /// ([`wheel_polygon_core::limits::parse_steps`]); COUNT 1 to [`MAX_SWEEP_SPEEDS`].
 pub fn parse_speed_range(text: &str) -> Result<Vec<f64>, Errors> {
-    Ok(wheel_polygon_core::limits::parse_steps("speeds_kmh", text, &wheel_polygon_core::limits::SPEED_KMH, (1, MAX_SWEEP_SPEEDS), "240:350:111")?)
+    Ok(wheel_polygon_core::limits::parse_steps("speeds_kmh", text, &wheel_polygon_core::limits::SPEED_KMH, (1, MAX_SWEEP_SPEEDS), "240:350:111", "speeds")?)
 }
 
 /// Speeds from `from_kmh` to `to_kmh` every `step_kmh` (the last one included when it lands on `to_kmh`).

@@ -394,7 +394,7 @@ pub struct CampbellReport {
 /// the rule every sweep follows ([`wheel_polygon_core::limits::parse_steps`]).
 pub fn parse_sweep(field: &str, text: &str, limit: &Limit, max: usize) -> Result<Vec<f64>, Errors> {
     let example = if limit.unit == "rpm" { "0:3000:31" } else { "1:400:100" };
-    Ok(wheel_polygon_core::limits::parse_steps(field, text, limit, (2, max), example)?)
+    Ok(wheel_polygon_core::limits::parse_steps(field, text, limit, (2, max), example, "speeds")?)
 }
 
 /// `n` evenly spaced values from `start` to `stop` inclusive.

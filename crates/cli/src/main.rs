@@ -94,6 +94,8 @@ enum Command {
     DefaultTrack,
     /// The wheelsets on the flexible track: coupled modes, or the paper's Table 3 (--table3)
     CoupledModes(track::CoupledModes),
+    /// The track's vertical point receptance (m/N) over frequency, mid-span or over a sleeper
+    TrackReceptance(track::TrackReceptance),
     /// Order spectrum of a measured wheel profile, with bands and alarms
     Spectrum(measured::Spectrum),
     /// Risk of each wheel in a fleet table running on a critical line
@@ -122,6 +124,7 @@ fn run(command: Option<Command>) -> Result<(), Failure> {
         Command::Calibrate(c) => c.run(),
         Command::DefaultTrack => track::default_track(),
         Command::CoupledModes(c) => c.run(),
+        Command::TrackReceptance(c) => c.run(),
         Command::Spectrum(c) => c.run(),
         Command::Fleet(c) => c.run(),
         Command::Transient(c) => c.run(),

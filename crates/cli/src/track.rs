@@ -2,10 +2,11 @@
 //! [`wheel_polygon_app::track`].
 
 use clap::{Args, ValueEnum};
-use wheel_polygon_app::track::{self as report, CoupledModesInput, AROUND_HZ, DEFAULT_COUPLED_MODES, DEFAULT_DIAMETER_MM, MAX_COUPLED_MODES, SPEED_RAD_S};
+use wheel_polygon_app::track::{self as report, CoupledModesInput, AROUND_HZ, DEFAULT_COUPLED_MODES, DEFAULT_DIAMETER_MM, DEFAULT_RECEPTANCE_HZ, MAX_COUPLED_MODES, RECEPTANCE_HZ, SPEED_RAD_S};
 use wheel_polygon_core::limits::{DIAMETER_MM, SPEED_KMH};
 use wheel_polygon_core::track::coupled::Case;
-use wheel_polygon_core::track::TrackModel;
+use wheel_polygon_core::track::receptance::MAX_RECEPTANCE_FREQUENCIES;
+use wheel_polygon_core::track::{TrackModel, WheelPosition};
 
 use crate::common::{emit, model, print_line, read_limited, with_default, with_path, Failure};
 use wheel_polygon_app::files::JsonFile;
@@ -100,5 +101,44 @@ impl CoupledModes {
             shapes: self.shapes,
         };
         emit(&report::coupled_modes(&model, &track, &input)?)
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum PositionArg {
+    /// Halfway between two sleepers
+    MidSpan,
+    /// Over a sleeper's centre
+    OverSleeper,
+}
+
+#[derive(Args)]
+pub struct TrackReceptance {
+    /// The track file (JSON, SI units; `wheel-polygon default-track` writes one) [default: the paper's section 5 track]; undamped pads take a run's 7.5e4 N·s/m
+    #[arg(value_name = "TRACK.json")]
+    track: Option<String>,
+    /// Where on the rail the force acts
+    #[arg(long, value_enum, default_value = "mid-span")]
+    position: PositionArg,
+    #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true,
+          help = with_default(&format!("COUNT frequencies evenly spaced from START to STOP, Hz (each {}; COUNT 1 to {MAX_RECEPTANCE_FREQUENCIES})", RECEPTANCE_HZ.help_range()), DEFAULT_RECEPTANCE_HZ))]
+    frequencies_hz: Option<String>,
+    /// Write the points as CSV (frequency_hz,receptance_m_per_n,phase_rad) to this file as well
+    #[arg(long, value_name = "FILE")]
+    csv: Option<String>,
+}
+
+impl TrackReceptance {
+    pub fn run(&self) -> Result<(), Failure> {
+        let track = track(self.track.as_deref())?;
+        let position = match self.position {
+            PositionArg::MidSpan => WheelPosition::MidSpan,
+            PositionArg::OverSleeper => WheelPosition::OverSleeper,
+        };
+        let r = report::receptance(&track, position, self.frequencies_hz.as_deref().unwrap_or(DEFAULT_RECEPTANCE_HZ), "frequencies-hz")?;
+        if let Some(path) = &self.csv {
+            std::fs::write(path, r.to_csv()).map_err(|e| Failure(format!("--csv: cannot write '{path}': {e}")))?;
+        }
+        emit(&r)
     }
 }

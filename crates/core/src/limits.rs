@@ -412,8 +412,9 @@ impl Limit {
 /// Parses "START:STOP:COUNT" (a sweep of speeds, for example "240:350:111"):
 /// COUNT evenly spaced values from START up to STOP inclusive. START and STOP are
 /// each checked against `limit`, COUNT against `counts` (min, max); with COUNT 1
-/// the sweep is START alone. The one rule for every START:STOP:COUNT people type.
-pub fn parse_steps(field: &str, text: &str, limit: &Limit, counts: (usize, usize), example: &str) -> Result<Vec<f64>, Error> {
+/// the sweep is START alone. The one rule for every START:STOP:COUNT people type;
+/// `plural` names the values in messages ("speeds", "frequencies").
+pub fn parse_steps(field: &str, text: &str, limit: &Limit, counts: (usize, usize), example: &str, plural: &str) -> Result<Vec<f64>, Error> {
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
     let unit = if limit.unit.is_empty() { String::new() } else { format!(" in {}", limit.unit) };
     if parts.len() != 3 {
@@ -426,7 +427,7 @@ pub fn parse_steps(field: &str, text: &str, limit: &Limit, counts: (usize, usize
         .parse()
         .map_err(|_| Error::new(field, format!("COUNT must be a whole number from {lo} to {hi}, got '{}'", clip(parts[2]))))?;
     if !(lo..=hi).contains(&n) {
-        return Err(Error::new(field, format!("the number of speeds must be between {lo} and {hi}, got {n}")));
+        return Err(Error::new(field, format!("the number of {plural} must be between {lo} and {hi}, got {n}")));
     }
     if n == 1 {
         return Ok(vec![start]);
@@ -434,7 +435,7 @@ pub fn parse_steps(field: &str, text: &str, limit: &Limit, counts: (usize, usize
     if stop <= start {
         return Err(Error::new(
             field,
-            format!("the speeds must rise from START to STOP, got {} to {}{}", fmt_num(start), fmt_num(stop), if limit.unit.is_empty() { String::new() } else { format!(" {}", limit.unit) }),
+            format!("the {plural} must rise from START to STOP, got {} to {}{}", fmt_num(start), fmt_num(stop), if limit.unit.is_empty() { String::new() } else { format!(" {}", limit.unit) }),
         ));
     }
     Ok((0..n).map(|i| start + (stop - start) * i as f64 / (n - 1) as f64).collect())
@@ -699,7 +700,7 @@ mod tests {
 
     #[test]
     fn every_start_stop_count_follows_one_rule() {
-        let p = |t: &str, counts| parse_steps("speeds", t, &SPEED_KMH, counts, "240:350:111");
+        let p = |t: &str, counts| parse_steps("speeds", t, &SPEED_KMH, counts, "240:350:111", "speeds");
         assert_eq!(p("240:350:111", (1, 400)).unwrap().len(), 111);
         assert_eq!(p("240:350:111", (1, 400)).unwrap()[1], 241.0);
         assert_eq!(p(" 100 : 300 : 3 ", (2, 10)).unwrap(), vec![100.0, 200.0, 300.0]);
@@ -829,7 +830,7 @@ mod tests {
         );
         // The rules built on Limit::parse take it too.
         assert_eq!(parse_range(&DIAMETER_MM, "d", "diameter range", "830,5-920").unwrap(), (830.5, 920.0));
-        assert_eq!(parse_steps("s", "240,5:250,5:2", &SPEED_KMH, (1, 10), "240:350:111").unwrap(), vec![240.5, 250.5]);
+        assert_eq!(parse_steps("s", "240,5:250,5:2", &SPEED_KMH, (1, 10), "240:350:111", "speeds").unwrap(), vec![240.5, 250.5]);
     }
 
     #[test]

@@ -11,6 +11,7 @@ pub mod danger_map;
 pub mod coupled_shape;
 pub mod mode_shape;
 pub mod profile;
+pub mod receptance;
 pub mod speed_advice;
 pub mod turning;
 pub mod wear;

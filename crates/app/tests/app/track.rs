@@ -318,3 +318,28 @@ fn the_report_names_the_most_coupled_mode() {
     }
     assert!((0..r.most_coupled).all(|i| share(i) < share(r.most_coupled)), "the first of equals");
 }
+
+#[test]
+fn the_receptance_peaks_at_the_pinned_pinned_mode_of_the_finite_rail() {
+    // Issue 25: the paper's track with its pads damped (7.5e4 N·s/m, as the runs take
+    // it): the mid-span receptance on 30 m of rail peaks within 2 % of the 6 m rail's
+    // pinned–pinned mode (the mode with the least motion at the sleepers; 1,045.8 Hz),
+    // and the peak converges with the mesh (0.1 m against 0.05 m elements, 15 m of
+    // rail). Achieved: 1,061.5 Hz (+1.5 %), 1,056.0 Hz at 0.05 m (0.5 % apart). Over a
+    // sleeper the same frequency is no peak: the rail there hardly moves in that mode.
+    use wheel_polygon_core::track::receptance::{receptance_on, receptance_track, vertical_receptance};
+    use wheel_polygon_core::track::WheelPosition;
+    let t = TrackModel::for_runs();
+    let pp = pinned_pinned_hz(&t, true);
+    let f: Vec<f64> = (0..=1000).map(|i| 800.0 + 0.5 * i as f64).collect();
+    let peak_of = |r: &[wheel_polygon_core::track::receptance::ReceptancePoint]| r.iter().fold((0.0, 0.0), |best, p| if p.receptance_m_per_n > best.1 { (p.frequency_hz, p.receptance_m_per_n) } else { best });
+    let peak = peak_of(&vertical_receptance(&t, WheelPosition::MidSpan, &f).unwrap());
+    let fine = peak_of(&receptance_on(&receptance_track(&TrackModel { element_length_m: 0.05, ..t.clone() }, WheelPosition::MidSpan, 15.0), &f).unwrap());
+    eprintln!("receptance peak {:.1} Hz ({:.2e} m/N; {:.1} Hz at 0.05 m), the finite rail's pinned–pinned mode {pp:.1} Hz: {:+.2} %", peak.0, peak.1, fine.0, 100.0 * (peak.0 - pp) / pp);
+    assert!((peak.0 - pp).abs() / pp < 0.02, "peak {} Hz against {pp} Hz", peak.0);
+    assert!((peak.0 - fine.0).abs() / fine.0 < 0.01, "mesh: {} against {} Hz", peak.0, fine.0);
+    let over = vertical_receptance(&t, WheelPosition::OverSleeper, &f).unwrap();
+    let over_peak = peak_of(&over);
+    assert!(over_peak.1 < peak.1, "over a sleeper {:.2e} against mid-span {:.2e}", over_peak.1, peak.1);
+    eprintln!("over a sleeper: largest {:.2e} m/N at {:.1} Hz", over_peak.1, over_peak.0);
+}

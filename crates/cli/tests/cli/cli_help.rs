@@ -42,6 +42,7 @@ fn commands() -> Vec<(&'static str, Vec<&'static str>)> {
         ("calibrate", vec!["MODEL.json", "--parameter", "--range", "--mode", "--target-hz"]),
         ("spectrum", vec!["PROFILE.csv", "--max-order", "--diameter-mm", "--alarms"]),
         ("fleet", vec!["FLEET.csv", "--frequency-hz"]),
+        ("track-receptance", vec!["TRACK.json", "--position", "--frequencies-hz", "--csv"]),
         (
             "transient",
             vec![

@@ -1,4 +1,4 @@
-//! The command line's `default-track` and `coupled-modes` (issue 15).
+//! The command line's `default-track`, `coupled-modes` (issue 15) and `track-receptance` (issue 25).
 
 use std::process::Command;
 
@@ -85,4 +85,51 @@ fn transient_rolls_on_the_flexible_track() {
     let (code, out, _) = run(&["transient", &model, "--speed-kmh", "300", "--duration-s", "0.05"]);
     assert_eq!(code, 0);
     assert!(!out.contains("flexible_track"));
+}
+
+#[test]
+fn track_receptance_prints_the_receptance_with_its_peaks_and_csv() {
+    let (_, track) = files();
+    let csv = std::env::temp_dir().join(format!("wp-receptance-{}.csv", std::process::id()));
+    let (code, out, err) = run(&["track-receptance", "--frequencies-hz", "100:1500:15", "--csv", csv.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 15);
+    assert_eq!(points[0]["frequency_hz"], 100.0);
+    assert_eq!(points[14]["frequency_hz"], 1500.0);
+    for p in points {
+        let (r, ph) = (p["receptance_m_per_n"].as_f64().unwrap(), p["phase_rad"].as_f64().unwrap());
+        assert!(r > 1e-11 && r < 1e-6 && (-std::f64::consts::PI..=0.0).contains(&ph), "{p}");
+    }
+    assert_eq!(v["position"], "mid_span");
+    assert_eq!(v["rail_length_m"], 30.0);
+    // By default the paper's track, its undamped pads given a run's damping (and said
+    // so): its pinned–pinned peak near 1.05 kHz.
+    assert_eq!(v["pad_damping_n_s_m"], 7.5e4);
+    assert!(v["note"].as_str().unwrap().contains("undamped"), "{}", v["note"]);
+    let pp = v["peaks"][0]["frequency_hz"].as_f64().unwrap();
+    assert!((1000.0..=1100.0).contains(&pp), "{pp}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("frequency_hz,receptance_m_per_n,phase_rad\n100,"), "{}", &text[..60]);
+    assert_eq!(text.lines().count(), 16);
+    // A track file (the undamped paper track) and the other position.
+    let (code, out, err) = run(&["track-receptance", &track, "--position", "over-sleeper", "--frequencies-hz", "580:580:1"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!((v["position"].as_str(), v["points"].as_array().unwrap().len()), (Some("over_sleeper"), 1));
+    // Refusals name the option and its range.
+    for (args, want) in [
+        (vec!["--frequencies-hz", "1500:100:15"], "--frequencies-hz: the frequencies must rise from START to STOP"),
+        (vec!["--frequencies-hz", "0:100:15"], "--frequencies-hz: frequency must be between 1 and 5000 Hz"),
+        (vec!["--frequencies-hz", "10:100:5000"], "--frequencies-hz: the number of frequencies must be between 1 and 2000"),
+        (vec!["--frequencies-hz", "10-100"], "--frequencies-hz: give START:STOP:COUNT in Hz"),
+        (vec!["--position", "middle"], "invalid value 'middle' for '--position"),
+    ] {
+        let mut a = vec!["track-receptance"];
+        a.extend(args.iter().copied());
+        let (code, _, err) = run(&a);
+        assert_eq!(code, 2, "{a:?}");
+        assert!(err.contains(want), "{a:?}: {err}");
+    }
 }

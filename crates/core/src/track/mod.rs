@@ -14,6 +14,7 @@
 
 pub mod coupled;
 pub mod moving;
+pub mod receptance;
 
 use nalgebra::{DMatrix, SMatrix};
 use serde::{Deserialize, Serialize};
