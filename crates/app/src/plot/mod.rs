@@ -74,6 +74,24 @@ pub(crate) fn order_axes<'a, 'b>(
     Ok(chart)
 }
 
+/// The mesh of a spectrum with a logarithmic level axis: "Frequency (Hz)" along,
+/// `level_desc` up, the levels' labels as powers of ten.
+pub(crate) fn log_spectrum_mesh(
+    chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::combinators::LogCoord<f64>>>,
+    level_desc: &str,
+) -> Result<(), Errors> {
+    chart
+        .configure_mesh()
+        .x_desc("Frequency (Hz)")
+        .y_desc(level_desc)
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .label_style(("sans-serif", 12))
+        .light_line_style(RGBColor(240, 240, 240))
+        .draw()
+        .map_err(draw_error)
+}
+
 /// Wraps a plotters drawing failure as an input error the page can show.
 pub(crate) fn draw_error<E: std::error::Error + Send + Sync>(e: plotters::drawing::DrawingAreaErrorKind<E>) -> Errors {
     Errors::numerical(format!("the chart could not be drawn: {e}"))

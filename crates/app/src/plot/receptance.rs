@@ -4,7 +4,7 @@
 
 use plotters::prelude::*;
 
-use super::{check_size, draw_error, fit_title};
+use super::{check_size, draw_error, fit_title, log_spectrum_mesh};
 use crate::track::ReceptanceReport;
 use wheel_polygon_core::error::{Error, Errors};
 use wheel_polygon_core::track::WheelPosition;
@@ -42,16 +42,7 @@ pub fn receptance_svg(r: &ReceptanceReport, width_px: u32, height_px: u32) -> Re
             .y_label_area_size(62)
             .build_cartesian_2d(f0..f1, (lo..hi).log_scale())
             .map_err(draw_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("Frequency (Hz)")
-            .y_desc("Receptance (m/N)")
-            .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{v:.0e}"))
-            .label_style(("sans-serif", 12))
-            .light_line_style(RGBColor(240, 240, 240))
-            .draw()
-            .map_err(draw_error)?;
+        log_spectrum_mesh(&mut chart, "Receptance (m/N)")?;
         let blue = RGBColor(0, 114, 178);
         chart.draw_series(LineSeries::new(p.iter().map(|x| (x.frequency_hz, x.receptance_m_per_n)), blue.stroke_width(2))).map_err(draw_error)?;
         for k in r.peaks.iter().take(3) {

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use plotters::prelude::*;
 
-use super::{order_axes, svg_with_legend, check_size, draw_error, fit_title, run_priority, series_style, text_box, thin_labels, LabelBox, Legend, Swatch};
+use super::{log_spectrum_mesh, order_axes, svg_with_legend, check_size, draw_error, fit_title, run_priority, series_style, text_box, thin_labels, LabelBox, Legend, Swatch};
 use wheel_polygon_core::error::{Error, Errors};
 use crate::transient::SpectrumLine;
 use wheel_polygon_core::measured::OrderLevel;
@@ -245,16 +245,7 @@ pub fn spectra_svg(lines: &[SpectrumLine], max_frequency_hz: f64, width_px: u32,
             .y_label_area_size(65)
             .build_cartesian_2d(0.0..max_frequency_hz, (bottom..top).log_scale())
             .map_err(draw_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("Frequency (Hz)")
-            .y_desc("Amplitude (µm)")
-            .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{v:.0e}"))
-            .label_style(("sans-serif", 12))
-            .light_line_style(RGBColor(240, 240, 240))
-            .draw()
-            .map_err(draw_error)?;
+        log_spectrum_mesh(&mut chart, "Amplitude (µm)")?;
         for (i, pts) in all.into_iter().enumerate() {
             series_style(i).draw(&mut chart, pts.into_iter().map(|(f, a)| (f, a.max(bottom))), 1)?;
         }
