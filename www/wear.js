@@ -31,6 +31,7 @@ export function initWear(wp, calc) {
     });
     $('wear_engine').disabled = mode !== 'feedback';
     $('wear_step_km').disabled = mode !== 'feedback';
+    $('wear_speed_spread_kmh').disabled = mode !== 'feedback';
   }
 
   const readForm = () => readFields(keys);

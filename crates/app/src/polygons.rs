@@ -83,6 +83,7 @@ pub fn fields(mode: Evolution) -> Vec<Field> {
         Field::number("wear_coefficient", "Wear coefficient K_w", &WEAR_COEFFICIENT, text(d.settings.law.coefficient_kg_per_n_m)),
         Field::number("wear_band_mm", "Wear band width b_w", &BAND_WIDTH_MM, text(d.settings.law.band_width_m * 1e3)),
         Field::number("wear_traction", "Mean traction creepage", &TRACTION_CREEPAGE, text(s.run.traction_creepage)).unit("–"),
+        Field::number("wear_speed_spread_kmh", "Speed spread ±", &super::prediction::SPEED_SPREAD_KMH, text(d.speed_spread_kmh)).hint("feedback; growth also averaged over it; 0: none"),
         Field::number("wear_sweep_from_kmh", "Speed sweep: from", &SPEED_KMH, text(DEFAULT_SWEEP_KMH.0)),
         Field::number("wear_sweep_to_kmh", "Speed sweep: to", &SPEED_KMH, text(DEFAULT_SWEEP_KMH.1)),
         Field::number("wear_sweep_step_kmh", "Speed sweep: step", &SPEED_STEP_KMH, text(DEFAULT_SWEEP_KMH.2)),
@@ -176,6 +177,7 @@ fn form_key(field: &str) -> Option<&'static str> {
         "wear_coefficient" | "coefficient_kg_per_n_m" => "wear_coefficient",
         "band_width_mm" | "band_width_m" => "wear_band_mm",
         "traction_creepage" => "wear_traction",
+        "speed_spread_kmh" => "wear_speed_spread_kmh",
         "sweep_from_kmh" => "wear_sweep_from_kmh",
         "sweep_to_kmh" => "wear_sweep_to_kmh",
         "sweep_step_kmh" => "wear_sweep_step_kmh",
@@ -221,6 +223,7 @@ impl WearForm {
         wear.distance_km = r.optional("wear_distance_km", &DISTANCE_KM);
         if wear.settings.mode == Evolution::Feedback {
             wear.step_km = r.number("wear_step_km", &DISTANCE_KM);
+            wear.speed_spread_kmh = r.number("wear_speed_spread_kmh", &super::prediction::SPEED_SPREAD_KMH);
         }
         wear.settings.initial_roughness_db = r.optional("wear_initial_roughness_db", &ROUGHNESS_DB);
         wear.simulation.run.rail_roughness_db = r.optional("wear_rail_roughness_db", &ROUGHNESS_DB);
@@ -304,6 +307,8 @@ pub struct PolygonRow {
     /// Its growth with every mode's structural damping at the low and high end of the
     /// published range (the report's `damping_range`), dB per 10,000 km.
     pub fastest_growth_db_per_10000km_damping_range: Option<[f64; 2]>,
+    /// Its growth averaged over the speed spread (the report's `speed_spread_kmh`), dB per 10,000 km.
+    pub fastest_growth_db_per_10000km_speed_spread: Option<f64>,
     pub distance_to_alarm_km: Option<f64>,
     /// False when the profile left the linear model (the amplitudes are then not a prediction).
     pub within_model: bool,
@@ -444,11 +449,15 @@ impl Polygons {
                     .max_by(|a, b| a.growth_db_per_10000km.total_cmp(&b.growth_db_per_10000km));
                 let plan = match fastest {
                     Some(o) if o.growth_db_per_10000km > 0.0 => format!(
-                        "Fastest growth: order {} at {} dB per 10,000 km{}{}.",
+                        "Fastest growth: order {} at {} dB per 10,000 km{}{}{}.",
                         o.order,
                         short(o.growth_db_per_10000km),
                         match (o.growth_db_per_10000km_damping_range, r.damping_range) {
                             (Some([lo, hi]), Some([zl, zh])) => format!(" ({} with {} structural damping, {} with {})", short(lo), super::prediction::percent(zl), short(hi), super::prediction::percent(zh)),
+                            _ => String::new(),
+                        },
+                        match (o.growth_db_per_10000km_speed_spread, r.speed_spread_kmh) {
+                            (Some(g), Some(s)) => format!("; {} averaged over ± {} km/h", short(g), text(s)),
                             _ => String::new(),
                         },
                         o.distance_to_alarm_km.map(|d| format!(", {} km from {} dB to the {} dB alarm", short(d), short(o.initial_level_db), short(r.alarm_level_db))).unwrap_or_default()
@@ -472,6 +481,7 @@ impl Polygons {
                     fastest_order: fastest.map(|o| o.order),
                     fastest_growth_db_per_10000km: fastest.map(|o| o.growth_db_per_10000km),
                     fastest_growth_db_per_10000km_damping_range: fastest.and_then(|o| o.growth_db_per_10000km_damping_range),
+                    fastest_growth_db_per_10000km_speed_spread: fastest.and_then(|o| o.growth_db_per_10000km_speed_spread),
                     distance_to_alarm_km: fastest.and_then(|o| o.distance_to_alarm_km),
                     within_model,
                     notes: notes.join(" "),
@@ -663,6 +673,13 @@ mod tests {
         assert_eq!(row.fastest_growth_db_per_10000km_damping_range, og.growth_db_per_10000km_damping_range);
         let [lo, hi] = og.growth_db_per_10000km_damping_range.unwrap();
         assert!(row.notes.contains(&format!("({} with 0.1 % structural damping, {} with 2 %)", short(lo), short(hi))), "{}", row.notes);
+        // And averaged over the form's speed spread (its default ± 2 km/h).
+        assert_eq!(row.fastest_growth_db_per_10000km_speed_spread, og.growth_db_per_10000km_speed_spread);
+        let g = og.growth_db_per_10000km_speed_spread.unwrap();
+        assert!(row.notes.contains(&format!("; {} averaged over ± 2 km/h", short(g))), "{}", row.notes);
+        // A spread the form cannot take is marked on its field.
+        f.insert("wear_speed_spread_kmh".into(), "-1".into());
+        assert_eq!(WearForm::read(&f, 920.0).unwrap_err().0[0].field, "wear_speed_spread_kmh");
     }
 
     #[test]

@@ -46,7 +46,21 @@ pub struct WearInput {
     /// operator's alarm; the default 20 dB = 14.1 µm amplitude is an example,
     /// domain.md: no published alarm level exists).
     pub alarm_level_db: f64,
+    /// Feedback: the train's speed spread about `speed_kmh`, km/h (± this much, every
+    /// speed in between equally often); each growth rate is also given averaged over it.
+    /// 0: none. A stated assumption, not a published figure (docs/defaults.md).
+    pub speed_spread_kmh: f64,
 }
+
+/// The default speed spread, ± km/h: a stated assumption (no published figure for how
+/// closely a high-speed train holds its cruise speed was found; docs/defaults.md).
+pub const DEFAULT_SPEED_SPREAD_KMH: f64 = 2.0;
+/// The speed spread's range, km/h.
+pub const SPEED_SPREAD_KMH: wheel_polygon_core::limits::Limit =
+    wheel_polygon_core::limits::Limit { what: "speed spread", unit: "km/h", min: 0.0, max: 20.0, min_inclusive: true };
+/// Speeds the spread is sampled at (evenly, ends included): 0.1 km/h apart at the
+/// default ±2 km/h, finer than the 0.28 km/h a critical speed's growth band spans.
+pub const SPEED_SPREAD_POINTS: usize = 41;
 
 /// The default alarm level of [`WearInput::alarm_level_db`], dB re 1 µm: an example.
 pub const EXAMPLE_ALARM_DB: f64 = 20.0;
@@ -77,6 +91,7 @@ impl WearInput {
             distance_km: Some(10_000.0),
             step_km: 5000.0,
             alarm_level_db: EXAMPLE_ALARM_DB,
+            speed_spread_kmh: DEFAULT_SPEED_SPREAD_KMH,
         }
     }
 
@@ -137,6 +152,7 @@ impl WearInput {
             }
         }
         wheel_polygon_core::limits::ALARM_DB.check("alarm_level_db", self.alarm_level_db)?;
+        SPEED_SPREAD_KMH.check("speed_spread_kmh", self.speed_spread_kmh)?;
         core.check_engine()?;
         core.check_orders()
     }
@@ -379,6 +395,7 @@ impl WearInput {
             dominant_at_km,
             damping: String::new(),
             damping_range: None,
+            speed_spread_kmh: None,
             orders: first.orders,
             profile_um: first.profile_um,
             wheels,
@@ -427,6 +444,8 @@ fn order_growth(rates_per_m: &[f64], growth: &[GrowthStep], alarm_db: f64) -> Ve
                 distance_to_alarm_km: to_alarm_km(level0, alarm_db, db_per_10000km),
                 growth_db_per_10000km_damping_range: None,
                 distance_to_alarm_km_damping_range: None,
+                growth_db_per_10000km_speed_spread: None,
+                distance_to_alarm_km_speed_spread: None,
                 driving_mode: None,
                 driving_mode_hz: None,
                 driving_share: None,
@@ -467,6 +486,14 @@ pub struct OrderGrowth {
     /// The distance to the alarm at those two growth rates, km.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub distance_to_alarm_km_damping_range: Option<[Option<f64>; 2]>,
+    /// The growth rate averaged over the speed spread (`WearReport::speed_spread_kmh`),
+    /// dB per 10,000 km, by the frequency engine: a train never holds one speed to the
+    /// 0.3 km/h a critical band spans. None in paper mode or without a spread.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub growth_db_per_10000km_speed_spread: Option<f64>,
+    /// The distance to the alarm at that averaged rate, km.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub distance_to_alarm_km_speed_spread: Option<f64>,
     /// The mode that drives the order's growth most (the wheelset's standstill mode
     /// on the track, as named by the modal solver), its frequency, Hz, and its share
     /// of the growth rate; none when the order does not grow.
@@ -541,6 +568,9 @@ pub struct WearReport {
     /// they are (feedback mode).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub damping_range: Option<[f64; 2]>,
+    /// The speed spread the growth rates are also averaged over, ± km/h, when they are.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_spread_kmh: Option<f64>,
     /// The first wheel's orders and profile at the end of the run (past the model when
     /// the loop left it: the growth steps say where).
     pub orders: Vec<OrderLevel>,
@@ -649,6 +679,51 @@ fn with_damping(model: &RotorModel, input: &WearInput, mut r: WearReport, range:
         "growth rates and distances to the alarm are also given with every mode's structural damping at {} and {} (the published range, docs/defaults.md), by the frequency engine",
         percent(lo),
         percent(hi)
+    ));
+    with_speed_spread(model, input, r)
+}
+
+/// The speeds a spread of ±`spread_kmh` about `speed_kmh` is sampled at
+/// ([`SPEED_SPREAD_POINTS`], evenly, ends included), each within the speed's limit.
+pub fn spread_speeds_kmh(speed_kmh: f64, spread_kmh: f64) -> Vec<f64> {
+    let n = SPEED_SPREAD_POINTS;
+    (0..n)
+        .map(|k| (speed_kmh - spread_kmh + 2.0 * spread_kmh * k as f64 / (n - 1) as f64).clamp(wheel_polygon_core::limits::SPEED_KMH.min, wheel_polygon_core::limits::SPEED_KMH.max))
+        .collect()
+}
+
+/// Each order's growth rate averaged over the speed spread (every speed in
+/// ±spread equally often: the trapezoidal mean of the rates at
+/// [`spread_speeds_kmh`]), by the frequency engine over one step. Growth per distance
+/// adds up over the speeds a wheel runs at, so the mean of the rates is the rate.
+fn with_speed_spread(model: &RotorModel, input: &WearInput, mut r: WearReport) -> Result<WearReport, Errors> {
+    if input.speed_spread_kmh <= 0.0 || input.settings.mode != Evolution::Feedback || r.order_growth.is_empty() {
+        return Ok(r);
+    }
+    let speeds = spread_speeds_kmh(input.simulation.speed_kmh, input.speed_spread_kmh);
+    let n = speeds.len();
+    let mut mean = vec![0.0; r.order_growth.len()];
+    for (k, &v) in speeds.iter().enumerate() {
+        let at = WearInput { simulation: SimulationInput { speed_kmh: v, ..input.simulation.clone() }, ..input.clone() };
+        let mut core = at.to_core();
+        core.settings.engine = Engine::Frequency;
+        core.distance_m = Some(core.step_m);
+        let rates = wear::predict_with_progress(model, &core, &mut |_| true)?.growth_rates_per_m;
+        let w = if k == 0 || k == n - 1 { 0.5 } else { 1.0 } / (n - 1) as f64;
+        for (m, g) in mean.iter_mut().zip(&rates) {
+            *m += w * g;
+        }
+    }
+    for (o, g) in r.order_growth.iter_mut().zip(&mean) {
+        let db = g * 1e7 * DB_PER_NEPER;
+        o.growth_db_per_10000km_speed_spread = Some(db);
+        o.distance_to_alarm_km_speed_spread = to_alarm_km(o.initial_level_db, r.alarm_level_db, db);
+    }
+    r.speed_spread_kmh = Some(input.speed_spread_kmh);
+    r.notes.push(format!(
+        "growth rates and distances to the alarm are also given averaged over {} ± {} km/h (every speed between equally often; a stated spread, not a published one), by the frequency engine",
+        crate::fields::text(input.simulation.speed_kmh),
+        crate::fields::text(input.speed_spread_kmh)
     ));
     Ok(r)
 }
@@ -766,10 +841,10 @@ mod tests {
     fn the_json_is_in_the_units_people_type() {
         let j = serde_json::to_value(WearInput::feedback()).unwrap();
         let keys: Vec<&str> = j.as_object().unwrap().keys().map(String::as_str).collect();
-        for k in ["mode", "engine", "law", "simulation", "bins", "distance_km", "revolutions", "step_km", "settle_revolutions", "initial_roughness_db", "max_order", "dominant_min_order", "alarm_level_db", "modes_in_loop"] {
+        for k in ["mode", "engine", "law", "simulation", "bins", "distance_km", "revolutions", "step_km", "settle_revolutions", "initial_roughness_db", "max_order", "dominant_min_order", "alarm_level_db", "modes_in_loop", "speed_spread_kmh"] {
             assert!(keys.contains(&k), "{k} missing from {keys:?}");
         }
-        assert_eq!(keys.len(), 14);
+        assert_eq!(keys.len(), 15);
         assert_eq!((j["distance_km"].as_f64(), j["step_km"].as_f64()), (Some(50_000.0), Some(5000.0)));
         assert_eq!((j["simulation"]["speed_kmh"].as_f64(), j["simulation"]["diameter_mm"].as_f64()), (Some(300.0), Some(920.0)));
         assert_eq!(serde_json::from_value::<WearInput>(j).unwrap(), WearInput::feedback());

@@ -330,3 +330,41 @@ impl ReceptanceReport {
         s
     }
 }
+
+#[cfg(test)]
+mod receptance_tests {
+    use super::*;
+
+    #[test]
+    fn the_report_lists_the_local_maxima_largest_first_and_its_csv_holds_every_point() {
+        // Undamped pads take a run's damping (and say so); a damped track is taken as it is.
+        let r = receptance(&TrackModel::default(), WheelPosition::MidSpan, "20:3000:300", "f").unwrap();
+        assert_eq!(r.pad_damping_n_s_m, RUN_FASTENER_DAMPING_N_S_M);
+        assert!(r.note.contains("undamped"));
+        let damped = receptance(&TrackModel::for_runs(), WheelPosition::MidSpan, "20:3000:300", "f").unwrap();
+        assert_eq!((damped.note.as_str(), damped.points.clone()), ("", r.points.clone()));
+        // Every listed peak is a point larger than both its neighbours, largest first, and
+        // no other point is (at most five listed).
+        let p = &r.points;
+        let maxima: Vec<usize> = (1..p.len() - 1).filter(|&i| p[i].receptance_m_per_n > p[i - 1].receptance_m_per_n && p[i].receptance_m_per_n >= p[i + 1].receptance_m_per_n).collect();
+        assert!(!maxima.is_empty() && maxima.len() <= 5, "{maxima:?}");
+        assert_eq!(r.peaks.len(), maxima.len());
+        for k in &r.peaks {
+            let i = p.iter().position(|x| x.frequency_hz == k.frequency_hz).unwrap();
+            assert!(maxima.contains(&i) && p[i].receptance_m_per_n == k.receptance_m_per_n, "{k:?}");
+        }
+        assert!(r.peaks.windows(2).all(|w| w[0].receptance_m_per_n >= w[1].receptance_m_per_n));
+        // The pinned–pinned resonance is the largest (docs/track.md: 1,061.5 Hz on a fine grid).
+        assert!((1040.0..1080.0).contains(&r.peaks[0].frequency_hz), "{:?}", r.peaks[0]);
+        // The first and last points are never peaks, even when they are the largest.
+        let falling = receptance(&TrackModel::default(), WheelPosition::MidSpan, "20:500:20", "f").unwrap();
+        assert!(falling.peaks.is_empty(), "{:?}", falling.peaks);
+        let csv = r.to_csv();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], "frequency_hz,receptance_m_per_n,phase_rad");
+        assert_eq!(lines.len(), p.len() + 1);
+        let cells: Vec<f64> = lines[1].split(',').map(|c| c.parse().unwrap()).collect();
+        assert_eq!(cells, vec![p[0].frequency_hz, cells[1], p[0].phase_rad]);
+        assert!((cells[1] - p[0].receptance_m_per_n).abs() < 1e-6 * p[0].receptance_m_per_n);
+    }
+}

@@ -11,7 +11,7 @@ use wheel_polygon_core::limits::number_text;
 use wheel_polygon_core::rotor::RotorModel;
 use wheel_polygon_core::wear::{Engine, Evolution};
 
-pub use crate::prediction::{describe_law, predict, predict_with_progress, GrowthStep, WearInput, WearReport};
+pub use crate::prediction::{describe_law, predict, predict_with_progress, GrowthStep, WearInput, WearReport, DEFAULT_SPEED_SPREAD_KMH, SPEED_SPREAD_KMH};
 
 fn bad(field: &str, msg: impl Into<String>) -> Errors {
     Error::new(field, msg).into()

@@ -166,6 +166,9 @@ pub struct WearOptions {
     #[arg(long, value_name = "DB", allow_hyphen_values = true,
           help = with_default(&format!("Feedback mode: the alarm level each order's growth is timed to (distance_to_alarm_km), dB re 1 µm ({}); the default is an example, set the operator's own", ALARM_DB.help_range()), by_mode(|w| w.alarm_level_db)))]
     alarm_db: Option<String>,
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true,
+          help = with_default(&format!("Feedback mode: each growth rate is also averaged over the speed ± this spread, km/h ({}; 0: none); a stated assumption, set the line's own", wheel_polygon_app::wear::SPEED_SPREAD_KMH.help_range()), by_mode(|w| w.speed_spread_kmh)))]
+    speed_spread_kmh: Option<String>,
     #[arg(long, value_name = "NAMES", allow_hyphen_values = true,
           help = "Feedback mode, frequency engine: only these modes' motion wears the wheel, names separated by commas as the report's driving_mode gives them (e.g. 'vertical bending 3,longitudinal bending 3') [default: every mode]")]
     modes_in_loop: Option<String>,
@@ -231,6 +234,9 @@ impl WearOptions {
             if w.settings.modes_in_loop.is_empty() {
                 return Err(Failure::new("--modes-in-loop: give mode names separated by commas, like 'vertical bending 3,longitudinal bending 3'"));
             }
+        }
+        if let Some(s) = self.speed_spread_kmh.as_deref() {
+            w.speed_spread_kmh = wheel_polygon_app::wear::SPEED_SPREAD_KMH.parse("speed-spread-kmh", s)?;
         }
         if let Some(l) = self.alarm_db.as_deref() {
             w.alarm_level_db = wheel_polygon_core::limits::ALARM_DB.parse("alarm-db", l)?;

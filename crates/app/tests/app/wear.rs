@@ -390,3 +390,44 @@ fn growth_rates_come_with_the_damping_range_and_the_report_names_its_damping() {
     let p = predict(&model(), &WearInput::paper().with(|r| { r.revolutions = 2; r.settle_revolutions = 1; })).unwrap();
     assert!(p.damping_range.is_none() && p.damping.contains("structural damping"));
 }
+
+#[test]
+fn growth_over_a_speed_spread_is_the_mean_of_the_growth_at_each_speed() {
+    // Issue 25 item 6. Feedback, frequency engine, 920 mm, at the critical speed of
+    // order 23: the rate averaged over ±2 km/h (41 speeds, trapezoidal) against a second,
+    // finer average made here from 61 separate predictions without a spread (the public
+    // API, one speed each): equal within 0.5 % (achieved: 4.107 against 4.107 dB, 1e-4). Order 23's band is far
+    // narrower than the spread, so its mean is far below its peak, and nearly the same
+    // with the spread's centre 0.5 km/h away (the band stays inside it).
+    let f1 = mode_frequency(&model(), "vertical bending 3").unwrap();
+    let v23 = critical_kmh(0.92, f1, 23);
+    let at = |v: f64, spread: f64| WearInput { distance_km: Some(5_000.0), speed_spread_kmh: spread, simulation: SimulationInput { speed_kmh: v, ..WearInput::feedback().simulation }, ..WearInput::feedback().with(|r| r.engine = Engine::Frequency) };
+    let r = predict(&model(), &at(v23, 2.0)).unwrap();
+    assert_eq!(r.speed_spread_kmh, Some(2.0));
+    assert!(r.notes.iter().any(|n| n.contains("± 2 km/h")), "{:?}", r.notes);
+    let spread23 = r.order_growth[22].growth_db_per_10000km_speed_spread.unwrap();
+    let n = 61;
+    let fine: f64 = (0..n)
+        .map(|k| {
+            let v = v23 - 2.0 + 4.0 * k as f64 / (n - 1) as f64;
+            let g = predict(&model(), &at(v, 0.0)).unwrap().order_growth[22].growth_db_per_10000km;
+            g * if k == 0 || k == n - 1 { 0.5 } else { 1.0 } / (n - 1) as f64
+        })
+        .sum();
+    let peak = r.order_growth[22].growth_db_per_10000km;
+    eprintln!("order 23 at {v23:.2} km/h: {peak:.2} dB per 10,000 km at the speed, {spread23:.3} over ±2 km/h (41 speeds), {fine:.3} (61 speeds): {:+.2} %", 100.0 * (spread23 - fine) / fine);
+    assert!((spread23 - fine).abs() < 0.005 * fine.abs(), "{spread23} against {fine}");
+    assert!(spread23 < 0.2 * peak && spread23 > 0.0, "{spread23} of {peak}");
+    let shifted = predict(&model(), &at(v23 + 0.5, 2.0)).unwrap().order_growth[22].growth_db_per_10000km_speed_spread.unwrap();
+    assert!((shifted - spread23).abs() < 0.05 * spread23, "{shifted} against {spread23}");
+    // The distance to the alarm follows the averaged rate.
+    let o = &r.order_growth[22];
+    let want = (r.alarm_level_db - o.initial_level_db) / spread23 * 10_000.0;
+    assert!((o.distance_to_alarm_km_speed_spread.unwrap() - want).abs() < 1e-6 * want, "{:?} against {want}", o.distance_to_alarm_km_speed_spread);
+    // No spread, or paper mode: no averaged rates; a spread out of range is refused by name.
+    let none = predict(&model(), &at(v23, 0.0)).unwrap();
+    assert!(none.speed_spread_kmh.is_none() && none.order_growth.iter().all(|o| o.growth_db_per_10000km_speed_spread.is_none()));
+    let e = predict(&model(), &at(v23, 25.0)).unwrap_err();
+    assert_eq!(e.0[0].field, "speed_spread_kmh");
+    assert!(e.0[0].message.contains("between 0 and 20 km/h"), "{}", e.0[0].message);
+}

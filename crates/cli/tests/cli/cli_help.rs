@@ -22,6 +22,7 @@ const WEAR_OPTIONS: &[&str] = &[
     "--max-order",
     "--rail-roughness-db",
     "--contact",
+    "--speed-spread-kmh",
 ];
 
 /// Each command with the options (and positional file) its help must describe.
