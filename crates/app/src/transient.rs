@@ -343,7 +343,7 @@ fn report_planned(model: &RotorModel, input: &SimulationInput, plan: &RunPlan, b
     input.check()?;
     input.check_planned(plan, budget)?;
     let r = wheel_rail::simulate_with_progress(model, &input.to_core(), progress)?;
-    report_of(model, input, r, None)
+    report_of(model, input, r, None, None)
 }
 
 /// The flexible track's run (kept apart from [`report_planned`], so that a build without
@@ -362,11 +362,49 @@ fn report_planned_on(model: &RotorModel, input: &SimulationInput, plan: &RunPlan
         sleeper_passing_force_n: amplitude_at_hz(&r.normal_force_n[0], r.time_step_s, fs),
         sleeper_passing_2x_force_n: amplitude_at_hz(&r.normal_force_n[0], r.time_step_s, 2.0 * fs),
     };
-    report_of(model, input, r, Some(flexible))
+    // The mode the fit is compared with: with a contact spring of the track file's own
+    // (a Hertz contact, say), the wheelset's constant-frequency mode on that contact, one
+    // wheelset on this track, rolling at the run's speed (coupled modes); with the model's own
+    // spring it is the wheelset's on-track mode, which the coupled solve reproduces.
+    let reference = match track.contact_vertical_stiffness_n_m {
+        None => None,
+        Some(_) => Some(coupled_reference(model, input, track)?),
+    };
+    report_of(model, input, r, Some(flexible), reference)
+}
+
+/// The constant-frequency mode of one wheelset on `track` (its contact spring) rolling at
+/// the run's speed: the coupled mode with the largest share of its energy in a wheelset
+/// part that is [`CONSTANT_FREQUENCY_MODE`] (the part's mode read back as a key).
+fn coupled_reference(model: &RotorModel, input: &SimulationInput, track: &wheel_polygon_core::track::TrackModel) -> Result<ReferenceMode, Errors> {
+    let one = wheel_polygon_core::track::TrackModel { wheelsets: 1, ..track.clone() };
+    let request = crate::track::CoupledModesInput { speed_kmh: Some(input.speed_kmh), diameter_mm: input.diameter_mm, count: 12, ..crate::track::CoupledModesInput::default() };
+    let report = crate::track::coupled_modes(model, &one, &request)?;
+    let share = |m: &crate::track::CoupledModeRow| {
+        m.parts.iter().filter(|p| wheel_polygon_core::rotor::modal::ModeKey::parse(&p.mode) == Some(CONSTANT_FREQUENCY_MODE)).map(|p| p.energy_fraction).fold(0.0, f64::max)
+    };
+    report
+        .modes
+        .iter()
+        .filter(|m| share(m) > 0.0)
+        .max_by(|a, b| share(a).total_cmp(&share(b)))
+        .map(|m| ReferenceMode {
+            damped_frequency_hz: m.damped_frequency_hz,
+            damping_ratio: m.damping_ratio,
+            what: format!("{CONSTANT_FREQUENCY_MODE} of the wheelset on the flexible track through the track file's contact"),
+        })
+        .ok_or_else(|| Errors::numerical(format!("no coupled mode of the wheelset on this track is named {CONSTANT_FREQUENCY_MODE}: the constant frequency has no mode to be compared with")))
+}
+
+/// The mode a run's constant frequency is fitted about and compared with.
+struct ReferenceMode {
+    damped_frequency_hz: f64,
+    damping_ratio: f64,
+    what: String,
 }
 
 /// The report of a finished run: its named peaks, the constant frequency's fit, the CSV.
-fn report_of(model: &RotorModel, input: &SimulationInput, r: wheel_rail::SimulationResult, flexible_track: Option<FlexibleTrackRun>) -> Result<TransientReport, Errors> {
+fn report_of(model: &RotorModel, input: &SimulationInput, r: wheel_rail::SimulationResult, flexible_track: Option<FlexibleTrackRun>, reference: Option<ReferenceMode>) -> Result<TransientReport, Errors> {
     let s = wheel_polygon_core::spectrum::amplitude_spectrum(&r.vertical_m[0], r.time_step_s)?;
     let f2 = r.rotation_frequency_hz;
     let mut peaks = Vec::new();
@@ -374,16 +412,19 @@ fn report_of(model: &RotorModel, input: &SimulationInput, r: wheel_rail::Simulat
         peaks.push(NamedPeak { frequency_hz: p.frequency_hz, amplitude_m: p.amplitude, kind: PeakKind::Rotation, name: "rotation frequency f2".into() });
     }
     // The constant-frequency mode of the wheelset on its track at this speed and creep law.
-    let mode = crate::wheelset::Wheelset::new(model.clone())
-        .and_then(|w| w.modes_on_track_with(input.speed_kmh, input.diameter_mm, &input.run.creep, 12, false, true))
-        .ok()
-        .and_then(|r| r.modes.into_iter().find(|m| m.constant_frequency))
-        .map(|m| m.mode);
+    let mode = match reference {
+        Some(m) => Some(m),
+        None => crate::wheelset::Wheelset::new(model.clone())
+            .and_then(|w| w.modes_on_track_with(input.speed_kmh, input.diameter_mm, &input.run.creep, 12, false, true))
+            .ok()
+            .and_then(|r| r.modes.into_iter().find(|m| m.constant_frequency))
+            .map(|m| ReferenceMode { damped_frequency_hz: m.mode.damped_frequency_hz, damping_ratio: m.mode.damping_ratio, what: format!("{CONSTANT_FREQUENCY_MODE} on the track") }),
+    };
     let mut constant_frequency = None;
     let (lo, hi, kind, name) = match &mode {
         Some(m) => {
             let f = m.damped_frequency_hz;
-            (0.9 * f, 1.1 * f, PeakKind::ConstantFrequency, format!("constant frequency ({CONSTANT_FREQUENCY_MODE} on the track, {f:.2} Hz; fitted to the response)"))
+            (0.9 * f, 1.1 * f, PeakKind::ConstantFrequency, format!("constant frequency ({}, {f:.2} Hz; fitted to the response)", m.what))
         }
         None => (5.0 * f2, 0.45 / r.time_step_s, PeakKind::HighFrequency, "largest high-frequency peak".to_string()),
     };

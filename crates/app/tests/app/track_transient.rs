@@ -120,3 +120,36 @@ fn a_run_on_undamped_pads_is_refused_naming_the_field() {
     let e = wheel_rail::simulate_on_track_with_progress(&model, &input(0.01, 2e-5), &damped(), 1, &mut |_| {}).unwrap_err();
     assert_eq!(e.0[0].field, "ring_spans");
 }
+
+#[test]
+fn with_the_track_file_s_own_contact_the_fit_is_compared_with_that_contact_s_mode() {
+    // Issue 25 item 5 (a bug): with a Hertz contact (1.3e9 N/m) in the track file, the
+    // `transient --track` report compared its fit with the wheelset's mode on its own
+    // 20 MN/m spring (581.24 Hz, ζ 0.083 %). It now takes the constant-frequency mode of one
+    // wheelset on that track through that contact, rolling at the run's speed (the coupled
+    // modes: 586.26 Hz, ζ 2.17 %). The fit (584.24 Hz, ζ 2.44 %) lies within 0.5 % of it in
+    // frequency and 25 % in damping; against the old reference its damping was 33 times
+    // off. With the model's own spring the reference is the wheelset's on-track mode.
+    use wheel_polygon_app::track::{coupled_modes, CoupledModesInput};
+    use wheel_polygon_app::transient::{transient_report_on_track, SimulationInput as Run};
+    let model = WheelsetParameters::default().model();
+    let mut hertz = damped();
+    hertz.contact_vertical_stiffness_n_m = Some(1.3e9);
+    let run = Run::transient_run();
+    let r = transient_report_on_track(&model, &run, &hertz, &mut |_| {}).unwrap();
+    let c = r.constant_frequency.unwrap();
+    let one = TrackModel { wheelsets: 1, ..hertz.clone() };
+    let coupled = coupled_modes(&model, &one, &CoupledModesInput { speed_kmh: Some(300.0), count: 12, ..CoupledModesInput::default() }).unwrap();
+    let m = coupled.modes.iter().find(|m| (m.damped_frequency_hz - c.on_track_mode_hz).abs() < 1e-9).expect("the reference is a coupled mode");
+    assert!(m.label.contains("wheelset vertical bending 3"), "{}", m.label);
+    assert!((m.damping_ratio - c.on_track_damping_ratio).abs() < 1e-12);
+    assert!(c.on_track_mode_hz > 584.0 && c.on_track_damping_ratio > 0.01, "{c:?}");
+    let (fit, zeta) = (c.response_fit_hz.unwrap(), c.response_fit_damping_ratio.unwrap());
+    eprintln!("Hertz contact: reference {:.2} Hz ζ {:.2} %, fit {fit:.2} Hz ζ {:.2} %", c.on_track_mode_hz, 100.0 * c.on_track_damping_ratio, 100.0 * zeta);
+    assert!((fit - c.on_track_mode_hz).abs() < 0.005 * c.on_track_mode_hz, "{fit} against {}", c.on_track_mode_hz);
+    assert!((zeta - c.on_track_damping_ratio).abs() < 0.25 * c.on_track_damping_ratio, "{zeta} against {}", c.on_track_damping_ratio);
+    assert!(r.peaks.iter().any(|p| p.name.contains("through the track file's contact")), "{:?}", r.peaks.iter().map(|p| &p.name).collect::<Vec<_>>());
+    // The model's own spring: the wheelset's on-track mode, as before.
+    let own = transient_report_on_track(&model, &Run { run: RunSettings { duration_s: 0.2, ..run.run.clone() }, ..run.clone() }, &damped(), &mut |_| {}).unwrap();
+    assert!((own.constant_frequency.unwrap().on_track_mode_hz - 581.2389).abs() < 1e-3);
+}
