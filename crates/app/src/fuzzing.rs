@@ -141,12 +141,10 @@ fn default_model() -> &'static RotorModel {
 /// speed, diameter and revolutions), or None where the input is rejected anyway.
 fn wear_steps(input: &WearInput) -> Option<f64> {
     let s = &input.simulation;
-    let v = s.speed_kmh / 3.6;
-    let r = 0.5e-3 * s.diameter_mm;
-    if !(v.is_finite() && v > 0.0 && r.is_finite() && r > 0.0 && s.run.time_step_s > 0.0) {
+    if !(s.speed_kmh.is_finite() && s.speed_kmh > 0.0 && s.diameter_mm.is_finite() && s.diameter_mm > 0.0 && s.run.time_step_s > 0.0) {
         return None;
     }
-    let per_rev = (2.0 * std::f64::consts::PI * r / v / s.run.time_step_s).round().max(1.0);
+    let per_rev = input.steps_per_revolution();
     let revs = match input.settings.mode {
         Evolution::Paper => (input.settings.settle_revolutions + input.settings.revolutions) as f64,
         // The frequency engine takes no time steps; its distance steps are cheap
