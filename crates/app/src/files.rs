@@ -251,3 +251,97 @@ mod tests {
         assert!((10..=25).contains(&cal.steps), "{} steps", cal.steps);
     }
 }
+
+/// What the constant frequency is calibrated to (issue 25, item 5): the paper gives two
+/// values for its wheelset, and a depot has its own.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum F1Target {
+    /// The paper's beam-model value for the third vertical bending mode, 581.6 Hz at
+    /// standstill (section 3; the default wheelset is calibrated to it).
+    PaperModal,
+    /// The paper's transient value, 579.56 Hz, the wheelset rolling on its track at
+    /// 300 km/h (section 4): its Figure 7 speeds (262.2 and 335.0 km/h for 23 and 18
+    /// lobes on 920 mm wheels) follow from it.
+    PaperTransient,
+    /// A measured value: at standstill (a hammer test) or rolling on the track at a speed
+    /// (from service data), km/h, on wheels of the default diameter.
+    Measured { frequency_hz: f64, on_track_kmh: Option<f64> },
+}
+
+/// The paper's beam-model constant frequency, Hz (standstill).
+pub const PAPER_MODAL_HZ: f64 = 581.6;
+/// The paper's transient constant frequency, Hz (rolling at [`PAPER_TRANSIENT_KMH`]).
+pub const PAPER_TRANSIENT_HZ: f64 = 579.56;
+/// The speed of the paper's transient analysis, km/h.
+pub const PAPER_TRANSIENT_KMH: f64 = 300.0;
+
+impl F1Target {
+    /// The frequency and where it holds: None at standstill, or the speed on the track.
+    pub fn frequency_hz(&self) -> (f64, Option<f64>) {
+        match *self {
+            F1Target::PaperModal => (PAPER_MODAL_HZ, None),
+            F1Target::PaperTransient => (PAPER_TRANSIENT_HZ, Some(PAPER_TRANSIENT_KMH)),
+            F1Target::Measured { frequency_hz, on_track_kmh } => (frequency_hz, on_track_kmh),
+        }
+    }
+
+    /// In words, for reports.
+    pub fn words(&self) -> String {
+        match *self {
+            F1Target::PaperModal => format!("the paper's beam-model value, {PAPER_MODAL_HZ} Hz at standstill"),
+            F1Target::PaperTransient => format!("the paper's transient value, {PAPER_TRANSIENT_HZ} Hz rolling on the track at {PAPER_TRANSIENT_KMH} km/h (its Figure 7 speeds follow it)"),
+            F1Target::Measured { frequency_hz, on_track_kmh: None } => format!("a measured value, {} Hz at standstill", crate::fields::text(frequency_hz)),
+            F1Target::Measured { frequency_hz, on_track_kmh: Some(v) } => format!("a measured value, {} Hz rolling on the track at {} km/h", crate::fields::text(frequency_hz), crate::fields::text(v)),
+        }
+    }
+}
+
+/// A calibration to a named target: the tuned model, and the mode's frequency where the
+/// target holds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TargetCalibration {
+    #[serde(flatten)]
+    pub calibration: Calibration,
+    /// The target in words.
+    pub target: String,
+    /// The mode's frequency where the target holds, Hz: at standstill, or (a target on
+    /// the track) its damped frequency rolling at that speed on 920 mm wheels with the
+    /// paper's creep law.
+    pub frequency_at_target_hz: f64,
+}
+
+/// The constant-frequency mode's damped frequency on the track at `speed_kmh`, Hz.
+fn on_track_hz(model: &RotorModel, speed_kmh: f64) -> Result<f64, Errors> {
+    let w = crate::wheelset::Wheelset::new(model.clone())?;
+    let r = w.modes_on_track_with(speed_kmh, crate::track::DEFAULT_DIAMETER_MM, &crate::wheelset::track_creep_law(), 12, false, true)?;
+    r.modes
+        .iter()
+        .find(|m| m.constant_frequency)
+        .map(|m| m.mode.damped_frequency_hz)
+        .ok_or_else(|| Errors::numerical("the model has no constant-frequency mode on the track to calibrate"))
+}
+
+/// Tunes `pointers` (in LOW…HIGH) so the constant-frequency mode meets `target`. A target
+/// on the track is met by tuning the standstill frequency and correcting it by the
+/// track's shift (the creep damper and the gyroscopic split move the mode by a fraction
+/// of a hertz) until the rolling mode is within 1e-3 Hz (a few rounds).
+pub fn calibrate_to(model: &RotorModel, pointers: &[String], target: F1Target, low: f64, high: f64) -> Result<TargetCalibration, Errors> {
+    let label = crate::wheelset::CONSTANT_FREQUENCY_MODE.to_string();
+    let (f, at) = target.frequency_hz();
+    let Some(speed) = at else {
+        let calibration = calibrate(model, pointers, &label, f, low, high)?;
+        let frequency_at_target_hz = calibration.frequency_hz;
+        return Ok(TargetCalibration { calibration, target: target.words(), frequency_at_target_hz });
+    };
+    wheel_polygon_core::limits::SPEED_KMH.check("on_track_kmh", speed)?;
+    let mut standstill = f;
+    for _ in 0..6 {
+        let calibration = calibrate(model, pointers, &label, standstill, low, high)?;
+        let rolling = on_track_hz(&calibration.model, speed)?;
+        if (rolling - f).abs() < 1e-3 {
+            return Ok(TargetCalibration { calibration, target: target.words(), frequency_at_target_hz: rolling });
+        }
+        standstill += f - rolling;
+    }
+    Err(Errors::numerical(format!("the mode on the track did not settle within 1e-3 Hz of {f} Hz in 6 rounds")))
+}

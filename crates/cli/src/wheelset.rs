@@ -159,9 +159,15 @@ pub struct Calibrate {
     #[arg(long, value_name = "LABEL", allow_hyphen_values = true,
           help = with_default("The mode tuned, by its label (as `modes` names it)", format!("'{DEFAULT_CALIBRATION_MODE}'")))]
     mode: Option<String>,
-    /// The measured frequency the mode should have at standstill, Hz (above 0, at most 5000) [required]
+    /// The measured frequency the mode should have at standstill (or rolling, with --on-track-kmh), Hz (above 0, at most 5000); or give --target
     #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     target_hz: Option<String>,
+    /// The constant frequency's named target instead of --target-hz: paper-modal (581.6 Hz at standstill, the paper's beam model) or paper-transient (579.56 Hz rolling at 300 km/h, which the paper's Figure 7 speeds follow); tunes the constant-frequency mode
+    #[arg(long, value_name = "paper-modal|paper-transient", allow_hyphen_values = true)]
+    target: Option<String>,
+    /// With --target-hz: the frequency is the mode's rolling on the track at this speed, km/h (920 mm wheels, the paper's creep law), as service measurements give it
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
+    on_track_kmh: Option<String>,
 }
 
 impl Calibrate {
@@ -181,8 +187,28 @@ impl Calibrate {
             .split_once(':')
             .and_then(|(a, b)| Some((wheel_polygon_core::limits::parse_number(a)?, wheel_polygon_core::limits::parse_number(b)?)))
             .ok_or_else(|| Failure(format!("--range must be LOW:HIGH, got '{range}'")))?;
-        let label = self.mode.as_deref().unwrap_or(DEFAULT_CALIBRATION_MODE);
+        use wheel_polygon_app::files::{calibrate_to, F1Target};
+        let on_track = self.on_track_kmh.as_deref().map(|t| wheel_polygon_core::limits::SPEED_KMH.parse("on-track-kmh", t)).transpose()?;
+        let named = match self.target.as_deref() {
+            None => None,
+            Some("paper-modal") => Some(F1Target::PaperModal),
+            Some("paper-transient") => Some(F1Target::PaperTransient),
+            Some(other) => return Err(Failure(format!("--target must be 'paper-modal' or 'paper-transient' (or give --target-hz), got '{}'", wheel_polygon_core::limits::clip(other)))),
+        };
+        if named.is_some() && (self.target_hz.is_some() || on_track.is_some() || self.mode.is_some()) {
+            return Err(Failure::new("--target names the constant frequency and where it holds: leave out --target-hz, --on-track-kmh and --mode"));
+        }
+        if let Some(t) = named {
+            return emit(&calibrate_to(&model, &pointers, t, lo, hi)?);
+        }
         let target = required("calibrate", "target-hz", &FREQUENCY_HZ, self.target_hz.as_deref())?;
+        if let Some(v) = on_track {
+            if self.mode.is_some() {
+                return Err(Failure::new("--on-track-kmh tunes the constant-frequency mode: leave out --mode"));
+            }
+            return emit(&calibrate_to(&model, &pointers, F1Target::Measured { frequency_hz: target, on_track_kmh: Some(v) }, lo, hi)?);
+        }
+        let label = self.mode.as_deref().unwrap_or(DEFAULT_CALIBRATION_MODE);
         emit(&wheel_polygon_app::files::calibrate(&model, &pointers, label, target, lo, hi)?)
     }
 }

@@ -431,3 +431,36 @@ fn growth_over_a_speed_spread_is_the_mean_of_the_growth_at_each_speed() {
     assert_eq!(e.0[0].field, "speed_spread_kmh");
     assert!(e.0[0].message.contains("between 0 and 20 km/h"), "{}", e.0[0].message);
 }
+
+#[test]
+fn calibrated_to_the_paper_s_transient_f1_the_feedback_mode_gives_figure_7_s_lobes_at_its_speeds() {
+    // Issue 25 item 5. The paper's Figure 7 speeds, 262.2 and 335.0 km/h for 23 and 18
+    // lobes on 920 mm wheels, follow its transient value 579.56 Hz (π D f1 / N), not its
+    // beam-model 581.6 Hz. Calibrated to the transient value (the wheel-seat sections'
+    // diameter tuned so the mode rolling at 300 km/h is 579.56 Hz, to 1e-3 Hz), the
+    // feedback mode (frequency engine, 5,000 km) grows 23 and 18 lobes fastest there; the
+    // default wheelset (581.6 Hz at standstill, 581.24 Hz rolling) grows other orders at
+    // those speeds. Achieved: printed.
+    use wheel_polygon_app::files::{calibrate_to, F1Target, PAPER_TRANSIENT_HZ};
+    use wheel_polygon_core::rotor::wheelset::HUB_OUTER_DIAMETER_M;
+    let m = model();
+    let hubs: Vec<String> = m.shaft.iter().enumerate().filter(|(_, s)| s.outer_diameter_m == HUB_OUTER_DIAMETER_M).map(|(i, _)| format!("/shaft/{i}/outer_diameter_m")).collect();
+    assert_eq!(hubs.len(), 4, "{hubs:?}");
+    let cal = calibrate_to(&m, &hubs, F1Target::PaperTransient, 0.25, 0.32).unwrap();
+    assert!((cal.frequency_at_target_hz - PAPER_TRANSIENT_HZ).abs() < 1e-3, "{}", cal.frequency_at_target_hz);
+    assert!(cal.target.contains("579.56 Hz rolling on the track at 300 km/h"), "{}", cal.target);
+    let run = |model: &RotorModel, v: f64| {
+        let w = WearInput { distance_km: Some(5_000.0), speed_spread_kmh: 0.0, simulation: SimulationInput { speed_kmh: v, ..WearInput::feedback().simulation }, ..WearInput::feedback().with(|r| r.engine = Engine::Frequency) };
+        let r = predict(model, &w).unwrap();
+        let fastest = r.order_growth.iter().filter(|o| o.order >= 10).max_by(|a, b| a.growth_db_per_10000km.total_cmp(&b.growth_db_per_10000km)).unwrap().order;
+        (r.dominant_order, fastest)
+    };
+    let (t23, t18) = (run(&cal.calibration.model, 262.2), run(&cal.calibration.model, 335.0));
+    let (d23, d18) = (run(&m, 262.2), run(&m, 335.0));
+    eprintln!("hub {:.2} mm, standstill {:.2} Hz, rolling {:.3} Hz: at 262.2 / 335.0 km/h dominant {t23:?} / {t18:?}; the default wheelset {d23:?} / {d18:?}", 1e3 * cal.calibration.value, cal.calibration.frequency_hz, cal.frequency_at_target_hz);
+    assert_eq!((t23, t18), ((23, 23), (18, 18)));
+    assert!(d23.1 != 23 && d18.1 != 18, "{d23:?} {d18:?}");
+    // The paper's modal target is the default wheelset's own calibration.
+    let modal = calibrate_to(&m, &hubs, F1Target::PaperModal, 0.25, 0.32).unwrap();
+    assert!((modal.calibration.value - HUB_OUTER_DIAMETER_M).abs() < 2e-4, "{}", modal.calibration.value);
+}

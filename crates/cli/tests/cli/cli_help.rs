@@ -40,7 +40,7 @@ fn commands() -> Vec<(&'static str, Vec<&'static str>)> {
         ("default-model", vec![]),
         ("modes", vec!["MODEL.json", "--speed-rpm", "--speed-kmh", "--diameter-mm", "--count", "--shapes"]),
         ("campbell", vec!["MODEL.json", "--speeds-rpm", "--speeds-kmh", "--diameter-mm", "--count"]),
-        ("calibrate", vec!["MODEL.json", "--parameter", "--range", "--mode", "--target-hz"]),
+        ("calibrate", vec!["MODEL.json", "--parameter", "--range", "--mode", "--target-hz", "--target", "--on-track-kmh"]),
         ("spectrum", vec!["PROFILE.csv", "--max-order", "--diameter-mm", "--alarms"]),
         ("fleet", vec!["FLEET.csv", "--frequency-hz"]),
         ("track-receptance", vec!["TRACK.json", "--position", "--frequencies-hz", "--csv"]),

@@ -96,6 +96,36 @@ fn calibrate_to_a_measured_frequency() {
 }
 
 #[test]
+fn calibrate_to_a_named_or_a_rolling_target() {
+    // Issue 25 item 5: the paper's transient f1 (579.56 Hz rolling at 300 km/h) and a
+    // measured value on the track, each met by the rolling mode to 1e-3 Hz, the report
+    // naming its target; the wheel seats are tuned.
+    let path = model_file("rotor-calibrate-target");
+    let hubs = "/shaft/1/outer_diameter_m,/shaft/2/outer_diameter_m,/shaft/11/outer_diameter_m,/shaft/12/outer_diameter_m";
+    let v = json(&["calibrate", &path, "--parameter", hubs, "--range", "0.25:0.32", "--target", "paper-transient"]);
+    assert!((v["frequency_at_target_hz"].as_f64().unwrap() - 579.56).abs() < 1e-3, "{}", v["frequency_at_target_hz"]);
+    assert!(v["target"].as_str().unwrap().contains("paper's transient value"));
+    assert!((v["frequency_hz"].as_f64().unwrap() - 579.95).abs() < 0.05, "standstill {}", v["frequency_hz"]);
+    assert_eq!(v["model"]["shaft"][1]["outer_diameter_m"], v["value"]);
+    let v = json(&["calibrate", &path, "--parameter", hubs, "--range", "0.25:0.32", "--target-hz", "578", "--on-track-kmh", "250"]);
+    assert!((v["frequency_at_target_hz"].as_f64().unwrap() - 578.0).abs() < 1e-3);
+    assert!(v["target"].as_str().unwrap().contains("578 Hz rolling on the track at 250 km/h"), "{}", v["target"]);
+    let v = json(&["calibrate", &path, "--parameter", hubs, "--range", "0.25:0.32", "--target", "paper-modal"]);
+    assert!((v["frequency_hz"].as_f64().unwrap() - 581.6).abs() < 1e-3);
+    for (args, want) in [
+        (vec!["--target", "paper"], "--target must be 'paper-modal' or 'paper-transient'"),
+        (vec!["--target", "paper-modal", "--target-hz", "580"], "leave out --target-hz"),
+        (vec!["--target-hz", "580", "--on-track-kmh", "900"], "--on-track-kmh: speed must be between 1 and 600 km/h"),
+    ] {
+        let mut a = vec!["calibrate", path.as_str(), "--parameter", hubs, "--range", "0.25:0.32"];
+        a.extend(args.iter().copied());
+        let (code, _, err) = run(&a);
+        assert_eq!(code, 2, "{a:?}");
+        assert!(err.contains(want), "{a:?}: {err}");
+    }
+}
+
+#[test]
 fn rotor_errors_are_one_line_exit_2() {
     let path = model_file("rotor-errors");
     let dir = std::path::Path::new(&path).parent().unwrap();
