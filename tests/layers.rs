@@ -257,3 +257,128 @@ fn comments_are_stripped_and_strings_kept() {
     assert_eq!(hits("Read CSV", "csv", true).len(), 1);
     assert_eq!(without_tests("a\n#[cfg(test)]\nmod tests { crate::app }\n"), "a\n");
 }
+
+/// The file above its test module (`#[cfg(test)]` followed by `mod`; a lone
+/// `#[cfg(test)]` item keeps the code after it).
+fn above_test_module(text: &str) -> String {
+    let lines: Vec<&str> = text.lines().collect();
+    let end = (0..lines.len())
+        .find(|&i| lines[i].trim() == "#[cfg(test)]" && lines.get(i + 1).is_some_and(|l| l.trim_start().starts_with("mod ")))
+        .unwrap_or(lines.len());
+    lines[..end].join("\n")
+}
+
+/// The identifiers that follow `prefix` in `code` (`crate::wheelset::X` gives `wheelset`).
+fn names_after(code: &str, prefix: &str) -> Vec<String> {
+    code.match_indices(prefix)
+        .filter(|(i, _)| *i == 0 || !code[..*i].ends_with(|c: char| c.is_alphanumeric() || c == '_'))
+        .map(|(i, _)| code[i + prefix.len()..].chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect())
+        .collect()
+}
+
+/// One crate's modules (the top-level ones of `src`) and the top-level modules each
+/// names: `crate::m`, and `super::m` in a top-level file. Comments and test modules
+/// aside.
+fn module_graph(src: &Path) -> std::collections::BTreeMap<String, std::collections::BTreeSet<String>> {
+    let mut files = Vec::new();
+    rust_files(src, &mut files);
+    let mut graph: std::collections::BTreeMap<String, std::collections::BTreeSet<String>> = Default::default();
+    for f in &files {
+        let rel = f.strip_prefix(src).unwrap();
+        let parts: Vec<String> = rel.with_extension("").iter().map(|p| p.to_string_lossy().into_owned()).filter(|p| p != "mod").collect();
+        if parts.is_empty() || parts == ["lib"] || parts == ["main"] {
+            continue;
+        }
+        let code = code_only(&above_test_module(&std::fs::read_to_string(f).unwrap()));
+        let mut deps: Vec<String> = names_after(&code, "crate::");
+        if parts.len() == 1 {
+            deps.extend(names_after(&code, "super::"));
+        }
+        let me = parts[0].clone();
+        graph.entry(me.clone()).or_default().extend(deps.into_iter().filter(|d| *d != me));
+    }
+    let known: std::collections::BTreeSet<String> = graph.keys().cloned().collect();
+    for deps in graph.values_mut() {
+        deps.retain(|d| known.contains(d));
+    }
+    graph
+}
+
+/// A cycle of `graph`, as the path that closes it, if there is one.
+fn a_cycle(graph: &std::collections::BTreeMap<String, std::collections::BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        u: &str,
+        g: &std::collections::BTreeMap<String, std::collections::BTreeSet<String>>,
+        state: &mut std::collections::BTreeMap<String, u8>,
+        path: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        state.insert(u.to_string(), 1);
+        path.push(u.to_string());
+        for v in g.get(u).into_iter().flatten() {
+            match state.get(v.as_str()).copied().unwrap_or(0) {
+                1 => {
+                    let from = path.iter().position(|p| p == v).unwrap();
+                    let mut c = path[from..].to_vec();
+                    c.push(v.clone());
+                    return Some(c);
+                }
+                0 => {
+                    if let Some(c) = visit(v, g, state, path) {
+                        return Some(c);
+                    }
+                }
+                _ => {}
+            }
+        }
+        path.pop();
+        state.insert(u.to_string(), 2);
+        None
+    }
+    let mut state = Default::default();
+    graph.keys().find_map(|k| visit(k, graph, &mut state, &mut Vec::new()))
+}
+
+#[test]
+fn no_module_imports_one_that_imports_it_back() {
+    // Issue 24: no import cycles in any crate or in www/. The crates' own direction is
+    // the compiler's; inside each crate, the top-level modules form no cycle.
+    for src in ["crates/core/src", "crates/app/src", "crates/cli/src", "src/web"] {
+        let g = module_graph(&root().join(src));
+        assert!(g.len() > 3 || src == "src/web", "{src}: {g:?}");
+        assert_eq!(a_cycle(&g), None, "{src}: modules import each other");
+    }
+    // The page's modules (ES imports between www/*.js and www/lib/*.js).
+    let mut g: std::collections::BTreeMap<String, std::collections::BTreeSet<String>> = Default::default();
+    for dir in ["www", "www/lib"] {
+        for e in std::fs::read_dir(root().join(dir)).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_none_or(|x| x != "js") {
+                continue;
+            }
+            let name = p.strip_prefix(root().join("www")).unwrap().to_string_lossy().into_owned();
+            let text = std::fs::read_to_string(&p).unwrap();
+            let base = Path::new(&name).parent().unwrap().to_path_buf();
+            let deps = text.split("from '").skip(1).chain(text.split("import('").skip(1)).filter_map(|t| t.split('\'').next()).filter(|t| t.starts_with('.')).map(|t| {
+                let mut path = base.clone();
+                for part in t.split('/') {
+                    match part {
+                        "." => {}
+                        ".." => {
+                            path.pop();
+                        }
+                        p => path.push(p),
+                    }
+                }
+                path.to_string_lossy().into_owned()
+            });
+            g.entry(name).or_default().extend(deps);
+        }
+    }
+    assert!(g.contains_key("main.js") && g["main.js"].contains("fields.js"), "{g:?}");
+    assert_eq!(a_cycle(&g), None, "www: modules import each other");
+    // The test sees a cycle when there is one.
+    let mut c: std::collections::BTreeMap<String, std::collections::BTreeSet<String>> = Default::default();
+    c.entry("a".into()).or_default().insert("b".into());
+    c.entry("b".into()).or_default().insert("a".into());
+    assert_eq!(a_cycle(&c), Some(vec!["a".to_string(), "b".into(), "a".into()]));
+}

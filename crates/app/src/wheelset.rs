@@ -245,7 +245,7 @@ impl Wheelset {
 /// The creep law of the modes on the track: the rail runs' default, the paper's
 /// (section 4: G 7.9e10 Pa, a 10 mm, b 5 mm, C11 5.10; G a b C11 = 2.01e7 N).
 pub fn track_creep_law() -> CreepLaw {
-    crate::transient::SimulationInput::default().run.creep
+    wheel_polygon_core::wheel_rail::RunSettings::default().creep
 }
 
 /// How a report names [`track_creep_law`].

@@ -13,6 +13,7 @@ pub mod calibration;
 pub mod disk;
 pub mod modal;
 pub mod model;
+pub(crate) mod contacts;
 pub mod shaft;
 pub mod support;
 pub mod wheelset;

@@ -192,7 +192,7 @@ impl Coupled {
         // The one wheel-diameter range of every job ([`crate::limits::DIAMETER_MM`], in mm
         // as people type it); before, this solve had its own, 400–1400 mm.
         crate::limits::DIAMETER_MM.check(crate::limits::DIAMETER_FIELD, 2000.0 * wheel_radius_m)?;
-        let (free, found) = crate::wheel_rail::contacts_of(model)?;
+        let (free, found) = crate::rotor::contacts::contacts_of(model)?;
         if found.len() != 2 {
             return Err(err("model", format!("the coupled analysis needs a wheelset with two wheels on track supports, the model has {}", found.len())));
         }
