@@ -683,6 +683,16 @@ fn with_damping(model: &RotorModel, input: &WearInput, mut r: WearReport, range:
     with_speed_spread(model, input, r)
 }
 
+/// The mean of a function sampled at evenly spaced points, ends included, by the
+/// trapezoidal rule (exact for a straight line); the one value for one point.
+pub fn trapezoid_mean(values: &[f64]) -> f64 {
+    match values.len() {
+        0 => f64::NAN,
+        1 => values[0],
+        n => (values.iter().sum::<f64>() - 0.5 * (values[0] + values[n - 1])) / (n - 1) as f64,
+    }
+}
+
 /// The speeds a spread of ±`spread_kmh` about `speed_kmh` is sampled at
 /// ([`SPEED_SPREAD_POINTS`], evenly, ends included), each within the speed's limit.
 pub fn spread_speeds_kmh(speed_kmh: f64, spread_kmh: f64) -> Vec<f64> {
@@ -697,23 +707,19 @@ pub fn spread_speeds_kmh(speed_kmh: f64, spread_kmh: f64) -> Vec<f64> {
 /// [`spread_speeds_kmh`]), by the frequency engine over one step. Growth per distance
 /// adds up over the speeds a wheel runs at, so the mean of the rates is the rate.
 fn with_speed_spread(model: &RotorModel, input: &WearInput, mut r: WearReport) -> Result<WearReport, Errors> {
-    if input.speed_spread_kmh <= 0.0 || input.settings.mode != Evolution::Feedback || r.order_growth.is_empty() {
+    // Paper mode has no growth rates (order_growth is empty).
+    if input.speed_spread_kmh <= 0.0 || r.order_growth.is_empty() {
         return Ok(r);
     }
-    let speeds = spread_speeds_kmh(input.simulation.speed_kmh, input.speed_spread_kmh);
-    let n = speeds.len();
-    let mut mean = vec![0.0; r.order_growth.len()];
-    for (k, &v) in speeds.iter().enumerate() {
+    let mut rates = Vec::with_capacity(SPEED_SPREAD_POINTS);
+    for v in spread_speeds_kmh(input.simulation.speed_kmh, input.speed_spread_kmh) {
         let at = WearInput { simulation: SimulationInput { speed_kmh: v, ..input.simulation.clone() }, ..input.clone() };
         let mut core = at.to_core();
         core.settings.engine = Engine::Frequency;
         core.distance_m = Some(core.step_m);
-        let rates = wear::predict_with_progress(model, &core, &mut |_| true)?.growth_rates_per_m;
-        let w = if k == 0 || k == n - 1 { 0.5 } else { 1.0 } / (n - 1) as f64;
-        for (m, g) in mean.iter_mut().zip(&rates) {
-            *m += w * g;
-        }
+        rates.push(wear::predict_with_progress(model, &core, &mut |_| true)?.growth_rates_per_m);
     }
+    let mean: Vec<f64> = (0..r.order_growth.len()).map(|i| trapezoid_mean(&rates.iter().map(|x| x[i]).collect::<Vec<_>>())).collect();
     for (o, g) in r.order_growth.iter_mut().zip(&mean) {
         let db = g * 1e7 * DB_PER_NEPER;
         o.growth_db_per_10000km_speed_spread = Some(db);
@@ -747,6 +753,23 @@ pub(crate) fn predict_planned(model: &RotorModel, input: &WearInput, plan: &RunP
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_spread_is_sampled_evenly_and_averaged_by_the_trapezoidal_rule() {
+        // Exact for a straight line; the ends count half.
+        assert_eq!(trapezoid_mean(&[0.0, 1.0, 2.0, 3.0, 4.0]), 2.0);
+        assert_eq!(trapezoid_mean(&[1.0, 0.0, 0.0, 0.0, 1.0]), 0.25);
+        assert_eq!(trapezoid_mean(&[0.0, 0.0, 4.0]), 1.0);
+        assert_eq!(trapezoid_mean(&[7.0]), 7.0);
+        assert!(trapezoid_mean(&[]).is_nan());
+        let s = spread_speeds_kmh(263.0, 2.0);
+        assert_eq!(s.len(), SPEED_SPREAD_POINTS);
+        assert_eq!((s[0], s[SPEED_SPREAD_POINTS - 1]), (261.0, 265.0));
+        assert!(s.windows(2).all(|w| (w[1] - w[0] - 0.1).abs() < 1e-9), "{s:?}");
+        // Within the speed's limits at its ends.
+        assert_eq!(spread_speeds_kmh(599.0, 2.0)[SPEED_SPREAD_POINTS - 1], 600.0);
+        assert_eq!(spread_speeds_kmh(2.0, 2.0)[0], 1.0);
+    }
 
     #[test]
     fn the_estimated_steps_are_the_steps_the_engine_takes() {

@@ -427,6 +427,8 @@ fn growth_over_a_speed_spread_is_the_mean_of_the_growth_at_each_speed() {
     // No spread, or paper mode: no averaged rates; a spread out of range is refused by name.
     let none = predict(&model(), &at(v23, 0.0)).unwrap();
     assert!(none.speed_spread_kmh.is_none() && none.order_growth.iter().all(|o| o.growth_db_per_10000km_speed_spread.is_none()));
+    let paper = predict(&model(), &WearInput { speed_spread_kmh: 2.0, ..WearInput::paper().with(|r| { r.revolutions = 2; r.settle_revolutions = 1; }) }).unwrap();
+    assert!(paper.speed_spread_kmh.is_none() && paper.order_growth.is_empty());
     let e = predict(&model(), &at(v23, 25.0)).unwrap_err();
     assert_eq!(e.0[0].field, "speed_spread_kmh");
     assert!(e.0[0].message.contains("between 0 and 20 km/h"), "{}", e.0[0].message);
