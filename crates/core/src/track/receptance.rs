@@ -67,23 +67,23 @@ fn solve_blocks(blocks: &Blocks, at: usize, omega: f64) -> Result<C64, Errors> {
     let n = blocks.diagonal.len();
     let singular = || Errors::numerical(format!("the track's dynamic stiffness is singular at {:.1} Hz", omega / std::f64::consts::TAU));
     let upper: Vec<Matrix2<C64>> = blocks.upper.iter().map(|b| dynamic(b, omega)).collect();
-    let mut pivots: Vec<Matrix2<C64>> = Vec::with_capacity(n);
+    // The inverse of each eliminated diagonal block, kept for the back substitution.
+    let mut inverses: Vec<Matrix2<C64>> = Vec::with_capacity(n);
     let mut rhs: Vec<Vector2<C64>> = Vec::with_capacity(n);
     for i in 0..n {
         let mut d = dynamic(&blocks.diagonal[i], omega);
         let mut f = if i == at { Vector2::new(C64::new(1.0, 0.0), C64::new(0.0, 0.0)) } else { Vector2::zeros() };
         if i > 0 {
-            let inv = pivots[i - 1].try_inverse().ok_or_else(singular)?;
-            let l = upper[i - 1].transpose() * inv;
+            let l = upper[i - 1].transpose() * inverses[i - 1];
             d -= l * upper[i - 1];
             f -= l * rhs[i - 1];
         }
-        pivots.push(d);
+        inverses.push(d.try_inverse().ok_or_else(singular)?);
         rhs.push(f);
     }
-    let mut u = pivots[n - 1].try_inverse().ok_or_else(singular)? * rhs[n - 1];
+    let mut u = inverses[n - 1] * rhs[n - 1];
     for i in (at..n - 1).rev() {
-        u = pivots[i].try_inverse().ok_or_else(singular)? * (rhs[i] - upper[i] * u);
+        u = inverses[i] * (rhs[i] - upper[i] * u);
     }
     Ok(u[0])
 }
@@ -98,6 +98,7 @@ pub fn receptance_track(track: &TrackModel, position: WheelPosition, length_m: f
 /// The track's vertical point receptance at `position` for each of `frequencies_hz`
 /// (each above 0), on [`receptance_track`] of [`RECEPTANCE_LENGTH_M`].
 pub fn vertical_receptance(track: &TrackModel, position: WheelPosition, frequencies_hz: &[f64]) -> Result<Vec<ReceptancePoint>, Errors> {
+    // The track file's own checks before its rail is meshed 30 m long.
     track.validate()?;
     let long = receptance_track(track, position, RECEPTANCE_LENGTH_M);
     check_nodes(long.mesh().len(), track.element_length_m)?;
